@@ -30,6 +30,7 @@ static const cli_opt hv_opts[] = {
     {"points", true, "boundary heights between the hover points, 12 to 40 (default 12)"},
     {"processes", true, "worker processes, 1 or 2 (default 2)"},
     {"wheel-clearance", false, "keep every wheel off the ground until the touchdown"},
+    {"rate-limits", false, "the helicopter's control rate limits (not in the paper)"},
     {"compare-models", false, "also the other three model combinations (Fig. 7)"},
     {"family", false, "also flight-path angles -5 and +5 deg (Fig. 8)"},
 };
@@ -284,6 +285,11 @@ int cmd_hv(int argc, char **argv)
         d->landing.ocp.w_limit_mps = heli.touchdown_w_max_mps;
         d->landing.ocp.intervals = (int)intervals;
         d->landing.ocp.wheel_clearance = cli_has(&c, "wheel-clearance");
+        if (cli_has(&c, "rate-limits")) {
+            d->landing.ocp.control_rate_max_rad_s[MODEL_COLLECTIVE] =
+                heli.collective_rate_max_rad_s;
+            d->landing.ocp.control_rate_max_rad_s[MODEL_CYCLIC] = heli.cyclic_rate_max_rad_s;
+        }
         d->landing.flight_path_rad = k->gamma_rad;
         d->boundary_points = (int)points;
         d->processes = (int)procs;
@@ -314,6 +320,7 @@ int cmd_hv(int argc, char **argv)
         json_object_set_new(j, "density_altitude_ft", output_real(da_ft));
         json_object_set_new(j, "intervals", json_integer((int)intervals));
         json_object_set_new(j, "wheel_clearance", json_boolean(cli_has(&c, "wheel-clearance")));
+        json_object_set_new(j, "rate_limits", json_boolean(cli_has(&c, "rate-limits")));
         if (n > 1) {
             json_t *a = json_array();
             for (int i = 1; i < n; i++) json_array_append_new(a, hv_case_json(&cases[i]));

@@ -27,6 +27,7 @@ static const cli_opt optimal_opts[] = {
     {"model", true, "dynamics: rigid (default) or point-mass"},
     {"intervals", true, "collocation intervals, 10 to 400 (default 100)"},
     {"no-wheel-clearance", false, "the paper's z <= h0 instead of the wheels' clearance"},
+    {"no-rate-limits", false, "the paper's unlimited control rates (the cyclic may chatter)"},
     {"nonoptimal", true, "flight-test: also solve with its collective prescribed (Fig. 11)"},
     {"plot", true, "time histories to FILE.png or .svg (Figs. 10-12)"},
     {"locus", true, "rotor angle of attack against descent ratio to FILE (Fig. 13)"},
@@ -376,6 +377,7 @@ int cmd_optimal(int argc, char **argv)
     d->dyn = (model_dyn)dyn;
     d->intervals = (int)intervals;
     d->wheel_clearance = !cli_has(&c, "no-wheel-clearance");
+    d->rate_limits = !cli_has(&c, "no-rate-limits");
     if (world_system_init()) {
         fprintf(stderr, "autorot optimal: cannot initialise ODE\n");
         goto done;
@@ -422,6 +424,7 @@ int cmd_optimal(int argc, char **argv)
     json_object_set_new(j, "intervals", json_integer(d->intervals));
     json_object_set_new(j, "method", json_string("hermite-simpson"));
     json_object_set_new(j, "wheel_clearance", json_boolean(d->wheel_clearance));
+    json_object_set_new(j, "rate_limits", json_boolean(d->rate_limits));
     if (n_runs > 1) json_object_set_new(j, "nonoptimal", optimal_run_json(&runs[1], sc));
     const int wrc = output_json_file(j, out, msg, sizeof msg);
     json_decref(j);

@@ -3,17 +3,73 @@
  * The landing from the default scenario's failure (70 kt at 400 ft) at 100 Hermite-Simpson
  * intervals: cold (from the simulated glide); re-plans (OCP_REPLAN) from nearby states, 1 to
  * 5 kt faster and 10 to 50 ft lower, each from the last; continuation starts (OCP_WARM, as the
- * H-V sweep uses them) over the same states; then the S-58's H-V diagram (three key points and
+ * H-V sweep uses them) over the same states; cold and re-plans again for the ghost's problem
+ * (the same with the control rate limits); then the S-58's H-V diagram (three key points and
  * a 12-point boundary at 30 intervals, two worker processes). Budgets (DESIGN.md): 0.5 s cold,
  * 50 ms for a warm re-plan from a nearby state, 20 s for the diagram. Prints the figures; the
  * machine's load matters, so run it on a quiet machine.
  */
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 
 #include "sim/model/units.h"
 #include "sim/optimal/hv.h"
 #include "sim/optimal/landing.h"
+
+/* Cold, then re-plans (and continuation starts when asked) over the ten nearby states; keys
+ * prefixed with prefix. Returns 0, or 1 if the problem cannot be built. */
+static int bench_landing(const landing_def *d, const char *prefix, bool continuation)
+{
+    char err[256];
+    landing *l = landing_create(d, err, sizeof err);
+    if (!l) {
+        fprintf(stderr, "%s\n", err);
+        return 1;
+    }
+    landing_result r;
+    const double h = 400 * UNITS_M_PER_FT, u = 70 * UNITS_MPS_PER_KT;
+    ocp_status st = landing_solve(l, h, u, OCP_COLD, &r);
+    printf("%scold_status: %s\n%scold_iterations: %d\n%scold_solve_s: %.3f\n"
+           "%scold_objective: %.4f\n",
+           prefix, ocp_status_name(st), prefix, r.ocp.iterations, prefix, r.ocp.solve_time_s,
+           prefix, r.ocp.objective);
+    landing_result_free(&r);
+    /* Nearby states: the speed at the failure 1 kt at a time, then the height 10 ft at a time,
+     * each re-planned from the solution before it. */
+    double hs[10], us[10];
+    for (int k = 0; k < 5; k++) {
+        hs[k] = h;
+        us[k] = u + (k + 1) * UNITS_MPS_PER_KT;
+        hs[5 + k] = h - (k + 1) * 10 * UNITS_M_PER_FT;
+        us[5 + k] = u + 5 * UNITS_MPS_PER_KT;
+    }
+    for (int pass = 0; pass < (continuation ? 2 : 1); pass++) {
+        const ocp_start start = pass == 0 ? OCP_REPLAN : OCP_WARM;
+        const char *name = pass == 0 ? "replan" : "continuation";
+        st = landing_solve(l, h, u, OCP_COLD, &r); /* the same starting solution for both */
+        landing_result_free(&r);
+        double sum = 0.0, worst = 0.0;
+        int it = 0, ok = 0;
+        for (int k = 0; k < 10; k++) {
+            st = landing_solve(l, hs[k], us[k], start, &r);
+            printf("%s%s %.0f kt %.0f ft: %s, %d iterations, %.3f s, E %.4f\n", prefix, name,
+                   units_kt(us[k]), units_ft(hs[k]), ocp_status_name(st), r.ocp.iterations,
+                   r.ocp.solve_time_s, r.ocp.objective);
+            sum += r.ocp.solve_time_s;
+            worst = r.ocp.solve_time_s > worst ? r.ocp.solve_time_s : worst;
+            it += r.ocp.iterations;
+            ok += st == OCP_SUCCESS;
+            landing_result_free(&r);
+        }
+        printf("%s%s_success: %d/10\n%s%s_mean_iterations: %.1f\n%s%s_mean_solve_s: %.3f\n"
+               "%s%s_worst_solve_s: %.3f\n",
+               prefix, name, ok, prefix, name, it / 10.0, prefix, name, sum / 10.0, prefix, name,
+               worst);
+    }
+    landing_destroy(l);
+    return 0;
+}
 
 int main(void)
 {
@@ -25,51 +81,16 @@ int main(void)
     d.ocp.u_limit_mps = p.touchdown_u_max_mps;
     d.ocp.w_limit_mps = p.touchdown_w_max_mps;
     d.ocp.intervals = 100;
-    char err[256];
-    landing *l = landing_create(&d, err, sizeof err);
-    if (!l) {
-        fprintf(stderr, "%s\n", err);
-        return 1;
-    }
-    landing_result r;
-    const double h = 400 * UNITS_M_PER_FT, u = 70 * UNITS_MPS_PER_KT;
-    ocp_status st = landing_solve(l, h, u, false, &r);
-    printf("landing: 70 kt at 400 ft, 100 intervals (%d variables)\n", 1 + (2 * 100 + 1) * 9);
-    printf("cold_status: %s\ncold_iterations: %d\ncold_solve_s: %.3f\ncold_objective: %.4f\n",
-           ocp_status_name(st), r.ocp.iterations, r.ocp.solve_time_s, r.ocp.objective);
-    landing_result_free(&r);
-    /* Nearby states: the speed at the failure 1 kt at a time, then the height 10 ft at a time,
-     * each re-planned from the solution before it. */
-    double hs[10], us[10];
-    for (int k = 0; k < 5; k++) {
-        hs[k] = h;
-        us[k] = u + (k + 1) * UNITS_MPS_PER_KT;
-        hs[5 + k] = h - (k + 1) * 10 * UNITS_M_PER_FT;
-        us[5 + k] = u + 5 * UNITS_MPS_PER_KT;
-    }
-    for (int pass = 0; pass < 2; pass++) {
-        const ocp_start start = pass == 0 ? OCP_REPLAN : OCP_WARM;
-        const char *name = pass == 0 ? "replan" : "continuation";
-        st = landing_solve(l, h, u, OCP_COLD, &r); /* the same starting solution for both */
-        landing_result_free(&r);
-        double sum = 0.0, worst = 0.0;
-        int it = 0, ok = 0;
-        for (int k = 0; k < 10; k++) {
-            st = landing_solve(l, hs[k], us[k], start, &r);
-            printf("%s %.0f kt %.0f ft: %s, %d iterations, %.3f s, E %.4f\n", name, units_kt(us[k]),
-                   units_ft(hs[k]), ocp_status_name(st), r.ocp.iterations, r.ocp.solve_time_s,
-                   r.ocp.objective);
-            sum += r.ocp.solve_time_s;
-            worst = r.ocp.solve_time_s > worst ? r.ocp.solve_time_s : worst;
-            it += r.ocp.iterations;
-            ok += st == OCP_SUCCESS;
-            landing_result_free(&r);
-        }
-        printf("%s_success: %d/10\n%s_mean_iterations: %.1f\n%s_mean_solve_s: %.3f\n"
-               "%s_worst_solve_s: %.3f\n",
-               name, ok, name, it / 10.0, name, sum / 10.0, name, worst);
-    }
-    landing_destroy(l);
+    printf("landing: 70 kt at 400 ft, 100 intervals (%d variables), the paper's problem\n",
+           1 + (2 * 100 + 1) * 9);
+    if (bench_landing(&d, "", true)) return 1;
+    /* The ghost's problem: the same with the helicopter's control rate limits. */
+    printf("ghost: the same with the control rate limits (%.0f and %.0f deg/s)\n",
+           units_deg(p.collective_rate_max_rad_s), units_deg(p.cyclic_rate_max_rad_s));
+    landing_def g = d;
+    g.ocp.control_rate_max_rad_s[MODEL_COLLECTIVE] = p.collective_rate_max_rad_s;
+    g.ocp.control_rate_max_rad_s[MODEL_CYCLIC] = p.cyclic_rate_max_rad_s;
+    if (bench_landing(&g, "ghost_", false)) return 1;
     hv_def hd;
     hv_def_default(&hd);
     hd.landing.ocp.model = d.ocp.model;

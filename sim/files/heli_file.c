@@ -63,6 +63,9 @@ static const heli_file_field fields[] = {
     FIELD("limits", "pitch_max_deg", pitch_max_rad, DEG, 0.0, 60.0, "deg"),
     FIELD("limits", "rotor_speed_min_ratio", rotor_speed_min_ratio, 1.0, 0.5, 0.99, ""),
     FIELD("limits", "rotor_speed_max_ratio", rotor_speed_max_ratio, 1.0, 1.01, 1.5, ""),
+    FIELD("limits", "collective_rate_max_deg_s", collective_rate_max_rad_s, DEG, 0.0, 200.0,
+          "deg/s"),
+    FIELD("limits", "cyclic_rate_max_deg_s", cyclic_rate_max_rad_s, DEG, 0.0, 200.0, "deg/s"),
 
     FIELD("engine", "engine_power_max_w", engine_power_max_w, 1.0, 1.0e3, 2.0e7, "W"),
     FIELD("engine", "engine_spooldown_s", engine_spooldown_s, 1.0, 0.0, 30.0, "s"),

@@ -56,6 +56,9 @@ void heli_params_s58(heli_params *p)
      * minimum). */
     p->rotor_speed_min_ratio = 0.75;
     p->rotor_speed_max_ratio = 1.10;
+    /* autorot estimates: full travel in about a second (s58.json notes). */
+    p->collective_rate_max_rad_s = 16.0 * DEG;
+    p->cyclic_rate_max_rad_s = 20.0 * DEG;
 
     /* Drivetrain (autorot estimates, see scenarios/helicopters/s58.json for their basis). */
     p->engine_power_max_w = 965.0e3;
@@ -150,6 +153,10 @@ const char *heli_params_check(const heli_params *p)
     if (!(p->rotor_speed_min_ratio > 0.0 && p->rotor_speed_min_ratio < 1.0))
         return "rotor_speed_min_ratio";
     if (!(p->rotor_speed_max_ratio > 1.0)) return "rotor_speed_max_ratio";
+    if (!(p->collective_rate_max_rad_s >= 0.0 && isfinite(p->collective_rate_max_rad_s)))
+        return "collective_rate_max_rad_s";
+    if (!(p->cyclic_rate_max_rad_s >= 0.0 && isfinite(p->cyclic_rate_max_rad_s)))
+        return "cyclic_rate_max_rad_s";
     POS(engine_power_max_w);
     if (!(p->engine_spooldown_s >= 0.0)) return "engine_spooldown_s";
     if (!(p->governor_kp_n_m_s >= 0.0)) return "governor_kp_n_m_s";

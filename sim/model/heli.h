@@ -62,6 +62,9 @@ typedef struct heli_params {
     double load_factor_max;                              /* n_max (22d) */
     double pitch_min_rad, pitch_max_rad;                 /* Theta range (22e) */
     double rotor_speed_min_ratio, rotor_speed_max_ratio; /* Omega/Omega_0 range (22f) */
+    /* Not in the paper: how fast the pilot moves each control (0: unlimited). The ghost's
+     * optimum respects them (ocp_def.control_rate_max_rad_s); the H-V diagram by default not. */
+    double collective_rate_max_rad_s, cyclic_rate_max_rad_s;
 
     /* Engine and drivetrain. */
     double engine_power_max_w; /* power available at the main rotor shaft */

@@ -257,7 +257,7 @@ ocp_status landing_solve(landing *l, double height_m, double speed_mps, ocp_star
         trajectory_free(&pa);
         return res->ocp.status;
     }
-    ocp_set_start(l->o, td, x0);
+    ocp_set_start(l->o, td, x0, res->trim.c); /* the controls stay at trim through the delay */
     ocp_set_height_loss(l->o, height_m);
     if (start == OCP_COLD || !ocp_has_solution(l->o)) { /* nothing to warm-start from */
         model_state s0 = {.z_m = xa[TRAJ_Z],

@@ -31,6 +31,9 @@ struct ocp {
     int n, m;   /* NLP variables and constraints */
     int nnz;    /* Jacobian nonzeros */
     int row_defect, row_path, row_ground, row_resid, row_presc; /* first row of each block */
+    int row_rate, n_rate; /* the rate rows (n_rate controls limited: 1 + 2 (M - 1) rows each) */
+    int rate_k[NODE_NU];  /* which controls */
+    double u_start[NODE_NU];
     double h0; /* touchdown height loss, fed through constraints like the start */
     /* Wheel geometry for the clearance rows: bottom of wheel k below the c.g. at pitch Theta is
      * -gx[k] sin Theta + gz[k] cos Theta + gr[k]; gh is the gear height at zero pitch. */
@@ -383,6 +386,19 @@ static Bool cb_g(Index n, Number *y, Bool new_x, Index m, Number *g, UserDataPtr
             g[o->row_presc + j] =
                 y[var_u(o, j, MODEL_COLLECTIVE)] - ocp_prescribed(o, t, &d, &d2) / OCP_SCALE_U;
         }
+    /* Rate rows (linear): the start, then du -+ rate dt between neighbouring nodes, <= 0 and
+     * >= 0, all in scaled controls. */
+    for (int q = 0, rr = o->row_rate; q < o->n_rate; q++) {
+        const int k = o->rate_k[q];
+        const double c = o->def.control_rate_max_rad_s[k] * OCP_SCALE_T / OCP_SCALE_U;
+        g[rr++] = y[var_u(o, 0, k)] - o->u_start[k] / OCP_SCALE_U;
+        for (int j = 0; j + 1 < o->M; j++) {
+            const double du = y[var_u(o, j + 1, k)] - y[var_u(o, j, k)];
+            const double lim = c * node_dtau(o, j) * y[var_t()];
+            g[rr++] = du - lim;
+            g[rr++] = du + lim;
+        }
+    }
     return TRUE;
 }
 
@@ -470,6 +486,18 @@ static void ocp_jacobian(ocp *o, const double *y, int *rows, int *cols, double *
             ENTRY(o->row_presc + j, var_t(), -d * node_tau(o, j) * OCP_SCALE_T / OCP_SCALE_U);
             ENTRY(o->row_presc + j, var_u(o, j, MODEL_COLLECTIVE), 1.0);
         }
+    for (int q = 0, rr = o->row_rate; q < o->n_rate; q++) {
+        const int k = o->rate_k[q];
+        const double c = o->def.control_rate_max_rad_s[k] * OCP_SCALE_T / OCP_SCALE_U;
+        ENTRY(rr, var_u(o, 0, k), 1.0);
+        rr++;
+        for (int j = 0; j + 1 < o->M; j++)
+            for (int side = -1; side <= 1; side += 2, rr++) {
+                ENTRY(rr, var_u(o, j, k), -1.0);
+                ENTRY(rr, var_u(o, j + 1, k), 1.0);
+                ENTRY(rr, var_t(), side * c * node_dtau(o, j));
+            }
+    }
 #undef ENTRY
     o->nnz = e;
 }
@@ -754,6 +782,16 @@ static void ocp_bounds(ocp *o)
         for (int j = 0; j < o->M; j++) o->gl[o->row_resid + j] = o->gu[o->row_resid + j] = 0.0;
     if (o->def.n_prescribed > 0)
         for (int j = 0; j < o->M; j++) o->gl[o->row_presc + j] = o->gu[o->row_presc + j] = 0.0;
+    for (int q = 0, r = o->row_rate; q < o->n_rate; q++) {
+        o->gl[r] = o->gu[r] = 0.0;
+        r++;
+        for (int j = 0; j + 1 < o->M; j++) {
+            o->gl[r] = -OCP_INF; /* du - rate dt <= 0 */
+            o->gu[r++] = 0.0;
+            o->gl[r] = 0.0; /* du + rate dt >= 0 */
+            o->gu[r++] = OCP_INF;
+        }
+    }
 }
 
 static void ocp_free_arrays(ocp *o)
@@ -792,6 +830,12 @@ ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
                  def->duration_min_s, def->duration_max_s);
         return NULL;
     }
+    for (int k = 0; k < NODE_NU; k++)
+        if (!(def->control_rate_max_rad_s[k] >= 0.0 && isfinite(def->control_rate_max_rad_s[k]))) {
+            snprintf(err, err_size, "control rate limit %g rad/s is not 0 (none) or positive",
+                     def->control_rate_max_rad_s[k]);
+            return NULL;
+        }
     if (def->n_prescribed < 0 || def->n_prescribed > OCP_PRESCRIBED_MAX) {
         snprintf(err, err_size, "prescribed collective has %d points (at most %d)",
                  def->n_prescribed, OCP_PRESCRIBED_MAX);
@@ -822,7 +866,13 @@ ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
     o->row_ground = o->row_path + 2 * o->M;
     o->row_resid = o->row_ground + 2 * o->M - 1;
     o->row_presc = o->row_resid + (o->v_var ? o->M : 0);
-    o->m = o->row_presc + (def->n_prescribed > 0 ? o->M : 0);
+    o->row_rate = o->row_presc + (def->n_prescribed > 0 ? o->M : 0);
+    o->n_rate = 0;
+    for (int k = 0; k < NODE_NU; k++)
+        if (def->control_rate_max_rad_s[k] > 0.0 &&
+            !(k == MODEL_COLLECTIVE && def->n_prescribed > 0))
+            o->rate_k[o->n_rate++] = k;
+    o->m = o->row_rate + o->n_rate * (1 + 2 * (o->M - 1));
     const double scales[6] = {OCP_SCALE_Z, 20.0, 10.0, 0.3, 0.3, m->p.rotor_speed_rad_s};
     o->h0 = def->height_loss_m;
     o->gx[0] = m->p.main_gear_x_m;
@@ -942,10 +992,11 @@ void ocp_set_height_loss(ocp *o, double h0_m)
     o->h0 = h0_m;
 }
 
-void ocp_set_start(ocp *o, double t_start_s, const double *x0)
+void ocp_set_start(ocp *o, double t_start_s, const double *x0, const double *u0)
 {
     o->t_start = t_start_s;
     memcpy(o->x_start, x0, (size_t)o->nx * sizeof *x0);
+    if (u0) memcpy(o->u_start, u0, sizeof o->u_start);
 }
 
 int ocp_set_guess(ocp *o, const trajectory *tr)

@@ -78,8 +78,14 @@ typedef struct ocp_def {
     double control_smoothing; /* rho of rho * integral of the scaled control rates squared,
                                  added to E to keep the controls from chattering (default
                                  1e-5; 0: none). The reported objective is E alone. */
-    double mesh_grading;      /* 0 uniform; a in [0, 1): the end intervals (1-a)/(1+a) of the
-                                 middle ones (default 0.75) */
+    /* [C] The pilot's control rates (collective, cyclic; 0: unlimited, the paper's form). With
+     * a rate, the control starts from its value at the end of the delay (ocp_set_start) and
+     * moves no faster than this between nodes: the optimum then no longer flicks the cyclic
+     * between its stops on the arcs where the pitch rides its limit (MODEL.md 11's optional
+     * rate bound, applied to both controls). */
+    double control_rate_max_rad_s[2];
+    double mesh_grading; /* 0 uniform; a in [0, 1): the end intervals (1-a)/(1+a) of the
+                            middle ones (default 0.75) */
 } ocp_def;
 
 /* Defaults: Hermite-Simpson with 100 intervals, durations 0.5 to 120 s, the S-58's limits
@@ -104,9 +110,10 @@ typedef struct ocp_result {
 ocp *ocp_create(const ocp_def *def, char *err, size_t err_size);
 void ocp_destroy(ocp *o);
 
-/* The state at the start of phase B: time since the failure and the state (the model's
- * order, node.h). Set before each solve; a re-plan just sets a new one. */
-void ocp_set_start(ocp *o, double t_start_s, const double *x0);
+/* The state at the start of phase B: time since the failure, the state (the model's order,
+ * node.h) and the controls then (collective, cyclic: where a rate-limited control starts; else
+ * unused, may be NULL). Set before each solve; a re-plan just sets a new one. */
+void ocp_set_start(ocp *o, double t_start_s, const double *x0, const double *u0);
 
 /* The touchdown height loss h0 for the next solve. */
 void ocp_set_height_loss(ocp *o, double h0_m);

@@ -12,6 +12,7 @@ void scenario_optimal_def_default(scenario_optimal_def *d)
     d->dyn = MODEL_DYN_RIGID;
     d->intervals = 100;
     d->wheel_clearance = true;
+    d->rate_limits = true;
 }
 
 void scenario_optimal_free(scenario_optimal *so)
@@ -51,6 +52,10 @@ ocp_status scenario_optimal_solve(const scenario *sc, const scenario_optimal_def
     ld.ocp.print_level = def->print_level;
     /* The ghost must be flyable in the simulator, whose touchdown is the first gear contact. */
     ld.ocp.wheel_clearance = def->wheel_clearance;
+    if (def->rate_limits) {
+        ld.ocp.control_rate_max_rad_s[MODEL_COLLECTIVE] = sc->heli.collective_rate_max_rad_s;
+        ld.ocp.control_rate_max_rad_s[MODEL_CYCLIC] = sc->heli.cyclic_rate_max_rad_s;
+    }
     ld.ocp.n_prescribed = def->n_prescribed;
     memcpy(ld.ocp.prescribed_t_s, def->prescribed_t_s, sizeof ld.ocp.prescribed_t_s);
     memcpy(ld.ocp.prescribed_collective_rad, def->prescribed_collective_rad,

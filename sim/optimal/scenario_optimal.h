@@ -21,6 +21,8 @@ typedef struct scenario_optimal_def {
     int intervals;        /* default 100 */
     int print_level;      /* IPOPT's, default 0 */
     bool wheel_clearance; /* default true: no wheel on the ground before the touchdown */
+    bool rate_limits;     /* default true: the helicopter's control rate limits (a pilot can
+                             fly it); false: the paper's unlimited controls */
     /* Fig. 11: a prescribed collective history (seconds since the failure), the cyclic
      * optimised; n_prescribed = 0: both free (the optimal landing). */
     int n_prescribed;

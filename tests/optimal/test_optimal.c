@@ -27,12 +27,18 @@ static void s58_landing(landing_def *d, int intervals)
     d->ocp.intervals = intervals;
 }
 
-static int load(const char *path, scenario *sc)
+/* The scenario at path (allocated: it is large), or NULL after a failed check. */
+static scenario *load(const char *path)
 {
+    scenario *sc = malloc(sizeof *sc);
+    CHECK(sc != NULL);
+    if (!sc) return NULL;
     file_error e;
     const int rc = scenario_load(path, sc, &e);
     CHECK_MSG(rc == 0, "%s: %s", path, e.message);
-    return rc;
+    if (rc == 0) return sc;
+    free(sc);
+    return NULL;
 }
 
 /* Runs IPOPT's first- and second-order checker on d at its start; returns whether it found no
@@ -71,7 +77,7 @@ TEST(ipopt_derivative_checker)
     /* Every Jacobian and Hessian entry of the landing NLP (6 intervals) against its finite
      * differences: the optimal landing, then the non-optimal one (Fig. 11) with a prescribed
      * collective that bends everywhere (sampled every 0.5 s), so that the prescribed rows'
-     * curvature in the free duration is checked too. */
+     * curvature in the free duration is checked too, with a cyclic rate limit. */
     landing_def d;
     s58_landing(&d, 6);
     CHECK(derivatives_check(&d));
@@ -81,16 +87,14 @@ TEST(ipopt_derivative_checker)
         d.ocp.prescribed_t_s[i] = 0.5 * i;
         d.ocp.prescribed_collective_rad[i] = units_rad(6.0 + 3.0 * sin(0.3 * 0.5 * i));
     }
+    d.ocp.control_rate_max_rad_s[MODEL_CYCLIC] = units_rad(20.0); /* and the rate rows */
     CHECK(derivatives_check(&d));
 }
 
 TEST(default_landing_inside_limits_and_reflown)
 {
-    scenario *sc = malloc(sizeof *sc);
-    if (load("scenarios/default.json", sc)) {
-        free(sc);
-        return;
-    }
+    scenario *sc = load("scenarios/default.json");
+    if (!sc) return;
     scenario_optimal_def d;
     scenario_optimal_def_default(&d);
     scenario_optimal so;
@@ -135,6 +139,64 @@ TEST(default_landing_inside_limits_and_reflown)
     /* And the ODE world's own touchdown (first gear contact) is inside the limits too. */
     CHECK(vr.ode.touched && vr.ode.ellipse < 1.0);
     scenario_optimal_free(&so);
+    free(sc);
+}
+
+/* Total variation of control k over the collocated part, and its largest sample-to-sample rate. */
+static double control_variation(const trajectory *tr, int k, double *rate_max)
+{
+    double tv = 0.0;
+    *rate_max = 0.0;
+    for (int i = tr->quad_start; i + 1 < tr->n; i++) {
+        const double du = tr->u[2 * (i + 1) + k] - tr->u[2 * i + k],
+                     dt = tr->t_s[i + 1] - tr->t_s[i];
+        tv += fabs(du);
+        if (dt > 0.0) *rate_max = fmax(*rate_max, fabs(du) / dt);
+    }
+    return tv;
+}
+
+TEST(rate_limited_ghost)
+{
+    /* The ghost's optimum respects the helicopter's control rates, starts from the trim
+     * controls at the end of the pilot delay, and pays for it in E; the paper's unlimited form
+     * instead flicks the cyclic between its stops where the pitch rides its limit. */
+    scenario *sc = load("scenarios/default.json");
+    if (!sc) return;
+    scenario_optimal_def d;
+    scenario_optimal_def_default(&d);
+    scenario_optimal lim, free_;
+    char msg[256];
+    CHECK_MSG(scenario_optimal_solve(sc, &d, &lim, msg, sizeof msg) == OCP_SUCCESS, "%s", msg);
+    d.rate_limits = false;
+    CHECK_MSG(scenario_optimal_solve(sc, &d, &free_, msg, sizeof msg) == OCP_SUCCESS, "%s", msg);
+    const trajectory *a = &lim.landing.traj, *b = &free_.landing.traj;
+    double ra[2], rb[2];
+    const double tva = control_variation(a, MODEL_CYCLIC, &ra[1]);
+    const double tvb = control_variation(b, MODEL_CYCLIC, &rb[1]);
+    control_variation(a, MODEL_COLLECTIVE, &ra[0]);
+    control_variation(b, MODEL_COLLECTIVE, &rb[0]);
+    printf("rate-limited: E %.3f, cyclic travel %.0f deg, fastest %.1f deg/s (collective %.1f); "
+           "unlimited: E %.3f, cyclic travel %.0f deg, fastest %.0f deg/s (collective %.0f)\n",
+           lim.landing.ocp.objective, units_deg(tva), units_deg(ra[1]), units_deg(ra[0]),
+           free_.landing.ocp.objective, units_deg(tvb), units_deg(rb[1]), units_deg(rb[0]));
+    /* The rows bound the scaled controls to IPOPT's tolerance (1e-8 of 0.2 rad): a relative
+     * 1e-4 leaves room for the sampled times' rounding only. */
+    CHECK(ra[0] <= sc->heli.collective_rate_max_rad_s * (1.0 + 1e-4));
+    CHECK(ra[1] <= sc->heli.cyclic_rate_max_rad_s * (1.0 + 1e-4));
+    /* Continuous with the delay: the first collocated controls are the trim's. */
+    for (int k = 0; k < 2; k++)
+        CHECK_NEAR(a->u[2 * a->quad_start + k], lim.landing.trim.c[k], 1e-6);
+    /* A constrained optimum cannot beat the free one, beyond the spread of local optima that
+     * cold solves show (about 0.005 in E). */
+    CHECK(lim.landing.ocp.objective >= free_.landing.ocp.objective - 0.01);
+    CHECK(lim.landing.ocp.objective < 1.0);
+    /* The unlimited cyclic jumps stop to stop within a sample somewhere; the limited one
+     * travels less than half as far. */
+    CHECK(rb[1] > 4.0 * sc->heli.cyclic_rate_max_rad_s);
+    CHECK(tva < 0.5 * tvb);
+    scenario_optimal_free(&lim);
+    scenario_optimal_free(&free_);
     free(sc);
 }
 
@@ -315,14 +377,12 @@ TEST(early_collective_flare_lands_harder)
      * early collective flare lands harder than the optimal solution from the same point. Here
      * the flight-test pilot's own flight, and the NLP with its collective history prescribed
      * (the cyclic optimised: the paper's non-optimal path), both against the optimum. */
-    scenario *sc = malloc(sizeof *sc);
-    if (load("scenarios/hover-600ft.json", sc)) {
-        free(sc);
-        return;
-    }
+    scenario *sc = load("scenarios/hover-600ft.json");
+    if (!sc) return;
     scenario_optimal_def opt, non;
     scenario_optimal_def_default(&opt);
     opt.intervals = 60;
+    opt.rate_limits = false; /* the paper's problem */
     non = opt;
     double e_pilot;
     flight_test_run(sc, &non, &e_pilot);
@@ -348,6 +408,7 @@ int main(void)
     CHECK(world_system_init() == 0);
     RUN(ipopt_derivative_checker);
     RUN(default_landing_inside_limits_and_reflown);
+    RUN(rate_limited_ghost);
     RUN(smooth_and_exact_models);
     RUN(failures_are_statuses);
     RUN(warm_start_from_a_nearby_state);
