@@ -387,6 +387,7 @@ int cmd_optimal(int argc, char **argv)
     runs[0].label = "optimal";
     runs[0].status =
         scenario_optimal_solve(sc, d, &runs[0].so, runs[0].message, sizeof runs[0].message);
+    if (runs[0].so.fallback[0]) fprintf(stderr, "autorot optimal: %s\n", runs[0].so.fallback);
     if (nono == 0) {
         n_runs = 2;
         runs[1].label = "flight-test collective, cyclic optimised";
@@ -424,7 +425,9 @@ int cmd_optimal(int argc, char **argv)
     json_object_set_new(j, "intervals", json_integer(d->intervals));
     json_object_set_new(j, "method", json_string("hermite-simpson"));
     json_object_set_new(j, "wheel_clearance", json_boolean(d->wheel_clearance));
-    json_object_set_new(j, "rate_limits", json_boolean(d->rate_limits));
+    json_object_set_new(j, "rate_limits", json_boolean(runs[0].so.rate_limited));
+    if (runs[0].so.fallback[0])
+        json_object_set_new(j, "rate_limits_fallback", json_string(runs[0].so.fallback));
     if (n_runs > 1) json_object_set_new(j, "nonoptimal", optimal_run_json(&runs[1], sc));
     const int wrc = output_json_file(j, out, msg, sizeof msg);
     json_decref(j);

@@ -276,6 +276,8 @@ int cmd_replay(int argc, char **argv)
     if (want_ghost || debrief_path || ap.kind == SCENARIO_PILOT_OPTIMAL) {
         fprintf(stderr, "autorot replay: solving the optimal landing (the ghost)...\n");
         app_optimal_solve(&opt, sc, (model_aero)aero);
+        if (opt.usable && opt.so.fallback[0])
+            fprintf(stderr, "autorot replay: %s\n", opt.so.fallback);
         if (opt.usable)
             fprintf(stderr, "autorot replay: optimal landing: %s in %.1f s, E = %.2f\n",
                     app_optimal_status_name(&opt), opt.solve_s, opt.so.landing.ocp.objective);
@@ -478,6 +480,8 @@ int cmd_replay(int argc, char **argv)
         json_object_set_new(o, "optimal_touchdown_ellipse",
                             opt.usable ? output_real(opt.so.landing.ocp.objective) : json_null());
         if (!opt.usable) json_object_set_new(o, "ghost_message", json_string(opt.message));
+        json_object_set_new(o, "ghost_rate_limited",
+                            json_boolean(opt.usable && opt.so.rate_limited));
     }
     json_object_set_new(o, "hv", hv_path ? json_string(hv_path) : json_null());
     json_object_set_new(o, "hv_inset", json_boolean(def.hud && hv_inset));

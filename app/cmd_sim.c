@@ -95,6 +95,7 @@ int cmd_sim(int argc, char **argv)
     if (ap.kind == SCENARIO_PILOT_OPTIMAL) {
         fprintf(stderr, "autorot sim: solving the optimal landing...\n");
         app_optimal_solve(&opt, sc, (model_aero)aero);
+        if (opt.usable && opt.so.fallback[0]) fprintf(stderr, "autorot sim: %s\n", opt.so.fallback);
         if (opt.usable)
             fprintf(stderr, "autorot sim: optimal landing: %s in %.1f s\n",
                     app_optimal_status_name(&opt), opt.solve_s);

@@ -56,8 +56,9 @@ void heli_params_s58(heli_params *p)
      * minimum). */
     p->rotor_speed_min_ratio = 0.75;
     p->rotor_speed_max_ratio = 1.10;
-    /* autorot estimates: full travel in about a second (s58.json notes). */
-    p->collective_rate_max_rad_s = 16.0 * DEG;
+    /* autorot estimates (s58.json notes): the collective's full travel in half a second, the
+     * cyclic's in one. */
+    p->collective_rate_max_rad_s = 32.0 * DEG;
     p->cyclic_rate_max_rad_s = 20.0 * DEG;
 
     /* Drivetrain (autorot estimates, see scenarios/helicopters/s58.json for their basis). */

@@ -52,20 +52,32 @@ ocp_status scenario_optimal_solve(const scenario *sc, const scenario_optimal_def
     ld.ocp.print_level = def->print_level;
     /* The ghost must be flyable in the simulator, whose touchdown is the first gear contact. */
     ld.ocp.wheel_clearance = def->wheel_clearance;
-    if (def->rate_limits) {
-        ld.ocp.control_rate_max_rad_s[MODEL_COLLECTIVE] = sc->heli.collective_rate_max_rad_s;
-        ld.ocp.control_rate_max_rad_s[MODEL_CYCLIC] = sc->heli.cyclic_rate_max_rad_s;
-    }
     ld.ocp.n_prescribed = def->n_prescribed;
     memcpy(ld.ocp.prescribed_t_s, def->prescribed_t_s, sizeof ld.ocp.prescribed_t_s);
     memcpy(ld.ocp.prescribed_collective_rad, def->prescribed_collective_rad,
            sizeof ld.ocp.prescribed_collective_rad);
     ld.flight_path_rad = gamma;
     ld.pilot_delay_s = sc->pilot_delay_s;
-    landing *l = landing_create(&ld, msg, msg_size);
-    if (!l) return OCP_BAD_DEFINITION;
-    const ocp_status st = landing_solve(l, hf, u0, OCP_COLD, &out->landing);
-    landing_destroy(l);
+    const bool limits = def->rate_limits && (sc->heli.collective_rate_max_rad_s > 0.0 ||
+                                             sc->heli.cyclic_rate_max_rad_s > 0.0);
+    ocp_status st = OCP_BAD_DEFINITION;
+    for (int pass = limits ? 0 : 1; pass < 2; pass++) {
+        const bool rated = pass == 0;
+        ld.ocp.control_rate_max_rad_s[MODEL_COLLECTIVE] =
+            rated ? sc->heli.collective_rate_max_rad_s : 0.0;
+        ld.ocp.control_rate_max_rad_s[MODEL_CYCLIC] = rated ? sc->heli.cyclic_rate_max_rad_s : 0.0;
+        landing *l = landing_create(&ld, msg, msg_size);
+        if (!l) return OCP_BAD_DEFINITION;
+        if (pass == 1) landing_result_free(&out->landing);
+        st = landing_solve(l, hf, u0, OCP_COLD, &out->landing);
+        landing_destroy(l);
+        out->rate_limited = rated;
+        if (st == OCP_SUCCESS || st == OCP_ACCEPTABLE) break;
+        if (rated)
+            snprintf(out->fallback, sizeof out->fallback,
+                     "no landing within the control rate limits (%s); solved without them",
+                     out->landing.ocp.message);
+    }
     if (st != OCP_SUCCESS && st != OCP_ACCEPTABLE)
         snprintf(msg, msg_size, "%s", out->landing.ocp.message);
     return st;

@@ -22,7 +22,8 @@ typedef struct scenario_optimal_def {
     int print_level;      /* IPOPT's, default 0 */
     bool wheel_clearance; /* default true: no wheel on the ground before the touchdown */
     bool rate_limits;     /* default true: the helicopter's control rate limits (a pilot can
-                             fly it); false: the paper's unlimited controls */
+                             fly it), falling back to the paper's unlimited controls when that
+                             problem has no solution; false: unlimited only */
     /* Fig. 11: a prescribed collective history (seconds since the failure), the cyclic
      * optimised; n_prescribed = 0: both free (the optimal landing). */
     int n_prescribed;
@@ -37,11 +38,15 @@ typedef struct scenario_optimal {
     double height_at_failure_m;   /* wheel height when the engine fails */
     double distance_at_failure_m; /* distance flown before the failure */
     double failure_time_s;        /* world time of the failure */
+    bool rate_limited;            /* the solution respects the control rate limits */
+    char fallback[400];           /* why the rate-limited problem was dropped, or empty */
 } scenario_optimal;
 
-/* Solves; out->landing.traj is allocated even when the solver fails (it holds the last
- * iterate), so callers free it with scenario_optimal_free in every case. Returns the status;
- * msg says what went wrong when it is not OCP_SUCCESS or OCP_ACCEPTABLE. */
+/* Solves; with rate limits asked and no solution under them (in a low hover failure the rotor
+ * can decay below its limit before a rate-limited collective is down), solves again without
+ * them and says why in out->fallback. out->landing.traj is allocated even when the solver fails (it
+ * holds the last iterate), so callers free it with scenario_optimal_free in every case. Returns the
+ * status; msg says what went wrong when it is not OCP_SUCCESS or OCP_ACCEPTABLE. */
 ocp_status scenario_optimal_solve(const scenario *sc, const scenario_optimal_def *def,
                                   scenario_optimal *out, char *msg, size_t msg_size);
 void scenario_optimal_free(scenario_optimal *so);

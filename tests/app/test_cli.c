@@ -288,6 +288,8 @@ TEST(optimal_contract)
     CHECK(json_is_integer(json_object_get(j, "iterations")));
     CHECK(num(j, "solve_time_s") > 0.0);
     CHECK(num(j, "objective") >= 0.0 && num(j, "objective") < 1.0); /* inside the limits */
+    CHECK(json_is_true(json_object_get(j, "rate_limits"))); /* the ghost's problem by default */
+    CHECK(json_object_get(j, "rate_limits_fallback") == NULL);
     const json_t *td = json_object_get(j, "touchdown");
     CHECK(num(td, "u_mps") >= 0.0 && num(td, "w_mps") > -0.1 && num(td, "time_s") > 10.0);
     const json_t *rf = json_object_get(j, "reflight");

@@ -400,6 +400,7 @@ TEST(replay_optimal_pilot_and_debrief)
         CHECK(num(j, "touchdown_u_mps") < 13.4112 && num(j, "touchdown_w_mps") < 2.4384);
         CHECK(json_is_true(json_object_get(j, "ghost")));
         CHECK_STR(str(j, "ghost_status"), "success");
+        CHECK(json_is_true(json_object_get(j, "ghost_rate_limited"))); /* no fallback needed */
         CHECK_STR(str(j, "camera"), "chase");
         CHECK(num(j, "frames") == 4);
         CHECK(num(j, "optimal_solve_s") > 0);

@@ -195,8 +195,19 @@ TEST(rate_limited_ghost)
      * travels less than half as far. */
     CHECK(rb[1] > 4.0 * sc->heli.cyclic_rate_max_rad_s);
     CHECK(tva < 0.5 * tvb);
+    CHECK(lim.rate_limited && !lim.fallback[0] && !free_.rate_limited);
     scenario_optimal_free(&lim);
     scenario_optimal_free(&free_);
+    /* Controls that barely move (0.01 deg/s) leave no rate-limited landing: the ghost falls
+     * back to the unlimited problem and says so. */
+    sc->heli.collective_rate_max_rad_s = sc->heli.cyclic_rate_max_rad_s = units_rad(0.01);
+    d.rate_limits = true;
+    d.intervals = 30;
+    const ocp_status st = scenario_optimal_solve(sc, &d, &lim, msg, sizeof msg);
+    printf("0.01 deg/s controls: %s, %s\n", ocp_status_name(st), lim.fallback);
+    CHECK_MSG(st == OCP_SUCCESS, "%s", msg);
+    CHECK(!lim.rate_limited && strstr(lim.fallback, "without them") != NULL);
+    scenario_optimal_free(&lim);
     free(sc);
 }
 
