@@ -25,7 +25,8 @@
  *    - The attitude cap: the optimizer has no landing gear, and its 20 deg flare a few feet up
  *      would put the S-58's tail wheel into the ground. Theta_cap is the attitude that keeps
  *      the tail wheel TAIL_MARGIN_M clear at the height the helicopter will have in
- *      PITCH_LEAD_S at its present rate of descent (from the gear geometry), but never below
+ *      PITCH_LEAD_S (the ghost's height loss over that time plus the helicopter's excess
+ *      rate of descent; from the gear geometry), but never below
  *      FLARE_PITCH_FLOOR, a tail-wheel-first touchdown attitude inside the tail-strike limit.
  *      While the cap holds the nose below the ghost's, the ghost's cyclic and pitch rate are
  *      not fed forward (they would fight the cap): the cyclic is its own recent average (the
@@ -42,12 +43,14 @@
  * 4. On the ground: collective down over 1 s, the attitude level.
  *
  * Tuned on the shipped scenarios whose optimal landing exists and is safe (default,
- * level-60kt-500ft, climb-60kt, hover-600ft) and checked on seven more level failures from
- * 250 to 1000 ft and 20 to 100 kt: all land safely, most at 16-17 kt, 0-2 ft/s and 8 deg
- * nose-up with the rotor at 75-78 % (ellipse E about 0.4); a 500 ft, 40 kt failure, whose
- * optimum floats a few feet up before it sinks, lands at 5.9 ft/s (E = 0.97). Without the
- * height-indexed flare all but one land hard (E about 1.5). The pilot reads true height and
- * airspeed, like the flight-test pilot.
+ * level-60kt-500ft, climb-60kt, hover-600ft) and checked on ten more level failures from 100
+ * to 1000 ft and 20 to 100 kt, against the rate-limited ghost (E about 0.29 from most): all
+ * whose ghost is safe land safely, most at 16-17 kt and 4.8 ft/s (E 0.77), 200 ft at 40 kt at
+ * E 0.90 and 100 ft at 50 kt at E 0.99. Two do not: 250 ft at 20 kt, whose ghost is itself
+ * unsafe (E 1.02), and level-40kt-100ft (ghost E 0.79), which crashes at 21 ft/s: with the nose
+ * held below the ghost's by the cap, the height-indexed flare pulls the collective half a
+ * second early and the rotor is spent before the ground. Without the height-indexed flare all
+ * land hard. The pilot reads true height and airspeed, like the flight-test pilot.
  */
 #include <math.h>
 #include <stdio.h>
@@ -198,7 +201,15 @@ static int opt_controls(void *self, const pilot_obs *obs, double *th0, double *t
         const double om_short = p->rotor_speed_min_ratio - s->omega_rad_s / op->omega0;
         if (om_short > 0.0) *th0 -= K_OMEGA_FLOOR * om_short;
         const double wanted = xg[TRAJ_PITCH] + K_U * (s->u_mps - xg[TRAJ_U]);
-        const double h_ahead = sn->height_m - PITCH_LEAD_S * fmax(s->w_mps, 0.0);
+        /* The height PITCH_LEAD_S ahead: what the ghost loses over that time, plus what the
+         * helicopter sinks faster than the ghost. The present rate of descent alone ignores
+         * the flare that is arresting it, and capped the attitude a second early (100 ft at
+         * 50 kt and 200 ft at 40 kt then landed hard). */
+        double xa[TRAJ_NX], ua[2];
+        trajectory_sample(&op->traj, t_ref + PITCH_LEAD_S, xa, ua);
+        const double ghost_loss = fmax(xa[TRAJ_Z] - xg[TRAJ_Z], 0.0);
+        const double h_ahead =
+            sn->height_m - ghost_loss - PITCH_LEAD_S * fmax(s->w_mps - xg[TRAJ_W], 0.0);
         const double cap = opt_pitch_cap(op, p, h_ahead);
         /* Near the ground never below level: the touchdown must not be nose-down. */
         const double floor_cmd = final ? TOUCHDOWN_PITCH_FLOOR : p->pitch_min_rad;
