@@ -19,9 +19,10 @@
  *    speed raises the nose: the speed is flown through the attitude, as pilots do.
  *    - Reference time: t_ref = t, except in the last HEIGHT_INDEX_BELOW_M above the ground
  *      (the lowest wheel's clearance), where t_ref is the last time the ghost was at that
- *      clearance: the collective flare is then flown by height, where the ground is, whatever
- *      small lead or lag the helicopter has gathered (by time alone, a quarter second of lag
- *      is a touchdown at 8 ft/s with the rotor unused).
+ *      clearance if that is earlier: a helicopter that lags the ghost flies the collective
+ *      flare by height, where the ground is (by time alone, a quarter second of lag is a
+ *      touchdown at 8 ft/s with the rotor unused); one that leads it keeps the time and its
+ *      height error is fed back.
  *    - The attitude cap: the optimizer has no landing gear, and its 20 deg flare a few feet up
  *      would put the S-58's tail wheel into the ground. Theta_cap is the attitude that keeps
  *      the tail wheel TAIL_MARGIN_M clear at the height the helicopter will have in
@@ -45,12 +46,12 @@
  * Tuned on the shipped scenarios whose optimal landing exists and is safe (default,
  * level-60kt-500ft, climb-60kt, hover-600ft) and checked on ten more level failures from 100
  * to 1000 ft and 20 to 100 kt, against the rate-limited ghost (E about 0.29 from most): all
- * whose ghost is safe land safely, most at 16-17 kt and 4.8 ft/s (E 0.77), 200 ft at 40 kt at
- * E 0.90 and 100 ft at 50 kt at E 0.99. Two do not: 250 ft at 20 kt, whose ghost is itself
- * unsafe (E 1.02), and level-40kt-100ft (ghost E 0.79), which crashes at 21 ft/s: with the nose
- * held below the ghost's by the cap, the height-indexed flare pulls the collective half a
- * second early and the rotor is spent before the ground. Without the height-indexed flare all
- * land hard. The pilot reads true height and airspeed, like the flight-test pilot.
+ * whose ghost is safe land safely, most at 16 kt and 3.8-4.6 ft/s (E 0.61-0.73), 200 ft at
+ * 40 kt at E 0.89 and 100 ft at 50 kt at E 0.86. Two do not: 250 ft at 20 kt, whose ghost is
+ * itself unsafe (E 1.02), and level-40kt-100ft (ghost E 0.79), which tracks the ghost to a
+ * foot but arrives with the rotor 4 % slower and the nose 3 deg higher, the tail wheel first
+ * at 12 ft/s. Without the height-indexed flare all land hard. The pilot reads true height and
+ * airspeed, like the flight-test pilot.
  */
 #include <math.h>
 #include <stdio.h>
@@ -179,7 +180,11 @@ static int opt_controls(void *self, const pilot_obs *obs, double *th0, double *t
         const double clear =
             fmin(sn->height_m, opt_tail_clearance(p, op->gear_h_m, sn->height_m, s->pitch_rad));
         const bool final = clear < HEIGHT_INDEX_BELOW_M;
-        const double t_ref = final ? opt_time_at_height(op, clear) : obs->t_since_failure_s;
+        /* Height-indexed only to lag: a helicopter below the ghost keeps the time index (its
+         * height error is fed back), since leading it pulled the ghost's final collective half a
+         * second early in a nose-low flare and spent the rotor before the ground. */
+        const double t_ref = final ? fmin(opt_time_at_height(op, clear), obs->t_since_failure_s)
+                                   : obs->t_since_failure_s;
         trajectory_sample(&op->traj, t_ref, xg, ug);
         /* The ghost's cyclic averaged over CYCLIC_FF_WINDOW_S: on arcs where its pitch rides
          * the 20 deg limit the collocated cyclic alternates between its stops from node to

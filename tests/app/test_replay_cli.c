@@ -393,7 +393,7 @@ TEST(replay_optimal_pilot_and_debrief)
     json_t *j = load_json(p);
     if (j) {
         /* The optimal pilot lands inside the S-58's limits: the ellipse of 30 mph and 8 ft/s,
-         * attitude inside -5..12 deg, rotor above 70 % (its header's tuning: E about 0.8). */
+         * attitude inside -5..12 deg, rotor above 70 % (its header's tuning: E about 0.7). */
         CHECK_STR(str(j, "pilot"), "optimal");
         CHECK_STR(str(j, "verdict"), "safe");
         CHECK(num(j, "touchdown_ellipse") < 1.0);
