@@ -15,12 +15,13 @@ static double app_now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-void app_optimal_solve(app_optimal *o, const scenario *sc, model_aero aero)
+void app_optimal_solve(app_optimal *o, const scenario *sc, model_aero aero, bool rate_limits)
 {
     memset(o, 0, sizeof *o);
     scenario_optimal_def d;
     scenario_optimal_def_default(&d);
     d.aero = aero;
+    d.rate_limits = rate_limits;
     const double t0 = app_now_s();
     o->status = scenario_optimal_solve(sc, &d, &o->so, o->message, sizeof o->message);
     o->solve_s = app_now_s() - t0;

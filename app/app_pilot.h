@@ -30,8 +30,9 @@ typedef struct app_optimal {
     scenario_optimal so;
 } app_optimal;
 
-/* Solves (1-3 s). Never fails hard: look at usable and message. */
-void app_optimal_solve(app_optimal *o, const scenario *sc, model_aero aero);
+/* Solves (2-5 s), with the helicopter's control rate limits unless rate_limits is false (the
+ * paper's problem). Never fails hard: look at usable and message. */
+void app_optimal_solve(app_optimal *o, const scenario *sc, model_aero aero, bool rate_limits);
 void app_optimal_free(app_optimal *o);
 /* "success", "iteration_limit", ..., or "not solved". */
 const char *app_optimal_status_name(const app_optimal *o);

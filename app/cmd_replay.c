@@ -43,6 +43,7 @@ static const cli_opt replay_opts[] = {
     {"size", true, "frame size WxH in pixels, 64x64 to 4096x4096 (default 1280x720)"},
     {"camera", true, "side, chase or cockpit (default: the scenario's)"},
     {"no-ghost", false, "no ghost (the optimal landing is then not solved, unless needed)"},
+    {"no-rate-limits", false, "the ghost without the control rate limits (the paper's problem)"},
     {"no-hud", false, "the 3D scene only"},
     {"hv", true, "H-V diagram FILE.json (autorot hv's output) for the HUD inset"},
     {"debrief", true, "also write the pilot-against-optimal time histories to FILE.png/.svg"},
@@ -275,7 +276,7 @@ int cmd_replay(int argc, char **argv)
     }
     if (want_ghost || debrief_path || ap.kind == SCENARIO_PILOT_OPTIMAL) {
         fprintf(stderr, "autorot replay: solving the optimal landing (the ghost)...\n");
-        app_optimal_solve(&opt, sc, (model_aero)aero);
+        app_optimal_solve(&opt, sc, (model_aero)aero, !cli_has(&c, "no-rate-limits"));
         if (opt.usable && opt.so.fallback[0])
             fprintf(stderr, "autorot replay: %s\n", opt.so.fallback);
         if (opt.usable)

@@ -25,6 +25,8 @@ static const cli_opt sim_opts[] = {
     {"telemetry", true, "write telemetry CSV to FILE (units in the header)"},
     {"telemetry-hz", true, "telemetry rows per second, 1 to 1000 (default 100)"},
     {"record", true, "write the pilot's inputs to FILE.csv (replay with --pilot recorded:FILE)"},
+    {"no-rate-limits", false,
+     "--pilot optimal: the ghost without the control rate limits (the paper's problem)"},
 };
 
 static void sim_print_file_error(const file_error *e)
@@ -94,7 +96,7 @@ int cmd_sim(int argc, char **argv)
 
     if (ap.kind == SCENARIO_PILOT_OPTIMAL) {
         fprintf(stderr, "autorot sim: solving the optimal landing...\n");
-        app_optimal_solve(&opt, sc, (model_aero)aero);
+        app_optimal_solve(&opt, sc, (model_aero)aero, !cli_has(&c, "no-rate-limits"));
         if (opt.usable && opt.so.fallback[0]) fprintf(stderr, "autorot sim: %s\n", opt.so.fallback);
         if (opt.usable)
             fprintf(stderr, "autorot sim: optimal landing: %s in %.1f s\n",

@@ -232,6 +232,20 @@ static int count_frames(const char *dir)
     return n;
 }
 
+/* Runs the replay args, which write into dir; its summary.json (NULL after a failed check). */
+static json_t *replay_summary(const char *args, const char *dir)
+{
+    cli_result *r = malloc(sizeof *r);
+    cli_run(r, tmp, args);
+    CHECK_MSG(r->status == 0, "exit %d: %s", r->status, r->err);
+    const int status = r->status;
+    free(r);
+    if (status != 0) return NULL;
+    char p[600];
+    snprintf(p, sizeof p, "%s/summary.json", dir);
+    return load_json(p);
+}
+
 static char dir1[300], dir2[300];
 
 TEST(replay_contract)
@@ -354,13 +368,7 @@ TEST(replay_hv_inset)
              "replay scenarios/default.json --no-ghost --frames '%s' --size 320x180 --from 3 "
              "--to 3 --hv '%s'",
              dir, hv);
-    cli_result *r = malloc(sizeof *r);
-    cli_run(r, tmp, args);
-    CHECK_MSG(r->status == 0, "exit %d: %s", r->status, r->err);
-    free(r);
-    char p[600];
-    snprintf(p, sizeof p, "%s/summary.json", dir);
-    json_t *j = load_json(p);
+    json_t *j = replay_summary(args, dir);
     if (j) {
         CHECK(json_is_true(json_object_get(j, "hv_inset")));
         CHECK(num(j, "hv_boundary_points") == 5); /* both ends on the hover axis already */
@@ -414,6 +422,25 @@ TEST(replay_optimal_pilot_and_debrief)
     CHECK_MSG(render_png_read(p, &px, &w, &h, e2, sizeof e2) == 0, "%s", e2);
     CHECK(w > 600 && h > 400);
     free(px);
+}
+
+TEST(replay_ghost_without_rate_limits)
+{
+    /* --no-rate-limits: the ghost of the paper's problem, and the summary says which. */
+    char dir[300], args[1200];
+    snprintf(dir, sizeof dir, "%s/frames_nrl", tmp);
+    snprintf(args, sizeof args,
+             "replay scenarios/default.json --pilot flight-test --no-rate-limits --frames '%s' "
+             "--size 160x90 --from 3 --to 3.05 --no-hud",
+             dir);
+    json_t *j = replay_summary(args, dir);
+    if (j) {
+        CHECK_STR(str(j, "ghost_status"), "success");
+        CHECK(json_is_false(json_object_get(j, "ghost_rate_limited")));
+        /* The unlimited optimum lands softer than the rate-limited one (E 0.29 there). */
+        CHECK(num(j, "optimal_touchdown_ellipse") < 0.27);
+        json_decref(j);
+    }
 }
 
 TEST(sim_optimal_500ft_60kt)
@@ -485,6 +512,7 @@ int main(void)
     RUN(replay_identical_frames_on_a_second_run);
     RUN(replay_hv_inset);
     RUN(replay_optimal_pilot_and_debrief);
+    RUN(replay_ghost_without_rate_limits);
     RUN(sim_optimal_500ft_60kt);
     RUN(replay_bad_input);
     char cmd[300];
