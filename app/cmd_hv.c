@@ -285,11 +285,7 @@ int cmd_hv(int argc, char **argv)
         d->landing.ocp.w_limit_mps = heli.touchdown_w_max_mps;
         d->landing.ocp.intervals = (int)intervals;
         d->landing.ocp.wheel_clearance = cli_has(&c, "wheel-clearance");
-        if (cli_has(&c, "rate-limits")) {
-            d->landing.ocp.control_rate_max_rad_s[MODEL_COLLECTIVE] =
-                heli.collective_rate_max_rad_s;
-            d->landing.ocp.control_rate_max_rad_s[MODEL_CYCLIC] = heli.cyclic_rate_max_rad_s;
-        }
+        ocp_def_rate_limits(&d->landing.ocp, cli_has(&c, "rate-limits") ? &heli : NULL);
         d->landing.flight_path_rad = k->gamma_rad;
         d->boundary_points = (int)points;
         d->processes = (int)procs;

@@ -38,9 +38,9 @@
  *    - The ghost's cyclic is fed forward averaged over CYCLIC_FF_WINDOW_S: on the flare arc
  *      where its pitch rides the 20 deg limit the rate-limited ghost's cyclic weaves by a few
  *      degrees, and the unlimited one (the paper's problem, the fallback when the rate limits
- *      leave no landing) alternates between its stops node to node. In the last
- * HEIGHT_INDEX_BELOW_M the attitude command never goes below TOUCHDOWN_PITCH_FLOOR, so the return
- * to level attitude cannot overshoot nose-down.
+ *      leave no landing) alternates between its stops node to node.
+ *    - In the last HEIGHT_INDEX_BELOW_M the attitude command never goes below
+ *      TOUCHDOWN_PITCH_FLOOR, so the return to level attitude cannot overshoot nose-down.
  * 4. On the ground: collective down over 1 s, the attitude level.
  *
  * Tuned on the shipped scenarios whose optimal landing exists and is safe (default,

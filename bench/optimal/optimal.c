@@ -88,8 +88,7 @@ int main(void)
     printf("ghost: the same with the control rate limits (%.0f and %.0f deg/s)\n",
            units_deg(p.collective_rate_max_rad_s), units_deg(p.cyclic_rate_max_rad_s));
     landing_def g = d;
-    g.ocp.control_rate_max_rad_s[MODEL_COLLECTIVE] = p.collective_rate_max_rad_s;
-    g.ocp.control_rate_max_rad_s[MODEL_CYCLIC] = p.cyclic_rate_max_rad_s;
+    ocp_def_rate_limits(&g.ocp, &p);
     if (bench_landing(&g, "ghost_", false)) return 1;
     hv_def hd;
     hv_def_default(&hd);

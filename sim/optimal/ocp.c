@@ -165,6 +165,12 @@ void ocp_def_default(ocp_def *d)
     d->control_smoothing = 1e-5; /* measured: E unchanged, the glide smooth, re-flight closer */
 }
 
+void ocp_def_rate_limits(ocp_def *d, const heli_params *p)
+{
+    d->control_rate_max_rad_s[MODEL_COLLECTIVE] = p ? p->collective_rate_max_rad_s : 0.0;
+    d->control_rate_max_rad_s[MODEL_CYCLIC] = p ? p->cyclic_rate_max_rad_s : 0.0;
+}
+
 const char *ocp_status_name(ocp_status s)
 {
     switch (s) {

@@ -92,6 +92,10 @@ typedef struct ocp_def {
  * left zero (the caller sets model, height loss and limits). */
 void ocp_def_default(ocp_def *d);
 
+/* The helicopter's control rate limits (heli_params' collective and cyclic rates) into d, or
+ * none (the paper's form) when p is NULL. */
+void ocp_def_rate_limits(ocp_def *d, const heli_params *p);
+
 typedef struct ocp ocp;
 
 typedef struct ocp_result {

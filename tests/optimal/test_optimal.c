@@ -91,6 +91,71 @@ TEST(ipopt_derivative_checker)
     CHECK(derivatives_check(&d));
 }
 
+/* Total variation of control k over the collocated part, and its largest sample-to-sample rate. */
+static double control_variation(const trajectory *tr, int k, double *rate_max)
+{
+    double tv = 0.0;
+    *rate_max = 0.0;
+    for (int i = tr->quad_start; i + 1 < tr->n; i++) {
+        const double du = tr->u[2 * (i + 1) + k] - tr->u[2 * i + k],
+                     dt = tr->t_s[i + 1] - tr->t_s[i];
+        tv += fabs(du);
+        if (dt > 0.0) *rate_max = fmax(*rate_max, fabs(du) / dt);
+    }
+    return tv;
+}
+
+/* The ghost's optimum lim (sc's, with the default definition) respects the helicopter's control
+ * rates, starts from the trim controls at the end of the pilot delay, and pays for it in E; the
+ * paper's unlimited form instead flicks the cyclic between its stops where the pitch rides its
+ * limit. sc's rates are changed for the last check. */
+static void rate_limited_ghost(scenario *sc, const scenario_optimal *lim)
+{
+    scenario_optimal_def d;
+    scenario_optimal_def_default(&d);
+    scenario_optimal free_, slow;
+    char msg[256];
+    d.rate_limits = false;
+    CHECK_MSG(scenario_optimal_solve(sc, &d, &free_, msg, sizeof msg) == OCP_SUCCESS, "%s", msg);
+    const trajectory *a = &lim->landing.traj, *b = &free_.landing.traj;
+    double ra[2], rb[2];
+    const double tva = control_variation(a, MODEL_CYCLIC, &ra[1]);
+    const double tvb = control_variation(b, MODEL_CYCLIC, &rb[1]);
+    control_variation(a, MODEL_COLLECTIVE, &ra[0]);
+    control_variation(b, MODEL_COLLECTIVE, &rb[0]);
+    printf("rate-limited: E %.3f, cyclic travel %.0f deg, fastest %.1f deg/s (collective %.1f); "
+           "unlimited: E %.3f, cyclic travel %.0f deg, fastest %.0f deg/s (collective %.0f)\n",
+           lim->landing.ocp.objective, units_deg(tva), units_deg(ra[1]), units_deg(ra[0]),
+           free_.landing.ocp.objective, units_deg(tvb), units_deg(rb[1]), units_deg(rb[0]));
+    /* The rows bound the scaled controls to IPOPT's tolerance (1e-8 of 0.2 rad): a relative
+     * 1e-4 leaves room for the sampled times' rounding only. */
+    CHECK(ra[0] <= sc->heli.collective_rate_max_rad_s * (1.0 + 1e-4));
+    CHECK(ra[1] <= sc->heli.cyclic_rate_max_rad_s * (1.0 + 1e-4));
+    /* Continuous with the delay: the first collocated controls are the trim's. */
+    for (int k = 0; k < 2; k++)
+        CHECK_NEAR(a->u[2 * a->quad_start + k], lim->landing.trim.c[k], 1e-6);
+    /* A constrained optimum cannot beat the free one, beyond the spread of local optima that
+     * cold solves show (about 0.005 in E). */
+    CHECK(lim->landing.ocp.objective >= free_.landing.ocp.objective - 0.01);
+    CHECK(lim->landing.ocp.objective < 1.0);
+    /* The unlimited cyclic jumps stop to stop within a sample somewhere; the limited one
+     * travels less than half as far. */
+    CHECK(rb[1] > 4.0 * sc->heli.cyclic_rate_max_rad_s);
+    CHECK(tva < 0.5 * tvb);
+    CHECK(lim->rate_limited && !lim->fallback[0] && !free_.rate_limited);
+    scenario_optimal_free(&free_);
+    /* Controls that barely move (0.01 deg/s) leave no rate-limited landing: the ghost falls
+     * back to the unlimited problem and says so. */
+    sc->heli.collective_rate_max_rad_s = sc->heli.cyclic_rate_max_rad_s = units_rad(0.01);
+    d.rate_limits = true;
+    d.intervals = 30;
+    const ocp_status st = scenario_optimal_solve(sc, &d, &slow, msg, sizeof msg);
+    printf("0.01 deg/s controls: %s, %s\n", ocp_status_name(st), slow.fallback);
+    CHECK_MSG(st == OCP_SUCCESS, "%s", msg);
+    CHECK(!slow.rate_limited && strstr(slow.fallback, "without them") != NULL);
+    scenario_optimal_free(&slow);
+}
+
 TEST(default_landing_inside_limits_and_reflown)
 {
     scenario *sc = load("scenarios/default.json");
@@ -138,76 +203,9 @@ TEST(default_landing_inside_limits_and_reflown)
     CHECK_NEAR(vr.ode.dw_mps, vr.rk4.dw_mps, 0.05);
     /* And the ODE world's own touchdown (first gear contact) is inside the limits too. */
     CHECK(vr.ode.touched && vr.ode.ellipse < 1.0);
+    /* The same solution is the rate-limited ghost: its rates, against the unlimited problem. */
+    rate_limited_ghost(sc, &so);
     scenario_optimal_free(&so);
-    free(sc);
-}
-
-/* Total variation of control k over the collocated part, and its largest sample-to-sample rate. */
-static double control_variation(const trajectory *tr, int k, double *rate_max)
-{
-    double tv = 0.0;
-    *rate_max = 0.0;
-    for (int i = tr->quad_start; i + 1 < tr->n; i++) {
-        const double du = tr->u[2 * (i + 1) + k] - tr->u[2 * i + k],
-                     dt = tr->t_s[i + 1] - tr->t_s[i];
-        tv += fabs(du);
-        if (dt > 0.0) *rate_max = fmax(*rate_max, fabs(du) / dt);
-    }
-    return tv;
-}
-
-TEST(rate_limited_ghost)
-{
-    /* The ghost's optimum respects the helicopter's control rates, starts from the trim
-     * controls at the end of the pilot delay, and pays for it in E; the paper's unlimited form
-     * instead flicks the cyclic between its stops where the pitch rides its limit. */
-    scenario *sc = load("scenarios/default.json");
-    if (!sc) return;
-    scenario_optimal_def d;
-    scenario_optimal_def_default(&d);
-    scenario_optimal lim, free_;
-    char msg[256];
-    CHECK_MSG(scenario_optimal_solve(sc, &d, &lim, msg, sizeof msg) == OCP_SUCCESS, "%s", msg);
-    d.rate_limits = false;
-    CHECK_MSG(scenario_optimal_solve(sc, &d, &free_, msg, sizeof msg) == OCP_SUCCESS, "%s", msg);
-    const trajectory *a = &lim.landing.traj, *b = &free_.landing.traj;
-    double ra[2], rb[2];
-    const double tva = control_variation(a, MODEL_CYCLIC, &ra[1]);
-    const double tvb = control_variation(b, MODEL_CYCLIC, &rb[1]);
-    control_variation(a, MODEL_COLLECTIVE, &ra[0]);
-    control_variation(b, MODEL_COLLECTIVE, &rb[0]);
-    printf("rate-limited: E %.3f, cyclic travel %.0f deg, fastest %.1f deg/s (collective %.1f); "
-           "unlimited: E %.3f, cyclic travel %.0f deg, fastest %.0f deg/s (collective %.0f)\n",
-           lim.landing.ocp.objective, units_deg(tva), units_deg(ra[1]), units_deg(ra[0]),
-           free_.landing.ocp.objective, units_deg(tvb), units_deg(rb[1]), units_deg(rb[0]));
-    /* The rows bound the scaled controls to IPOPT's tolerance (1e-8 of 0.2 rad): a relative
-     * 1e-4 leaves room for the sampled times' rounding only. */
-    CHECK(ra[0] <= sc->heli.collective_rate_max_rad_s * (1.0 + 1e-4));
-    CHECK(ra[1] <= sc->heli.cyclic_rate_max_rad_s * (1.0 + 1e-4));
-    /* Continuous with the delay: the first collocated controls are the trim's. */
-    for (int k = 0; k < 2; k++)
-        CHECK_NEAR(a->u[2 * a->quad_start + k], lim.landing.trim.c[k], 1e-6);
-    /* A constrained optimum cannot beat the free one, beyond the spread of local optima that
-     * cold solves show (about 0.005 in E). */
-    CHECK(lim.landing.ocp.objective >= free_.landing.ocp.objective - 0.01);
-    CHECK(lim.landing.ocp.objective < 1.0);
-    /* The unlimited cyclic jumps stop to stop within a sample somewhere; the limited one
-     * travels less than half as far. */
-    CHECK(rb[1] > 4.0 * sc->heli.cyclic_rate_max_rad_s);
-    CHECK(tva < 0.5 * tvb);
-    CHECK(lim.rate_limited && !lim.fallback[0] && !free_.rate_limited);
-    scenario_optimal_free(&lim);
-    scenario_optimal_free(&free_);
-    /* Controls that barely move (0.01 deg/s) leave no rate-limited landing: the ghost falls
-     * back to the unlimited problem and says so. */
-    sc->heli.collective_rate_max_rad_s = sc->heli.cyclic_rate_max_rad_s = units_rad(0.01);
-    d.rate_limits = true;
-    d.intervals = 30;
-    const ocp_status st = scenario_optimal_solve(sc, &d, &lim, msg, sizeof msg);
-    printf("0.01 deg/s controls: %s, %s\n", ocp_status_name(st), lim.fallback);
-    CHECK_MSG(st == OCP_SUCCESS, "%s", msg);
-    CHECK(!lim.rate_limited && strstr(lim.fallback, "without them") != NULL);
-    scenario_optimal_free(&lim);
     free(sc);
 }
 
@@ -419,7 +417,6 @@ int main(void)
     CHECK(world_system_init() == 0);
     RUN(ipopt_derivative_checker);
     RUN(default_landing_inside_limits_and_reflown);
-    RUN(rate_limited_ghost);
     RUN(smooth_and_exact_models);
     RUN(failures_are_statuses);
     RUN(warm_start_from_a_nearby_state);
