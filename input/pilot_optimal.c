@@ -32,6 +32,9 @@
  *      While the cap holds the nose below the ghost's, the ghost's cyclic and pitch rate are
  *      not fed forward (they would fight the cap): the cyclic is its own recent average (the
  *      cyclic flown, low-passed over CYCLIC_LP_S) plus K_THETA_CAP (Theta_cmd - Theta) - K_Q q.
+ *      When the cap lets go, the cyclic blends back to the tracking law over CAP_RELEASE_S.
+ *    - The stall guard: the collective never takes the blade angle of attack at 0.75R closer
+ *      than STALL_MARGIN_RAD to the helicopter's limit (Eq. 22c), where the optimum rides.
  *    - The rotor-speed floor: below the helicopter's rotor_speed_min_ratio (the optimizer's
  *      Eq. 22f limit, 5 % above the touchdown minimum) the collective also comes off by
  *      K_OMEGA_FLOOR per unit of speed ratio short.
@@ -39,19 +42,23 @@
  *      where its pitch rides the 20 deg limit the rate-limited ghost's cyclic weaves by a few
  *      degrees, and the unlimited one (the paper's problem, the fallback when the rate limits
  *      leave no landing) alternates between its stops node to node.
- *    - In the last HEIGHT_INDEX_BELOW_M the attitude command never goes below
+ *    - In the last HEIGHT_INDEX_BELOW_M the attitude command is the ghost's
+ *      TOUCHDOWN_ATTITUDE_LEAD_S ahead, anticipating the attitude loop's lag, and never below
  *      TOUCHDOWN_PITCH_FLOOR, so the return to level attitude cannot overshoot nose-down.
  * 4. On the ground: collective down over 1 s, the attitude level.
  *
  * Tuned on the shipped scenarios whose optimal landing exists and is safe (default,
- * level-60kt-500ft, climb-60kt, hover-600ft) and checked on ten more level failures from 100
- * to 1000 ft and 20 to 100 kt, against the rate-limited ghost (E about 0.29 from most): all
- * whose ghost is safe land safely, most at 16 kt and 3.8-4.6 ft/s (E 0.61-0.73), 200 ft at
- * 40 kt at E 0.89 and 100 ft at 50 kt at E 0.86. Two do not: 250 ft at 20 kt, whose ghost is
- * itself unsafe (E 1.02), and level-40kt-100ft (ghost E 0.79), which tracks the ghost to a
- * foot but arrives with the rotor 4 % slower and the nose 3 deg higher, the tail wheel first
- * at 12 ft/s. Without the height-indexed flare all land hard. The pilot reads true height and
- * airspeed, like the flight-test pilot.
+ * level-60kt-500ft, climb-60kt, hover-600ft, level-40kt-100ft) and checked on ten more level
+ * failures from 100 to 1000 ft and 20 to 100 kt and seven more around the knee (80-150 ft,
+ * 40-55 kt), against the rate-limited ghost (E about 0.29 from most): every one whose ghost is
+ * safe lands safely, most at 18 kt and 2.0 ft/s (E 0.52-0.54), the knee cases at E 0.73-0.95
+ * (level-40kt-100ft, ghost E 0.79: 24 kt, 2.5 ft/s). Those whose ghost is itself unsafe (250 ft
+ * at 20 kt, 120 ft at 35 kt, 130 ft at 30 kt) land hard or crash. Against the unlimited ghost
+ * (--no-rate-limits) default, level-60kt-500ft and level-40kt-100ft land safely too (E 0.75,
+ * 0.89, 0.93). The rotor arrives at 71-74 %, the touchdown minimum being 70 %. Without the
+ * height-indexed flare all land hard; without the cap's blend, the attitude lead and the stall
+ * guard level-40kt-100ft lands tail wheel first at 12 ft/s. The pilot reads true height,
+ * airspeed and the blade's angle of attack (the feel of the rotor's stall buffet).
  */
 #include <math.h>
 #include <stdio.h>
@@ -91,6 +98,18 @@
 #define TOUCHDOWN_PITCH_FLOOR (1.0 * UNITS_RAD_PER_DEG)
 /* The cyclic's reference while the cap holds: the cyclic flown over the last second. */
 #define CYCLIC_LP_S 1.0
+/* Once the cap lets go, the cyclic returns from the capped law to the tracking law over 0.6 s:
+ * switching at once jumped it 9 deg forward in one step 1.5 m up, which pitched the disc into
+ * the stall (level-40kt-100ft). */
+#define CAP_RELEASE_S 0.6
+/* In the last HEIGHT_INDEX_BELOW_M the attitude is the ghost's 0.5 s ahead: the ghost levels
+ * from its flare at up to 26 deg/s, and this attitude loop, after the cap, lags it by about
+ * that much (without it the tail wheel met the ground at 5 deg nose-up). */
+#define TOUCHDOWN_ATTITUDE_LEAD_S 0.5
+/* The collective never takes the blade angle of attack at 0.75R past 0.5 deg below its limit
+ * (Eq. 22c): the simulator's stall model has folds there (MODEL.md 6.5), and crossing one
+ * halved the thrust within 50 ms while the ghost rode the limit itself. */
+#define STALL_MARGIN_RAD (0.5 * UNITS_RAD_PER_DEG)
 
 typedef struct opt_pilot {
     trajectory traj; /* owned copy */
@@ -101,7 +120,8 @@ typedef struct opt_pilot {
     double held_collective, held_cyclic;
     double last_collective, last_cyclic;
     bool on_ground;
-    double cyclic_lp; /* the cyclic flown, low-passed: the reference once the cap holds */
+    double cyclic_lp;  /* the cyclic flown, low-passed: the reference once the cap holds */
+    double cap_weight; /* 1 while the cap holds, back to 0 over CAP_RELEASE_S after */
     double ground_t, ground_collective;
     char msg[128];
 } opt_pilot;
@@ -205,7 +225,18 @@ static int opt_controls(void *self, const pilot_obs *obs, double *th0, double *t
          * off hard, a harder touchdown being better than a rotor too slow to cushion it. */
         const double om_short = p->rotor_speed_min_ratio - s->omega_rad_s / op->omega0;
         if (om_short > 0.0) *th0 -= K_OMEGA_FLOOR * om_short;
-        const double wanted = xg[TRAJ_PITCH] + K_U * (s->u_mps - xg[TRAJ_U]);
+        /* The stall guard: alpha_e moves with the collective one for one (its inflow part
+         * is the last step's), so this bounds the next step's angle of attack. */
+        const double th0_stall =
+            sn->collective_rad + (p->blade_aoa_max_rad - STALL_MARGIN_RAD - sn->eval.alpha_e_rad);
+        *th0 = fmin(*th0, th0_stall);
+        double pitch_ref = xg[TRAJ_PITCH];
+        if (final) {
+            double xl[TRAJ_NX], ul[2];
+            trajectory_sample(&op->traj, t_ref + TOUCHDOWN_ATTITUDE_LEAD_S, xl, ul);
+            pitch_ref = xl[TRAJ_PITCH];
+        }
+        const double wanted = pitch_ref + K_U * (s->u_mps - xg[TRAJ_U]);
         /* The height PITCH_LEAD_S ahead: what the ghost loses over that time, plus what the
          * helicopter sinks faster than the ghost. The present rate of descent alone ignores
          * the flare that is arresting it, and capped the attitude a second early (100 ft at
@@ -219,10 +250,15 @@ static int opt_controls(void *self, const pilot_obs *obs, double *th0, double *t
         /* Near the ground never below level: the touchdown must not be nose-down. */
         const double floor_cmd = final ? TOUCHDOWN_PITCH_FLOOR : p->pitch_min_rad;
         const double pitch_cmd = fmin(fmax(wanted, floor_cmd), cap);
-        if (pitch_cmd == wanted)
-            *ths = ug[1] + K_THETA * (pitch_cmd - s->pitch_rad) - K_Q * (s->q_rad_s - xg[TRAJ_Q]);
+        const double track =
+            ug[1] + K_THETA * (pitch_cmd - s->pitch_rad) - K_Q * (s->q_rad_s - xg[TRAJ_Q]);
+        const double capped =
+            op->cyclic_lp + K_THETA_CAP * (pitch_cmd - s->pitch_rad) - K_Q * s->q_rad_s;
+        if (pitch_cmd != wanted)
+            op->cap_weight = 1.0;
         else
-            *ths = op->cyclic_lp + K_THETA_CAP * (pitch_cmd - s->pitch_rad) - K_Q * s->q_rad_s;
+            op->cap_weight = fmax(op->cap_weight - obs->step_s / CAP_RELEASE_S, 0.0);
+        *ths = op->cap_weight * capped + (1.0 - op->cap_weight) * track;
     }
     pilot_clamp_to_rigging(p, th0, ths); /* what the session will fly, and what is averaged */
     if (obs->engine_failed) {

@@ -443,15 +443,29 @@ TEST(replay_ghost_without_rate_limits)
     }
 }
 
-TEST(sim_optimal_500ft_60kt)
+/* The optimal pilot inside the S-58's limits (the ellipse of 30 mph and 8 ft/s, attitude inside
+ * -5..12 deg, rotor above 70 %) from a shipped failure whose ghost lands inside them. */
+static void check_optimal_pilot_lands(const char *args)
 {
-    json_t *j = run_json("sim scenarios/level-60kt-500ft.json --pilot optimal", 0, NULL, 0);
+    json_t *j = run_json(args, 0, NULL, 0);
+    CHECK_MSG(j != NULL, "%s", args);
     if (!j) return;
-    CHECK_STR(str(j, "verdict"), "safe");
+    CHECK_MSG(strcmp(str(j, "verdict"), "safe") == 0, "%s: %s, E %.2f", args, str(j, "verdict"),
+              num(j, "touchdown_ellipse"));
     CHECK(num(j, "touchdown_ellipse") < 1.0);
     CHECK(num(j, "touchdown_u_mps") < 13.4112 && num(j, "touchdown_w_mps") < 2.4384);
     CHECK(fabs(num(j, "touchdown_pitch_deg")) < 12.0);
+    CHECK(num(j, "touchdown_rotor_rpm") > 0.70 * 239.0);
     json_decref(j);
+}
+
+TEST(sim_optimal_pilot_lands)
+{
+    check_optimal_pilot_lands("sim scenarios/level-60kt-500ft.json --pilot optimal");
+    /* Next to the knee: the ghost's own E is 0.79 there, the narrowest margin shipped. */
+    check_optimal_pilot_lands("sim scenarios/level-40kt-100ft.json");
+    /* The ghost of the paper's problem, whose cyclic flicks between its stops in the flare. */
+    check_optimal_pilot_lands("sim scenarios/level-40kt-100ft.json --no-rate-limits");
 }
 
 TEST(replay_bad_input)
@@ -513,7 +527,7 @@ int main(void)
     RUN(replay_hv_inset);
     RUN(replay_optimal_pilot_and_debrief);
     RUN(replay_ghost_without_rate_limits);
-    RUN(sim_optimal_500ft_60kt);
+    RUN(sim_optimal_pilot_lands);
     RUN(replay_bad_input);
     char cmd[300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);
