@@ -8,7 +8,10 @@ add_library(autorot_optimal STATIC
   scenario_optimal.c
   verify.c
   hv.c
+  parallel.c
 )
 target_include_directories(autorot_optimal PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(autorot_optimal PUBLIC autorot_world autorot_files autorot_model PkgConfig::IPOPT)
+find_package(Threads REQUIRED)
+target_link_libraries(autorot_optimal PUBLIC autorot_world autorot_files autorot_model PkgConfig::IPOPT
+                      Threads::Threads)
 autorot_warnings(autorot_optimal)

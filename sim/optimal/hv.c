@@ -246,12 +246,21 @@ static void hv_run_boundary(hv_ctx *c, const hv_job *job)
     c->out->ok = c->out->n_points > 0;
 }
 
-static void hv_run_job(const hv_def *def, const hv_job *job, hv_job_out *out)
+/* threads: the ocp's threads for this job (1 while two processes share the cores). */
+static void hv_run_job(const hv_def *def, const hv_job *job, int threads, hv_job_out *out)
 {
     memset(out, 0, sizeof *out);
     hv_ctx c = {.def = def, .out = out};
     char err[256];
-    c.l = landing_create(&def->landing, err, sizeof err);
+    landing_def *ld = malloc(sizeof *ld);
+    if (!ld) {
+        snprintf(out->message, sizeof out->message, "out of memory");
+        return;
+    }
+    *ld = def->landing;
+    ld->ocp.threads = threads;
+    c.l = landing_create(ld, err, sizeof err);
+    free(ld);
     if (!c.l) {
         snprintf(out->message, sizeof out->message, "%.150s", err);
         return;
@@ -268,8 +277,9 @@ static void hv_run_job(const hv_def *def, const hv_job *job, hv_job_out *out)
  * ends with _exit; the parent reads them in order. */
 static void hv_run_jobs(const hv_def *def, const hv_job *jobs, int n, hv_job_out *outs)
 {
+    const int threads = def->landing.ocp.threads;
     if (def->processes < 2 || n < 2) {
-        for (int i = 0; i < n; i++) hv_run_job(def, &jobs[i], &outs[i]);
+        for (int i = 0; i < n; i++) hv_run_job(def, &jobs[i], threads, &outs[i]);
         return;
     }
     int fds[2] = {-1, -1};
@@ -281,7 +291,7 @@ static void hv_run_jobs(const hv_def *def, const hv_job *jobs, int n, hv_job_out
             close(fds[0]);
             close(fds[1]);
         }
-        for (int i = 0; i < n; i++) hv_run_job(def, &jobs[i], &outs[i]);
+        for (int i = 0; i < n; i++) hv_run_job(def, &jobs[i], threads, &outs[i]);
         return;
     }
     if (pid == 0) { /* child: the odd jobs */
@@ -291,7 +301,7 @@ static void hv_run_jobs(const hv_def *def, const hv_job *jobs, int n, hv_job_out
         if (tmp) {
             status = 0;
             for (int i = 1; i < n && status == 0; i += 2) {
-                hv_run_job(def, &jobs[i], tmp);
+                hv_run_job(def, &jobs[i], 1, tmp);
                 const char *p = (const char *)tmp;
                 size_t left = sizeof *tmp;
                 while (left > 0) {
@@ -311,7 +321,7 @@ static void hv_run_jobs(const hv_def *def, const hv_job *jobs, int n, hv_job_out
         _exit(status);
     }
     close(fds[1]);
-    for (int i = 0; i < n; i += 2) hv_run_job(def, &jobs[i], &outs[i]);
+    for (int i = 0; i < n; i += 2) hv_run_job(def, &jobs[i], 1, &outs[i]);
     for (int i = 1; i < n; i += 2) {
         char *p = (char *)&outs[i];
         size_t left = sizeof outs[i];
@@ -422,7 +432,7 @@ int hv_compute(const hv_def *def, hv_result *out)
                 if (xv > x0 && xv < x2) {
                     if (def->progress) def->progress(def->progress_ctx, "knee", 0, 1);
                     hv_job kj = {.kind = HV_JOB_BOUNDARY, .n_heights = 1, .heights_m = {exp(xv)}};
-                    hv_run_job(def, &kj, &outs[0]);
+                    hv_run_job(def, &kj, def->landing.ocp.threads, &outs[0]);
                     hv_collect(out, &outs[0]);
                     if (outs[0].n_points == 1 && outs[0].points[0].speed_mps >= ku - 0.05) {
                         const hv_point np = outs[0].points[0];

@@ -12,6 +12,7 @@
 
 #include "sim/optimal/collocation.h"
 #include "sim/optimal/node.h"
+#include "sim/optimal/parallel.h"
 
 #define OCP_INF         1e19
 #define OCP_SCALE_T     10.0
@@ -52,6 +53,7 @@ struct ocp {
     /* Node caches for the current point. */
     node_eval *nodes;
     model_guess *guess;
+    double (*hess)[NODE_NIN][NODE_NIN]; /* each node's Hessian block, for the assembly */
     bool have_vals, have_jac;
     int iterations;
     IpoptProblem prob;
@@ -163,6 +165,7 @@ void ocp_def_default(ocp_def *d)
     d->exact_hessian = true;
     d->mesh_grading = 0.75;
     d->control_smoothing = 1e-5; /* measured: E unchanged, the glide smooth, re-flight closer */
+    d->threads = 2;
 }
 
 void ocp_def_rate_limits(ocp_def *d, const heli_params *p)
@@ -246,11 +249,26 @@ static double ocp_prescribed(const ocp *o, double t, double *dpdt, double *d2pdt
 
 /* ---- node evaluation with caching ---- */
 
+/* What the per-node loops need; each node writes only its own slots (parallel.h). */
+typedef struct node_job {
+    ocp *o;
+    const double *y;
+    bool jac;
+    const double *w; /* the Hessian's output weights, NODE_NOUT per node */
+} node_job;
+
+static int node_job_eval(void *ctx, int j)
+{
+    const node_job *jb = ctx;
+    return ocp_node(jb->o, jb->y, j, jb->jac, &jb->o->nodes[j]) != MODEL_OK;
+}
+
 static bool ocp_eval_nodes(ocp *o, const double *y, bool jac)
 {
     if (o->have_jac || (o->have_vals && !jac)) return true;
-    for (int j = 0; j < o->M; j++)
-        if (ocp_node(o, y, j, jac, &o->nodes[j]) != MODEL_OK) return false;
+    node_job jb = {.o = o, .y = y, .jac = jac};
+    /* Values alone cost a fifth of the derivatives: not worth a thread. */
+    if (parallel_for(o->M, jac ? o->def.threads : 1, node_job_eval, &jb)) return false;
     o->have_vals = true;
     o->have_jac = jac;
     return true;
@@ -529,6 +547,19 @@ static Bool cb_jac_g(Index n, Number *y, Bool new_x, Index m, Index nele, Index 
 /* The Lagrangian's Hessian (lower triangle): per node the weighted second derivatives of its
  * outputs, the duration's coupling with every node (its defect terms are linear in T), and the
  * objective's diagonal at the last node. Structure and values in one traversal. */
+static int node_job_hessian(void *ctx, int j)
+{
+    const node_job *jb = ctx;
+    ocp *o = jb->o;
+    double x[NODE_NX_MAX], u[NODE_NU];
+    ocp_unscale(o, jb->y, j, x, u);
+    const double *w = jb->w + j * NODE_NOUT;
+    const model_status hs =
+        o->v_var ? node_hessian_v(&o->def.model, x, u, ocp_v(o, jb->y, j), w, o->hess[j])
+                 : node_hessian(&o->def.model, x, u, w, &o->guess[j], &o->nodes[j], o->hess[j]);
+    return hs != MODEL_OK;
+}
+
 static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double *lambda, int *rows,
                         int *cols, double *vals)
 {
@@ -564,20 +595,15 @@ static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double
     }
     int e = 0;
     bool ok = true;
+    if (vals) {
+        node_job jb = {.o = o, .y = y, .w = w};
+        ok = parallel_for(o->M, o->def.threads, node_job_hessian, &jb) == 0;
+    }
     for (int j = 0; j < o->M && ok; j++) {
         double hn[NODE_NIN][NODE_NIN];
         double sc[NODE_NIN];
         if (vals) {
-            double x[NODE_NX_MAX], u[NODE_NU];
-            ocp_unscale(o, y, j, x, u);
-            const model_status hs = o->v_var ? node_hessian_v(&o->def.model, x, u, ocp_v(o, y, j),
-                                                              w + j * NODE_NOUT, hn)
-                                             : node_hessian(&o->def.model, x, u, w + j * NODE_NOUT,
-                                                            &o->guess[j], &o->nodes[j], hn);
-            if (hs != MODEL_OK) {
-                ok = false;
-                break;
-            }
+            memcpy(hn, o->hess[j], sizeof hn);
             for (int b = 0; b < nb; b++) sc[b] = ocp_vscale(o, b);
         }
         const int base = 1 + j * nb;
@@ -819,6 +845,7 @@ static void ocp_free_arrays(ocp *o)
     free(o->htcol);
     free(o->nodes);
     free(o->guess);
+    free(o->hess);
 }
 
 ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
@@ -842,6 +869,10 @@ ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
                      def->control_rate_max_rad_s[k]);
             return NULL;
         }
+    if (def->threads < 1 || def->threads > 8) {
+        snprintf(err, err_size, "threads %d is outside 1 to 8", def->threads);
+        return NULL;
+    }
     if (def->n_prescribed < 0 || def->n_prescribed > OCP_PRESCRIBED_MAX) {
         snprintf(err, err_size, "prescribed collective has %d points (at most %d)",
                  def->n_prescribed, OCP_PRESCRIBED_MAX);
@@ -908,8 +939,9 @@ ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
     o->gu = calloc(mm, sizeof *o->gu);
     o->nodes = calloc((size_t)o->M, sizeof *o->nodes);
     o->guess = calloc((size_t)o->M, sizeof *o->guess);
+    o->hess = calloc((size_t)o->M, sizeof *o->hess);
     if (!o->y || !o->mult_l || !o->mult_u || !o->yl || !o->yu || !o->mult_g || !o->g || !o->gl ||
-        !o->gu || !o->nodes || !o->guess) {
+        !o->gu || !o->nodes || !o->guess || !o->hess) {
         ocp_free_arrays(o);
         free(o);
         snprintf(err, err_size, "out of memory");

@@ -86,6 +86,9 @@ typedef struct ocp_def {
     double control_rate_max_rad_s[2];
     double mesh_grading; /* 0 uniform; a in [0, 1): the end intervals (1-a)/(1+a) of the
                             middle ones (default 0.75) */
+    int threads;         /* threads for the per-node derivatives and Hessian blocks, 1 to 8
+                            (default 2, the budget's two cores; IPOPT itself and MUMPS stay
+                            sequential); 1 where processes already share the cores */
 } ocp_def;
 
 /* Defaults: Hermite-Simpson with 100 intervals, durations 0.5 to 120 s, the S-58's limits

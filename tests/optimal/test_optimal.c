@@ -1,7 +1,8 @@
 /* test_optimal.c: the optimal landing and the H-V diagram: derivatives through IPOPT's own
  * checker, a landing inside the limits that flies again open loop to the same touchdown,
- * the smoothing's effect on the model, solver failures as statuses, warm starts, the key
- * points in order, and the paper's two findings (its conclusions 2 and 3). */
+ * the smoothing's effect on the model, solver failures as statuses, warm starts, the same
+ * bits on one thread or two, the key points in order, and the paper's two findings (its
+ * conclusions 2 and 3). */
 #define _POSIX_C_SOURCE 200809L /* mkdtemp */
 #include "testkit.h"
 
@@ -308,6 +309,46 @@ TEST(warm_start_from_a_nearby_state)
     landing_destroy(l);
 }
 
+TEST(threads_give_the_same_bits)
+{
+    /* Each node's derivatives and Hessian block depend on that node alone, so splitting the
+     * nodes over two threads must not change a bit of the solution, nor IPOPT's path to it. */
+    landing_result r[2];
+    for (int k = 0; k < 2; k++) {
+        landing_def d;
+        s58_landing(&d, 30);
+        d.ocp.threads = k + 1;
+        char err[256];
+        landing *l = landing_create(&d, err, sizeof err);
+        CHECK_MSG(l != NULL, "%s", err);
+        if (!l) return;
+        CHECK(landing_solve(l, 400 * UNITS_M_PER_FT, 70 * UNITS_MPS_PER_KT, OCP_COLD, &r[k]) ==
+              OCP_SUCCESS);
+        landing_destroy(l);
+    }
+    CHECK(r[0].ocp.iterations == r[1].ocp.iterations);
+    CHECK(memcmp(&r[0].ocp.objective, &r[1].ocp.objective, sizeof(double)) == 0);
+    CHECK(r[0].traj.n == r[1].traj.n && r[0].traj.n > 0);
+    if (r[0].traj.n == r[1].traj.n) {
+        const size_t n = (size_t)r[0].traj.n;
+        CHECK(memcmp(r[0].traj.x, r[1].traj.x, n * TRAJ_NX * sizeof(double)) == 0);
+        CHECK(memcmp(r[0].traj.u, r[1].traj.u, n * 2 * sizeof(double)) == 0);
+        CHECK(memcmp(r[0].traj.t_s, r[1].traj.t_s, n * sizeof(double)) == 0);
+    }
+    landing_result_free(&r[0]);
+    landing_result_free(&r[1]);
+    /* Out of range: a message, no problem. */
+    landing_def d;
+    s58_landing(&d, 30);
+    char err[256] = "";
+    d.ocp.threads = 0;
+    CHECK(landing_create(&d, err, sizeof err) == NULL);
+    CHECK(strstr(err, "threads 0") != NULL);
+    d.ocp.threads = 9;
+    CHECK(landing_create(&d, err, sizeof err) == NULL);
+    CHECK(strstr(err, "1 to 8") != NULL);
+}
+
 static int hv_run(double gamma_deg, hv_result *r)
 {
     hv_def d;
@@ -420,6 +461,7 @@ int main(void)
     RUN(smooth_and_exact_models);
     RUN(failures_are_statuses);
     RUN(warm_start_from_a_nearby_state);
+    RUN(threads_give_the_same_bits);
     RUN(hv_key_points_and_climb);
     RUN(early_collective_flare_lands_harder);
     world_system_close();
