@@ -5,6 +5,7 @@ add_library(autorot_app STATIC
   output.c
   app_pilot.c
   run_summary.c
+  run_io.c
   replay_flight.c
   replay_hv.c
   replay_debrief.c

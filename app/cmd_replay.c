@@ -27,11 +27,11 @@
 #include "app/replay_debrief.h"
 #include "app/replay_flight.h"
 #include "app/replay_hv.h"
+#include "app/run_io.h"
 #include "app/run_summary.h"
 #include "input/recording.h"
 #include "render/frame_writer.h"
 #include "render/render.h"
-#include "sim/files/atomic_file.h"
 #include "sim/files/scenario.h"
 #include "sim/model/units.h"
 
@@ -237,10 +237,8 @@ int cmd_replay(int argc, char **argv)
     int hv_n = 0;
     bool hv_inset = true;
     app_optimal opt = {0};
-    telemetry_file sink = {0};
-    recording_writer rw = {0};
-    pilot recorder = {0};
-    bool have_recorder = false, sink_open = false, rec_open = false, ode = false;
+    app_run_io io = {0};
+    bool ode = false;
     replay_flight fl = {0};
     render_ctx *rctx = NULL;
     render_frame_writer *fw = NULL;
@@ -275,16 +273,8 @@ int cmd_replay(int argc, char **argv)
         }
     }
     if (want_ghost || debrief_path || ap.kind == SCENARIO_PILOT_OPTIMAL) {
-        fprintf(stderr, "autorot replay: solving the optimal landing (the ghost)...\n");
-        app_optimal_solve(&opt, sc, (model_aero)aero, !cli_has(&c, "no-rate-limits"));
-        if (opt.usable && opt.so.fallback[0])
-            fprintf(stderr, "autorot replay: %s\n", opt.so.fallback);
-        if (opt.usable)
-            fprintf(stderr, "autorot replay: optimal landing: %s in %.1f s, E = %.2f\n",
-                    app_optimal_status_name(&opt), opt.solve_s, opt.so.landing.ocp.objective);
-        else
-            fprintf(stderr, "autorot replay: no optimal landing (%s): the replay has no ghost\n",
-                    opt.message);
+        app_optimal_solve_reported(&opt, "replay", " (the ghost)", ": the replay has no ghost", sc,
+                                   (model_aero)aero, !cli_has(&c, "no-rate-limits"));
     }
     if (ap.kind != SCENARIO_PILOT_RECORDED) {
         const int prc = app_pilot_create(&ap, sc, &m, &opt, &ferr, msg, sizeof msg);
@@ -300,25 +290,10 @@ int cmd_replay(int argc, char **argv)
                 strerror(errno));
         goto done;
     }
-    pilot *flier = &ap.pl;
-    if (rpath) {
-        rec_open = true;
-        if (recording_writer_open(&rw, rpath, sc) ||
-            pilot_recorder_create(&recorder, &ap.pl, &rw, &sc->heli, msg, sizeof msg)) {
-            fprintf(stderr, "autorot replay: %s\n",
-                    rw.f.error ? atomic_file_message(&rw.f, msg, sizeof msg) : msg);
-            goto done;
-        }
-        have_recorder = true;
-        flier = &recorder;
-    }
     char tpath[1100];
     snprintf(tpath, sizeof tpath, "%s/telemetry.csv", dir);
-    sink_open = true;
-    if (telemetry_file_open(&sink, tpath)) {
-        fprintf(stderr, "autorot replay: %s\n", atomic_file_message(&sink.f, msg, sizeof msg));
-        goto done;
-    }
+    pilot *flier = app_run_io_open(&io, "replay", sc, &ap, tpath, rpath);
+    if (!flier) goto done;
 
     /* The flight. */
     replay_def rd;
@@ -331,10 +306,9 @@ int cmd_replay(int argc, char **argv)
         rd.ghost = &opt.so.landing.traj;
         rd.ghost_height_at_failure_m = opt.so.height_at_failure_m;
     }
-    rd.telemetry_every = (int)(1.0 / (hz * sc->physics_step_s) + 0.5);
-    if (rd.telemetry_every < 1) rd.telemetry_every = 1;
+    rd.telemetry_every = app_telemetry_every(hz, sc->physics_step_s);
     rd.on_row = telemetry_file_row;
-    rd.row_ctx = &sink;
+    rd.row_ctx = &io.sink;
     rd.keep_rows = debrief_path != NULL;
     if (ap.have_rec && ap.rec.failure_step >= 0) {
         rd.failure_at_step_set = true;
@@ -427,18 +401,7 @@ int cmd_replay(int argc, char **argv)
     replay_remove_stale(dir, count);
 
     /* Telemetry, recording, debrief, summary. */
-    sink_open = false;
-    if (telemetry_file_commit(&sink)) {
-        fprintf(stderr, "autorot replay: %s\n", atomic_file_message(&sink.f, msg, sizeof msg));
-        goto done;
-    }
-    if (rpath) {
-        rec_open = false;
-        if (recording_writer_commit(&rw)) {
-            fprintf(stderr, "autorot replay: %s\n", atomic_file_message(&rw.f, msg, sizeof msg));
-            goto done;
-        }
-    }
+    if (app_run_io_commit(&io)) goto done;
     bool debrief_ok = true;
     if (debrief_path) {
         char label[64];
@@ -506,11 +469,9 @@ done:
     json_decref(o);
     render_frame_writer_destroy(fw);
     render_destroy(rctx);
-    if (sink_open) telemetry_file_abort(&sink);
-    if (rec_open) recording_writer_abort(&rw);
+    app_run_io_close(&io);
     replay_flight_free(&fl);
     if (ode) world_system_close();
-    if (have_recorder) pilot_destroy(&recorder);
     app_pilot_free(&ap);
     app_optimal_free(&opt);
     free(hv);

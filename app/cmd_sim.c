@@ -10,9 +10,9 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/output.h"
+#include "app/run_io.h"
 #include "app/run_summary.h"
 #include "input/recording.h"
-#include "sim/files/atomic_file.h"
 #include "sim/files/scenario.h"
 #include "sim/files/telemetry.h"
 #include "sim/model/units.h"
@@ -87,21 +87,13 @@ int cmd_sim(int argc, char **argv)
     model_opts mo = {.aero = (model_aero)aero};
     model_init(&m, &sc->heli, sc->air_density_kg_m3, &mo);
     app_optimal opt = {0};
-    telemetry_file sink = {0};
-    recording_writer rw = {0};
-    pilot recorder = {0};
-    bool have_recorder = false, sink_open = false, rec_open = false;
+    app_run_io io = {0};
     session *s = NULL;
     bool ode = false;
 
-    if (ap.kind == SCENARIO_PILOT_OPTIMAL) {
-        fprintf(stderr, "autorot sim: solving the optimal landing...\n");
-        app_optimal_solve(&opt, sc, (model_aero)aero, !cli_has(&c, "no-rate-limits"));
-        if (opt.usable && opt.so.fallback[0]) fprintf(stderr, "autorot sim: %s\n", opt.so.fallback);
-        if (opt.usable)
-            fprintf(stderr, "autorot sim: optimal landing: %s in %.1f s\n",
-                    app_optimal_status_name(&opt), opt.solve_s);
-    }
+    if (ap.kind == SCENARIO_PILOT_OPTIMAL)
+        app_optimal_solve_reported(&opt, "sim", "", "", sc, (model_aero)aero,
+                                   !cli_has(&c, "no-rate-limits"));
     const int prc = app_pilot_create(&ap, sc, &m, &opt, &ferr, msg, sizeof msg);
     if (prc == 2) {
         sim_print_file_error(&ferr);
@@ -112,36 +104,18 @@ int cmd_sim(int argc, char **argv)
         fprintf(stderr, "autorot sim: %s\n", msg);
         goto done;
     }
-    pilot *flier = &ap.pl;
     const char *rpath = cli_str(&c, "record", NULL);
-    if (rpath) {
-        rec_open = true;
-        if (recording_writer_open(&rw, rpath, sc) ||
-            pilot_recorder_create(&recorder, &ap.pl, &rw, &sc->heli, msg, sizeof msg)) {
-            fprintf(stderr, "autorot sim: %s\n",
-                    rw.f.error ? atomic_file_message(&rw.f, msg, sizeof msg) : msg);
-            goto done;
-        }
-        have_recorder = true;
-        flier = &recorder;
-    }
     const char *tpath = cli_str(&c, "telemetry", NULL);
-    if (tpath) {
-        sink_open = true;
-        if (telemetry_file_open(&sink, tpath)) {
-            fprintf(stderr, "autorot sim: %s\n", atomic_file_message(&sink.f, msg, sizeof msg));
-            goto done;
-        }
-    }
+    pilot *flier = app_run_io_open(&io, "sim", sc, &ap, tpath, rpath);
+    if (!flier) goto done;
     session_def d;
     session_def_default(&d);
     d.sc = sc;
     d.opts = mo;
     d.pilot = flier;
-    d.telemetry_every = (int)(1.0 / (hz * sc->physics_step_s) + 0.5);
-    if (d.telemetry_every < 1) d.telemetry_every = 1;
+    d.telemetry_every = app_telemetry_every(hz, sc->physics_step_s);
     d.on_row = tpath ? telemetry_file_row : NULL;
-    d.row_ctx = &sink;
+    d.row_ctx = &io.sink;
     if (ap.have_rec && ap.rec.failure_step >= 0) {
         d.failure_at_step_set = true;
         d.failure_at_step = ap.rec.failure_step;
@@ -179,28 +153,13 @@ int cmd_sim(int argc, char **argv)
     }
     rc = st == SESSION_ERROR ? 1 : 0;
     /* Files first: the summary names them, so it is printed only once they are in place. */
-    if (tpath) {
-        sink_open = false;
-        if (telemetry_file_commit(&sink)) {
-            fprintf(stderr, "autorot sim: %s\n", atomic_file_message(&sink.f, msg, sizeof msg));
-            rc = 1;
-        }
-    }
-    if (rpath) {
-        rec_open = false;
-        if (recording_writer_commit(&rw)) {
-            fprintf(stderr, "autorot sim: %s\n", atomic_file_message(&rw.f, msg, sizeof msg));
-            rc = 1;
-        }
-    }
+    if (app_run_io_commit(&io)) rc = 1;
     output_json_stdout(o);
     json_decref(o);
 done:
-    if (sink_open) telemetry_file_abort(&sink); /* nothing flown: leave no file behind */
-    if (rec_open) recording_writer_abort(&rw);
+    app_run_io_close(&io); /* nothing flown: leave no file behind */
     session_destroy(s);
     if (ode) world_system_close();
-    if (have_recorder) pilot_destroy(&recorder);
     app_pilot_free(&ap);
     app_optimal_free(&opt);
     free(sc);

@@ -1,0 +1,49 @@
+/* run_io.h: the files and reports that `sim` and `replay` share around a headless run.
+ *
+ * The optimal landing's solve with its report on stderr, and the run's two output files: the
+ * telemetry and, with --record, the pilot's inputs (the recorder wraps the chosen pilot). Both
+ * files are written to a temporary name and renamed only by app_run_io_commit, so a run that
+ * fails leaves neither behind. Messages go to stderr as "autorot CMD: ...". The command owns
+ * the app_run_io (plain data; app_run_io_close releases it).
+ */
+#ifndef AUTOROT_RUN_IO_H
+#define AUTOROT_RUN_IO_H
+
+#include <stdbool.h>
+
+#include "app/app_pilot.h"
+#include "input/recording.h"
+#include "sim/files/telemetry.h"
+
+/* app_optimal_solve, reported: "solving the optimal landing<what>...", the rate limits'
+ * fallback if taken, and the status, time and E, or why there is none followed by
+ * unusable_note (may be ""). */
+void app_optimal_solve_reported(app_optimal *o, const char *cmd, const char *what,
+                                const char *unusable_note, const scenario *sc, model_aero aero,
+                                bool rate_limits);
+
+typedef struct app_run_io {
+    const char *cmd;
+    const char *telemetry_path, *record_path; /* NULL: not written */
+    telemetry_file sink;
+    recording_writer rw;
+    pilot recorder;
+    bool sink_open, rec_open, have_recorder;
+} app_run_io;
+
+/* Opens the recording around ap's pilot (record_path) and the telemetry file (telemetry_path);
+ * either may be NULL. Returns the pilot to fly (the recorder or ap's own), or NULL after
+ * printing why. */
+pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, app_pilot *ap,
+                       const char *telemetry_path, const char *record_path);
+
+/* Renames both files into place. Returns 0, or 1 after printing why. */
+int app_run_io_commit(app_run_io *io);
+
+/* Removes what was not committed and frees the recorder. */
+void app_run_io_close(app_run_io *io);
+
+/* Telemetry rows every so many physics steps for hz rows per second (at least 1). */
+int app_telemetry_every(double hz, double physics_step_s);
+
+#endif
