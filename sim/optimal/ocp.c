@@ -309,6 +309,35 @@ static double node_dtau(const ocp *o, int j)
     return node_tau(o, j + 1) - node_tau(o, j);
 }
 
+/* Rate row pair j (0 to M - 2) of a rate-limited control: coef . u[node] must stay within the
+ * rate times dtau T. Trapezoidal: neighbouring nodes' difference over their spacing (the
+ * control is linear between them). Hermite-Simpson: the control is the quadratic through the
+ * interval's three nodes a, m, b, whose slope is linear in time, so bounding it at the
+ * interval's start (j even: -3a + 4m - b) and end (j odd: a - 4m + 3b) over the interval's
+ * duration bounds it everywhere; bounding only the node-to-node differences let it reach
+ * twice the rate inside. Returns the number of nodes (2 or 3). */
+static int ocp_rate_terms(const ocp *o, int j, int node[3], double coef[3], double *dtau)
+{
+    if (o->def.method != OCP_HERMITE_SIMPSON) {
+        node[0] = j;
+        node[1] = j + 1;
+        coef[0] = -1.0;
+        coef[1] = 1.0;
+        *dtau = node_dtau(o, j);
+        return 2;
+    }
+    const int i = j / 2;
+    node[0] = 2 * i;
+    node[1] = 2 * i + 1;
+    node[2] = 2 * i + 2;
+    const bool start = j % 2 == 0;
+    coef[0] = start ? -3.0 : 1.0;
+    coef[1] = 4.0 * (start ? 1.0 : -1.0);
+    coef[2] = start ? -1.0 : 3.0;
+    *dtau = interval_frac(o, i);
+    return 3;
+}
+
 /* The control-smoothing term rho sum_j sum_k (y_{j+1,k} - y_{j,k})^2 / (T dtau_j), i.e.
  * rho times the integral of the scaled control rate squared: Hermite-Simpson's mesh and
  * midpoint controls otherwise chatter on arcs where the pitch rides its limit (the controls are
@@ -410,15 +439,19 @@ static Bool cb_g(Index n, Number *y, Bool new_x, Index m, Number *g, UserDataPtr
             g[o->row_presc + j] =
                 y[var_u(o, j, MODEL_COLLECTIVE)] - ocp_prescribed(o, t, &d, &d2) / OCP_SCALE_U;
         }
-    /* Rate rows (linear): the start, then du -+ rate dt between neighbouring nodes, <= 0 and
-     * >= 0, all in scaled controls. */
+    /* Rate rows (linear): the start, then each slope term -+ rate dt (ocp_rate_terms), <= 0
+     * and >= 0, all in scaled controls. */
     for (int q = 0, rr = o->row_rate; q < o->n_rate; q++) {
         const int k = o->rate_k[q];
         const double c = o->def.control_rate_max_rad_s[k] * OCP_SCALE_T / OCP_SCALE_U;
         g[rr++] = y[var_u(o, 0, k)] - o->u_start[k] / OCP_SCALE_U;
         for (int j = 0; j + 1 < o->M; j++) {
-            const double du = y[var_u(o, j + 1, k)] - y[var_u(o, j, k)];
-            const double lim = c * node_dtau(o, j) * y[var_t()];
+            int nd[3];
+            double cf[3], dtau;
+            const int cnt = ocp_rate_terms(o, j, nd, cf, &dtau);
+            double du = 0.0;
+            for (int p = 0; p < cnt; p++) du += cf[p] * y[var_u(o, nd[p], k)];
+            const double lim = c * dtau * y[var_t()];
             g[rr++] = du - lim;
             g[rr++] = du + lim;
         }
@@ -515,12 +548,15 @@ static void ocp_jacobian(ocp *o, const double *y, int *rows, int *cols, double *
         const double c = o->def.control_rate_max_rad_s[k] * OCP_SCALE_T / OCP_SCALE_U;
         ENTRY(rr, var_u(o, 0, k), 1.0);
         rr++;
-        for (int j = 0; j + 1 < o->M; j++)
+        for (int j = 0; j + 1 < o->M; j++) {
+            int nd[3];
+            double cf[3], dtau;
+            const int cnt = ocp_rate_terms(o, j, nd, cf, &dtau);
             for (int side = -1; side <= 1; side += 2, rr++) {
-                ENTRY(rr, var_u(o, j, k), -1.0);
-                ENTRY(rr, var_u(o, j + 1, k), 1.0);
-                ENTRY(rr, var_t(), side * c * node_dtau(o, j));
+                for (int p = 0; p < cnt; p++) ENTRY(rr, var_u(o, nd[p], k), cf[p]);
+                ENTRY(rr, var_t(), side * c * dtau);
             }
+        }
     }
 #undef ENTRY
     o->nnz = e;

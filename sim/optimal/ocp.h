@@ -80,7 +80,8 @@ typedef struct ocp_def {
                                  1e-5; 0: none). The reported objective is E alone. */
     /* [C] The pilot's control rates (collective, cyclic; 0: unlimited, the paper's form). With
      * a rate, the control starts from its value at the end of the delay (ocp_set_start) and
-     * moves no faster than this between nodes: the optimum then no longer flicks the cyclic
+     * moves no faster than this anywhere (Hermite-Simpson: the slope of each interval's control
+     * quadratic at both its ends): the optimum then no longer flicks the cyclic
      * between its stops on the arcs where the pitch rides its limit (MODEL.md 11's optional
      * rate bound, applied to both controls). */
     double control_rate_max_rad_s[2];

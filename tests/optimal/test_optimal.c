@@ -92,16 +92,21 @@ TEST(ipopt_derivative_checker)
     CHECK(derivatives_check(&d));
 }
 
-/* Total variation of control k over the collocated part, and its largest sample-to-sample rate. */
+/* Total variation of control k over the collocated part, and its largest rate: the slopes of
+ * the quadratic through each Hermite-Simpson triple at the interval's ends (the largest inside
+ * it, since the slope is linear in time), which the simulator flies. */
 static double control_variation(const trajectory *tr, int k, double *rate_max)
 {
     double tv = 0.0;
     *rate_max = 0.0;
-    for (int i = tr->quad_start; i + 1 < tr->n; i++) {
-        const double du = tr->u[2 * (i + 1) + k] - tr->u[2 * i + k],
-                     dt = tr->t_s[i + 1] - tr->t_s[i];
-        tv += fabs(du);
-        if (dt > 0.0) *rate_max = fmax(*rate_max, fabs(du) / dt);
+    for (int i = tr->quad_start; i + 1 < tr->n; i++)
+        tv += fabs(tr->u[2 * (i + 1) + k] - tr->u[2 * i + k]);
+    for (int i = tr->quad_start; i + 2 < tr->n; i += 2) {
+        const double a = tr->u[2 * i + k], m = tr->u[2 * (i + 1) + k], b = tr->u[2 * (i + 2) + k];
+        const double h = tr->t_s[i + 2] - tr->t_s[i];
+        if (h > 0.0)
+            *rate_max = fmax(*rate_max,
+                             fmax(fabs(-3.0 * a + 4.0 * m - b), fabs(a - 4.0 * m + 3.0 * b)) / h);
     }
     return tv;
 }
