@@ -9,7 +9,8 @@
  * optimizer is being improved. Regenerate the ghost and the images after an intended change
  * with
  *   AUTOROT_REGEN_GOLDEN=1 ctest -R test_replay     (or run the binary with that variable)
- * (this solves the optimal landing once) and look at them before committing. On a mismatch
+ * (this solves the optimal landing once; AUTOROT_REGEN_GOLDEN=images keeps the stored ghost and
+ * redraws the images only) and look at them before committing. On a mismatch
  * the actual frame is written to $AUTOROT_BINARY_DIR/tests/replay/out/.
  */
 #define _POSIX_C_SOURCE 200809L
@@ -232,7 +233,8 @@ static void setup(void)
     char buf[1200];
     CHECK_MSG(scenario_load("scenarios/default.json", &sc, &fe) == 0, "%s",
               file_error_format(&fe, buf, sizeof buf));
-    if (getenv("AUTOROT_REGEN_GOLDEN")) {
+    const char *regen = getenv("AUTOROT_REGEN_GOLDEN");
+    if (regen && strcmp(regen, "images") != 0) {
         scenario_optimal_def d;
         scenario_optimal_def_default(&d);
         scenario_optimal so;
