@@ -92,8 +92,8 @@ int cmd_sim(int argc, char **argv)
     bool ode = false;
 
     if (ap.kind == SCENARIO_PILOT_OPTIMAL)
-        app_optimal_solve_reported(&opt, "sim", "", "", sc, (model_aero)aero,
-                                   !cli_has(&c, "no-rate-limits"));
+        app_optimal_solve_reported(&opt, "sim", "", NULL, sc, (model_aero)aero,
+                                   !cli_has(&c, "no-rate-limits")); /* app_pilot_create says why */
     const int prc = app_pilot_create(&ap, sc, &m, &opt, &ferr, msg, sizeof msg);
     if (prc == 2) {
         sim_print_file_error(&ferr);

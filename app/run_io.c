@@ -13,7 +13,9 @@ void app_optimal_solve_reported(app_optimal *o, const char *cmd, const char *wha
     fprintf(stderr, "autorot %s: solving the optimal landing%s...\n", cmd, what);
     app_optimal_solve(o, sc, aero, rate_limits);
     if (!o->usable) {
-        fprintf(stderr, "autorot %s: no optimal landing (%s)%s\n", cmd, o->message, unusable_note);
+        if (unusable_note)
+            fprintf(stderr, "autorot %s: no optimal landing (%s)%s\n", cmd, o->message,
+                    unusable_note);
         return;
     }
     if (o->so.fallback[0]) fprintf(stderr, "autorot %s: %s\n", cmd, o->so.fallback);

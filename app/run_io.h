@@ -17,7 +17,7 @@
 
 /* app_optimal_solve, reported: "solving the optimal landing<what>...", the rate limits'
  * fallback if taken, and the status, time and E, or why there is none followed by
- * unusable_note (may be ""). */
+ * unusable_note (NULL: nothing, for a caller whose next step reports it). */
 void app_optimal_solve_reported(app_optimal *o, const char *cmd, const char *what,
                                 const char *unusable_note, const scenario *sc, model_aero aero,
                                 bool rate_limits);

@@ -635,13 +635,10 @@ static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double
         node_job jb = {.o = o, .y = y, .w = w};
         ok = parallel_for(o->M, o->def.threads, node_job_hessian, &jb) == 0;
     }
+    double sc[NODE_NIN]; /* the node variables' scales, the same at every node */
+    for (int b = 0; b < nb; b++) sc[b] = ocp_vscale(o, b);
     for (int j = 0; j < o->M && ok; j++) {
-        double hn[NODE_NIN][NODE_NIN];
-        double sc[NODE_NIN];
-        if (vals) {
-            memcpy(hn, o->hess[j], sizeof hn);
-            for (int b = 0; b < nb; b++) sc[b] = ocp_vscale(o, b);
-        }
+        double(*hn)[NODE_NIN] = o->hess[j]; /* this call's scratch, computed above */
         const int base = 1 + j * nb;
         if (vals && j < o->M - 1) { /* the wheel-clearance rows' curvature in the pitch */
             int pv;
