@@ -21,6 +21,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE     REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 pkg_check_modules(IPOPT   REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(LAPACK  REQUIRED IMPORTED_TARGET lapack) # dsyev for the convexified Hessian blocks
 pkg_check_modules(CAIRO   REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(OSMESA  REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PNG     REQUIRED IMPORTED_TARGET libpng)

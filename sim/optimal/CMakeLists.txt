@@ -9,9 +9,11 @@ add_library(autorot_optimal STATIC
   verify.c
   hv.c
   parallel.c
+  psd.c
 )
 target_include_directories(autorot_optimal PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(autorot_optimal PUBLIC autorot_world autorot_files autorot_model PkgConfig::IPOPT
+                      PkgConfig::LAPACK
                       Threads::Threads)
 autorot_warnings(autorot_optimal)

@@ -13,6 +13,7 @@
 #include "sim/optimal/collocation.h"
 #include "sim/optimal/node.h"
 #include "sim/optimal/parallel.h"
+#include "sim/optimal/psd.h"
 
 #define OCP_INF         1e19
 #define OCP_SCALE_T     10.0
@@ -21,6 +22,11 @@
 #define OCP_SCALE_Z     100.0 /* fixed, so that one problem serves every height */
 #define OCP_SCALE_V     0.05  /* induced velocity over Omega R: about the hover value */
 #define OCP_V_MIN       1e-4  /* v >= 0 keeps C1 = 1/2's sqrt(v vbar) real; its slope needs v > 0 */
+#define OCP_BLK         (NODE_NIN + 1) /* a node's variables and the duration */
+/* The convexified blocks' eigenvalue floor, relative to the block's largest: measured over ten
+ * cold failures (the ghost's problem) 1e-8: 804 iterations, 1e-4: 777, 1e-3: 717, 1e-2: 859;
+ * the paper's problem 1105, 1073, 1109. */
+#define OCP_CONVEX_FLOOR 1e-4
 
 struct ocp {
     ocp_def def;
@@ -53,9 +59,12 @@ struct ocp {
     /* Node caches for the current point. */
     node_eval *nodes;
     model_guess *guess;
-    double (*hess)[NODE_NIN][NODE_NIN]; /* each node's Hessian block, for the assembly */
+    double (*hess)[NODE_NIN][NODE_NIN]; /* each node's Hessian block, unscaled inputs */
+    double (*blk)[OCP_BLK][OCP_BLK];    /* the same in scaled variables, with the duration's
+                                           coupling in column nb; convexified when asked */
     bool have_vals, have_jac;
     int iterations;
+    double mu; /* IPOPT's barrier at the last iteration reported (the solve's start: mu_init) */
     IpoptProblem prob;
 };
 
@@ -166,6 +175,7 @@ void ocp_def_default(ocp_def *d)
     d->mesh_grading = 0.75;
     d->control_smoothing = 1e-5; /* measured: E unchanged, the glide smooth, re-flight closer */
     d->threads = 2;
+    d->convexify_mu = 1e-4;
 }
 
 void ocp_def_rate_limits(ocp_def *d, const heli_params *p)
@@ -254,7 +264,9 @@ typedef struct node_job {
     ocp *o;
     const double *y;
     bool jac;
-    const double *w; /* the Hessian's output weights, NODE_NOUT per node */
+    const double *w;      /* the Hessian's output weights, NODE_NOUT per node */
+    const double *tw;     /* the duration coupling's weights, likewise */
+    const double *lambda; /* IPOPT's multipliers (the wheel rows' curvature) */
 } node_job;
 
 static int node_job_eval(void *ctx, int j)
@@ -593,7 +605,56 @@ static int node_job_hessian(void *ctx, int j)
     const model_status hs =
         o->v_var ? node_hessian_v(&o->def.model, x, u, ocp_v(o, jb->y, j), w, o->hess[j])
                  : node_hessian(&o->def.model, x, u, w, &o->guess[j], &o->nodes[j], o->hess[j]);
-    return hs != MODEL_OK;
+    if (hs != MODEL_OK) return 1;
+    double(*hn)[NODE_NIN] = o->hess[j];
+    if (j < o->M - 1) { /* the wheel-clearance rows' curvature in the pitch */
+        int pv;
+        const double th = ocp_pitch(o, jb->y, j, &pv);
+        const int pcol =
+            o->def.model.opts.dyn == MODEL_DYN_RIGID ? NODE_PITCH : NODE_NX_MAX + MODEL_CYCLIC;
+        for (int k = 0; k < 2; k++) {
+            double d2;
+            ocp_wheel(o, k, th, NULL, &d2);
+            hn[pcol][pcol] += jb->lambda[o->row_ground + 2 * j + k] * d2 / OCP_SCALE_Z;
+        }
+    }
+    /* In scaled variables, with the duration: its defect terms are linear in T, so its column
+     * is the outputs' Jacobian weighted by tw and its own curvature here is zero. */
+    const int nb = o->nb;
+    double(*a)[OCP_BLK] = o->blk[j];
+    for (int r = 0; r < nb; r++) {
+        const double sr = ocp_vscale(o, r);
+        for (int c = 0; c < nb; c++)
+            a[r][c] = hn[ocp_hcol(o, r)][ocp_hcol(o, c)] * sr * ocp_vscale(o, c);
+        double v = 0.0;
+        for (int k = 0; k < o->nx; k++)
+            v += jb->tw[j * NODE_NOUT + k] * o->nodes[j].jac[k][ocp_hcol(o, r)];
+        a[r][nb] = a[nb][r] = v * sr;
+    }
+    a[nb][nb] = 0.0;
+    /* Why convexify: far from the optimum the Lagrangian's Hessian is indefinite on the
+     * constraints' null space, and IPOPT's remedy is delta I on the whole Hessian, found by
+     * refactorising (two factorisations an iteration) and large enough (up to 1e4 in the first
+     * forty iterations of the ghost's cold solve) to damp every direction into steps of a few
+     * percent. The nearest positive definite block removes only each node's own negative
+     * curvature and keeps the rest exact, so the KKT matrix has the right inertia at the first
+     * factorisation and the steps are long. Near the optimum the exact Hessian's fast local
+     * convergence is worth its corrections: convexified all the way, the dual infeasibility
+     * shrank only linearly (8 % an iteration). Measured over ten cold failures (50-1000 ft,
+     * 0-100 kt) at 100 intervals: the ghost's problem 1120 iterations in all as exact, 772 so;
+     * the paper's 1644 and 1040; the default landing 103 and 83, the ghost's 90 and 59, with
+     * E the same to 4 figures for the ghost and spread either way by local optima (within
+     * 3 %) for the paper's chattering one. Warm starts (barrier 1e-4) stay exact: convexified
+     * they took 43 iterations instead of 34. */
+    if (o->def.convexify_mu > 0.0 && o->mu > o->def.convexify_mu) {
+        double flat[OCP_BLK * OCP_BLK];
+        for (int r = 0; r <= nb; r++)
+            for (int c = 0; c <= nb; c++) flat[r * (nb + 1) + c] = a[r][c];
+        if (psd_project(nb + 1, flat, OCP_CONVEX_FLOOR) < 0) return 1;
+        for (int r = 0; r <= nb; r++)
+            for (int c = 0; c <= nb; c++) a[r][c] = flat[r * (nb + 1) + c];
+    }
+    return 0;
 }
 
 static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double *lambda, int *rows,
@@ -632,28 +693,16 @@ static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double
     int e = 0;
     bool ok = true;
     if (vals) {
-        node_job jb = {.o = o, .y = y, .w = w};
+        node_job jb = {.o = o, .y = y, .w = w, .tw = tw, .lambda = lambda};
         ok = parallel_for(o->M, o->def.threads, node_job_hessian, &jb) == 0;
     }
     double sc[NODE_NIN]; /* the node variables' scales, the same at every node */
     for (int b = 0; b < nb; b++) sc[b] = ocp_vscale(o, b);
+    double tt_val = 0.0; /* the (T, T) entry */
     for (int j = 0; j < o->M && ok; j++) {
-        double(*hn)[NODE_NIN] = o->hess[j]; /* this call's scratch, computed above */
+        double(*blk)[OCP_BLK] = o->blk[j]; /* this call's scratch, computed above */
         const int base = 1 + j * nb;
-        if (vals && j < o->M - 1) { /* the wheel-clearance rows' curvature in the pitch */
-            int pv;
-            const double th = ocp_pitch(o, y, j, &pv);
-            const bool rigid = o->def.model.opts.dyn == MODEL_DYN_RIGID;
-            const int pcol = rigid ? NODE_PITCH : NODE_NX_MAX + MODEL_CYCLIC;
-            const double sp = rigid ? o->sx[NODE_PITCH] : OCP_SCALE_U;
-            for (int k = 0; k < 2; k++) {
-                double d2;
-                ocp_wheel(o, k, th, NULL, &d2);
-                /* hn is in unscaled inputs; sc[] rescales it below */
-                hn[pcol][pcol] += lambda[o->row_ground + 2 * j + k] * d2 / OCP_SCALE_Z;
-            }
-            (void)sp;
-        }
+        if (vals) tt_val += blk[nb][nb];
         for (int a = 0; a < nb; a++)
             for (int b = 0; b <= a; b++) {
                 if (rows) {
@@ -662,7 +711,7 @@ static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double
                     if (a == b && o->hdiag) o->hdiag[base + a] = e;
                 }
                 if (vals) {
-                    double v = hn[ocp_hcol(o, a)][ocp_hcol(o, b)] * sc[a] * sc[b];
+                    double v = blk[a][b];
                     if (j == o->M - 1 && a == b && (a == NODE_U || a == NODE_W)) {
                         const double lim = a == NODE_U ? o->def.u_limit_mps : o->def.w_limit_mps;
                         v += obj_factor * 2.0 * sc[a] * sc[a] / (lim * lim);
@@ -677,19 +726,12 @@ static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double
                 cols[e] = var_t();
                 if (o->htcol) o->htcol[base + b] = e;
             }
-            if (vals) {
-                const node_eval *ne = &o->nodes[j];
-                double v = 0.0;
-                for (int k = 0; k < nx; k++)
-                    v += tw[j * NODE_NOUT + k] * ne->jac[k][ocp_hcol(o, b)];
-                vals[e] = v * sc[b];
-            }
+            if (vals) vals[e] = blk[b][nb];
             e++;
         }
     }
     /* The control-smoothing term: its pairs of neighbouring controls, their coupling with the
      * duration, and the duration's own curvature. */
-    double tt_val = 0.0; /* the (T, T) entry */
     if (o->def.control_smoothing > 0.0) {
         const double rho = o->def.control_smoothing;
         const double T = y ? OCP_SCALE_T * y[var_t()] : 1.0;
@@ -715,7 +757,7 @@ static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double
                     tt += d * d / dt;
                 }
             }
-        tt_val = obj_factor * 2.0 * rho * tt / (T * T * T) * OCP_SCALE_T * OCP_SCALE_T;
+        tt_val += obj_factor * 2.0 * rho * tt / (T * T * T) * OCP_SCALE_T * OCP_SCALE_T;
     }
     /* The prescribed rows' curvature in the duration: -p''(t_j) (tau_j S_T)^2 / S_U. */
     if (vals && o->def.n_prescribed > 0) {
@@ -728,7 +770,7 @@ static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double
                 lambda[o->row_presc + j] * d2 * tau * tau * OCP_SCALE_T * OCP_SCALE_T / OCP_SCALE_U;
         }
     }
-    if (o->def.control_smoothing > 0.0 || o->def.n_prescribed > 0) {
+    if (o->def.control_smoothing > 0.0 || o->def.n_prescribed > 0 || o->def.convexify_mu > 0.0) {
         if (rows) {
             rows[e] = var_t();
             cols[e] = var_t();
@@ -762,9 +804,10 @@ static Bool cb_iter(Index alg_mod, Index iter, Number obj, Number inf_pr, Number
                     Number d_norm, Number reg, Number alpha_du, Number alpha_pr, Index ls,
                     UserDataPtr ud)
 {
-    (void)alg_mod, (void)obj, (void)inf_pr, (void)inf_du, (void)mu, (void)d_norm, (void)reg;
+    (void)alg_mod, (void)obj, (void)inf_pr, (void)inf_du, (void)d_norm, (void)reg;
     (void)alpha_du, (void)alpha_pr, (void)ls;
     ((ocp *)ud)->iterations = iter;
+    ((ocp *)ud)->mu = mu;
     return TRUE;
 }
 
@@ -879,6 +922,7 @@ static void ocp_free_arrays(ocp *o)
     free(o->nodes);
     free(o->guess);
     free(o->hess);
+    free(o->blk);
 }
 
 ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
@@ -902,6 +946,10 @@ ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
                      def->control_rate_max_rad_s[k]);
             return NULL;
         }
+    if (!(def->convexify_mu >= 0.0 && def->convexify_mu <= 1.0)) {
+        snprintf(err, err_size, "convexify_mu %g is outside 0 to 1", def->convexify_mu);
+        return NULL;
+    }
     if (def->threads < 1 || def->threads > 8) {
         snprintf(err, err_size, "threads %d is outside 1 to 8", def->threads);
         return NULL;
@@ -973,8 +1021,9 @@ ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
     o->nodes = calloc((size_t)o->M, sizeof *o->nodes);
     o->guess = calloc((size_t)o->M, sizeof *o->guess);
     o->hess = calloc((size_t)o->M, sizeof *o->hess);
+    o->blk = calloc((size_t)o->M, sizeof *o->blk);
     if (!o->y || !o->mult_l || !o->mult_u || !o->yl || !o->yu || !o->mult_g || !o->g || !o->gl ||
-        !o->gu || !o->nodes || !o->guess || !o->hess) {
+        !o->gu || !o->nodes || !o->guess || !o->hess || !o->blk) {
         ocp_free_arrays(o);
         free(o);
         snprintf(err, err_size, "out of memory");
@@ -1210,14 +1259,17 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
         AddIpoptNumOption(o->prob, "warm_start_bound_push", mu);
         AddIpoptNumOption(o->prob, "warm_start_mult_bound_push", mu);
         AddIpoptNumOption(o->prob, "mu_init", mu);
+        o->mu = mu;
     } else if (start == OCP_WARM) {
         /* Measured on the H-V sweep: 1e-4 with a 1e-6 push the quickest (10 s for the
          * diagram; 1e-6: 12 s, 1e-8: 15 s). */
         AddIpoptNumOption(o->prob, "warm_start_bound_push", 1e-6);
         AddIpoptNumOption(o->prob, "warm_start_mult_bound_push", 1e-6);
         AddIpoptNumOption(o->prob, "mu_init", 1e-4);
+        o->mu = 1e-4;
     } else {
         AddIpoptNumOption(o->prob, "mu_init", 0.1);
+        o->mu = 0.1;
     }
     o->iterations = 0;
     o->have_vals = o->have_jac = false;

@@ -13,7 +13,8 @@
  * uniform mesh of `intervals` intervals in phase B. Variables are scaled: states by (100 m,
  * 20 m/s, 10 m/s, 0.3 rad, 0.3 rad/s, Omega_0), controls by 0.2 rad, duration by 10 s. Exact
  * sparse first derivatives from node.c; the Hessian of the Lagrangian per node by central
- * differences of those exact gradients (or IPOPT's limited-memory approximation). The kinks of the
+ * differences of those exact gradients, each node's block made positive definite while the cold
+ * barrier is large (convexify_mu), or IPOPT's limited-memory approximation. The kinks of the
  * model are smoothed for the optimizer (model_opts.smooth, MODEL.md 6.2 and 9).
  *
  * An ocp is created once for a problem (its bounds are fixed then, as IPOPT requires) and can
@@ -87,9 +88,15 @@ typedef struct ocp_def {
     double control_rate_max_rad_s[2];
     double mesh_grading; /* 0 uniform; a in [0, 1): the end intervals (1-a)/(1+a) of the
                             middle ones (default 0.75) */
-    int threads;         /* threads for the per-node derivatives and Hessian blocks, 1 to 8
-                            (default 2, the budget's two cores; IPOPT itself and MUMPS stay
-                            sequential); 1 where processes already share the cores */
+    /* While IPOPT's barrier is above this, each node's block of the Lagrangian's Hessian, with
+     * its coupling to the duration, is replaced by the nearest positive definite matrix
+     * (psd.h); below it the exact Hessian. 0: exact throughout. Default 1e-4: the cold
+     * barrier's first four values (0.1 to 1.8e-4) convexified, the warm starts' 1e-4 and
+     * below exact. See ocp.c for why and what it measured. */
+    double convexify_mu;
+    int threads; /* threads for the per-node derivatives and Hessian blocks, 1 to 8
+                    (default 2, the budget's two cores; IPOPT itself and MUMPS stay
+                    sequential); 1 where processes already share the cores */
 } ocp_def;
 
 /* Defaults: Hermite-Simpson with 100 intervals, durations 0.5 to 120 s, the S-58's limits

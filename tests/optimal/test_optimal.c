@@ -50,6 +50,8 @@ static bool derivatives_check(landing_def *d)
     CHECK(mkdtemp(dir) != NULL);
     d->ocp.derivative_test = true;
     d->ocp.max_iterations = 0;
+    d->ocp.convexify_mu = 0.0; /* the exact Hessian; the convexified one departs from it on
+                                  purpose (psd.h) */
     snprintf(d->ocp.output_file, sizeof d->ocp.output_file, "%s/ipopt.txt", dir);
     char err[256];
     landing *l = landing_create(d, err, sizeof err);
@@ -300,11 +302,14 @@ TEST(warm_start_from_a_nearby_state)
            c.ocp.iterations, c.ocp.solve_time_s);
     /* From a nearby state, the re-plan's barrier starts where the last solve ended: a few Newton
      * steps (the pure Newton method converges in about 3 from this close). The continuation
-     * start restarts the barrier at 1e-4 and still needs well under half the cold iterations.
+     * start restarts the barrier at 1e-4 and needs fewer iterations than the cold solve from
+     * 0.1 (measured 29 against 49; 29 against 112 before the cold barrier's Hessian blocks
+     * were convexified).
      * Both land on nearly the same optimum: 1 kt more speed at 400 ft barely moves E*
      * (cold solves from 66 to 75 kt spread by 0.005, local optima of a flat objective). */
     CHECK_MSG(b.ocp.iterations <= 10, "re-plan: %d iterations", b.ocp.iterations);
-    CHECK(c.ocp.iterations <= 45 && c.ocp.iterations < a.ocp.iterations / 2);
+    CHECK_MSG(c.ocp.iterations <= 45 && c.ocp.iterations < a.ocp.iterations,
+              "continuation %d iterations, cold %d", c.ocp.iterations, a.ocp.iterations);
     CHECK_NEAR(b.ocp.objective, a.ocp.objective, 0.01);
     CHECK_NEAR(c.ocp.objective, a.ocp.objective, 0.01);
     landing_result_free(&a);
@@ -312,6 +317,57 @@ TEST(warm_start_from_a_nearby_state)
     landing_result_free(&c);
     landing_result_free(&e);
     landing_destroy(l);
+}
+
+/* A cold solve of d from the default failure (70 kt at 400 ft) into r, which is to be freed;
+ * false (after a failed check) if the problem cannot be built. */
+static bool solve_default_cold(const landing_def *d, landing_result *r)
+{
+    char err[256];
+    landing *l = landing_create(d, err, sizeof err);
+    CHECK_MSG(l != NULL, "%s", err);
+    if (!l) return false;
+    CHECK(landing_solve(l, 400 * UNITS_M_PER_FT, 70 * UNITS_MPS_PER_KT, OCP_COLD, r) ==
+          OCP_SUCCESS);
+    landing_destroy(l);
+    return true;
+}
+
+TEST(convexified_and_exact_hessian_land_alike)
+{
+    /* Convexifying the nodes' Hessian blocks while the barrier is large changes IPOPT's path,
+     * not the problem. With the rate limits (the ghost's problem, whose optimum is smooth) both
+     * reach the same E within 0.005, a hundredth of the touchdown ellipse's safe margin. The
+     * paper's problem chatters on its singular arc and has many local optima of nearly the
+     * same E: at 40 intervals the two paths stop at 0.165 and 0.185, so there only both
+     * inside the limits and within 0.03 (model-notes: cold solves spread 0.165-0.185). */
+    for (int rate = 0; rate < 2; rate++) {
+        landing_result r[2];
+        for (int k = 0; k < 2; k++) {
+            landing_def d;
+            s58_landing(&d, 40);
+            if (rate) {
+                heli_params p;
+                heli_params_s58(&p);
+                ocp_def_rate_limits(&d.ocp, &p);
+            }
+            if (k == 0) d.ocp.convexify_mu = 0.0;
+            if (!solve_default_cold(&d, &r[k])) return;
+        }
+        printf("%s: exact Hessian E %.4f in %d iterations, convexified E %.4f in %d\n",
+               rate ? "rate-limited" : "paper's problem", r[0].ocp.objective, r[0].ocp.iterations,
+               r[1].ocp.objective, r[1].ocp.iterations);
+        CHECK_NEAR(r[1].ocp.objective, r[0].ocp.objective, rate ? 0.005 : 0.03);
+        CHECK(r[1].ocp.objective < 1.0);
+        landing_result_free(&r[0]);
+        landing_result_free(&r[1]);
+    }
+    landing_def d;
+    s58_landing(&d, 30);
+    char err[256] = "";
+    d.ocp.convexify_mu = -1e-3;
+    CHECK(landing_create(&d, err, sizeof err) == NULL);
+    CHECK(strstr(err, "convexify_mu") != NULL);
 }
 
 TEST(threads_give_the_same_bits)
@@ -323,13 +379,7 @@ TEST(threads_give_the_same_bits)
         landing_def d;
         s58_landing(&d, 30);
         d.ocp.threads = k + 1;
-        char err[256];
-        landing *l = landing_create(&d, err, sizeof err);
-        CHECK_MSG(l != NULL, "%s", err);
-        if (!l) return;
-        CHECK(landing_solve(l, 400 * UNITS_M_PER_FT, 70 * UNITS_MPS_PER_KT, OCP_COLD, &r[k]) ==
-              OCP_SUCCESS);
-        landing_destroy(l);
+        if (!solve_default_cold(&d, &r[k])) return;
     }
     CHECK(r[0].ocp.iterations == r[1].ocp.iterations);
     CHECK(memcmp(&r[0].ocp.objective, &r[1].ocp.objective, sizeof(double)) == 0);
@@ -466,6 +516,7 @@ int main(void)
     RUN(smooth_and_exact_models);
     RUN(failures_are_statuses);
     RUN(warm_start_from_a_nearby_state);
+    RUN(convexified_and_exact_hessian_land_alike);
     RUN(threads_give_the_same_bits);
     RUN(hv_key_points_and_climb);
     RUN(early_collective_flare_lands_harder);
