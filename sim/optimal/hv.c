@@ -70,6 +70,13 @@ void hv_def_default(hv_def *d)
     /* 30 Hermite-Simpson intervals: E* within 1-7 % of 100 intervals, which moves a boundary
      * speed by tenths of a knot (dE/du is about 0.1 per kt there). */
     d->landing.ocp.intervals = 30;
+    /* IPOPT to 1e-5, not the landing's 1e-7: a point is taken where E* is within 0.01 of 1,
+     * and stopping at 1e-5 leaves E* 0.1-0.4 % above its converged value (measured over ten
+     * failures at 100 intervals), a few thousandths at E* = 1. The last barrier stage is then
+     * never entered: it costs iterations everywhere, and the point-mass model with the simple
+     * aerodynamics does not converge in it from a 1400 ft hover (1000 iterations, 17 s; with
+     * 1e-5 40 iterations, 0.3 s). */
+    d->landing.ocp.tolerance = 1e-5;
     d->landing.ocp.max_cpu_s = 20.0;
     d->height_min_m = 3.0 * UNITS_M_PER_FT;
     d->height_max_m = 1500.0 * UNITS_M_PER_FT;

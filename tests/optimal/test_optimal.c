@@ -404,15 +404,41 @@ TEST(threads_give_the_same_bits)
     CHECK(strstr(err, "1 to 8") != NULL);
 }
 
-static int hv_run(double gamma_deg, hv_result *r)
+/* The S-58's diagram as `autorot hv` computes it: hv's own solver settings, the model and the
+ * touchdown limits from the helicopter, the given flight-path angle and model combination. */
+static int hv_run_model(double gamma_deg, model_dyn dyn, model_aero aero, hv_result *r)
 {
     hv_def d;
     hv_def_default(&d);
-    landing_def ld;
-    s58_landing(&ld, 30);
-    d.landing.ocp = ld.ocp;
+    heli_params p;
+    heli_params_s58(&p);
+    model_opts mo = {.dyn = dyn, .aero = aero};
+    model_init(&d.landing.ocp.model, &p, 1.225, &mo);
+    d.landing.ocp.u_limit_mps = p.touchdown_u_max_mps;
+    d.landing.ocp.w_limit_mps = p.touchdown_w_max_mps;
     d.landing.flight_path_rad = units_rad(gamma_deg);
     return hv_compute(&d, r);
+}
+
+static int hv_run(double gamma_deg, hv_result *r)
+{
+    return hv_run_model(gamma_deg, MODEL_DYN_RIGID, MODEL_AERO_MODIFIED, r);
+}
+
+TEST(hv_point_mass_simple_converges)
+{
+    /* Fig. 7's point mass with the simple aerodynamics: its 1400 ft hover, where the high-hover
+     * scan starts cold, hit the iteration limit (17 s) when the sweep's solves went on to the
+     * landing's tolerance; every solve converges at the sweep's, and the key points are in
+     * order. */
+    static hv_result r;
+    CHECK(hv_run_model(0.0, MODEL_DYN_POINT_MASS, MODEL_AERO_SIMPLE, &r) == 0);
+    printf("PM-SIM: low hover %.1f ft, knee %.1f kt at %.1f ft, high hover %.1f ft (%d solves, %d "
+           "failed, %.1f s)\n",
+           units_ft(r.low_hover_m), units_kt(r.knee_speed_mps), units_ft(r.knee_height_m),
+           units_ft(r.high_hover_m), r.n_solves, r.failed_solves, r.wall_time_s);
+    CHECK_MSG(r.failed_solves == 0, "%d solves failed", r.failed_solves);
+    CHECK(r.low_hover_m < r.knee_height_m && r.knee_height_m < r.high_hover_m);
 }
 
 TEST(hv_key_points_and_climb)
@@ -519,6 +545,7 @@ int main(void)
     RUN(convexified_and_exact_hessian_land_alike);
     RUN(threads_give_the_same_bits);
     RUN(hv_key_points_and_climb);
+    RUN(hv_point_mass_simple_converges);
     RUN(early_collective_flare_lands_harder);
     world_system_close();
     return TESTKIT_DONE();
