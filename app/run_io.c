@@ -6,6 +6,13 @@
 
 #include "sim/files/atomic_file.h"
 
+/* A file's failure (its path and failing step) as "autorot CMD: ...". */
+static void report_file(const char *cmd, const atomic_file *f)
+{
+    char msg[1024];
+    fprintf(stderr, "autorot %s: %s\n", cmd, atomic_file_message(f, msg, sizeof msg));
+}
+
 void app_optimal_solve_reported(app_optimal *o, const char *cmd, const char *what,
                                 const char *unusable_note, const scenario *sc, model_aero aero,
                                 bool rate_limits)
@@ -36,8 +43,10 @@ pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, app_
         io->rec_open = true;
         if (recording_writer_open(&io->rw, record_path, sc) ||
             pilot_recorder_create(&io->recorder, &ap->pl, &io->rw, &sc->heli, msg, sizeof msg)) {
-            fprintf(stderr, "autorot %s: %s\n", cmd,
-                    io->rw.f.error ? atomic_file_message(&io->rw.f, msg, sizeof msg) : msg);
+            if (io->rw.f.error)
+                report_file(cmd, &io->rw.f);
+            else
+                fprintf(stderr, "autorot %s: %s\n", cmd, msg);
             return NULL;
         }
         io->have_recorder = true;
@@ -46,8 +55,7 @@ pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, app_
     if (telemetry_path) {
         io->sink_open = true;
         if (telemetry_file_open(&io->sink, telemetry_path)) {
-            fprintf(stderr, "autorot %s: %s\n", cmd,
-                    atomic_file_message(&io->sink.f, msg, sizeof msg));
+            report_file(cmd, &io->sink.f);
             return NULL;
         }
     }
@@ -56,21 +64,18 @@ pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, app_
 
 int app_run_io_commit(app_run_io *io)
 {
-    char msg[1024];
     int rc = 0;
     if (io->sink_open) {
         io->sink_open = false;
         if (telemetry_file_commit(&io->sink)) {
-            fprintf(stderr, "autorot %s: %s\n", io->cmd,
-                    atomic_file_message(&io->sink.f, msg, sizeof msg));
+            report_file(io->cmd, &io->sink.f);
             rc = 1;
         }
     }
     if (io->rec_open) {
         io->rec_open = false;
         if (recording_writer_commit(&io->rw)) {
-            fprintf(stderr, "autorot %s: %s\n", io->cmd,
-                    atomic_file_message(&io->rw.f, msg, sizeof msg));
+            report_file(io->cmd, &io->rw.f);
             rc = 1;
         }
     }
