@@ -38,10 +38,14 @@ struct ocp {
     int n, m;   /* NLP variables and constraints */
     int nnz;    /* Jacobian nonzeros */
     int row_defect, row_path, row_ground, row_resid, row_presc; /* first row of each block */
+    int n_ground;         /* wheel-clearance rows: 2 per node before the last, or none (the paper's
+                             form, where the ground is the height variable's bound) */
     int row_rate, n_rate; /* the rate rows (n_rate controls limited: 1 + 2 (M - 1) rows each) */
     int rate_k[NODE_NU];  /* which controls */
     double u_start[NODE_NU];
-    double h0; /* touchdown height loss, fed through constraints like the start */
+    double h0; /* touchdown height loss. The height variable is z - h0 (scaled), so that the
+                  ground (z <= h0) and the touchdown (z(t_f) = h0) are bounds fixed at creation
+                  while h0 changes; h0 enters through the start constraint instead. */
     /* Wheel geometry for the clearance rows: bottom of wheel k below the c.g. at pitch Theta is
      * -gx[k] sin Theta + gz[k] cos Theta + gr[k]; gh is the gear height at zero pitch. */
     double gx[2], gz[2], gr[2], gh;
@@ -116,9 +120,15 @@ static double interval_frac(const ocp *o, int i)
     return colloc_interval(o->def.mesh_grading, o->N, i);
 }
 
+/* The physical state's offset from the scaled variable's: z is stored from the touchdown. */
+static double ocp_xoff(const ocp *o, int c)
+{
+    return c == NODE_Z ? o->h0 : 0.0;
+}
+
 static void ocp_unscale(const ocp *o, const double *y, int j, double *x, double *u)
 {
-    for (int c = 0; c < o->nx; c++) x[c] = o->sx[c] * y[var_x(o, j, c)];
+    for (int c = 0; c < o->nx; c++) x[c] = o->sx[c] * y[var_x(o, j, c)] + ocp_xoff(o, c);
     for (int k = 0; k < NODE_NU; k++) u[k] = OCP_SCALE_U * y[var_u(o, j, k)];
 }
 
@@ -412,7 +422,8 @@ static Bool cb_g(Index n, Number *y, Bool new_x, Index m, Number *g, UserDataPtr
     ocp_new_x(o, new_x);
     if (!ocp_eval_nodes(o, y, false)) return FALSE;
     const int nx = o->nx;
-    for (int c = 0; c < nx; c++) g[c] = y[var_x(o, 0, c)] - o->x_start[c] / o->sx[c];
+    for (int c = 0; c < nx; c++)
+        g[c] = y[var_x(o, 0, c)] - (o->x_start[c] - ocp_xoff(o, c)) / o->sx[c];
     const double T = OCP_SCALE_T * y[var_t()];
     int r = o->row_defect;
     for (int i = 0; i < o->N; i++)
@@ -432,16 +443,15 @@ static Bool cb_g(Index n, Number *y, Bool new_x, Index m, Number *g, UserDataPtr
         g[o->row_path + 2 * j] = o->nodes[j].out[NODE_OUT_ALPHA_E] / OCP_SCALE_ALPHA;
         g[o->row_path + 2 * j + 1] = o->nodes[j].out[NODE_OUT_DW] / HELI_G_MPS2;
     }
-    /* Ground rows: the wheels clear the ground before the touchdown (two per node), and the
-     * touchdown itself, z(t_f) = h0, at the last node (where Theta = 0 makes them coincide). */
-    for (int j = 0; j < o->M - 1; j++)
+    /* Wheel rows: both wheels clear the ground before the touchdown (z - h0 is the variable;
+     * the touchdown is its bound at the last node, where Theta = 0 puts both wheels on it). */
+    for (int j = 0; o->n_ground && j < o->M - 1; j++)
         for (int k = 0; k < 2; k++) {
             int pv;
             const double th = ocp_pitch(o, y, j, &pv);
-            g[o->row_ground + 2 * j + k] = y[var_x(o, j, NODE_Z)] - o->h0 / OCP_SCALE_Z +
-                                           ocp_wheel(o, k, th, NULL, NULL) / OCP_SCALE_Z;
+            g[o->row_ground + 2 * j + k] =
+                y[var_x(o, j, NODE_Z)] + ocp_wheel(o, k, th, NULL, NULL) / OCP_SCALE_Z;
         }
-    g[o->row_ground + 2 * (o->M - 1)] = y[var_x(o, o->M - 1, NODE_Z)] - o->h0 / OCP_SCALE_Z;
     if (o->v_var)
         for (int j = 0; j < o->M; j++) g[o->row_resid + j] = o->nodes[j].out[NODE_OUT_RESID];
     if (o->def.n_prescribed > 0)
@@ -525,7 +535,7 @@ static void ocp_jacobian(ocp *o, const double *y, int *rows, int *cols, double *
                 ENTRY(o->row_path + 2 * j + p, 1 + j * nb + b, v);
             }
         }
-    for (int j = 0; j < o->M - 1; j++)
+    for (int j = 0; o->n_ground && j < o->M - 1; j++)
         for (int k = 0; k < 2; k++) {
             int pv;
             double d1 = 0.0, th = 0.0;
@@ -540,7 +550,6 @@ static void ocp_jacobian(ocp *o, const double *y, int *rows, int *cols, double *
             ENTRY(o->row_ground + 2 * j + k, var_x(o, j, NODE_Z), 1.0);
             ENTRY(o->row_ground + 2 * j + k, pv, d1 * sp / OCP_SCALE_Z);
         }
-    ENTRY(o->row_ground + 2 * (o->M - 1), var_x(o, o->M - 1, NODE_Z), 1.0);
     if (o->v_var)
         for (int j = 0; j < o->M; j++)
             for (int b = 1; b < nb; b++) { /* z enters nothing */
@@ -607,7 +616,7 @@ static int node_job_hessian(void *ctx, int j)
                  : node_hessian(&o->def.model, x, u, w, &o->guess[j], &o->nodes[j], o->hess[j]);
     if (hs != MODEL_OK) return 1;
     double(*hn)[NODE_NIN] = o->hess[j];
-    if (j < o->M - 1) { /* the wheel-clearance rows' curvature in the pitch */
+    if (o->n_ground && j < o->M - 1) { /* the wheel-clearance rows' curvature in the pitch */
         int pv;
         const double th = ocp_pitch(o, jb->y, j, &pv);
         const int pcol =
@@ -822,8 +831,8 @@ static void ocp_bounds(ocp *o)
     o->yu[var_t()] = o->def.duration_max_s / OCP_SCALE_T;
     for (int j = 0; j < o->M; j++) {
         double lo[NODE_NX_MAX], hi[NODE_NX_MAX];
-        lo[NODE_Z] = -OCP_INF;
-        hi[NODE_Z] = OCP_INF; /* z <= h0 and z(t_f) = h0 are the ground rows */
+        lo[NODE_Z] = -OCP_INF;                    /* the variable is z - h0 */
+        hi[NODE_Z] = o->n_ground ? OCP_INF : 0.0; /* the paper's z <= h0; else the wheel rows */
         lo[NODE_U] = -20.0;
         hi[NODE_U] = 120.0;
         lo[NODE_W] = -60.0;
@@ -840,6 +849,7 @@ static void ocp_bounds(ocp *o)
         if (j == 0) /* fixed by the start constraints instead */
             for (int c = 0; c < nx; c++) lo[c] = -OCP_INF, hi[c] = OCP_INF;
         if (j == o->M - 1) {
+            lo[NODE_Z] = hi[NODE_Z] = 0.0; /* the touchdown, z(t_f) = h0 */
             lo[NODE_U] = 0.0;
             if (rigid) lo[NODE_PITCH] = hi[NODE_PITCH] = 0.0;
         }
@@ -881,11 +891,10 @@ static void ocp_bounds(ocp *o)
         o->gl[o->row_path + 2 * j + 1] = 1.0 - p->load_factor_max;
         o->gu[o->row_path + 2 * j + 1] = OCP_INF;
     }
-    for (int r = o->row_ground; r < o->row_ground + 2 * o->M - 1; r++) {
+    for (int r = o->row_ground; r < o->row_ground + o->n_ground; r++) {
         o->gl[r] = -OCP_INF;
         o->gu[r] = 0.0;
     }
-    o->gl[o->row_ground + 2 * (o->M - 1)] = o->gu[o->row_ground + 2 * (o->M - 1)] = 0.0;
     if (o->v_var)
         for (int j = 0; j < o->M; j++) o->gl[o->row_resid + j] = o->gu[o->row_resid + j] = 0.0;
     if (o->def.n_prescribed > 0)
@@ -982,7 +991,8 @@ ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
     o->row_defect = o->nx;
     o->row_path = o->row_defect + o->N * ocp_defect_rows(o) * o->nx;
     o->row_ground = o->row_path + 2 * o->M;
-    o->row_resid = o->row_ground + 2 * o->M - 1;
+    o->n_ground = def->wheel_clearance ? 2 * (o->M - 1) : 0;
+    o->row_resid = o->row_ground + o->n_ground;
     o->row_presc = o->row_resid + (o->v_var ? o->M : 0);
     o->row_rate = o->row_presc + (def->n_prescribed > 0 ? o->M : 0);
     o->n_rate = 0;
@@ -1109,6 +1119,9 @@ void ocp_destroy(ocp *o)
 
 void ocp_set_height_loss(ocp *o, double h0_m)
 {
+    /* The stored point keeps its physical heights: a warm start begins where the last
+     * solution was, with the touchdown moved (as when the ground was a constraint row). */
+    for (int j = 0; j < o->M; j++) o->y[var_x(o, j, NODE_Z)] -= (h0_m - o->h0) / o->sx[NODE_Z];
     o->h0 = h0_m;
 }
 
@@ -1140,7 +1153,7 @@ int ocp_set_guess(ocp *o, const trajectory *tr)
             x[3] = x6[TRAJ_OMEGA];
         }
         for (int c = 0; c < o->nx; c++) {
-            double v = x[c] / o->sx[c];
+            double v = (x[c] - ocp_xoff(o, c)) / o->sx[c];
             const int k = var_x(o, j, c);
             v = fmin(fmax(v, o->yl[k]), o->yu[k]);
             o->y[k] = v;

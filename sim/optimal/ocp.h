@@ -7,7 +7,8 @@
  * way (stay above the ground; with wheel_clearance, every wheel at its pitch attitude) and the path
  * constraints of Eq. 22: blade angle of attack at 0.75R, load factor, pitch attitude, rotor speed.
  * Phase A (the delay, controls frozen at trim) is not in the NLP: landing.c integrates it
- * beforehand, since its initial state is given.
+ * beforehand, since its initial state is given. The height variable is z - h0, so that the
+ * ground and the touchdown are bounds (no rows) whatever h0 the next solve has.
  *
  * Transcription: Hermite-Simpson (separated form, midpoints as variables) or trapezoidal, on a
  * uniform mesh of `intervals` intervals in phase B. Variables are scaled: states by (100 m,
@@ -130,7 +131,8 @@ void ocp_destroy(ocp *o);
  * unused, may be NULL). Set before each solve; a re-plan just sets a new one. */
 void ocp_set_start(ocp *o, double t_start_s, const double *x0, const double *u0);
 
-/* The touchdown height loss h0 for the next solve. */
+/* The touchdown height loss h0 for the next solve. The stored solution keeps its z (the height
+ * lost since the failure), so a warm start begins from it with the ground moved. */
 void ocp_set_height_loss(ocp *o, double h0_m);
 
 /* The cold-start guess: resampled from a trajectory that starts at t_start (its end is the

@@ -319,6 +319,43 @@ TEST(warm_start_from_a_nearby_state)
     landing_destroy(l);
 }
 
+/* The largest height lost along a landing's trajectory and the last one. */
+static double traj_max_z(const trajectory *tr, double *last)
+{
+    double zmax = -1e300;
+    for (int i = 0; i < tr->n; i++) zmax = fmax(zmax, tr->x[i * TRAJ_NX + TRAJ_Z]);
+    *last = tr->x[(tr->n - 1) * TRAJ_NX + TRAJ_Z];
+    return zmax;
+}
+
+TEST(touchdown_on_the_ground_at_every_height)
+{
+    /* The height variable is measured from the touchdown (ocp.c), so the ground is a bound and
+     * a new height moves it without rebuilding the problem. The touchdown must be on the
+     * ground to IPOPT's bound relaxation (1e-8 of the 100 m scale) and nothing below it, after
+     * a cold solve and after warm starts to other heights, both ways. */
+    landing_def d;
+    s58_landing(&d, 50);
+    char err[256];
+    landing *l = landing_create(&d, err, sizeof err);
+    CHECK_MSG(l != NULL, "%s", err);
+    if (!l) return;
+    const double heights_ft[] = {400, 350, 450};
+    const ocp_start starts[] = {OCP_COLD, OCP_WARM, OCP_WARM};
+    for (int i = 0; i < 3; i++) {
+        const double h = heights_ft[i] * UNITS_M_PER_FT;
+        landing_result r;
+        CHECK(landing_solve(l, h, 70 * UNITS_MPS_PER_KT, starts[i], &r) == OCP_SUCCESS);
+        double last;
+        const double zmax = traj_max_z(&r.traj, &last);
+        CHECK_MSG(fabs(last - h) < 1e-6 && zmax < h + 1e-6,
+                  "%.0f ft: touchdown %.9f m lost of %.9f, deepest %.9f", heights_ft[i], last, h,
+                  zmax);
+        landing_result_free(&r);
+    }
+    landing_destroy(l);
+}
+
 /* A cold solve of d from the default failure (70 kt at 400 ft) into r, which is to be freed;
  * false (after a failed check) if the problem cannot be built. */
 static bool solve_default_cold(const landing_def *d, landing_result *r)
@@ -542,6 +579,7 @@ int main(void)
     RUN(smooth_and_exact_models);
     RUN(failures_are_statuses);
     RUN(warm_start_from_a_nearby_state);
+    RUN(touchdown_on_the_ground_at_every_height);
     RUN(convexified_and_exact_hessian_land_alike);
     RUN(threads_give_the_same_bits);
     RUN(hv_key_points_and_climb);
