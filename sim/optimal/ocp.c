@@ -40,7 +40,7 @@ struct ocp {
     int row_defect, row_path, row_ground, row_resid, row_presc; /* first row of each block */
     int n_ground;         /* wheel-clearance rows: 2 per node before the last, or none (the paper's
                              form, where the ground is the height variable's bound) */
-    int row_rate, n_rate; /* the rate rows (n_rate controls limited: 1 + 2 (M - 1) rows each) */
+    int row_rate, n_rate; /* the rate rows (n_rate controls limited: M rows each) */
     int rate_k[NODE_NU];  /* which controls */
     double u_start[NODE_NU];
     double h0; /* touchdown height loss. The height variable is z - h0 (scaled), so that the
@@ -277,6 +277,8 @@ typedef struct node_job {
     const double *w;      /* the Hessian's output weights, NODE_NOUT per node */
     const double *tw;     /* the duration coupling's weights, likewise */
     const double *lambda; /* IPOPT's multipliers (the wheel rows' curvature) */
+    const double *rate_t; /* the rate rows' curvature: (u_k, T) per node and control, then
+                             (T, T) per node (M NODE_NU, then M), scaled variables */
 } node_job;
 
 static int node_job_eval(void *ctx, int j)
@@ -461,11 +463,12 @@ static Bool cb_g(Index n, Number *y, Bool new_x, Index m, Number *g, UserDataPtr
             g[o->row_presc + j] =
                 y[var_u(o, j, MODEL_COLLECTIVE)] - ocp_prescribed(o, t, &d, &d2) / OCP_SCALE_U;
         }
-    /* Rate rows (linear): the start, then each slope term -+ rate dt (ocp_rate_terms), <= 0
-     * and >= 0, all in scaled controls. */
+    /* Rate rows: the start, then each slope term over the duration (ocp_rate_terms), within
+     * +-rate dtau, in scaled controls and duration. One two-sided row where the linear form,
+     * du -+ rate dtau T, needs two one-sided ones: each inequality row brings a slack and a
+     * multiplier into IPOPT's KKT system, whose factorisation costs by its rows. */
     for (int q = 0, rr = o->row_rate; q < o->n_rate; q++) {
         const int k = o->rate_k[q];
-        const double c = o->def.control_rate_max_rad_s[k] * OCP_SCALE_T / OCP_SCALE_U;
         g[rr++] = y[var_u(o, 0, k)] - o->u_start[k] / OCP_SCALE_U;
         for (int j = 0; j + 1 < o->M; j++) {
             int nd[3];
@@ -473,9 +476,7 @@ static Bool cb_g(Index n, Number *y, Bool new_x, Index m, Number *g, UserDataPtr
             const int cnt = ocp_rate_terms(o, j, nd, cf, &dtau);
             double du = 0.0;
             for (int p = 0; p < cnt; p++) du += cf[p] * y[var_u(o, nd[p], k)];
-            const double lim = c * dtau * y[var_t()];
-            g[rr++] = du - lim;
-            g[rr++] = du + lim;
+            g[rr++] = du / y[var_t()];
         }
     }
     return TRUE;
@@ -566,17 +567,19 @@ static void ocp_jacobian(ocp *o, const double *y, int *rows, int *cols, double *
         }
     for (int q = 0, rr = o->row_rate; q < o->n_rate; q++) {
         const int k = o->rate_k[q];
-        const double c = o->def.control_rate_max_rad_s[k] * OCP_SCALE_T / OCP_SCALE_U;
         ENTRY(rr, var_u(o, 0, k), 1.0);
         rr++;
-        for (int j = 0; j + 1 < o->M; j++) {
+        for (int j = 0; j + 1 < o->M; j++, rr++) {
             int nd[3];
             double cf[3], dtau;
             const int cnt = ocp_rate_terms(o, j, nd, cf, &dtau);
-            for (int side = -1; side <= 1; side += 2, rr++) {
-                for (int p = 0; p < cnt; p++) ENTRY(rr, var_u(o, nd[p], k), cf[p]);
-                ENTRY(rr, var_t(), side * c * dtau);
+            const double yt = vals ? y[var_t()] : 1.0;
+            double du = 0.0;
+            for (int p = 0; p < cnt; p++) {
+                if (vals) du += cf[p] * y[var_u(o, nd[p], k)];
+                ENTRY(rr, var_u(o, nd[p], k), cf[p] / yt);
             }
+            ENTRY(rr, var_t(), -du / (yt * yt));
         }
     }
 #undef ENTRY
@@ -641,6 +644,13 @@ static int node_job_hessian(void *ctx, int j)
         a[r][nb] = a[nb][r] = v * sr;
     }
     a[nb][nb] = 0.0;
+    if (jb->rate_t) {
+        for (int k = 0; k < NODE_NU; k++) {
+            a[o->nx + k][nb] += jb->rate_t[j * NODE_NU + k];
+            a[nb][o->nx + k] = a[o->nx + k][nb];
+        }
+        a[nb][nb] = jb->rate_t[o->M * NODE_NU + j];
+    }
     /* Why convexify: far from the optimum the Lagrangian's Hessian is indefinite on the
      * constraints' null space, and IPOPT's remedy is delta I on the whole Hessian, found by
      * refactorising (two factorisations an iteration) and large enough (up to 1e4 in the first
@@ -699,12 +709,40 @@ static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double
             if (o->v_var) w[j * NODE_NOUT + NODE_OUT_RESID] += lambda[o->row_resid + j];
         }
     }
+    /* The rate rows' lambda du / T: (u, T) and (T, T) only, into the node blocks so that the
+     * convexification sees them (the (T, T) part with the row's first node). */
+    double *rate_t = NULL;
+    if (vals && o->n_rate > 0) {
+        rate_t = calloc((size_t)o->M * (NODE_NU + 1), sizeof *rate_t);
+        if (!rate_t) {
+            free(w);
+            free(tw);
+            return false;
+        }
+        const double yt = y[var_t()];
+        for (int q = 0, rr = o->row_rate; q < o->n_rate; q++) {
+            const int k = o->rate_k[q];
+            rr++;
+            for (int j = 0; j + 1 < o->M; j++, rr++) {
+                int nd[3];
+                double cf[3], dtau;
+                const int cnt = ocp_rate_terms(o, j, nd, cf, &dtau);
+                double du = 0.0;
+                for (int p = 0; p < cnt; p++) {
+                    du += cf[p] * y[var_u(o, nd[p], k)];
+                    rate_t[nd[p] * NODE_NU + k] -= lambda[rr] * cf[p] / (yt * yt);
+                }
+                rate_t[o->M * NODE_NU + nd[0]] += 2.0 * lambda[rr] * du / (yt * yt * yt);
+            }
+        }
+    }
     int e = 0;
     bool ok = true;
     if (vals) {
-        node_job jb = {.o = o, .y = y, .w = w, .tw = tw, .lambda = lambda};
+        node_job jb = {.o = o, .y = y, .w = w, .tw = tw, .lambda = lambda, .rate_t = rate_t};
         ok = parallel_for(o->M, o->def.threads, node_job_hessian, &jb) == 0;
     }
+    free(rate_t);
     double sc[NODE_NIN]; /* the node variables' scales, the same at every node */
     for (int b = 0; b < nb; b++) sc[b] = ocp_vscale(o, b);
     double tt_val = 0.0; /* the (T, T) entry */
@@ -779,7 +817,8 @@ static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double
                 lambda[o->row_presc + j] * d2 * tau * tau * OCP_SCALE_T * OCP_SCALE_T / OCP_SCALE_U;
         }
     }
-    if (o->def.control_smoothing > 0.0 || o->def.n_prescribed > 0 || o->def.convexify_mu > 0.0) {
+    if (o->def.control_smoothing > 0.0 || o->def.n_prescribed > 0 || o->def.convexify_mu > 0.0 ||
+        o->n_rate > 0) {
         if (rows) {
             rows[e] = var_t();
             cols[e] = var_t();
@@ -900,13 +939,16 @@ static void ocp_bounds(ocp *o)
     if (o->def.n_prescribed > 0)
         for (int j = 0; j < o->M; j++) o->gl[o->row_presc + j] = o->gu[o->row_presc + j] = 0.0;
     for (int q = 0, r = o->row_rate; q < o->n_rate; q++) {
+        const int k = o->rate_k[q];
+        const double c = o->def.control_rate_max_rad_s[k] * OCP_SCALE_T / OCP_SCALE_U;
         o->gl[r] = o->gu[r] = 0.0;
         r++;
-        for (int j = 0; j + 1 < o->M; j++) {
-            o->gl[r] = -OCP_INF; /* du - rate dt <= 0 */
-            o->gu[r++] = 0.0;
-            o->gl[r] = 0.0; /* du + rate dt >= 0 */
-            o->gu[r++] = OCP_INF;
+        for (int j = 0; j + 1 < o->M; j++, r++) {
+            int nd[3];
+            double cf[3], dtau;
+            ocp_rate_terms(o, j, nd, cf, &dtau);
+            o->gl[r] = -c * dtau;
+            o->gu[r] = c * dtau;
         }
     }
 }
@@ -1000,7 +1042,7 @@ ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
         if (def->control_rate_max_rad_s[k] > 0.0 &&
             !(k == MODEL_COLLECTIVE && def->n_prescribed > 0))
             o->rate_k[o->n_rate++] = k;
-    o->m = o->row_rate + o->n_rate * (1 + 2 * (o->M - 1));
+    o->m = o->row_rate + o->n_rate * o->M;
     const double scales[6] = {OCP_SCALE_Z, 20.0, 10.0, 0.3, 0.3, m->p.rotor_speed_rad_s};
     o->h0 = def->height_loss_m;
     o->gx[0] = m->p.main_gear_x_m;
