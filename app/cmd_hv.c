@@ -27,6 +27,7 @@ static const cli_opt hv_opts[] = {
     {"gross-weight-kg", true, "gross weight (default: the helicopter file's)"},
     {"density-altitude-ft", true, "density altitude, -1000 to 10000 ft (default 0)"},
     {"intervals", true, "collocation intervals per landing, 10 to 200 (default 30)"},
+    {"method", true, "collocation: hermite-simpson (default) or trapezoidal"},
     {"points", true, "boundary heights between the hover points, 12 to 40 (default 12)"},
     {"processes", true, "worker processes, 1 or 2 (default 2)"},
     {"wheel-clearance", false, "keep every wheel off the ground until the touchdown"},
@@ -209,9 +210,11 @@ int cmd_hv(int argc, char **argv)
     }
     static const char *const aeros[] = {"modified", "simple", NULL};
     static const char *const dyns[] = {"rigid", "point-mass", NULL};
-    int aero, dyn;
+    static const char *const methods[] = {"hermite-simpson", "trapezoidal", NULL};
+    int aero, dyn, method;
     double gamma_deg, gw, da_ft, intervals, points, procs;
     if (cli_choice(&c, "aero", aeros, 0, &aero) || cli_choice(&c, "model", dyns, 0, &dyn) ||
+        cli_choice(&c, "method", methods, 0, &method) ||
         cli_number(&c, "flight-path-deg", -10, 10, "deg", 0, &gamma_deg) ||
         cli_number(&c, "gross-weight-kg", 0.5 * heli.mass_kg, 1.3 * heli.mass_kg, "kg",
                    heli.mass_kg, &gw) ||
@@ -222,6 +225,7 @@ int cmd_hv(int argc, char **argv)
         cli_print_error(&c);
         return 2;
     }
+    const ocp_method colloc = method == 1 ? OCP_TRAPEZOIDAL : OCP_HERMITE_SIMPSON;
     const char *out = cli_str(&c, "output", NULL);
     if (!out) {
         file_error_set(&c.err, "command line", 0, "--output", NULL, "a file name",
@@ -284,6 +288,7 @@ int cmd_hv(int argc, char **argv)
         d->landing.ocp.u_limit_mps = heli.touchdown_u_max_mps;
         d->landing.ocp.w_limit_mps = heli.touchdown_w_max_mps;
         d->landing.ocp.intervals = (int)intervals;
+        d->landing.ocp.method = colloc;
         d->landing.ocp.wheel_clearance = cli_has(&c, "wheel-clearance");
         ocp_def_rate_limits(&d->landing.ocp, cli_has(&c, "rate-limits") ? &heli : NULL);
         d->landing.flight_path_rad = k->gamma_rad;
@@ -315,6 +320,7 @@ int cmd_hv(int argc, char **argv)
         json_object_set_new(j, "gross_weight_kg", output_real(gw));
         json_object_set_new(j, "density_altitude_ft", output_real(da_ft));
         json_object_set_new(j, "intervals", json_integer((int)intervals));
+        json_object_set_new(j, "method", json_string(ocp_method_name(colloc)));
         json_object_set_new(j, "wheel_clearance", json_boolean(cli_has(&c, "wheel-clearance")));
         json_object_set_new(j, "rate_limits", json_boolean(cli_has(&c, "rate-limits")));
         if (n > 1) {

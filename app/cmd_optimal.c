@@ -26,6 +26,7 @@ static const cli_opt optimal_opts[] = {
     {"aero", true, "modified (default) or simple"},
     {"model", true, "dynamics: rigid (default) or point-mass"},
     {"intervals", true, "collocation intervals, 10 to 400 (default 100)"},
+    {"method", true, "collocation: trapezoidal (default) or hermite-simpson"},
     {"no-wheel-clearance", false, "the paper's z <= h0 instead of the wheels' clearance"},
     {"no-rate-limits", false, "the paper's unlimited control rates (the cyclic may chatter)"},
     {"nonoptimal", true, "flight-test: also solve with its collective prescribed (Fig. 11)"},
@@ -336,9 +337,11 @@ int cmd_optimal(int argc, char **argv)
     static const char *const aeros[] = {"modified", "simple", NULL};
     static const char *const dyns[] = {"rigid", "point-mass", NULL};
     static const char *const nonopt[] = {"flight-test", NULL};
-    int aero, dyn, nono = -1;
+    static const char *const methods[] = {"trapezoidal", "hermite-simpson", NULL};
+    int aero, dyn, nono = -1, method;
     double intervals;
     if (cli_choice(&c, "aero", aeros, 0, &aero) || cli_choice(&c, "model", dyns, 0, &dyn) ||
+        cli_choice(&c, "method", methods, 0, &method) ||
         cli_number(&c, "intervals", 10, 400, "intervals", 100, &intervals) ||
         (cli_has(&c, "nonoptimal") && cli_choice(&c, "nonoptimal", nonopt, 0, &nono))) {
         cli_print_error(&c);
@@ -376,6 +379,7 @@ int cmd_optimal(int argc, char **argv)
     d->aero = (model_aero)aero;
     d->dyn = (model_dyn)dyn;
     d->intervals = (int)intervals;
+    d->method = method == 1 ? OCP_HERMITE_SIMPSON : OCP_TRAPEZOIDAL;
     d->wheel_clearance = !cli_has(&c, "no-wheel-clearance");
     d->rate_limits = !cli_has(&c, "no-rate-limits");
     if (world_system_init()) {
@@ -423,7 +427,7 @@ int cmd_optimal(int argc, char **argv)
     json_object_set_new(j, "model", json_string(model_dyn_name(d->dyn)));
     json_object_set_new(j, "aero", json_string(model_aero_name(d->aero)));
     json_object_set_new(j, "intervals", json_integer(d->intervals));
-    json_object_set_new(j, "method", json_string("hermite-simpson"));
+    json_object_set_new(j, "method", json_string(ocp_method_name(d->method)));
     json_object_set_new(j, "wheel_clearance", json_boolean(d->wheel_clearance));
     json_object_set_new(j, "rate_limits", json_boolean(runs[0].so.rate_limited));
     if (runs[0].so.fallback[0])

@@ -69,6 +69,7 @@ void hv_def_default(hv_def *d)
     landing_def_default(&d->landing);
     /* 30 Hermite-Simpson intervals: E* within 1-7 % of 100 intervals, which moves a boundary
      * speed by tenths of a knot (dE/du is about 0.1 per kt there). */
+    d->landing.ocp.method = OCP_HERMITE_SIMPSON;
     d->landing.ocp.intervals = 30;
     /* IPOPT to 1e-5, not the landing's 1e-7: a point is taken where E* is within 0.01 of 1,
      * and stopping at 1e-5 leaves E* 0.1-0.4 % above its converged value (measured over ten

@@ -174,7 +174,13 @@ static model_status ocp_node(ocp *o, const double *y, int j, bool jac, node_eval
 void ocp_def_default(ocp_def *d)
 {
     memset(d, 0, sizeof *d);
-    d->method = OCP_HERMITE_SIMPSON;
+    /* Trapezoidal: at 100 intervals its E is as close to Hermite-Simpson's at 200 as
+     * Hermite-Simpson's at 100 (2.9 % and 3.0 % on average over ten cold failures, of opposite
+     * sign), since the optimal controls' corners and constrained arcs take the higher order's
+     * advantage away; the ghost's problem lands within 0.4 % of Hermite-Simpson's E at 100,
+     * with half the nodes and a KKT system of half the rows (docs/model-notes.md, "Trapezoidal
+     * by default"). */
+    d->method = OCP_TRAPEZOIDAL;
     d->intervals = 100;
     d->duration_min_s = 0.5;
     d->duration_max_s = 120.0;
@@ -192,6 +198,11 @@ void ocp_def_rate_limits(ocp_def *d, const heli_params *p)
 {
     d->control_rate_max_rad_s[MODEL_COLLECTIVE] = p ? p->collective_rate_max_rad_s : 0.0;
     d->control_rate_max_rad_s[MODEL_CYCLIC] = p ? p->cyclic_rate_max_rad_s : 0.0;
+}
+
+const char *ocp_method_name(ocp_method m)
+{
+    return m == OCP_HERMITE_SIMPSON ? "hermite-simpson" : "trapezoidal";
 }
 
 const char *ocp_status_name(ocp_status s)

@@ -10,13 +10,14 @@
  * beforehand, since its initial state is given. The height variable is z - h0, so that the
  * ground and the touchdown are bounds (no rows) whatever h0 the next solve has.
  *
- * Transcription: Hermite-Simpson (separated form, midpoints as variables) or trapezoidal, on a
- * uniform mesh of `intervals` intervals in phase B. Variables are scaled: states by (100 m,
- * 20 m/s, 10 m/s, 0.3 rad, 0.3 rad/s, Omega_0), controls by 0.2 rad, duration by 10 s. Exact
- * sparse first derivatives from node.c; the Hessian of the Lagrangian per node by central
- * differences of those exact gradients, each node's block made positive definite while the cold
- * barrier is large (convexify_mu), or IPOPT's limited-memory approximation. The kinks of the
- * model are smoothed for the optimizer (model_opts.smooth, MODEL.md 6.2 and 9).
+ * Transcription: trapezoidal (the default) or Hermite-Simpson (separated form, midpoints as
+ * variables), on `intervals` intervals of phase B graded toward both ends (mesh_grading).
+ * Variables are scaled: states by (100 m, 20 m/s, 10 m/s, 0.3 rad, 0.3 rad/s, Omega_0),
+ * controls by 0.2 rad, duration by 10 s. Exact sparse first derivatives from node.c; the
+ * Hessian of the Lagrangian per node by central differences of those exact gradients, each
+ * node's block made positive definite while the cold barrier is large (convexify_mu), or
+ * IPOPT's limited-memory approximation. The kinks of the model are smoothed for the optimizer
+ * (model_opts.smooth, MODEL.md 6.2 and 9).
  *
  * An ocp is created once for a problem (its bounds are fixed then, as IPOPT requires) and can
  * be solved many times: the initial state and the touchdown height enter through constraints,
@@ -53,8 +54,8 @@ typedef enum ocp_status {
 } ocp_status;
 
 typedef struct ocp_def {
-    model model; /* dynamics and aerodynamics; smoothing is switched on */
-    ocp_method method;
+    model model;          /* dynamics and aerodynamics; smoothing is switched on */
+    ocp_method method;    /* default trapezoidal (see ocp_def_default for why) */
     int intervals;        /* mesh intervals of phase B, default 100 */
     double height_loss_m; /* h0: z(t_f), the height above the ground at the failure (the
                              first solve's; ocp_set_height_loss changes it) */
@@ -100,7 +101,7 @@ typedef struct ocp_def {
                     sequential); 1 where processes already share the cores */
 } ocp_def;
 
-/* Defaults: Hermite-Simpson with 100 intervals, durations 0.5 to 120 s, the S-58's limits
+/* Defaults: trapezoidal with 100 intervals, durations 0.5 to 120 s, the S-58's limits
  * left zero (the caller sets model, height loss and limits). */
 void ocp_def_default(ocp_def *d);
 
@@ -158,6 +159,8 @@ int ocp_solution(const ocp *o, trajectory *out);
 bool ocp_has_solution(const ocp *o);
 
 const char *ocp_status_name(ocp_status s);
+/* "trapezoidal" or "hermite-simpson", the command line's and the JSON's names. */
+const char *ocp_method_name(ocp_method m);
 const ocp_def *ocp_get_def(const ocp *o);
 
 #endif

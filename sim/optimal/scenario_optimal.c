@@ -11,6 +11,7 @@ void scenario_optimal_def_default(scenario_optimal_def *d)
     d->aero = MODEL_AERO_MODIFIED;
     d->dyn = MODEL_DYN_RIGID;
     d->intervals = 100;
+    d->method = OCP_TRAPEZOIDAL;
     d->wheel_clearance = true;
     d->rate_limits = true;
 }
@@ -47,6 +48,7 @@ ocp_status scenario_optimal_solve(const scenario *sc, const scenario_optimal_def
     model_opts mo = {.aero = def->aero, .dyn = def->dyn};
     model_init(&ld.ocp.model, &sc->heli, sc->air_density_kg_m3, &mo);
     ld.ocp.intervals = def->intervals;
+    ld.ocp.method = def->method;
     ld.ocp.u_limit_mps = sc->heli.touchdown_u_max_mps;
     ld.ocp.w_limit_mps = sc->heli.touchdown_w_max_mps;
     ld.ocp.print_level = def->print_level;

@@ -19,6 +19,7 @@ typedef struct scenario_optimal_def {
     model_aero aero;      /* default modified */
     model_dyn dyn;        /* default rigid */
     int intervals;        /* default 100 */
+    ocp_method method;    /* default trapezoidal (ocp_def_default) */
     int print_level;      /* IPOPT's, default 0 */
     bool wheel_clearance; /* default true: no wheel on the ground before the touchdown */
     bool rate_limits;     /* default true: the helicopter's control rate limits (a pilot can

@@ -251,6 +251,8 @@ TEST(optimal_and_hv_bad_input)
             "rigid, point-mass");
     cli_bad(tmp, "optimal scenarios/default.json -o /tmp/x.json --nonoptimal ace", "--nonoptimal",
             "flight-test");
+    cli_bad(tmp, "optimal scenarios/default.json -o /tmp/x.json --method simpson", "--method",
+            "trapezoidal, hermite-simpson");
     cli_bad(tmp, "optimal scenarios/none.json -o /tmp/x.json", "none.json", NULL);
     cli_bad(tmp, "hv", "missing helicopter file", NULL);
     cli_bad(tmp, "hv scenarios/helicopters/s58.json", "--output", "required");
@@ -266,6 +268,8 @@ TEST(optimal_and_hv_bad_input)
             "--density-altitude-ft", "ft");
     cli_bad(tmp, "hv scenarios/helicopters/s58.json -o /tmp/x.json --intervals 300", "--intervals",
             "10 to 200");
+    cli_bad(tmp, "hv scenarios/helicopters/s58.json -o /tmp/x.json --method euler", "--method",
+            "hermite-simpson, trapezoidal");
     cli_bad(tmp, "hv scenarios/helicopters/s58.json -o /tmp/x.json --family --compare-models",
             "--family", "choose one");
     cli_bad(tmp, "hv scenarios/default.json -o /tmp/x.json", "default.json", "format");
@@ -289,6 +293,7 @@ TEST(optimal_contract)
     CHECK(num(j, "solve_time_s") > 0.0);
     CHECK(num(j, "objective") >= 0.0 && num(j, "objective") < 1.0); /* inside the limits */
     CHECK(json_is_true(json_object_get(j, "rate_limits"))); /* the ghost's problem by default */
+    CHECK_STR(json_string_value(json_object_get(j, "method")), "trapezoidal");
     CHECK(json_object_get(j, "rate_limits_fallback") == NULL);
     const json_t *td = json_object_get(j, "touchdown");
     CHECK(num(td, "u_mps") >= 0.0 && num(td, "w_mps") > -0.1 && num(td, "time_s") > 10.0);

@@ -94,16 +94,21 @@ TEST(ipopt_derivative_checker)
     CHECK(derivatives_check(&d));
 }
 
-/* Total variation of control k over the collocated part, and its largest rate: the slopes of
- * the quadratic through each Hermite-Simpson triple at the interval's ends (the largest inside
- * it, since the slope is linear in time), which the simulator flies. */
+/* Total variation of control k over the collocated part, and its largest rate as the simulator
+ * flies it: trapezoidal, each interval's straight segment; Hermite-Simpson, the slopes of the
+ * quadratic through each triple at the interval's ends (the largest inside it, since the slope
+ * is linear in time). */
 static double control_variation(const trajectory *tr, int k, double *rate_max)
 {
     double tv = 0.0;
     *rate_max = 0.0;
-    for (int i = tr->quad_start; i + 1 < tr->n; i++)
-        tv += fabs(tr->u[2 * (i + 1) + k] - tr->u[2 * i + k]);
-    for (int i = tr->quad_start; i + 2 < tr->n; i += 2) {
+    for (int i = tr->quad_start; i + 1 < tr->n; i++) {
+        const double du = fabs(tr->u[2 * (i + 1) + k] - tr->u[2 * i + k]);
+        const double h = tr->t_s[i + 1] - tr->t_s[i];
+        tv += du;
+        if (!tr->quadratic_controls && h > 0.0) *rate_max = fmax(*rate_max, du / h);
+    }
+    for (int i = tr->quad_start; tr->quadratic_controls && i + 2 < tr->n; i += 2) {
         const double a = tr->u[2 * i + k], m = tr->u[2 * (i + 1) + k], b = tr->u[2 * (i + 2) + k];
         const double h = tr->t_s[i + 2] - tr->t_s[i];
         if (h > 0.0)
@@ -287,7 +292,7 @@ TEST(failures_are_statuses)
 TEST(warm_start_from_a_nearby_state)
 {
     landing_def d;
-    s58_landing(&d, 50);
+    s58_landing(&d, 100);
     char err[256];
     landing *l = landing_create(&d, err, sizeof err);
     landing_result a, b, c, e;
@@ -303,8 +308,9 @@ TEST(warm_start_from_a_nearby_state)
     /* From a nearby state, the re-plan's barrier starts where the last solve ended: a few Newton
      * steps (the pure Newton method converges in about 3 from this close). The continuation
      * start restarts the barrier at 1e-4 and needs fewer iterations than the cold solve from
-     * 0.1 (measured 29 against 49; 29 against 112 before the cold barrier's Hessian blocks
-     * were convexified).
+     * 0.1 (measured at 100 trapezoidal intervals 39 against 66; at 50 Hermite-Simpson
+     * intervals 29 against 49, and against 112 before the cold barrier's Hessian blocks were
+     * convexified).
      * Both land on nearly the same optimum: 1 kt more speed at 400 ft barely moves E*
      * (cold solves from 66 to 75 kt spread by 0.005, local optima of a flat objective). */
     CHECK_MSG(b.ocp.iterations <= 10, "re-plan: %d iterations", b.ocp.iterations);
