@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "app/commands.h"
+#include "sim/optimal/ocp.h"
 
 typedef struct command {
     const char *name;
@@ -31,6 +32,7 @@ static void usage(FILE *f)
 
 int main(int argc, char **argv)
 {
+    ocp_tune_process_allocator(); /* the solver's speed only; without it everything still works */
     if (argc < 2) {
         usage(stderr);
         return 2;

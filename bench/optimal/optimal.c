@@ -1,13 +1,14 @@
 /* bench/optimal: solve times of the optimal landing and of the H-V diagram.
  *
  * The landing from the default scenario's failure (70 kt at 400 ft) at 100 intervals of the
- * default transcription (trapezoidal): cold (from the simulated glide); re-plans (OCP_REPLAN) from
- * nearby states, 1 to 5 kt faster and 10 to 50 ft lower, each from the last; continuation starts
- * (OCP_WARM, as the H-V sweep uses them) over the same states; cold and re-plans again for the
- * ghost's problem (the same with the control rate limits); then the S-58's H-V diagram (three key
- * points and a 12-point boundary at 30 Hermite-Simpson intervals, two worker processes). Budgets
- * (DESIGN.md): 0.5 s cold, 50 ms for a warm re-plan from a nearby state, 20 s for the diagram.
- * Prints the figures; the machine's load matters, so run it on a quiet machine.
+ * default transcription (trapezoidal), with the executable's allocator setting: cold (from
+ * the simulated glide); re-plans (OCP_REPLAN) from nearby states, 1 to 5 kt faster and 10 to
+ * 50 ft lower, each from the last; continuation starts (OCP_WARM, as the H-V sweep uses them)
+ * over the same states; cold and re-plans again for the ghost's problem (the same with the
+ * control rate limits); then the S-58's H-V diagram (three key points and a 12-point boundary
+ * at 30 Hermite-Simpson intervals, two worker processes). Budgets (DESIGN.md): 0.5 s cold,
+ * 50 ms for a warm re-plan from a nearby state, 20 s for the diagram. Prints the figures; the
+ * machine's load matters, so run it on a quiet machine.
  */
 #include <stdbool.h>
 #include <stdio.h>
@@ -73,6 +74,7 @@ static int bench_landing(const landing_def *d, const char *prefix, bool continua
 
 int main(void)
 {
+    const bool tuned = ocp_tune_process_allocator() == 0; /* as the autorot executable does */
     heli_params p;
     heli_params_s58(&p);
     landing_def d;
@@ -84,6 +86,7 @@ int main(void)
     const int nodes = d.ocp.method == OCP_HERMITE_SIMPSON ? 2 * 100 + 1 : 100 + 1;
     printf("landing: 70 kt at 400 ft, 100 %s intervals (%d variables), the paper's problem\n",
            ocp_method_name(d.ocp.method), 1 + nodes * 9);
+    printf("allocator_tuned: %s\n", tuned ? "yes" : "no");
     if (bench_landing(&d, "", true)) return 1;
     /* The ghost's problem: the same with the helicopter's control rate limits. */
     printf("ghost: the same with the control rate limits (%.0f and %.0f deg/s)\n",

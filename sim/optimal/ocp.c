@@ -3,6 +3,9 @@
 #include "sim/optimal/ocp.h"
 
 #include <math.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -198,6 +201,17 @@ void ocp_def_rate_limits(ocp_def *d, const heli_params *p)
 {
     d->control_rate_max_rad_s[MODEL_COLLECTIVE] = p ? p->collective_rate_max_rad_s : 0.0;
     d->control_rate_max_rad_s[MODEL_CYCLIC] = p ? p->cyclic_rate_max_rad_s : 0.0;
+}
+
+int ocp_tune_process_allocator(void)
+{
+#ifdef __GLIBC__
+    /* Setting either switches off glibc's adaptation of both, so both are set: either alone
+     * measured slower than neither. */
+    if (mallopt(M_MMAP_THRESHOLD, 32 << 20) == 1 && mallopt(M_TRIM_THRESHOLD, 64 << 20) == 1)
+        return 0;
+#endif
+    return -1;
 }
 
 const char *ocp_method_name(ocp_method m)

@@ -159,6 +159,15 @@ int ocp_solution(const ocp *o, trajectory *out);
 bool ocp_has_solution(const ocp *o);
 
 const char *ocp_status_name(ocp_status s);
+/* Process-wide, for main() only (a library must not change its host's allocator): MUMPS frees
+ * its workspace and allocates it again at every factorisation, and glibc's malloc by default
+ * gives the freed top of the heap back to the system, so that every factorisation faults its
+ * pages in anew. This takes blocks up to 32 MB from the heap and keeps 64 MB of free heap. On
+ * the default landing: 1212 page faults instead of 4493, a factorisation 1.3 ms instead of
+ * 2.0-2.6 ms, the same peak memory. Returns 0, or -1 where the C library has no such setting
+ * (nothing changes then). */
+int ocp_tune_process_allocator(void);
+
 /* "trapezoidal" or "hermite-simpson", the command line's and the JSON's names. */
 const char *ocp_method_name(ocp_method m);
 const ocp_def *ocp_get_def(const ocp *o);
