@@ -210,11 +210,11 @@ int cmd_hv(int argc, char **argv)
     }
     static const char *const aeros[] = {"modified", "simple", NULL};
     static const char *const dyns[] = {"rigid", "point-mass", NULL};
-    static const char *const methods[] = {"hermite-simpson", "trapezoidal", NULL};
+    static const char *const methods[] = {"hermite-simpson", "trapezoidal", NULL}; /* ocp_method */
     int aero, dyn, method;
     double gamma_deg, gw, da_ft, intervals, points, procs;
     if (cli_choice(&c, "aero", aeros, 0, &aero) || cli_choice(&c, "model", dyns, 0, &dyn) ||
-        cli_choice(&c, "method", methods, 0, &method) ||
+        cli_choice(&c, "method", methods, OCP_HERMITE_SIMPSON, &method) ||
         cli_number(&c, "flight-path-deg", -10, 10, "deg", 0, &gamma_deg) ||
         cli_number(&c, "gross-weight-kg", 0.5 * heli.mass_kg, 1.3 * heli.mass_kg, "kg",
                    heli.mass_kg, &gw) ||
@@ -225,7 +225,7 @@ int cmd_hv(int argc, char **argv)
         cli_print_error(&c);
         return 2;
     }
-    const ocp_method colloc = method == 1 ? OCP_TRAPEZOIDAL : OCP_HERMITE_SIMPSON;
+    const ocp_method colloc = (ocp_method)method;
     const char *out = cli_str(&c, "output", NULL);
     if (!out) {
         file_error_set(&c.err, "command line", 0, "--output", NULL, "a file name",

@@ -337,11 +337,11 @@ int cmd_optimal(int argc, char **argv)
     static const char *const aeros[] = {"modified", "simple", NULL};
     static const char *const dyns[] = {"rigid", "point-mass", NULL};
     static const char *const nonopt[] = {"flight-test", NULL};
-    static const char *const methods[] = {"trapezoidal", "hermite-simpson", NULL};
+    static const char *const methods[] = {"hermite-simpson", "trapezoidal", NULL}; /* ocp_method */
     int aero, dyn, nono = -1, method;
     double intervals;
     if (cli_choice(&c, "aero", aeros, 0, &aero) || cli_choice(&c, "model", dyns, 0, &dyn) ||
-        cli_choice(&c, "method", methods, 0, &method) ||
+        cli_choice(&c, "method", methods, OCP_TRAPEZOIDAL, &method) ||
         cli_number(&c, "intervals", 10, 400, "intervals", 100, &intervals) ||
         (cli_has(&c, "nonoptimal") && cli_choice(&c, "nonoptimal", nonopt, 0, &nono))) {
         cli_print_error(&c);
@@ -379,7 +379,7 @@ int cmd_optimal(int argc, char **argv)
     d->aero = (model_aero)aero;
     d->dyn = (model_dyn)dyn;
     d->intervals = (int)intervals;
-    d->method = method == 1 ? OCP_HERMITE_SIMPSON : OCP_TRAPEZOIDAL;
+    d->method = (ocp_method)method;
     d->wheel_clearance = !cli_has(&c, "no-wheel-clearance");
     d->rate_limits = !cli_has(&c, "no-rate-limits");
     if (world_system_init()) {

@@ -151,14 +151,10 @@ static double ocp_pitch(const ocp *o, const double *y, int j, int *var)
     return OCP_SCALE_U * y[*var] + o->def.model.p.shaft_tilt_rad;
 }
 
-/* Wheel k's depth below the ground-contact level at zero pitch, and its derivatives in Theta. */
+/* Wheel k's depth below the ground-contact level at zero pitch, and its derivatives in Theta
+ * (the wheel rows only: the paper's form has none, its ground is the height's bound). */
 static double ocp_wheel(const ocp *o, int k, double th, double *d1, double *d2)
 {
-    if (!o->def.wheel_clearance) { /* the paper's z <= h0: the c.g. reference only */
-        if (d1) *d1 = 0.0;
-        if (d2) *d2 = 0.0;
-        return 0.0;
-    }
     const double s = sin(th), c = cos(th);
     if (d1) *d1 = -o->gx[k] * c - o->gz[k] * s;
     if (d2) *d2 = o->gx[k] * s - o->gz[k] * c;
@@ -387,6 +383,18 @@ static int ocp_rate_terms(const ocp *o, int j, int node[3], double coef[3], doub
     return 3;
 }
 
+/* Rate row j of control k: its terms (ocp_rate_terms) and, with y, their sum du, the scaled
+ * control's change over the fraction dtau of the duration. Returns the number of terms. */
+static int ocp_rate_row(const ocp *o, const double *y, int j, int k, int nd[3], double cf[3],
+                        double *dtau, double *du)
+{
+    const int cnt = ocp_rate_terms(o, j, nd, cf, dtau);
+    *du = 0.0;
+    if (y)
+        for (int p = 0; p < cnt; p++) *du += cf[p] * y[var_u(o, nd[p], k)];
+    return cnt;
+}
+
 /* The control-smoothing term rho sum_j sum_k (y_{j+1,k} - y_{j,k})^2 / (T dtau_j), i.e.
  * rho times the integral of the scaled control rate squared: Hermite-Simpson's mesh and
  * midpoint controls otherwise chatter on arcs where the pitch rides its limit (the controls are
@@ -497,10 +505,8 @@ static Bool cb_g(Index n, Number *y, Bool new_x, Index m, Number *g, UserDataPtr
         g[rr++] = y[var_u(o, 0, k)] - o->u_start[k] / OCP_SCALE_U;
         for (int j = 0; j + 1 < o->M; j++) {
             int nd[3];
-            double cf[3], dtau;
-            const int cnt = ocp_rate_terms(o, j, nd, cf, &dtau);
-            double du = 0.0;
-            for (int p = 0; p < cnt; p++) du += cf[p] * y[var_u(o, nd[p], k)];
+            double cf[3], dtau, du;
+            ocp_rate_row(o, y, j, k, nd, cf, &dtau, &du);
             g[rr++] = du / y[var_t()];
         }
     }
@@ -596,14 +602,10 @@ static void ocp_jacobian(ocp *o, const double *y, int *rows, int *cols, double *
         rr++;
         for (int j = 0; j + 1 < o->M; j++, rr++) {
             int nd[3];
-            double cf[3], dtau;
-            const int cnt = ocp_rate_terms(o, j, nd, cf, &dtau);
+            double cf[3], dtau, du;
+            const int cnt = ocp_rate_row(o, vals ? y : NULL, j, k, nd, cf, &dtau, &du);
             const double yt = vals ? y[var_t()] : 1.0;
-            double du = 0.0;
-            for (int p = 0; p < cnt; p++) {
-                if (vals) du += cf[p] * y[var_u(o, nd[p], k)];
-                ENTRY(rr, var_u(o, nd[p], k), cf[p] / yt);
-            }
+            for (int p = 0; p < cnt; p++) ENTRY(rr, var_u(o, nd[p], k), cf[p] / yt);
             ENTRY(rr, var_t(), -du / (yt * yt));
         }
     }
@@ -750,13 +752,10 @@ static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double
             rr++;
             for (int j = 0; j + 1 < o->M; j++, rr++) {
                 int nd[3];
-                double cf[3], dtau;
-                const int cnt = ocp_rate_terms(o, j, nd, cf, &dtau);
-                double du = 0.0;
-                for (int p = 0; p < cnt; p++) {
-                    du += cf[p] * y[var_u(o, nd[p], k)];
+                double cf[3], dtau, du;
+                const int cnt = ocp_rate_row(o, y, j, k, nd, cf, &dtau, &du);
+                for (int p = 0; p < cnt; p++)
                     rate_t[nd[p] * NODE_NU + k] -= lambda[rr] * cf[p] / (yt * yt);
-                }
                 rate_t[o->M * NODE_NU + nd[0]] += 2.0 * lambda[rr] * du / (yt * yt * yt);
             }
         }

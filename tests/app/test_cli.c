@@ -252,7 +252,7 @@ TEST(optimal_and_hv_bad_input)
     cli_bad(tmp, "optimal scenarios/default.json -o /tmp/x.json --nonoptimal ace", "--nonoptimal",
             "flight-test");
     cli_bad(tmp, "optimal scenarios/default.json -o /tmp/x.json --method simpson", "--method",
-            "trapezoidal, hermite-simpson");
+            "hermite-simpson, trapezoidal");
     cli_bad(tmp, "optimal scenarios/none.json -o /tmp/x.json", "none.json", NULL);
     cli_bad(tmp, "hv", "missing helicopter file", NULL);
     cli_bad(tmp, "hv scenarios/helicopters/s58.json", "--output", "required");

@@ -17,14 +17,21 @@
 #include "sim/optimal/verify.h"
 #include "sim/world/session.h"
 
-static void s58_landing(landing_def *d, int intervals)
+/* The S-58 at sea level with the given model options (NULL: the defaults) and its touchdown
+ * limits into o, the rest of o as it is. */
+static void s58_model(ocp_def *o, const model_opts *mo)
 {
     heli_params p;
     heli_params_s58(&p);
+    model_init(&o->model, &p, 1.225, mo);
+    o->u_limit_mps = p.touchdown_u_max_mps;
+    o->w_limit_mps = p.touchdown_w_max_mps;
+}
+
+static void s58_landing(landing_def *d, int intervals)
+{
     landing_def_default(d);
-    model_init(&d->ocp.model, &p, 1.225, NULL);
-    d->ocp.u_limit_mps = p.touchdown_u_max_mps;
-    d->ocp.w_limit_mps = p.touchdown_w_max_mps;
+    s58_model(&d->ocp, NULL);
     d->ocp.intervals = intervals;
 }
 
@@ -453,12 +460,8 @@ static int hv_run_model(double gamma_deg, model_dyn dyn, model_aero aero, hv_res
 {
     hv_def d;
     hv_def_default(&d);
-    heli_params p;
-    heli_params_s58(&p);
-    model_opts mo = {.dyn = dyn, .aero = aero};
-    model_init(&d.landing.ocp.model, &p, 1.225, &mo);
-    d.landing.ocp.u_limit_mps = p.touchdown_u_max_mps;
-    d.landing.ocp.w_limit_mps = p.touchdown_w_max_mps;
+    const model_opts mo = {.dyn = dyn, .aero = aero};
+    s58_model(&d.landing.ocp, &mo);
     d.landing.flight_path_rad = units_rad(gamma_deg);
     return hv_compute(&d, r);
 }
