@@ -66,6 +66,7 @@ const char *hv_branch_name(hv_branch b)
 void hv_def_default(hv_def *d)
 {
     memset(d, 0, sizeof *d);
+    d->stamp = DEF_STAMP;
     landing_def_default(&d->landing);
     /* 30 Hermite-Simpson intervals: E* within 1-7 % of 100 intervals, which moves a boundary
      * speed by tenths of a knot (dE/du is about 0.1 per kt there). */
@@ -361,6 +362,10 @@ static void hv_collect(hv_result *out, const hv_job_out *o)
 int hv_compute(const hv_def *def, hv_result *out)
 {
     memset(out, 0, sizeof *out);
+    if (def->stamp != DEF_STAMP) {
+        snprintf(out->message, sizeof out->message, "the hv_def was not filled by hv_def_default");
+        return -1;
+    }
     const double t0 = hv_now();
     hv_job_out *outs = calloc(2, sizeof *outs);
     hv_job *jobs = calloc(2, sizeof *jobs);

@@ -46,7 +46,9 @@ typedef struct hv_point {
     int solves; /* solves spent on this point */
 } hv_point;
 
+/* Fill with hv_def_default, then change fields (sim/model/def_stamp.h). */
 typedef struct hv_def {
+    unsigned stamp;      /* set by hv_def_default (DEF_STAMP); do not set */
     landing_def landing; /* model (dynamics, aerodynamics), limits, intervals, delay, gamma */
     double height_min_m; /* hover scan range */
     double height_max_m;
@@ -59,7 +61,8 @@ typedef struct hv_def {
 } hv_def;
 
 /* Defaults: 30 intervals, 3 ft to 1500 ft, speeds to 60 kt, 12 boundary heights, tolerance
- * 0.01, two processes; the caller sets landing (model, limits). */
+ * 0.01, two processes; the caller sets landing (model, limits). hv_compute refuses a
+ * definition this did not fill. */
 void hv_def_default(hv_def *d);
 
 typedef struct hv_result {

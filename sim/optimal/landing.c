@@ -20,6 +20,7 @@ struct landing {
 void landing_def_default(landing_def *d)
 {
     memset(d, 0, sizeof *d);
+    d->stamp = DEF_STAMP;
     ocp_def_default(&d->ocp);
     d->pilot_delay_s = 0.5;
 }
@@ -31,6 +32,10 @@ const landing_def *landing_get_def(const landing *l)
 
 landing *landing_create(const landing_def *def, char *err, size_t err_size)
 {
+    if (def->stamp != DEF_STAMP) {
+        snprintf(err, err_size, "the landing_def was not filled by landing_def_default");
+        return NULL;
+    }
     landing *l = calloc(1, sizeof *l);
     if (!l) {
         snprintf(err, err_size, "out of memory");

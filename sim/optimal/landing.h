@@ -17,14 +17,17 @@
 #include "sim/optimal/ocp.h"
 #include "sim/optimal/trajectory.h"
 
+/* Fill with landing_def_default, then change fields (sim/model/def_stamp.h). */
 typedef struct landing_def {
+    unsigned stamp;         /* set by landing_def_default (DEF_STAMP); do not set */
     ocp_def ocp;            /* model, method, intervals, limits, solver settings; its
                                height_loss_m is ignored (each solve gives its height) */
     double flight_path_rad; /* gamma0 of the powered trim, climb + */
     double pilot_delay_s;   /* phase A, the paper's 0.5 s */
 } landing_def;
 
-/* Defaults: ocp_def_default, 0.5 s delay, level flight; the caller sets the model and limits. */
+/* Defaults: ocp_def_default, 0.5 s delay, level flight; the caller sets the model and limits.
+ * landing_create refuses a definition this did not fill. */
 void landing_def_default(landing_def *d);
 
 typedef struct landing_result {

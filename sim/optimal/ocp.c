@@ -173,6 +173,7 @@ static model_status ocp_node(ocp *o, const double *y, int j, bool jac, node_eval
 void ocp_def_default(ocp_def *d)
 {
     memset(d, 0, sizeof *d);
+    d->stamp = DEF_STAMP;
     /* Trapezoidal: at 100 intervals its E is as close to Hermite-Simpson's at 200 as
      * Hermite-Simpson's at 100 (2.9 % and 3.0 % on average over ten cold failures, of opposite
      * sign), since the optimal controls' corners and constrained arcs take the higher order's
@@ -1002,6 +1003,10 @@ static void ocp_free_arrays(ocp *o)
 
 ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
 {
+    if (def->stamp != DEF_STAMP) {
+        snprintf(err, err_size, "the ocp_def was not filled by ocp_def_default");
+        return NULL;
+    }
     if (def->intervals < 4 || def->intervals > 2000) {
         snprintf(err, err_size, "intervals %d outside 4 to 2000", def->intervals);
         return NULL;

@@ -32,6 +32,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "sim/model/def_stamp.h"
 #include "sim/model/model.h"
 #include "sim/optimal/trajectory.h"
 
@@ -53,7 +54,11 @@ typedef enum ocp_status {
     OCP_BAD_DEFINITION,     /* a definition outside its range */
 } ocp_status;
 
+/* Fill with ocp_def_default, then change fields (sim/model/def_stamp.h): a zero is not a
+ * default here (method 0 is Hermite-Simpson, smoothing 0 none), and ocp_create refuses a
+ * definition that ocp_def_default did not fill. */
 typedef struct ocp_def {
+    unsigned stamp;       /* set by ocp_def_default (DEF_STAMP); do not set */
     model model;          /* dynamics and aerodynamics; smoothing is switched on */
     ocp_method method;    /* default trapezoidal (see ocp_def_default for why) */
     int intervals;        /* mesh intervals of phase B, default 100 */
@@ -102,7 +107,7 @@ typedef struct ocp_def {
 } ocp_def;
 
 /* Defaults: trapezoidal with 100 intervals, durations 0.5 to 120 s, the S-58's limits
- * left zero (the caller sets model, height loss and limits). */
+ * left zero (the caller sets model, height loss and limits); stamps d (def_stamp.h). */
 void ocp_def_default(ocp_def *d);
 
 /* The helicopter's control rate limits (heli_params' collective and cyclic rates) into d, or
@@ -123,7 +128,8 @@ typedef struct ocp_result {
     double max_constraint_violation; /* scaled, at the returned point */
 } ocp_result;
 
-/* Returns NULL with a message if the definition is out of range or memory runs out. */
+/* Returns NULL with a message if the definition is out of range, was not filled by
+ * ocp_def_default, or memory runs out. */
 ocp *ocp_create(const ocp_def *def, char *err, size_t err_size);
 void ocp_destroy(ocp *o);
 

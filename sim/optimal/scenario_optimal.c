@@ -8,6 +8,7 @@
 void scenario_optimal_def_default(scenario_optimal_def *d)
 {
     memset(d, 0, sizeof *d);
+    d->stamp = DEF_STAMP;
     d->aero = MODEL_AERO_MODIFIED;
     d->dyn = MODEL_DYN_RIGID;
     d->intervals = 100;
@@ -25,6 +26,12 @@ ocp_status scenario_optimal_solve(const scenario *sc, const scenario_optimal_def
                                   scenario_optimal *out, char *msg, size_t msg_size)
 {
     memset(out, 0, sizeof *out);
+    if (def->stamp != DEF_STAMP) {
+        snprintf(msg, msg_size,
+                 "the scenario_optimal_def was not filled by "
+                 "scenario_optimal_def_default");
+        return OCP_BAD_DEFINITION;
+    }
     const double u0 = sc->initial_speed_mps, gamma = sc->initial_flight_path_rad;
     const double climb = u0 * tan(gamma); /* rate of climb in the powered trim */
     double tf = 0.0, hf = sc->initial_height_m;

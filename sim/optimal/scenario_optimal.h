@@ -15,7 +15,9 @@
 #include "sim/files/scenario.h"
 #include "sim/optimal/landing.h"
 
+/* Fill with scenario_optimal_def_default, then change fields (sim/model/def_stamp.h). */
 typedef struct scenario_optimal_def {
+    unsigned stamp;       /* set by scenario_optimal_def_default (DEF_STAMP); do not set */
     model_aero aero;      /* default modified */
     model_dyn dyn;        /* default rigid */
     int intervals;        /* default 100 */
@@ -32,6 +34,8 @@ typedef struct scenario_optimal_def {
     double prescribed_collective_rad[OCP_PRESCRIBED_MAX];
 } scenario_optimal_def;
 
+/* Modified aerodynamics, rigid body, 100 trapezoidal intervals, wheel clearance and rate
+ * limits; scenario_optimal_solve refuses a definition this did not fill. */
 void scenario_optimal_def_default(scenario_optimal_def *d);
 
 typedef struct scenario_optimal {

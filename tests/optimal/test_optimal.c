@@ -296,6 +296,58 @@ TEST(failures_are_statuses)
     CHECK(strstr(err, "intervals") != NULL);
 }
 
+TEST(definitions_need_their_defaults)
+{
+    /* sim/model/def_stamp.h: a definition is filled by its default function, never zeroed. A
+     * zeroed ocp_def with every required field set used to build a problem, and a different
+     * one: Hermite-Simpson (method 0), no control smoothing, an exact Hessian throughout,
+     * where ocp_def_default (and the README) give trapezoidal. Now it is refused, by name. */
+    ocp_def z;
+    memset(&z, 0, sizeof z);
+    ocp_def filled;
+    ocp_def_default(&filled);
+    CHECK(filled.method == OCP_TRAPEZOIDAL);
+    s58_model(&z, NULL);
+    s58_model(&filled, NULL);
+    z.height_loss_m = filled.height_loss_m = 100.0;
+    z.intervals = 10;
+    z.duration_min_s = 0.5;
+    z.duration_max_s = 120.0;
+    z.threads = 1;
+    filled.intervals = 10;
+    char err[256] = "";
+    ocp *o = ocp_create(&z, err, sizeof err);
+    CHECK_MSG(o == NULL, "a zeroed ocp_def built a %s problem",
+              o ? ocp_method_name(ocp_get_def(o)->method) : "");
+    CHECK(strstr(err, "ocp_def_default") != NULL);
+    ocp_destroy(o);
+    const ocp_def copy = filled; /* a copy of a filled definition is a filled definition */
+    o = ocp_create(&copy, err, sizeof err);
+    CHECK_MSG(o != NULL, "%s", err);
+    if (o) CHECK(ocp_get_def(o)->method == OCP_TRAPEZOIDAL);
+    ocp_destroy(o);
+    /* The same for the definitions built on it. */
+    landing_def ld;
+    memset(&ld, 0, sizeof ld);
+    ld.ocp = filled;
+    CHECK(landing_create(&ld, err, sizeof err) == NULL);
+    CHECK(strstr(err, "landing_def_default") != NULL);
+    static hv_def hd; /* static: large, and zeroed */
+    static hv_result hr;
+    hd.landing.ocp = filled;
+    CHECK(hv_compute(&hd, &hr) == -1);
+    CHECK(strstr(hr.message, "hv_def_default") != NULL);
+    scenario *sc = load("scenarios/default.json");
+    if (!sc) return;
+    scenario_optimal_def sd;
+    memset(&sd, 0, sizeof sd);
+    scenario_optimal so;
+    CHECK(scenario_optimal_solve(sc, &sd, &so, err, sizeof err) == OCP_BAD_DEFINITION);
+    CHECK(strstr(err, "scenario_optimal_def_default") != NULL);
+    scenario_optimal_free(&so);
+    free(sc);
+}
+
 TEST(warm_start_from_a_nearby_state)
 {
     landing_def d;
@@ -587,6 +639,7 @@ int main(void)
     RUN(default_landing_inside_limits_and_reflown);
     RUN(smooth_and_exact_models);
     RUN(failures_are_statuses);
+    RUN(definitions_need_their_defaults);
     RUN(warm_start_from_a_nearby_state);
     RUN(touchdown_on_the_ground_at_every_height);
     RUN(convexified_and_exact_hessian_land_alike);
