@@ -4,6 +4,7 @@ add_library(autorot_optimal STATIC
   collocation.c
   trajectory.c
   ocp.c
+  ocp_rows.c
   landing.c
   scenario_optimal.c
   verify.c

@@ -1,4 +1,6 @@
-/* ocp.c: the collocation NLP and its IPOPT callbacks (see ocp.h). */
+/* ocp.c: the collocation NLP and its IPOPT callbacks (see ocp.h): the objective, the node
+ * evaluations, the Hessian's assembly, creation and the solve. The constraint rows are
+ * ocp_rows.c's blocks, which every callback here walks (ocp_internal.h). */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include "sim/optimal/ocp.h"
 
@@ -11,155 +13,14 @@
 #include <string.h>
 #include <time.h>
 
-#include <IpStdCInterface.h>
-
-#include "sim/optimal/collocation.h"
-#include "sim/optimal/node.h"
+#include "sim/optimal/ocp_internal.h"
 #include "sim/optimal/parallel.h"
 #include "sim/optimal/psd.h"
 
-#define OCP_INF         1e19
-#define OCP_SCALE_T     10.0
-#define OCP_SCALE_U     0.2
-#define OCP_SCALE_ALPHA 0.2
-#define OCP_SCALE_Z     100.0 /* fixed, so that one problem serves every height */
-#define OCP_SCALE_V     0.05  /* induced velocity over Omega R: about the hover value */
-#define OCP_V_MIN       1e-4  /* v >= 0 keeps C1 = 1/2's sqrt(v vbar) real; its slope needs v > 0 */
-#define OCP_BLK         (NODE_NIN + 1) /* a node's variables and the duration */
 /* The convexified blocks' eigenvalue floor, relative to the block's largest: measured over ten
  * cold failures (the ghost's problem) 1e-8: 804 iterations, 1e-4: 777, 1e-3: 717, 1e-2: 859;
  * the paper's problem 1105, 1073, 1109. */
 #define OCP_CONVEX_FLOOR 1e-4
-
-struct ocp {
-    ocp_def def;
-    int nx;     /* states per node */
-    int nb;     /* variables per node: nx + 2, and v for the modified model */
-    bool v_var; /* the induced velocity is an NLP variable (modified aerodynamics) */
-    int N;      /* intervals */
-    int M;      /* nodes: N + 1, or 2N + 1 with midpoints */
-    int n, m;   /* NLP variables and constraints */
-    int nnz;    /* Jacobian nonzeros */
-    int row_defect, row_path, row_ground, row_resid, row_presc; /* first row of each block */
-    int n_ground;         /* wheel-clearance rows: 2 per node before the last, or none (the paper's
-                             form, where the ground is the height variable's bound) */
-    int row_rate, n_rate; /* the rate rows (n_rate controls limited: M rows each) */
-    int rate_k[NODE_NU];  /* which controls */
-    double u_start[NODE_NU];
-    double h0; /* touchdown height loss. The height variable is z - h0 (scaled), so that the
-                  ground (z <= h0) and the touchdown (z(t_f) = h0) are bounds fixed at creation
-                  while h0 changes; h0 enters through the start constraint instead. */
-    /* Wheel geometry for the clearance rows: bottom of wheel k below the c.g. at pitch Theta is
-     * -gx[k] sin Theta + gz[k] cos Theta + gr[k]; gh is the gear height at zero pitch. */
-    double gx[2], gz[2], gr[2], gh;
-    double sx[NODE_NX_MAX];
-    double t_start;
-    double x_start[NODE_NX_MAX];
-    double *y, *mult_g, *mult_l, *mult_u, *g;
-    double *yl, *yu, *gl, *gu;
-    int *jrow, *jcol;
-    int nnz_h;
-    int *hrow, *hcol;
-    int *hdiag, *htcol; /* Hessian entry of (v, v) and of (v, T) for each variable v */
-    double presc_slope[OCP_PRESCRIBED_MAX]; /* the prescribed curve's slopes at its samples */
-    bool have_solution;
-    /* Node caches for the current point. */
-    node_eval *nodes;
-    model_guess *guess;
-    double (*hess)[NODE_NIN][NODE_NIN]; /* each node's Hessian block, unscaled inputs */
-    double (*blk)[OCP_BLK][OCP_BLK];    /* the same in scaled variables, with the duration's
-                                           coupling in column nb; convexified when asked */
-    bool have_vals, have_jac;
-    int iterations;
-    double mu; /* IPOPT's barrier at the last iteration reported (the solve's start: mu_init) */
-    IpoptProblem prob;
-};
-
-/* ---- indices and scaling ---- */
-
-static int var_t(void)
-{
-    return 0;
-}
-static int var_x(const ocp *o, int j, int c)
-{
-    return 1 + j * o->nb + c;
-}
-static int var_u(const ocp *o, int j, int k)
-{
-    return 1 + j * o->nb + o->nx + k;
-}
-static int var_v(const ocp *o, int j)
-{
-    return 1 + j * o->nb + o->nx + NODE_NU;
-}
-
-/* A node variable's column in node_eval.jac and its scale. */
-static int ocp_hcol(const ocp *o, int b)
-{
-    if (b < o->nx) return b;
-    if (b < o->nx + NODE_NU) return NODE_NX_MAX + (b - o->nx);
-    return NODE_COL_V;
-}
-
-static double ocp_vscale(const ocp *o, int b)
-{
-    if (b < o->nx) return o->sx[b];
-    return b < o->nx + NODE_NU ? OCP_SCALE_U : OCP_SCALE_V;
-}
-
-static colloc_method ocp_method_of(const ocp *o)
-{
-    return o->def.method == OCP_HERMITE_SIMPSON ? COLLOC_HERMITE_SIMPSON : COLLOC_TRAPEZOIDAL;
-}
-
-static double node_tau(const ocp *o, int j)
-{
-    return colloc_node_tau(ocp_method_of(o), o->def.mesh_grading, o->N, j);
-}
-
-static double interval_frac(const ocp *o, int i)
-{
-    return colloc_interval(o->def.mesh_grading, o->N, i);
-}
-
-/* The physical state's offset from the scaled variable's: z is stored from the touchdown. */
-static double ocp_xoff(const ocp *o, int c)
-{
-    return c == NODE_Z ? o->h0 : 0.0;
-}
-
-static void ocp_unscale(const ocp *o, const double *y, int j, double *x, double *u)
-{
-    for (int c = 0; c < o->nx; c++) x[c] = o->sx[c] * y[var_x(o, j, c)] + ocp_xoff(o, c);
-    for (int k = 0; k < NODE_NU; k++) u[k] = OCP_SCALE_U * y[var_u(o, j, k)];
-}
-
-static double ocp_v(const ocp *o, const double *y, int j)
-{
-    return o->v_var ? OCP_SCALE_V * y[var_v(o, j)] : 0.0;
-}
-
-/* The node's pitch attitude and which variable holds it (state Theta, or phi + i_s). */
-static double ocp_pitch(const ocp *o, const double *y, int j, int *var)
-{
-    if (o->def.model.opts.dyn == MODEL_DYN_RIGID) {
-        *var = var_x(o, j, NODE_PITCH);
-        return o->sx[NODE_PITCH] * y[*var];
-    }
-    *var = var_u(o, j, MODEL_CYCLIC);
-    return OCP_SCALE_U * y[*var] + o->def.model.p.shaft_tilt_rad;
-}
-
-/* Wheel k's depth below the ground-contact level at zero pitch, and its derivatives in Theta
- * (the wheel rows only: the paper's form has none, its ground is the height's bound). */
-static double ocp_wheel(const ocp *o, int k, double th, double *d1, double *d2)
-{
-    const double s = sin(th), c = cos(th);
-    if (d1) *d1 = -o->gx[k] * c - o->gz[k] * s;
-    if (d2) *d2 = o->gx[k] * s - o->gz[k] * c;
-    return -o->gx[k] * s + o->gz[k] * c + o->gr[k] - o->gh;
-}
 
 /* One node's evaluation in whichever form the problem uses. */
 static model_status ocp_node(ocp *o, const double *y, int j, bool jac, node_eval *out)
@@ -244,51 +105,6 @@ const ocp_def *ocp_get_def(const ocp *o)
     return &o->def;
 }
 
-/* The prescribed collective between its samples: a monotone cubic Hermite curve (Fritsch and
- * Butland's slopes; level at both ends, and constant outside). The pilot's history is sampled
- * with corners (the lever's stops, the flare's pull), and the NLP evaluates it at t_start +
- * tau_j T with T free: through straight segments its T-derivative jumped at every sample, and
- * IPOPT ran to its iteration limit at 100 intervals on every shipped scenario. The curve keeps
- * the samples, never overshoots them (so never leaves the rigging), and is C1. */
-static void ocp_prescribed_slopes(ocp *o)
-{
-    const int n = o->def.n_prescribed;
-    const double *t = o->def.prescribed_t_s, *v = o->def.prescribed_collective_rad;
-    double *m = o->presc_slope;
-    if (n <= 0) return;
-    m[0] = m[n - 1] = 0.0;
-    for (int i = 1; i + 1 < n; i++) {
-        const double h0 = t[i] - t[i - 1], h1 = t[i + 1] - t[i];
-        const double d0 = (v[i] - v[i - 1]) / h0, d1 = (v[i + 1] - v[i]) / h1;
-        m[i] =
-            d0 * d1 <= 0.0 ? 0.0 : 3.0 * (h0 + h1) / ((2.0 * h1 + h0) / d0 + (h1 + 2.0 * h0) / d1);
-    }
-}
-
-/* The curve at t with its first and second derivatives. */
-static double ocp_prescribed(const ocp *o, double t, double *dpdt, double *d2pdt2)
-{
-    const int n = o->def.n_prescribed;
-    const double *ts = o->def.prescribed_t_s, *v = o->def.prescribed_collective_rad;
-    const double *m = o->presc_slope;
-    *dpdt = *d2pdt2 = 0.0;
-    if (n == 1 || t <= ts[0]) return v[0];
-    if (t >= ts[n - 1]) return v[n - 1];
-    int i = 0;
-    while (i + 1 < n - 1 && ts[i + 1] <= t) i++;
-    const double h = ts[i + 1] - ts[i], s = (t - ts[i]) / h;
-    /* Hermite basis in s on [0, 1] */
-    const double h00 = (1.0 + 2.0 * s) * (1.0 - s) * (1.0 - s), h10 = s * (1.0 - s) * (1.0 - s);
-    const double h01 = s * s * (3.0 - 2.0 * s), h11 = s * s * (s - 1.0);
-    const double d00 = 6.0 * s * s - 6.0 * s, d10 = 3.0 * s * s - 4.0 * s + 1.0;
-    const double d01 = -d00, d11 = 3.0 * s * s - 2.0 * s;
-    const double e00 = 12.0 * s - 6.0, e10 = 6.0 * s - 4.0, e01 = -e00, e11 = 6.0 * s - 2.0;
-    const double a = v[i], b = v[i + 1], ma = m[i] * h, mb = m[i + 1] * h;
-    *dpdt = (d00 * a + d10 * ma + d01 * b + d11 * mb) / h;
-    *d2pdt2 = (e00 * a + e10 * ma + e01 * b + e11 * mb) / (h * h);
-    return h00 * a + h10 * ma + h01 * b + h11 * mb;
-}
-
 /* ---- node evaluation with caching ---- */
 
 /* What the per-node loops need; each node writes only its own slots (parallel.h). */
@@ -325,18 +141,6 @@ static void ocp_new_x(ocp *o, Bool new_x)
     if (new_x) o->have_vals = o->have_jac = false;
 }
 
-typedef colloc_terms defect_terms;
-
-static int ocp_defect_rows(const ocp *o)
-{
-    return colloc_rows(ocp_method_of(o));
-}
-
-static void ocp_defect_terms(const ocp *o, int i, int r, defect_terms *t)
-{
-    colloc_terms_of(ocp_method_of(o), i, r, t);
-}
-
 /* ---- IPOPT callbacks ---- */
 
 /* The touchdown ellipse E (Eq. 19) of a point. */
@@ -347,53 +151,6 @@ static double ocp_ellipse(const ocp *o, const double *y)
     const double w = o->sx[NODE_W] * y[var_x(o, jn, NODE_W)];
     const double us = o->def.u_limit_mps, ws = o->def.w_limit_mps;
     return (u / us) * (u / us) + (w / ws) * (w / ws);
-}
-
-/* Time between node j and j + 1 as a fraction of the duration. */
-static double node_dtau(const ocp *o, int j)
-{
-    return node_tau(o, j + 1) - node_tau(o, j);
-}
-
-/* Rate row pair j (0 to M - 2) of a rate-limited control: coef . u[node] must stay within the
- * rate times dtau T. Trapezoidal: neighbouring nodes' difference over their spacing (the
- * control is linear between them). Hermite-Simpson: the control is the quadratic through the
- * interval's three nodes a, m, b, whose slope is linear in time, so bounding it at the
- * interval's start (j even: -3a + 4m - b) and end (j odd: a - 4m + 3b) over the interval's
- * duration bounds it everywhere; bounding only the node-to-node differences let it reach
- * twice the rate inside. Returns the number of nodes (2 or 3). */
-static int ocp_rate_terms(const ocp *o, int j, int node[3], double coef[3], double *dtau)
-{
-    if (o->def.method != OCP_HERMITE_SIMPSON) {
-        node[0] = j;
-        node[1] = j + 1;
-        coef[0] = -1.0;
-        coef[1] = 1.0;
-        *dtau = node_dtau(o, j);
-        return 2;
-    }
-    const int i = j / 2;
-    node[0] = 2 * i;
-    node[1] = 2 * i + 1;
-    node[2] = 2 * i + 2;
-    const bool start = j % 2 == 0;
-    coef[0] = start ? -3.0 : 1.0;
-    coef[1] = 4.0 * (start ? 1.0 : -1.0);
-    coef[2] = start ? -1.0 : 3.0;
-    *dtau = interval_frac(o, i);
-    return 3;
-}
-
-/* Rate row j of control k: its terms (ocp_rate_terms) and, with y, their sum du, the scaled
- * control's change over the fraction dtau of the duration. Returns the number of terms. */
-static int ocp_rate_row(const ocp *o, const double *y, int j, int k, int nd[3], double cf[3],
-                        double *dtau, double *du)
-{
-    const int cnt = ocp_rate_terms(o, j, nd, cf, dtau);
-    *du = 0.0;
-    if (y)
-        for (int p = 0; p < cnt; p++) *du += cf[p] * y[var_u(o, nd[p], k)];
-    return cnt;
 }
 
 /* The control-smoothing term rho sum_j sum_k (y_{j+1,k} - y_{j,k})^2 / (T dtau_j), i.e.
@@ -457,161 +214,16 @@ static Bool cb_g(Index n, Number *y, Bool new_x, Index m, Number *g, UserDataPtr
     (void)m;
     ocp_new_x(o, new_x);
     if (!ocp_eval_nodes(o, y, false)) return FALSE;
-    const int nx = o->nx;
-    for (int c = 0; c < nx; c++)
-        g[c] = y[var_x(o, 0, c)] - (o->x_start[c] - ocp_xoff(o, c)) / o->sx[c];
-    const double T = OCP_SCALE_T * y[var_t()];
-    int r = o->row_defect;
-    for (int i = 0; i < o->N; i++)
-        for (int k = 0; k < ocp_defect_rows(o); k++) {
-            const double h = T * interval_frac(o, i);
-            defect_terms t;
-            ocp_defect_terms(o, i, k, &t);
-            for (int c = 0; c < nx; c++) {
-                double v = 0.0;
-                for (int q = 0; q < t.count; q++)
-                    v += t.beta[q] * o->sx[c] * y[var_x(o, t.node[q], c)] +
-                         t.alpha[q] * h * o->nodes[t.node[q]].out[c];
-                g[r++] = v / o->sx[c];
-            }
-        }
-    for (int j = 0; j < o->M; j++) {
-        g[o->row_path + 2 * j] = o->nodes[j].out[NODE_OUT_ALPHA_E] / OCP_SCALE_ALPHA;
-        g[o->row_path + 2 * j + 1] = o->nodes[j].out[NODE_OUT_DW] / HELI_G_MPS2;
-    }
-    /* Wheel rows: both wheels clear the ground before the touchdown (z - h0 is the variable;
-     * the touchdown is its bound at the last node, where Theta = 0 puts both wheels on it). */
-    for (int j = 0; o->n_ground && j < o->M - 1; j++)
-        for (int k = 0; k < 2; k++) {
-            int pv;
-            const double th = ocp_pitch(o, y, j, &pv);
-            g[o->row_ground + 2 * j + k] =
-                y[var_x(o, j, NODE_Z)] + ocp_wheel(o, k, th, NULL, NULL) / OCP_SCALE_Z;
-        }
-    if (o->v_var)
-        for (int j = 0; j < o->M; j++) g[o->row_resid + j] = o->nodes[j].out[NODE_OUT_RESID];
-    if (o->def.n_prescribed > 0)
-        for (int j = 0; j < o->M; j++) {
-            double d, d2;
-            const double t = o->t_start + node_tau(o, j) * T;
-            g[o->row_presc + j] =
-                y[var_u(o, j, MODEL_COLLECTIVE)] - ocp_prescribed(o, t, &d, &d2) / OCP_SCALE_U;
-        }
-    /* Rate rows: the start, then each slope term over the duration (ocp_rate_terms), within
-     * +-rate dtau, in scaled controls and duration. One two-sided row where the linear form,
-     * du -+ rate dtau T, needs two one-sided ones: each inequality row brings a slack and a
-     * multiplier into IPOPT's KKT system, whose factorisation costs by its rows. */
-    for (int q = 0, rr = o->row_rate; q < o->n_rate; q++) {
-        const int k = o->rate_k[q];
-        g[rr++] = y[var_u(o, 0, k)] - o->u_start[k] / OCP_SCALE_U;
-        for (int j = 0; j + 1 < o->M; j++) {
-            int nd[3];
-            double cf[3], dtau, du;
-            ocp_rate_row(o, y, j, k, nd, cf, &dtau, &du);
-            g[rr++] = du / y[var_t()];
-        }
-    }
+    ocp_rows_values(o, y, g);
     return TRUE;
 }
 
 /* The Jacobian's structure and values in one traversal, so the two always agree. */
 static void ocp_jacobian(ocp *o, const double *y, int *rows, int *cols, double *vals)
 {
-    const int nx = o->nx, nb = o->nb;
-    int e = 0;
-#define ENTRY(r, c, v)                                                                             \
-    do {                                                                                           \
-        if (rows) {                                                                                \
-            rows[e] = (r);                                                                         \
-            cols[e] = (c);                                                                         \
-        }                                                                                          \
-        if (vals) vals[e] = (v);                                                                   \
-        e++;                                                                                       \
-    } while (0)
-    for (int c = 0; c < nx; c++) ENTRY(c, var_x(o, 0, c), 1.0);
-    const double T = y ? OCP_SCALE_T * y[var_t()] : 0.0;
-    int r = o->row_defect;
-    for (int i = 0; i < o->N; i++)
-        for (int k = 0; k < ocp_defect_rows(o); k++) {
-            const double frac = interval_frac(o, i), h = T * frac;
-            defect_terms t;
-            ocp_defect_terms(o, i, k, &t);
-            for (int c = 0; c < nx; c++, r++) {
-                /* d/dT of sum alpha h f = sum alpha f frac, times the duration's scale. */
-                double dT = 0.0;
-                if (vals)
-                    for (int q = 0; q < t.count; q++)
-                        dT += t.alpha[q] * o->nodes[t.node[q]].out[c] * frac;
-                ENTRY(r, var_t(), dT * OCP_SCALE_T / o->sx[c]);
-                for (int q = 0; q < t.count; q++) {
-                    const int j = t.node[q];
-                    for (int b = 0; b < nb; b++) {
-                        double v = 0.0;
-                        if (vals) {
-                            const node_eval *ne = &o->nodes[j];
-                            v = (b == c ? t.beta[q] * o->sx[c] : 0.0) +
-                                t.alpha[q] * h * ne->jac[c][ocp_hcol(o, b)] * ocp_vscale(o, b);
-                            v /= o->sx[c];
-                        }
-                        ENTRY(r, 1 + j * nb + b, v);
-                    }
-                }
-            }
-        }
-    for (int j = 0; j < o->M; j++)
-        for (int p = 0; p < 2; p++) {
-            const int out = p == 0 ? NODE_OUT_ALPHA_E : NODE_OUT_DW;
-            const double sc = p == 0 ? OCP_SCALE_ALPHA : HELI_G_MPS2;
-            for (int b = 0; b < nb; b++) {
-                double v = 0.0;
-                if (vals) v = o->nodes[j].jac[out][ocp_hcol(o, b)] * ocp_vscale(o, b) / sc;
-                ENTRY(o->row_path + 2 * j + p, 1 + j * nb + b, v);
-            }
-        }
-    for (int j = 0; o->n_ground && j < o->M - 1; j++)
-        for (int k = 0; k < 2; k++) {
-            int pv;
-            double d1 = 0.0, th = 0.0;
-            if (vals) {
-                th = ocp_pitch(o, y, j, &pv);
-                ocp_wheel(o, k, th, &d1, NULL);
-            } else {
-                ocp_pitch(o, o->y, j, &pv); /* only the variable index is used */
-            }
-            const double sp =
-                o->def.model.opts.dyn == MODEL_DYN_RIGID ? o->sx[NODE_PITCH] : OCP_SCALE_U;
-            ENTRY(o->row_ground + 2 * j + k, var_x(o, j, NODE_Z), 1.0);
-            ENTRY(o->row_ground + 2 * j + k, pv, d1 * sp / OCP_SCALE_Z);
-        }
-    if (o->v_var)
-        for (int j = 0; j < o->M; j++)
-            for (int b = 1; b < nb; b++) { /* z enters nothing */
-                double v = 0.0;
-                if (vals) v = o->nodes[j].jac[NODE_OUT_RESID][ocp_hcol(o, b)] * ocp_vscale(o, b);
-                ENTRY(o->row_resid + j, 1 + j * nb + b, v);
-            }
-    if (o->def.n_prescribed > 0)
-        for (int j = 0; j < o->M; j++) {
-            double d = 0.0, d2;
-            if (vals) ocp_prescribed(o, o->t_start + node_tau(o, j) * T, &d, &d2);
-            ENTRY(o->row_presc + j, var_t(), -d * node_tau(o, j) * OCP_SCALE_T / OCP_SCALE_U);
-            ENTRY(o->row_presc + j, var_u(o, j, MODEL_COLLECTIVE), 1.0);
-        }
-    for (int q = 0, rr = o->row_rate; q < o->n_rate; q++) {
-        const int k = o->rate_k[q];
-        ENTRY(rr, var_u(o, 0, k), 1.0);
-        rr++;
-        for (int j = 0; j + 1 < o->M; j++, rr++) {
-            int nd[3];
-            double cf[3], dtau, du;
-            const int cnt = ocp_rate_row(o, vals ? y : NULL, j, k, nd, cf, &dtau, &du);
-            const double yt = vals ? y[var_t()] : 1.0;
-            for (int p = 0; p < cnt; p++) ENTRY(rr, var_u(o, nd[p], k), cf[p] / yt);
-            ENTRY(rr, var_t(), -du / (yt * yt));
-        }
-    }
-#undef ENTRY
-    o->nnz = e;
+    ocp_jac J = {.rows = rows, .cols = cols, .vals = vals};
+    ocp_rows_jacobian(o, y, &J);
+    o->nnz = J.e;
 }
 
 static Bool cb_jac_g(Index n, Number *y, Bool new_x, Index m, Index nele, Index *irow, Index *jcol,
@@ -647,17 +259,7 @@ static int node_job_hessian(void *ctx, int j)
                  : node_hessian(&o->def.model, x, u, w, &o->guess[j], &o->nodes[j], o->hess[j]);
     if (hs != MODEL_OK) return 1;
     double(*hn)[NODE_NIN] = o->hess[j];
-    if (o->n_ground && j < o->M - 1) { /* the wheel-clearance rows' curvature in the pitch */
-        int pv;
-        const double th = ocp_pitch(o, jb->y, j, &pv);
-        const int pcol =
-            o->def.model.opts.dyn == MODEL_DYN_RIGID ? NODE_PITCH : NODE_NX_MAX + MODEL_CYCLIC;
-        for (int k = 0; k < 2; k++) {
-            double d2;
-            ocp_wheel(o, k, th, NULL, &d2);
-            hn[pcol][pcol] += jb->lambda[o->row_ground + 2 * j + k] * d2 / OCP_SCALE_Z;
-        }
-    }
+    ocp_rows_node_curvature(o, jb->y, jb->lambda, j, hn); /* e.g. the wheels' in the pitch */
     /* In scaled variables, with the duration: its defect terms are linear in T, so its column
      * is the outputs' Jacobian weighted by tw and its own curvature here is zero. */
     const int nb = o->nb;
@@ -707,59 +309,21 @@ static int node_job_hessian(void *ctx, int j)
 static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double *lambda, int *rows,
                         int *cols, double *vals)
 {
-    const int nx = o->nx, nb = o->nb;
-    double *w = NULL, *tw = NULL;
+    const int nb = o->nb;
+    double *w = NULL, *tw = NULL, *rate_t = NULL;
     if (vals) {
+        const bool rated = ocp_rows_control_duration(o);
         w = calloc((size_t)o->M * NODE_NOUT, sizeof *w);
         tw = calloc((size_t)o->M * NODE_NOUT, sizeof *tw);
-        if (!w || !tw) {
+        if (rated) rate_t = calloc((size_t)o->M * (NODE_NU + 1), sizeof *rate_t);
+        if (!w || !tw || (rated && !rate_t)) {
             free(w);
             free(tw);
+            free(rate_t);
             return false;
         }
-        const double T = OCP_SCALE_T * y[var_t()];
-        int r = o->row_defect;
-        for (int i = 0; i < o->N; i++)
-            for (int k = 0; k < ocp_defect_rows(o); k++) {
-                const double frac = interval_frac(o, i), h = T * frac;
-                defect_terms t;
-                ocp_defect_terms(o, i, k, &t);
-                for (int c = 0; c < nx; c++, r++)
-                    for (int q = 0; q < t.count; q++) {
-                        w[t.node[q] * NODE_NOUT + c] += lambda[r] * t.alpha[q] * h / o->sx[c];
-                        tw[t.node[q] * NODE_NOUT + c] +=
-                            lambda[r] * t.alpha[q] * OCP_SCALE_T * frac / o->sx[c];
-                    }
-            }
-        for (int j = 0; j < o->M; j++) {
-            w[j * NODE_NOUT + NODE_OUT_ALPHA_E] += lambda[o->row_path + 2 * j] / OCP_SCALE_ALPHA;
-            w[j * NODE_NOUT + NODE_OUT_DW] += lambda[o->row_path + 2 * j + 1] / HELI_G_MPS2;
-            if (o->v_var) w[j * NODE_NOUT + NODE_OUT_RESID] += lambda[o->row_resid + j];
-        }
-    }
-    /* The rate rows' lambda du / T: (u, T) and (T, T) only, into the node blocks so that the
-     * convexification sees them (the (T, T) part with the row's first node). */
-    double *rate_t = NULL;
-    if (vals && o->n_rate > 0) {
-        rate_t = calloc((size_t)o->M * (NODE_NU + 1), sizeof *rate_t);
-        if (!rate_t) {
-            free(w);
-            free(tw);
-            return false;
-        }
-        const double yt = y[var_t()];
-        for (int q = 0, rr = o->row_rate; q < o->n_rate; q++) {
-            const int k = o->rate_k[q];
-            rr++;
-            for (int j = 0; j + 1 < o->M; j++, rr++) {
-                int nd[3];
-                double cf[3], dtau, du;
-                const int cnt = ocp_rate_row(o, y, j, k, nd, cf, &dtau, &du);
-                for (int p = 0; p < cnt; p++)
-                    rate_t[nd[p] * NODE_NU + k] -= lambda[rr] * cf[p] / (yt * yt);
-                rate_t[o->M * NODE_NU + nd[0]] += 2.0 * lambda[rr] * du / (yt * yt * yt);
-            }
-        }
+        ocp_hess_weights hw = {.w = w, .tw = tw, .rate_t = rate_t};
+        ocp_rows_weights(o, y, lambda, &hw);
     }
     int e = 0;
     bool ok = true;
@@ -831,19 +395,10 @@ static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double
             }
         tt_val += obj_factor * 2.0 * rho * tt / (T * T * T) * OCP_SCALE_T * OCP_SCALE_T;
     }
-    /* The prescribed rows' curvature in the duration: -p''(t_j) (tau_j S_T)^2 / S_U. */
-    if (vals && o->def.n_prescribed > 0) {
-        const double T = OCP_SCALE_T * y[var_t()];
-        for (int j = 0; j < o->M; j++) {
-            double d, d2;
-            const double tau = node_tau(o, j);
-            ocp_prescribed(o, o->t_start + tau * T, &d, &d2);
-            tt_val -=
-                lambda[o->row_presc + j] * d2 * tau * tau * OCP_SCALE_T * OCP_SCALE_T / OCP_SCALE_U;
-        }
-    }
-    if (o->def.control_smoothing > 0.0 || o->def.n_prescribed > 0 || o->def.convexify_mu > 0.0 ||
-        o->n_rate > 0) {
+    /* The rows' curvature in the duration alone (the prescribed collective's). */
+    if (vals) ocp_rows_duration_curvature(o, y, lambda, &tt_val);
+    if (o->def.control_smoothing > 0.0 || o->def.convexify_mu > 0.0 ||
+        ocp_rows_duration_curved(o)) {
         if (rows) {
             rows[e] = var_t();
             cols[e] = var_t();
@@ -895,8 +450,9 @@ static void ocp_bounds(ocp *o)
     o->yu[var_t()] = o->def.duration_max_s / OCP_SCALE_T;
     for (int j = 0; j < o->M; j++) {
         double lo[NODE_NX_MAX], hi[NODE_NX_MAX];
-        lo[NODE_Z] = -OCP_INF;                    /* the variable is z - h0 */
-        hi[NODE_Z] = o->n_ground ? OCP_INF : 0.0; /* the paper's z <= h0; else the wheel rows */
+        lo[NODE_Z] = -OCP_INF;                               /* the variable is z - h0 */
+        hi[NODE_Z] = o->def.wheel_clearance ? OCP_INF : 0.0; /* the paper's z <= h0; else the
+                                                                 wheel rows */
         lo[NODE_U] = -20.0;
         hi[NODE_U] = 120.0;
         lo[NODE_W] = -60.0;
@@ -947,35 +503,7 @@ static void ocp_bounds(ocp *o)
             o->yu[var_u(o, j, 1)] = phi / OCP_SCALE_U;
         }
     }
-    for (int c = 0; c < nx; c++) o->gl[c] = o->gu[c] = 0.0;
-    for (int r = o->row_defect; r < o->row_path; r++) o->gl[r] = o->gu[r] = 0.0;
-    for (int j = 0; j < o->M; j++) {
-        o->gl[o->row_path + 2 * j] = -OCP_INF;
-        o->gu[o->row_path + 2 * j] = p->blade_aoa_max_rad / OCP_SCALE_ALPHA;
-        o->gl[o->row_path + 2 * j + 1] = 1.0 - p->load_factor_max;
-        o->gu[o->row_path + 2 * j + 1] = OCP_INF;
-    }
-    for (int r = o->row_ground; r < o->row_ground + o->n_ground; r++) {
-        o->gl[r] = -OCP_INF;
-        o->gu[r] = 0.0;
-    }
-    if (o->v_var)
-        for (int j = 0; j < o->M; j++) o->gl[o->row_resid + j] = o->gu[o->row_resid + j] = 0.0;
-    if (o->def.n_prescribed > 0)
-        for (int j = 0; j < o->M; j++) o->gl[o->row_presc + j] = o->gu[o->row_presc + j] = 0.0;
-    for (int q = 0, r = o->row_rate; q < o->n_rate; q++) {
-        const int k = o->rate_k[q];
-        const double c = o->def.control_rate_max_rad_s[k] * OCP_SCALE_T / OCP_SCALE_U;
-        o->gl[r] = o->gu[r] = 0.0;
-        r++;
-        for (int j = 0; j + 1 < o->M; j++, r++) {
-            int nd[3];
-            double cf[3], dtau;
-            ocp_rate_terms(o, j, nd, cf, &dtau);
-            o->gl[r] = -c * dtau;
-            o->gu[r] = c * dtau;
-        }
-    }
+    ocp_rows_bounds(o);
 }
 
 static void ocp_free_arrays(ocp *o)
@@ -1050,7 +578,7 @@ ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
         return NULL;
     }
     o->def = *def;
-    ocp_prescribed_slopes(o);
+    ocp_rows_prescribed_slopes(o);
     o->def.model.opts.smooth = true;
     const model *m = &o->def.model;
     o->nx = node_nx(m);
@@ -1059,19 +587,7 @@ ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
     o->N = def->intervals;
     o->M = def->method == OCP_HERMITE_SIMPSON ? 2 * o->N + 1 : o->N + 1;
     o->n = 1 + o->M * o->nb;
-    o->row_defect = o->nx;
-    o->row_path = o->row_defect + o->N * ocp_defect_rows(o) * o->nx;
-    o->row_ground = o->row_path + 2 * o->M;
-    o->n_ground = def->wheel_clearance ? 2 * (o->M - 1) : 0;
-    o->row_resid = o->row_ground + o->n_ground;
-    o->row_presc = o->row_resid + (o->v_var ? o->M : 0);
-    o->row_rate = o->row_presc + (def->n_prescribed > 0 ? o->M : 0);
-    o->n_rate = 0;
-    for (int k = 0; k < NODE_NU; k++)
-        if (def->control_rate_max_rad_s[k] > 0.0 &&
-            !(k == MODEL_COLLECTIVE && def->n_prescribed > 0))
-            o->rate_k[o->n_rate++] = k;
-    o->m = o->row_rate + o->n_rate * o->M;
+    o->m = ocp_rows_build(o);
     const double scales[6] = {OCP_SCALE_Z, 20.0, 10.0, 0.3, 0.3, m->p.rotor_speed_rad_s};
     o->h0 = def->height_loss_m;
     o->gx[0] = m->p.main_gear_x_m;

@@ -1,0 +1,211 @@
+/* ocp_internal.h: the collocation NLP's layout, shared by ocp.c (the problem, IPOPT's callbacks,
+ * the solve) and ocp_rows.c (the constraint rows). Private to sim/optimal.
+ *
+ * Variables: the duration T (scaled by OCP_SCALE_T) first, then per node (mesh points, and
+ * Hermite-Simpson's midpoints) nb variables: the nx states, the two controls and, for the
+ * modified aerodynamics, the induced velocity. Constraint rows come in blocks (ocp_block), one
+ * per kind of constraint, in a table built once by ocp_rows_build; every callback walks that
+ * table, so adding a kind of constraint touches ocp_rows.c alone (its functions and one line
+ * of its table).
+ */
+#ifndef AUTOROT_OCP_INTERNAL_H
+#define AUTOROT_OCP_INTERNAL_H
+
+#include <IpStdCInterface.h>
+#include <stdbool.h>
+
+#include "sim/optimal/collocation.h"
+#include "sim/optimal/node.h"
+#include "sim/optimal/ocp.h"
+
+#define OCP_INF         1e19
+#define OCP_SCALE_T     10.0
+#define OCP_SCALE_U     0.2
+#define OCP_SCALE_ALPHA 0.2
+#define OCP_SCALE_Z     100.0 /* fixed, so that one problem serves every height */
+#define OCP_SCALE_V     0.05  /* induced velocity over Omega R: about the hover value */
+#define OCP_V_MIN       1e-4  /* v >= 0 keeps C1 = 1/2's sqrt(v vbar) real; its slope needs v > 0 */
+#define OCP_BLK         (NODE_NIN + 1) /* a node's variables and the duration */
+#define OCP_MAX_BLOCKS  8
+
+/* The Jacobian's triplets as a block emits them: structure (rows, cols) and/or values, or
+ * neither (counting); e counts the entries. */
+typedef struct ocp_jac {
+    int *rows, *cols;
+    double *vals;
+    int e;
+} ocp_jac;
+
+/* Where the constraints' curvature goes in the Lagrangian's Hessian, in scaled variables. */
+typedef struct ocp_hess_weights {
+    double *w;      /* M x NODE_NOUT: the weight of each node output (its second derivatives
+                       come from node_hessian) */
+    double *tw;     /* M x NODE_NOUT: the weight of each output's coupling with the duration */
+    double *rate_t; /* (u_k, T) per node and control, then (T, T) per node (M NODE_NU, then M),
+                       added to the node's block; NULL when no block has such terms */
+} ocp_hess_weights;
+
+typedef struct ocp_block ocp_block;
+
+/* One kind of constraint row. Every function but count may be NULL where it has nothing to do
+ * (weights, node_curvature, duration_curvature: rows linear in those variables). */
+typedef struct ocp_block_ops {
+    const char *name;
+    /* Its rows in this problem (k: the control, for per-control kinds); 0: absent. */
+    int (*count)(const ocp *o, int k);
+    void (*bounds)(const ocp *o, const ocp_block *b, double *gl, double *gu);
+    /* Values at y; the node caches (o->nodes) hold y's evaluation. */
+    void (*values)(const ocp *o, const ocp_block *b, const double *y, double *g);
+    /* Jacobian entries, in a fixed order; y and the caches only when J->vals. */
+    void (*jacobian)(const ocp *o, const ocp_block *b, const double *y, ocp_jac *J);
+    /* Curvature through the node outputs' weights (w, tw) or the controls' coupling with the
+     * duration (rate_t, for a kind with control_duration set). */
+    void (*weights)(const ocp *o, const ocp_block *b, const double *y, const double *lambda,
+                    ocp_hess_weights *hw);
+    /* Curvature in node j's own inputs, unscaled (added to node_hessian's block). */
+    void (*node_curvature)(const ocp *o, const ocp_block *b, const double *y, const double *lambda,
+                           int j, double hn[NODE_NIN][NODE_NIN]);
+    /* Curvature in the duration alone, accumulated into *tt (scaled). */
+    void (*duration_curvature)(const ocp *o, const ocp_block *b, const double *y,
+                               const double *lambda, double *tt);
+    bool control_duration; /* writes hw->rate_t */
+} ocp_block_ops;
+
+struct ocp_block {
+    const ocp_block_ops *ops;
+    int k;   /* the control, for per-control kinds */
+    int row; /* first row */
+    int n;   /* rows */
+};
+
+struct ocp {
+    ocp_def def;
+    int nx;     /* states per node */
+    int nb;     /* variables per node: nx + 2, and v for the modified model */
+    bool v_var; /* the induced velocity is an NLP variable (modified aerodynamics) */
+    int N;      /* intervals */
+    int M;      /* nodes: N + 1, or 2N + 1 with midpoints */
+    int n, m;   /* NLP variables and constraints */
+    int nnz;    /* Jacobian nonzeros */
+    ocp_block blocks[OCP_MAX_BLOCKS]; /* the constraint rows, in row order (ocp_rows_build) */
+    int n_blocks;
+    double u_start[NODE_NU];
+    double h0; /* touchdown height loss. The height variable is z - h0 (scaled), so that the
+                  ground (z <= h0) and the touchdown (z(t_f) = h0) are bounds fixed at creation
+                  while h0 changes; h0 enters through the start constraint instead. */
+    /* Wheel geometry for the clearance rows: bottom of wheel k below the c.g. at pitch Theta is
+     * -gx[k] sin Theta + gz[k] cos Theta + gr[k]; gh is the gear height at zero pitch. */
+    double gx[2], gz[2], gr[2], gh;
+    double sx[NODE_NX_MAX];
+    double t_start;
+    double x_start[NODE_NX_MAX];
+    double *y, *mult_g, *mult_l, *mult_u, *g;
+    double *yl, *yu, *gl, *gu;
+    int *jrow, *jcol;
+    int nnz_h;
+    int *hrow, *hcol;
+    int *hdiag, *htcol; /* Hessian entry of (v, v) and of (v, T) for each variable v */
+    double presc_slope[OCP_PRESCRIBED_MAX]; /* the prescribed curve's slopes at its samples */
+    bool have_solution;
+    /* Node caches for the current point. */
+    node_eval *nodes;
+    model_guess *guess;
+    double (*hess)[NODE_NIN][NODE_NIN]; /* each node's Hessian block, unscaled inputs */
+    double (*blk)[OCP_BLK][OCP_BLK];    /* the same in scaled variables, with the duration's
+                                           coupling in column nb; convexified when asked */
+    bool have_vals, have_jac;
+    int iterations;
+    double mu; /* IPOPT's barrier at the last iteration reported (the solve's start: mu_init) */
+    IpoptProblem prob;
+};
+
+/* ---- indices and scaling ---- */
+
+static inline int var_t(void)
+{
+    return 0;
+}
+static inline int var_x(const ocp *o, int j, int c)
+{
+    return 1 + j * o->nb + c;
+}
+static inline int var_u(const ocp *o, int j, int k)
+{
+    return 1 + j * o->nb + o->nx + k;
+}
+static inline int var_v(const ocp *o, int j)
+{
+    return 1 + j * o->nb + o->nx + NODE_NU;
+}
+
+/* A node variable's column in node_eval.jac and its scale. */
+static inline int ocp_hcol(const ocp *o, int b)
+{
+    if (b < o->nx) return b;
+    if (b < o->nx + NODE_NU) return NODE_NX_MAX + (b - o->nx);
+    return NODE_COL_V;
+}
+
+static inline double ocp_vscale(const ocp *o, int b)
+{
+    if (b < o->nx) return o->sx[b];
+    return b < o->nx + NODE_NU ? OCP_SCALE_U : OCP_SCALE_V;
+}
+
+static inline colloc_method ocp_method_of(const ocp *o)
+{
+    return o->def.method == OCP_HERMITE_SIMPSON ? COLLOC_HERMITE_SIMPSON : COLLOC_TRAPEZOIDAL;
+}
+
+static inline double node_tau(const ocp *o, int j)
+{
+    return colloc_node_tau(ocp_method_of(o), o->def.mesh_grading, o->N, j);
+}
+
+static inline double interval_frac(const ocp *o, int i)
+{
+    return colloc_interval(o->def.mesh_grading, o->N, i);
+}
+
+/* Time between node j and j + 1 as a fraction of the duration. */
+static inline double node_dtau(const ocp *o, int j)
+{
+    return node_tau(o, j + 1) - node_tau(o, j);
+}
+
+/* The physical state's offset from the scaled variable's: z is stored from the touchdown. */
+static inline double ocp_xoff(const ocp *o, int c)
+{
+    return c == NODE_Z ? o->h0 : 0.0;
+}
+
+static inline void ocp_unscale(const ocp *o, const double *y, int j, double *x, double *u)
+{
+    for (int c = 0; c < o->nx; c++) x[c] = o->sx[c] * y[var_x(o, j, c)] + ocp_xoff(o, c);
+    for (int k = 0; k < NODE_NU; k++) u[k] = OCP_SCALE_U * y[var_u(o, j, k)];
+}
+
+static inline double ocp_v(const ocp *o, const double *y, int j)
+{
+    return o->v_var ? OCP_SCALE_V * y[var_v(o, j)] : 0.0;
+}
+
+/* ---- the row blocks (ocp_rows.c) ---- */
+
+/* Builds o->blocks from the definition (o->nx, nb, M, N, v_var set); returns the row count. */
+int ocp_rows_build(ocp *o);
+/* The prescribed collective's slopes (o->presc_slope), once at creation. */
+void ocp_rows_prescribed_slopes(ocp *o);
+void ocp_rows_bounds(ocp *o);
+void ocp_rows_values(const ocp *o, const double *y, double *g);
+void ocp_rows_jacobian(const ocp *o, const double *y, ocp_jac *J);
+/* Whether some block writes rate_t, and whether some has curvature in the duration alone
+ * (either needs the Hessian's (T, T) entry). */
+bool ocp_rows_control_duration(const ocp *o);
+bool ocp_rows_duration_curved(const ocp *o);
+void ocp_rows_weights(const ocp *o, const double *y, const double *lambda, ocp_hess_weights *hw);
+void ocp_rows_node_curvature(const ocp *o, const double *y, const double *lambda, int j,
+                             double hn[NODE_NIN][NODE_NIN]);
+void ocp_rows_duration_curvature(const ocp *o, const double *y, const double *lambda, double *tt);
+
+#endif
