@@ -88,11 +88,12 @@ int main(void)
            ocp_method_name(d.ocp.method), 1 + nodes * 9);
     printf("allocator_tuned: %s\n", tuned ? "yes" : "no");
     if (bench_landing(&d, "", true)) return 1;
-    /* The ghost's problem: the same with the helicopter's control rate limits. */
+    /* The ghost's problem: the same with the helicopter's control rate limits and the pilot's
+     * effort (ocp_def_flyable). */
     printf("ghost: the same with the control rate limits (%.0f and %.0f deg/s)\n",
            units_deg(p.collective_rate_max_rad_s), units_deg(p.cyclic_rate_max_rad_s));
     landing_def g = d;
-    ocp_def_rate_limits(&g.ocp, &p);
+    ocp_def_flyable(&g.ocp, &p);
     if (bench_landing(&g, "ghost_", false)) return 1;
     hv_def hd;
     hv_def_default(&hd);

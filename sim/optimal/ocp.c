@@ -50,7 +50,8 @@ void ocp_def_default(ocp_def *d)
     d->max_cpu_s = 60.0;
     d->exact_hessian = true;
     d->mesh_grading = 0.75;
-    d->control_smoothing = 1e-5; /* measured: E unchanged, the glide smooth, re-flight closer */
+    /* measured: E unchanged, the glide smooth, re-flight closer */
+    d->control_smoothing[MODEL_COLLECTIVE] = d->control_smoothing[MODEL_CYCLIC] = 1e-5;
     d->threads = 2;
     d->convexify_mu = 1e-4;
 }
@@ -59,6 +60,24 @@ void ocp_def_rate_limits(ocp_def *d, const heli_params *p)
 {
     d->control_rate_max_rad_s[MODEL_COLLECTIVE] = p ? p->collective_rate_max_rad_s : 0.0;
     d->control_rate_max_rad_s[MODEL_CYCLIC] = p ? p->cyclic_rate_max_rad_s : 0.0;
+}
+
+void ocp_def_flyable(ocp_def *d, const heli_params *p)
+{
+    ocp_def_rate_limits(d, p);
+    /* The pilot's effort. On arcs where the pitch rides a limit (the entry's -15 deg, the
+     * flare's 20 deg) the cyclic is singular: E barely depends on it, and the optimum wove
+     * it between its rate limits (the 600 ft hover's non-optimal path of Fig. 11: 24
+     * reversals of more than 0.5 deg and 107 deg of cyclic travel from 2 to 10 s after the
+     * failure; the default ghost's flare 31 deg of travel beyond its net change on its
+     * pitch-limited arc). Measured over collective and cyclic weights 1e-5 to 3e-3
+     * (docs/model-notes.md, "Control smoothing"): 1e-3 on the cyclic stops the weaving (2
+     * reversals and 8 deg; the flare 8 deg) for E +0.6 %; the collective's 3e-4 keeps it from
+     * doing the cyclic's job (with 1e-5 the 600 ft hover's optimum pulled it from 9 to 12 deg
+     * after the delay to pitch the nose down) while still lowering it at once (with 1e-3 it
+     * took 6 s). */
+    d->control_smoothing[MODEL_COLLECTIVE] = p ? 3e-4 : 1e-5;
+    d->control_smoothing[MODEL_CYCLIC] = p ? 1e-3 : 1e-5;
 }
 
 int ocp_tune_process_allocator(void)
@@ -157,16 +176,27 @@ static double ocp_ellipse(const ocp *o, const double *y)
  * rho times the integral of the scaled control rate squared: Hermite-Simpson's mesh and
  * midpoint controls otherwise chatter on arcs where the pitch rides its limit (the controls are
  * nearly singular there). */
+/* The smoothing weights: the largest, and each control's relative to it (1 for the largest, so
+ * that equal weights give the same arithmetic as one weight). Returns the largest. */
+static double ocp_smoothing_weights(const ocp *o, double rel[NODE_NU])
+{
+    const double *rho = o->def.control_smoothing;
+    const double top = fmax(rho[0], rho[1]);
+    for (int k = 0; k < NODE_NU; k++) rel[k] = top > 0.0 ? rho[k] / top : 0.0;
+    return top;
+}
+
 static double ocp_smoothing(const ocp *o, const double *y)
 {
-    const double rho = o->def.control_smoothing;
+    double rel[NODE_NU];
+    const double rho = ocp_smoothing_weights(o, rel);
     if (rho <= 0.0) return 0.0;
     const double T = OCP_SCALE_T * y[var_t()];
     double sum = 0.0;
     for (int j = 0; j + 1 < o->M; j++)
         for (int k = 0; k < NODE_NU; k++) {
             const double d = y[var_u(o, j + 1, k)] - y[var_u(o, j, k)];
-            sum += d * d / node_dtau(o, j);
+            sum += rel[k] * (d * d / node_dtau(o, j));
         }
     return rho * sum / T;
 }
@@ -191,16 +221,18 @@ static Bool cb_grad_f(Index n, Number *y, Bool new_x, Number *grad, UserDataPtr 
     const double us = o->def.u_limit_mps, ws = o->def.w_limit_mps;
     grad[var_x(o, jn, NODE_U)] = 2.0 * u / (us * us) * o->sx[NODE_U];
     grad[var_x(o, jn, NODE_W)] = 2.0 * w / (ws * ws) * o->sx[NODE_W];
-    const double rho = o->def.control_smoothing;
+    double rel[NODE_NU];
+    const double rho = ocp_smoothing_weights(o, rel);
     if (rho > 0.0) {
         const double T = OCP_SCALE_T * y[var_t()];
         double sum = 0.0;
         for (int j = 0; j + 1 < o->M; j++)
             for (int k = 0; k < NODE_NU; k++) {
                 const double d = y[var_u(o, j + 1, k)] - y[var_u(o, j, k)], dt = node_dtau(o, j);
-                grad[var_u(o, j + 1, k)] += 2.0 * rho * d / (T * dt);
-                grad[var_u(o, j, k)] -= 2.0 * rho * d / (T * dt);
-                sum += d * d / dt;
+                const double rk = o->def.control_smoothing[k];
+                grad[var_u(o, j + 1, k)] += 2.0 * rk * d / (T * dt);
+                grad[var_u(o, j, k)] -= 2.0 * rk * d / (T * dt);
+                sum += rel[k] * (d * d / dt);
             }
         grad[var_t()] += -rho * sum / (T * T) * OCP_SCALE_T;
     }
@@ -368,8 +400,9 @@ static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double
     }
     /* The control-smoothing term: its pairs of neighbouring controls, their coupling with the
      * duration, and the duration's own curvature. */
-    if (o->def.control_smoothing > 0.0) {
-        const double rho = o->def.control_smoothing;
+    double rel[NODE_NU];
+    const double rho = ocp_smoothing_weights(o, rel);
+    if (rho > 0.0) {
         const double T = y ? OCP_SCALE_T * y[var_t()] : 1.0;
         double tt = 0.0;
         for (int j = 0; j + 1 < o->M; j++)
@@ -377,7 +410,8 @@ static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double
                 const int a = var_u(o, j, k), b = var_u(o, j + 1, k);
                 const double dt = node_dtau(o, j);
                 const double d = y ? y[b] - y[a] : 0.0;
-                const double c = obj_factor * 2.0 * rho / (T * dt);
+                const double rk = o->def.control_smoothing[k];
+                const double c = obj_factor * 2.0 * rk / (T * dt);
                 if (rows) {
                     rows[e] = b;
                     cols[e] = a;
@@ -388,17 +422,16 @@ static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double
                     /* diagonals live in the node blocks: add there */
                     vals[o->hdiag[a]] += c;
                     vals[o->hdiag[b]] += c;
-                    vals[o->htcol[a]] += obj_factor * 2.0 * rho * d / (T * T * dt) * OCP_SCALE_T;
-                    vals[o->htcol[b]] -= obj_factor * 2.0 * rho * d / (T * T * dt) * OCP_SCALE_T;
-                    tt += d * d / dt;
+                    vals[o->htcol[a]] += obj_factor * 2.0 * rk * d / (T * T * dt) * OCP_SCALE_T;
+                    vals[o->htcol[b]] -= obj_factor * 2.0 * rk * d / (T * T * dt) * OCP_SCALE_T;
+                    tt += rel[k] * (d * d / dt);
                 }
             }
         tt_val += obj_factor * 2.0 * rho * tt / (T * T * T) * OCP_SCALE_T * OCP_SCALE_T;
     }
     /* The rows' curvature in the duration alone (the prescribed collective's). */
     if (vals) ocp_rows_duration_curvature(o, y, lambda, &tt_val);
-    if (o->def.control_smoothing > 0.0 || o->def.convexify_mu > 0.0 ||
-        ocp_rows_duration_curved(o)) {
+    if (rho > 0.0 || o->def.convexify_mu > 0.0 || ocp_rows_duration_curved(o)) {
         if (rows) {
             rows[e] = var_t();
             cols[e] = var_t();

@@ -73,19 +73,21 @@ typedef struct ocp_def {
     double prescribed_t_s[OCP_PRESCRIBED_MAX];
     double prescribed_collective_rad[OCP_PRESCRIBED_MAX];
     /* Solver settings. */
-    int max_iterations;       /* default 1000 */
-    double tolerance;         /* IPOPT tol, default 1e-7 */
-    double max_cpu_s;         /* default 60 */
-    int print_level;          /* IPOPT's, default 0 (silent) */
-    char output_file[512];    /* IPOPT's output file, empty: none */
-    bool derivative_test;     /* run IPOPT's first-order derivative test before solving */
-    bool exact_hessian;       /* default true; false: IPOPT's limited-memory approximation */
-    bool wheel_clearance;     /* [C] no wheel touches the ground before the touchdown (the
-                                 gear geometry at the pitch attitude); false: the paper's
-                                 z <= h0 on the c.g. reference */
-    double control_smoothing; /* rho of rho * integral of the scaled control rates squared,
-                                 added to E to keep the controls from chattering (default
-                                 1e-5; 0: none). The reported objective is E alone. */
+    int max_iterations;          /* default 1000 */
+    double tolerance;            /* IPOPT tol, default 1e-7 */
+    double max_cpu_s;            /* default 60 */
+    int print_level;             /* IPOPT's, default 0 (silent) */
+    char output_file[512];       /* IPOPT's output file, empty: none */
+    bool derivative_test;        /* run IPOPT's first-order derivative test before solving */
+    bool exact_hessian;          /* default true; false: IPOPT's limited-memory approximation */
+    bool wheel_clearance;        /* [C] no wheel touches the ground before the touchdown (the
+                                    gear geometry at the pitch attitude); false: the paper's
+                                    z <= h0 on the c.g. reference */
+    double control_smoothing[2]; /* rho_k of sum_k rho_k * integral of the scaled control k's
+                                    rate squared (collective, cyclic), added to E to keep the
+                                    controls from chattering (default 1e-5 each, the paper's
+                                    form; ocp_def_flyable's for a pilot; 0: none). The
+                                    reported objective is E alone. */
     /* [C] The pilot's control rates (collective, cyclic; 0: unlimited, the paper's form). With
      * a rate, the control starts from its value at the end of the delay (ocp_set_start) and
      * moves no faster than this anywhere (Hermite-Simpson: the slope of each interval's control
@@ -113,6 +115,12 @@ void ocp_def_default(ocp_def *d);
 /* The helicopter's control rate limits (heli_params' collective and cyclic rates) into d, or
  * none (the paper's form) when p is NULL. */
 void ocp_def_rate_limits(ocp_def *d, const heli_params *p);
+
+/* The problem a pilot can fly (the ghost's, Fig. 11's non-optimal path, the live plans): the
+ * rate limits above and the pilot's effort, control_smoothing 3e-4 on the collective and 1e-3
+ * on the cyclic, which keeps the cyclic from weaving on the arcs where the pitch rides a limit
+ * (E about 0.6 % higher; ocp.c has the figures); p NULL: the paper's form (no limits, 1e-5). */
+void ocp_def_flyable(ocp_def *d, const heli_params *p);
 
 typedef struct ocp ocp;
 

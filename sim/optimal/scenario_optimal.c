@@ -72,7 +72,7 @@ ocp_status scenario_optimal_solve(const scenario *sc, const scenario_optimal_def
     ocp_status st = OCP_BAD_DEFINITION;
     for (int pass = limits ? 0 : 1; pass < 2; pass++) {
         const bool rated = pass == 0;
-        ocp_def_rate_limits(&ld.ocp, rated ? &sc->heli : NULL);
+        ocp_def_flyable(&ld.ocp, rated ? &sc->heli : NULL);
         landing *l = landing_create(&ld, msg, msg_size);
         if (!l) return OCP_BAD_DEFINITION;
         if (pass == 1) landing_result_free(&out->landing);

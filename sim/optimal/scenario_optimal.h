@@ -24,9 +24,10 @@ typedef struct scenario_optimal_def {
     ocp_method method;    /* default trapezoidal (ocp_def_default) */
     int print_level;      /* IPOPT's, default 0 */
     bool wheel_clearance; /* default true: no wheel on the ground before the touchdown */
-    bool rate_limits;     /* default true: the helicopter's control rate limits (a pilot can
-                             fly it), falling back to the paper's unlimited controls when that
-                             problem has no solution; false: unlimited only */
+    bool rate_limits;     /* default true: the helicopter's control rate limits and the pilot's
+                             effort (ocp_def_flyable: a pilot can fly it), falling back to the paper's
+                             unlimited controls when that     problem has no solution; false: unlimited only
+                           */
     /* Fig. 11: a prescribed collective history (seconds since the failure), the cyclic
      * optimised; n_prescribed = 0: both free (the optimal landing). */
     int n_prescribed;

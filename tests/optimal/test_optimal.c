@@ -125,6 +125,55 @@ static double control_variation(const trajectory *tr, int k, double *rate_max)
     return tv;
 }
 
+/* How a pilot would have to move control k of tr between t0 and t1 (times since the failure):
+ * the number of times it turns back by more than delta from its last extreme (a reversal a
+ * pilot feels, not the solver's rounding), its travel (total variation) and, in *net, its
+ * change from t0 to t1. Samples as the simulator flies them (trapezoidal: straight segments). */
+static int control_reversals(const trajectory *tr, int k, double t0, double t1, double delta,
+                             double *travel, double *net)
+{
+    int rev = 0, dir = 0, first = -1, last = -1;
+    double ext = 0.0;
+    *travel = 0.0;
+    for (int i = tr->quad_start; i < tr->n; i++) {
+        if (tr->t_s[i] < t0 || tr->t_s[i] > t1) continue;
+        const double v = tr->u[2 * i + k];
+        if (first < 0) {
+            first = last = i;
+            ext = v;
+            continue;
+        }
+        *travel += fabs(v - tr->u[2 * last + k]);
+        last = i;
+        if (dir == 0) {
+            if (fabs(v - ext) > delta) dir = v > ext ? 1 : -1, ext = v;
+        } else if (dir * (v - ext) > 0.0) {
+            ext = v; /* further the same way */
+        } else if (fabs(v - ext) > delta) {
+            rev++;
+            dir = -dir;
+            ext = v;
+        }
+    }
+    *net = first < 0 ? 0.0 : tr->u[2 * last + k] - tr->u[2 * first + k];
+    return rev;
+}
+
+/* The span of the collocated part where the pitch is within tol of its upper limit (the
+ * flare's pitch-limited arc), from its first such sample to its last; false if none. */
+static bool pitch_limited_arc(const trajectory *tr, double pitch_max, double tol, double *t0,
+                              double *t1)
+{
+    bool any = false;
+    for (int i = tr->quad_start; i < tr->n; i++)
+        if (tr->x[i * TRAJ_NX + TRAJ_PITCH] >= pitch_max - tol) {
+            if (!any) *t0 = tr->t_s[i];
+            *t1 = tr->t_s[i];
+            any = true;
+        }
+    return any;
+}
+
 /* The ghost's optimum lim (sc's, with the default definition) respects the helicopter's control
  * rates, starts from the trim controls at the end of the pilot delay, and pays for it in E; the
  * paper's unlimited form instead flicks the cyclic between its stops where the pitch rides its
@@ -151,6 +200,18 @@ static void rate_limited_ghost(scenario *sc, const scenario_optimal *lim)
      * 1e-4 leaves room for the sampled times' rounding only. */
     CHECK(ra[0] <= sc->heli.collective_rate_max_rad_s * (1.0 + 1e-4));
     CHECK(ra[1] <= sc->heli.cyclic_rate_max_rad_s * (1.0 + 1e-4));
+    /* No weaving on the flare's pitch-limited arc (the cyclic is singular there, and without
+     * the pilot's effort of ocp_def_flyable it wove +-4 deg between its rate limits: 31 deg of
+     * travel beyond its net change over 18.2-21.0 s). Its net change is the start of the
+     * final pitch-down; what it travels beyond that is weaving: 8 deg measured, 12 allowed
+     * (a slow +-1.5 deg swell, which a pilot follows; 31 fails). */
+    double a0 = 0.0, a1 = 0.0;
+    CHECK(pitch_limited_arc(a, sc->heli.pitch_max_rad, units_rad(0.5), &a0, &a1));
+    double arc_travel, arc_net;
+    control_reversals(a, MODEL_CYCLIC, a0, a1, units_rad(0.5), &arc_travel, &arc_net);
+    printf("flare's pitch-limited arc %.2f-%.2f s: cyclic travel %.1f deg, net %+.1f deg\n", a0, a1,
+           units_deg(arc_travel), units_deg(arc_net));
+    CHECK(arc_travel - fabs(arc_net) < units_rad(12.0));
     /* Continuous with the delay: the first collocated controls are the trim's. */
     for (int k = 0; k < 2; k++)
         CHECK_NEAR(a->u[2 * a->quad_start + k], lim->landing.trim.c[k], 1e-6);
@@ -632,6 +693,45 @@ TEST(early_collective_flare_lands_harder)
     free(sc);
 }
 
+TEST(fig11_cyclic_is_flyable)
+{
+    /* `autorot optimal scenarios/hover-600ft.json --nonoptimal flight-test` (the paper's
+     * Fig. 11) as shipped: the flight-test pilot's collective prescribed, the cyclic optimised
+     * within its rate limit. While the pitch rides its -15 deg limit (2 to 10 s after the
+     * failure) the cyclic is singular, and without the pilot's effort (ocp_def_flyable) it
+     * zigzagged between its +-20 deg/s limits: 24 reversals of more than 0.5 deg and 107 deg
+     * of travel (the optimal path: 2 and 6 deg). Now 2 and 8 deg; allowed 4 reversals and
+     * 20 deg, which a pilot can fly and the zigzag fails by a factor of five. */
+    scenario *sc = load("scenarios/hover-600ft.json");
+    if (!sc) return;
+    scenario_optimal_def opt, non;
+    scenario_optimal_def_default(&opt);
+    non = opt;
+    double e_pilot;
+    flight_test_run(sc, &non, &e_pilot);
+    scenario_optimal a, b;
+    char msg[256];
+    CHECK_MSG(scenario_optimal_solve(sc, &opt, &a, msg, sizeof msg) == OCP_SUCCESS, "%s", msg);
+    const ocp_status sb = scenario_optimal_solve(sc, &non, &b, msg, sizeof msg);
+    CHECK_MSG(sb == OCP_SUCCESS || sb == OCP_ACCEPTABLE, "%s", msg);
+    double tr[2], net[2];
+    const int rev_opt = control_reversals(&a.landing.traj, MODEL_CYCLIC, 2.0, 10.0, units_rad(0.5),
+                                          &tr[0], &net[0]);
+    const int rev_non = control_reversals(&b.landing.traj, MODEL_CYCLIC, 2.0, 10.0, units_rad(0.5),
+                                          &tr[1], &net[1]);
+    printf("Fig. 11, 2-10 s: optimal E %.4f, cyclic %d reversals, %.1f deg travel; non-optimal E "
+           "%.4f, %d reversals, %.1f deg\n",
+           a.landing.ocp.objective, rev_opt, units_deg(tr[0]), b.landing.ocp.objective, rev_non,
+           units_deg(tr[1]));
+    CHECK(rev_non <= 4 && tr[1] < units_rad(20.0));
+    CHECK(rev_opt <= 4 && tr[0] < units_rad(20.0));
+    /* And the figure still makes the paper's point: the early collective flare lands harder. */
+    CHECK(b.landing.ocp.objective > 1.2 * a.landing.ocp.objective);
+    scenario_optimal_free(&a);
+    scenario_optimal_free(&b);
+    free(sc);
+}
+
 int main(void)
 {
     CHECK(world_system_init() == 0);
@@ -647,6 +747,7 @@ int main(void)
     RUN(hv_key_points_and_climb);
     RUN(hv_point_mass_simple_converges);
     RUN(early_collective_flare_lands_harder);
+    RUN(fig11_cyclic_is_flyable);
     world_system_close();
     return TESTKIT_DONE();
 }
