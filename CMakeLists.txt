@@ -11,7 +11,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(AUTOROT_WERROR   "Treat warnings as errors (CI)" OFF)
-option(AUTOROT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(AUTOROT_SANITIZE OFF CACHE STRING
+    "OFF; ON or address: AddressSanitizer and UndefinedBehaviorSanitizer; thread: ThreadSanitizer")
 option(AUTOROT_TESTS    "Build the tests" ON)
 option(AUTOROT_BENCH    "Build the benchmarks" ON)
 

@@ -4,7 +4,13 @@
 # bit-identical results whatever the optimisation level or sanitizer build.
 add_compile_options(-ffp-contract=off -fno-fast-math)
 
-if(AUTOROT_SANITIZE)
+# AUTOROT_SANITIZE: ON (or address) for AddressSanitizer and UndefinedBehaviorSanitizer,
+# thread for ThreadSanitizer (scripts/test builds the threaded tests with it; the two cannot
+# be combined in one build).
+if(AUTOROT_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(AUTOROT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
