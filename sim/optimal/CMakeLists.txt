@@ -11,6 +11,7 @@ add_library(autorot_optimal STATIC
   hv.c
   parallel.c
   psd.c
+  replan.c
 )
 target_include_directories(autorot_optimal PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -55,9 +55,7 @@ landing *landing_create(const landing_def *def, char *err, size_t err_size)
         return NULL;
     }
     /* The guess glides at 50 kt, the autorotation's attitude and cyclic as references. */
-    model rigid = def->ocp.model;
-    trim_request rq = {.speed_mps = 50.0 * UNITS_MPS_PER_KT, .autorotation = 1};
-    l->have_glide = trim_solve(&rigid, &rq, &l->glide_trim, NULL, 0) == TRIM_OK;
+    l->have_glide = landing_glide_trim(&def->ocp.model, &l->glide_trim) == 0;
     return l;
 }
 
@@ -96,6 +94,44 @@ static void landing_store(trajectory *t, int i, double time, const model_state *
     }
 }
 
+int landing_hold(const model *m, const model_state *s0, const double c[2], const model_guess *g0,
+                 double t0_s, double duration_s, trajectory *traj, char *msg, size_t msg_size)
+{
+    const double dt = 1e-3;
+    const int steps = (int)lround(duration_s / dt), every = 10;
+    const int n = steps / every + 1;
+    if (trajectory_alloc(traj, n < 2 ? 2 : n)) {
+        snprintf(msg, msg_size, "out of memory");
+        return -1;
+    }
+    traj->dyn = m->opts.dyn;
+    model_state s = *s0;
+    model_guess g = g0 ? *g0 : (model_guess){0};
+    model_state ds;
+    model_eval e;
+    const double omr = m->p.rotor_radius_m;
+    model_deriv(m, &s, c, 0.0, &g, &ds, &e);
+    landing_store(traj, 0, t0_s, &s, c, &e, s.omega_rad_s * omr);
+    int k = 1;
+    for (int i = 1; i <= steps; i++) {
+        if (model_rk4_step(m, &s, c, 0.0, dt, &g) != MODEL_OK) {
+            snprintf(msg, msg_size, "the rotor model failed during the pilot's delay");
+            trajectory_free(traj);
+            return -1;
+        }
+        if (i % every == 0 && k < traj->n) {
+            model_deriv(m, &s, c, 0.0, &g, &ds, &e);
+            landing_store(traj, k++, t0_s + i * dt, &s, c, &e, s.omega_rad_s * omr);
+        }
+    }
+    if (n < 2) { /* no delay: two identical samples keep the trajectory well formed */
+        traj->t_s[1] = traj->t_s[0] + 1e-9;
+        memcpy(traj->x + TRAJ_NX, traj->x, TRAJ_NX * sizeof *traj->x);
+        memcpy(traj->u + 2, traj->u, 2 * sizeof *traj->u);
+    }
+    return 0;
+}
+
 int landing_phase_a(const model *m, double speed_mps, double flight_path_rad, double delay_s,
                     trim_result *trim, trajectory *traj, char *msg, size_t msg_size)
 {
@@ -107,49 +143,25 @@ int landing_phase_a(const model *m, double speed_mps, double flight_path_rad, do
                  units_deg(flight_path_rad), tmsg);
         return -1;
     }
-    const double dt = 1e-3;
-    const int steps = (int)lround(delay_s / dt), every = 10;
-    const int n = steps / every + 1;
-    if (trajectory_alloc(traj, n < 2 ? 2 : n)) {
-        snprintf(msg, msg_size, "out of memory");
-        return -1;
-    }
-    traj->dyn = m->opts.dyn;
-    model_state s = {.u_mps = trim->x[MODEL_U],
-                     .w_mps = trim->x[MODEL_W],
-                     .pitch_rad = trim->x[MODEL_PITCH],
-                     .q_rad_s = 0.0,
-                     .omega_rad_s = trim->x[MODEL_OMEGA]};
-    model_guess g = {.v = trim->eval.v};
-    model_state ds;
-    model_eval e;
-    const double omr = m->p.rotor_radius_m;
-    model_deriv(m, &s, trim->c, 0.0, &g, &ds, &e);
-    landing_store(traj, 0, 0.0, &s, trim->c, &e, s.omega_rad_s * omr);
-    int k = 1;
-    for (int i = 1; i <= steps; i++) {
-        if (model_rk4_step(m, &s, trim->c, 0.0, dt, &g) != MODEL_OK) {
-            snprintf(msg, msg_size, "the rotor model failed during the pilot's delay");
-            trajectory_free(traj);
-            return -1;
-        }
-        if (i % every == 0 && k < traj->n) {
-            model_deriv(m, &s, trim->c, 0.0, &g, &ds, &e);
-            landing_store(traj, k++, i * dt, &s, trim->c, &e, s.omega_rad_s * omr);
-        }
-    }
-    if (n < 2) { /* no delay: two identical samples keep the trajectory well formed */
-        traj->t_s[1] = traj->t_s[0] + 1e-9;
-        memcpy(traj->x + TRAJ_NX, traj->x, TRAJ_NX * sizeof *traj->x);
-        memcpy(traj->u + 2, traj->u, 2 * sizeof *traj->u);
-    }
-    return 0;
+    const model_state s = {.u_mps = trim->x[MODEL_U],
+                           .w_mps = trim->x[MODEL_W],
+                           .pitch_rad = trim->x[MODEL_PITCH],
+                           .q_rad_s = 0.0,
+                           .omega_rad_s = trim->x[MODEL_OMEGA]};
+    const model_guess g = {.v = trim->eval.v};
+    return landing_hold(m, &s, trim->c, &g, 0.0, delay_s, traj, msg, msg_size);
+}
+
+int landing_glide_trim(const model *m, trim_result *glide)
+{
+    trim_request rq = {.speed_mps = 50.0 * UNITS_MPS_PER_KT, .autorotation = 1};
+    return trim_solve(m, &rq, glide, NULL, 0) == TRIM_OK ? 0 : -1;
 }
 
 /* The cold-start guess: from the end of the delay, a glide with the collective governing the
  * rotor and the cyclic holding a 50 kt attitude, a cyclic flare below 25 m and a collective
  * pull below 8 m, flown with RK4 until the ground. Dynamically consistent, rarely optimal. */
-static int landing_guess(const landing *l, const model *m, double t0, const model_state *s0,
+int landing_guess_flight(const model *m, const trim_result *glide, double t0, const model_state *s0,
                          double h0, trajectory *out)
 {
     const heli_params *p = &m->p;
@@ -159,9 +171,9 @@ static int landing_guess(const landing *l, const model *m, double t0, const mode
     trajectory tmp;
     if (trajectory_alloc(&tmp, max_steps / (int)every + 2)) return -1;
     tmp.dyn = m->opts.dyn;
-    const double th_ar = l->have_glide ? l->glide_trim.c[MODEL_COLLECTIVE] : units_rad(4.5);
-    const double ths_ar = l->have_glide ? l->glide_trim.c[MODEL_CYCLIC] : 0.0;
-    const double pitch_ar = l->have_glide ? l->glide_trim.x[MODEL_PITCH] : 0.0;
+    const double th_ar = glide ? glide->c[MODEL_COLLECTIVE] : units_rad(4.5);
+    const double ths_ar = glide ? glide->c[MODEL_CYCLIC] : 0.0;
+    const double pitch_ar = glide ? glide->x[MODEL_PITCH] : 0.0;
     const double u_glide = 50.0 * UNITS_MPS_PER_KT;
     model_state s = *s0;
     model_guess g = {0};
@@ -206,30 +218,6 @@ static int landing_guess(const landing *l, const model *m, double t0, const mode
     return rc;
 }
 
-/* Concatenates phase A (without its last sample, which is phase B's first) and phase B. */
-static int landing_join(const trajectory *a, const trajectory *b, trajectory *out)
-{
-    const int na = a->n - 1, n = na + b->n;
-    if (trajectory_alloc(out, n)) return -1;
-    out->dyn = b->dyn;
-    out->quadratic_controls = b->quadratic_controls;
-    out->quad_start = na;
-    for (int i = 0; i < n; i++) {
-        const trajectory *src = i < na ? a : b;
-        const int j = i < na ? i : i - na;
-        out->t_s[i] = src->t_s[j];
-        memcpy(out->x + i * TRAJ_NX, src->x + j * TRAJ_NX, TRAJ_NX * sizeof *out->x);
-        memcpy(out->u + 2 * i, src->u + 2 * j, 2 * sizeof *out->u);
-        out->v_mps[i] = src->v_mps[j];
-        out->alpha_e_rad[i] = src->alpha_e_rad[j];
-        out->load_factor[i] = src->load_factor[j];
-        out->nu_hat[i] = src->nu_hat[j];
-        out->alpha_r_rad[i] = src->alpha_r_rad[j];
-    }
-    trajectory_integrate_distance(out);
-    return 0;
-}
-
 ocp_status landing_solve(landing *l, double height_m, double speed_mps, ocp_start start,
                          landing_result *res)
 {
@@ -272,7 +260,9 @@ ocp_status landing_solve(landing *l, double height_m, double speed_mps, ocp_star
                           .q_rad_s = xa[TRAJ_Q],
                           .omega_rad_s = xa[TRAJ_OMEGA]};
         trajectory guess;
-        if (landing_guess(l, m, td, &s0, height_m, &guess) || ocp_set_guess(l->o, &guess)) {
+        if (landing_guess_flight(m, l->have_glide ? &l->glide_trim : NULL, td, &s0, height_m,
+                                 &guess) ||
+            ocp_set_guess(l->o, &guess)) {
             trajectory_free(&pa);
             res->ocp.status = OCP_MODEL_ERROR;
             snprintf(res->ocp.message, sizeof res->ocp.message, "no initial guess could be flown");
@@ -283,7 +273,7 @@ ocp_status landing_solve(landing *l, double height_m, double speed_mps, ocp_star
     ocp_solve(l->o, start, &res->ocp);
     trajectory pb;
     if (ocp_solution(l->o, &pb) == 0) {
-        landing_join(&pa, &pb, &res->traj);
+        trajectory_join(&pa, &pb, &res->traj);
         trajectory_free(&pb);
     }
     trajectory_free(&pa);

@@ -13,6 +13,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "sim/model/integrate.h"
 #include "sim/model/trim.h"
 #include "sim/optimal/ocp.h"
 #include "sim/optimal/trajectory.h"
@@ -57,5 +58,22 @@ const landing_def *landing_get_def(const landing *l);
  * every 10 ms into traj (allocated). Returns 0 or -1 with msg. */
 int landing_phase_a(const model *m, double speed_mps, double flight_path_rad, double delay_s,
                     trim_result *trim, trajectory *traj, char *msg, size_t msg_size);
+
+/* Flight from s0 (t0_s seconds since the failure) with the controls held at c (the pilot's
+ * delay) for duration_s, engine off: RK4 at 1 ms, sampled every 10 ms into traj (allocated; two
+ * samples for no delay). g0 continues the inflow solve (NULL: from rest). Returns 0 or -1 with
+ * msg. */
+int landing_hold(const model *m, const model_state *s0, const double c[2], const model_guess *g0,
+                 double t0_s, double duration_s, trajectory *traj, char *msg, size_t msg_size);
+
+/* The cold-start guess for phase B from s0 (t0_s since the failure; s0.z_m the height lost so
+ * far, h0_m at the touchdown): a glide governed at the autorotation trim glide (NULL: a fixed
+ * 4.5 deg collective), a cyclic flare below 25 m and a collective pull below 8 m, flown with
+ * RK4 to the ground. Allocates out; returns 0 or -1. */
+int landing_guess_flight(const model *m, const trim_result *glide, double t0_s,
+                         const model_state *s0, double h0_m, trajectory *out);
+
+/* The autorotation trim at 50 kt that landing_guess_flight glides at. Returns 0 or -1. */
+int landing_glide_trim(const model *m, trim_result *glide);
 
 #endif

@@ -550,6 +550,10 @@ static void ocp_free_arrays(ocp *o)
     free(o->yu);
     free(o->gl);
     free(o->gu);
+    free(o->yl0);
+    free(o->yu0);
+    free(o->gl0);
+    free(o->gu0);
     free(o->jrow);
     free(o->jcol);
     free(o->hrow);
@@ -560,6 +564,51 @@ static void ocp_free_arrays(ocp *o)
     free(o->guess);
     free(o->hess);
     free(o->blk);
+}
+
+/* IPOPT's problem with the bounds now in yl, yu, gl, gu (it copies them) and the options that
+ * do not change from solve to solve. Returns 0 or -1. */
+static int ocp_make_ipopt(ocp *o)
+{
+    const ocp_def *def = &o->def;
+    if (o->prob) FreeIpoptProblem(o->prob);
+    o->prob = CreateIpoptProblem(o->n, o->yl, o->yu, o->m, o->gl, o->gu, o->nnz,
+                                 def->exact_hessian ? o->nnz_h : 0, 0, cb_f, cb_g, cb_grad_f,
+                                 cb_jac_g, cb_h);
+    if (!o->prob) return -1;
+    SetIntermediateCallback(o->prob, cb_iter);
+    AddIpoptStrOption(o->prob, "option_file_name", "");
+    AddIpoptStrOption(o->prob, "sb", "yes");
+    AddIpoptIntOption(o->prob, "print_level", def->print_level);
+    AddIpoptStrOption(o->prob, "hessian_approximation",
+                      def->exact_hessian ? "exact" : "limited-memory");
+    /* Monotone: the adaptive strategy was measured to raise mu and stall in inertia correction
+     * on the landing problem at 100 intervals, where monotone converged every time. */
+    AddIpoptStrOption(o->prob, "mu_strategy", "monotone");
+    /* Always regularise the constraints' linearisation a little (delta_c = 1e-8 mu^(1/4)), not
+     * only when MUMPS reports the KKT matrix singular: on the way to some optima the Jacobian is
+     * nearly rank-deficient without being singular, and IPOPT then raised the Hessian's
+     * regularisation to 1e10 through many refactorisations. Measured at 100 intervals over ten
+     * failures (50-1000 ft, 0-100 kt): cold solves 24 s in all instead of 81 s (the worst 5.8 s
+     * instead of 37 s), the same iterations; the H-V diagram 7.1 s instead of 9.3 s. */
+    AddIpoptStrOption(o->prob, "perturb_always_cd", "yes");
+    AddIpoptNumOption(o->prob, "tol", def->tolerance);
+    AddIpoptNumOption(o->prob, "acceptable_tol", 1e-5);
+    AddIpoptNumOption(o->prob, "max_cpu_time", def->max_cpu_s);
+    if (def->output_file[0]) {
+        OpenIpoptOutputFile(o->prob, o->def.output_file,
+                            def->print_level > 0 ? def->print_level : 5);
+    }
+    if (def->derivative_test) {
+        AddIpoptStrOption(o->prob, "derivative_test",
+                          def->exact_hessian ? "second-order" : "first-order");
+        AddIpoptNumOption(o->prob, "derivative_test_tol", 1e-4);
+        AddIpoptNumOption(o->prob, "derivative_test_perturbation", 1e-7);
+        /* Check at the starting point itself: the default random shift of up to 10 scaled
+         * units lands far outside the model's domain (rotor stopped, reversed flow). */
+        AddIpoptNumOption(o->prob, "point_perturbation_radius", 0.0);
+    }
+    return 0;
 }
 
 ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
@@ -648,12 +697,17 @@ ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
     o->g = calloc(mm, sizeof *o->g);
     o->gl = calloc(mm, sizeof *o->gl);
     o->gu = calloc(mm, sizeof *o->gu);
+    o->yl0 = calloc(n, sizeof *o->yl0);
+    o->yu0 = calloc(n, sizeof *o->yu0);
+    o->gl0 = calloc(mm, sizeof *o->gl0);
+    o->gu0 = calloc(mm, sizeof *o->gu0);
     o->nodes = calloc((size_t)o->M, sizeof *o->nodes);
     o->guess = calloc((size_t)o->M, sizeof *o->guess);
     o->hess = calloc((size_t)o->M, sizeof *o->hess);
     o->blk = calloc((size_t)o->M, sizeof *o->blk);
     if (!o->y || !o->mult_l || !o->mult_u || !o->yl || !o->yu || !o->mult_g || !o->g || !o->gl ||
-        !o->gu || !o->nodes || !o->guess || !o->hess || !o->blk) {
+        !o->gu || !o->yl0 || !o->yu0 || !o->gl0 || !o->gu0 || !o->nodes || !o->guess || !o->hess ||
+        !o->blk) {
         ocp_free_arrays(o);
         free(o);
         snprintf(err, err_size, "out of memory");
@@ -684,47 +738,16 @@ ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
         ocp_hessian(o, NULL, 0.0, NULL, o->hrow, o->hcol, NULL);
     }
     ocp_bounds(o);
-    o->prob = CreateIpoptProblem(o->n, o->yl, o->yu, o->m, o->gl, o->gu, o->nnz,
-                                 def->exact_hessian ? o->nnz_h : 0, 0, cb_f, cb_g, cb_grad_f,
-                                 cb_jac_g, cb_h);
-    if (!o->prob) {
+    memcpy(o->yl0, o->yl, n * sizeof *o->yl);
+    memcpy(o->yu0, o->yu, n * sizeof *o->yu);
+    memcpy(o->gl0, o->gl, mm * sizeof *o->gl);
+    memcpy(o->gu0, o->gu, mm * sizeof *o->gu);
+    o->max_iterations = def->max_iterations;
+    if (ocp_make_ipopt(o)) {
         ocp_free_arrays(o);
         free(o);
         snprintf(err, err_size, "IPOPT could not create the problem");
         return NULL;
-    }
-    SetIntermediateCallback(o->prob, cb_iter);
-    AddIpoptStrOption(o->prob, "option_file_name", "");
-    AddIpoptStrOption(o->prob, "sb", "yes");
-    AddIpoptIntOption(o->prob, "print_level", def->print_level);
-    AddIpoptStrOption(o->prob, "hessian_approximation",
-                      def->exact_hessian ? "exact" : "limited-memory");
-    /* Monotone: the adaptive strategy was measured to raise mu and stall in inertia correction
-     * on the landing problem at 100 intervals, where monotone converged every time. */
-    AddIpoptStrOption(o->prob, "mu_strategy", "monotone");
-    /* Always regularise the constraints' linearisation a little (delta_c = 1e-8 mu^(1/4)), not
-     * only when MUMPS reports the KKT matrix singular: on the way to some optima the Jacobian is
-     * nearly rank-deficient without being singular, and IPOPT then raised the Hessian's
-     * regularisation to 1e10 through many refactorisations. Measured at 100 intervals over ten
-     * failures (50-1000 ft, 0-100 kt): cold solves 24 s in all instead of 81 s (the worst 5.8 s
-     * instead of 37 s), the same iterations; the H-V diagram 7.1 s instead of 9.3 s. */
-    AddIpoptStrOption(o->prob, "perturb_always_cd", "yes");
-    AddIpoptNumOption(o->prob, "tol", def->tolerance);
-    AddIpoptNumOption(o->prob, "acceptable_tol", 1e-5);
-    AddIpoptIntOption(o->prob, "max_iter", def->max_iterations);
-    AddIpoptNumOption(o->prob, "max_cpu_time", def->max_cpu_s);
-    if (def->output_file[0]) {
-        OpenIpoptOutputFile(o->prob, o->def.output_file,
-                            def->print_level > 0 ? def->print_level : 5);
-    }
-    if (def->derivative_test) {
-        AddIpoptStrOption(o->prob, "derivative_test",
-                          def->exact_hessian ? "second-order" : "first-order");
-        AddIpoptNumOption(o->prob, "derivative_test_tol", 1e-4);
-        AddIpoptNumOption(o->prob, "derivative_test_perturbation", 1e-7);
-        /* Check at the starting point itself: the default random shift of up to 10 scaled
-         * units lands far outside the model's domain (rotor stopped, reversed flow). */
-        AddIpoptNumOption(o->prob, "point_perturbation_radius", 0.0);
     }
     return o;
 }
@@ -801,6 +824,71 @@ int ocp_set_guess(ocp *o, const trajectory *tr)
     return 0;
 }
 
+/* Old tau of new tau when the start moves dt later: the same time since the failure. */
+typedef struct shift_map {
+    double dt, T_new, T_old;
+} shift_map;
+
+static double shift_tau(void *ctx, double tau)
+{
+    const shift_map *m = ctx;
+    return (m->dt + tau * m->T_new) / m->T_old;
+}
+
+/* Each node's induced velocity solved at its state and controls (the residual rows hold then). */
+static void ocp_consistent_inflow(ocp *o)
+{
+    for (int j = 0; j < o->M; j++) {
+        double xs[NODE_NX_MAX], us[NODE_NU];
+        ocp_unscale(o, o->y, j, xs, us);
+        node_eval ne;
+        model_guess g = {.v = ocp_v(o, o->y, j)};
+        if (node_evaluate(&o->def.model, xs, us, false, &g, &ne) != MODEL_OK) continue;
+        const int k = var_v(o, j);
+        o->y[k] = fmin(fmax(ne.e.v / OCP_SCALE_V, o->yl[k]), o->yu[k]);
+    }
+}
+
+int ocp_shift(ocp *o, double t_start_s)
+{
+    if (!o->have_solution) return -1;
+    const double T_old = OCP_SCALE_T * o->y[var_t()];
+    /* The same start within rounding (a state in the delay: its time plus the delay left) is
+     * no move. */
+    double dt = t_start_s - o->t_start;
+    if (dt < 0.0 && dt > -1e-9) dt = 0.0;
+    const double T_new = T_old - dt;
+    if (!(dt >= 0.0) || !(T_new >= o->def.duration_min_s)) return -1;
+    const size_t n = (size_t)o->n, m = (size_t)o->m;
+    double *taus = malloc((size_t)o->M * sizeof *taus);
+    double *tmp = malloc((n > m ? n : m) * sizeof *tmp);
+    if (!taus || !tmp) {
+        free(taus);
+        free(tmp);
+        return -1;
+    }
+    for (int j = 0; j < o->M; j++) taus[j] = node_tau(o, j);
+    shift_map sm = {.dt = dt, .T_new = T_new, .T_old = T_old};
+    /* The node variables and their bound multipliers (nb per node after the duration), then
+     * the rows' multipliers, each read linearly at the same time since the failure; then the
+     * induced velocity made consistent with each node's state and controls (read linearly,
+     * its residual rows started 1e-2 off). */
+    double *per_var[3] = {o->y, o->mult_l, o->mult_u};
+    for (int a = 0; a < 3; a++) {
+        ocp_resample(taus, o->M, o->nb, o->nb, per_var[a] + 1, tmp + 1, shift_tau, &sm);
+        memcpy(per_var[a] + 1, tmp + 1, (n - 1) * sizeof *tmp);
+    }
+    o->y[var_t()] = T_new / OCP_SCALE_T;
+    if (o->v_var) ocp_consistent_inflow(o);
+    ocp_rows_resample(o, o->mult_g, tmp, shift_tau, &sm);
+    memcpy(o->mult_g, tmp, m * sizeof *tmp);
+    free(taus);
+    free(tmp);
+    o->t_start = t_start_s;
+    o->have_vals = o->have_jac = false;
+    return 0;
+}
+
 static double now_s(void)
 {
     struct timespec ts;
@@ -870,9 +958,100 @@ bool ocp_has_solution(const ocp *o)
     return o->have_solution;
 }
 
+/* A start outside its limits: the relaxed limits hold for OCP_RECOVERY_HOLD_S and come back
+ * linearly over recovery_s; an outward pitch rate is taken as arrested at
+ * OCP_RECOVERY_PITCH_ACC (11 deg/s^2, what a few degrees of cyclic give the S-58), the rotor's
+ * decay as going on over the hold; each excess gets a margin so that the start lies inside. */
+#define OCP_RECOVERY_HOLD_S    0.5
+#define OCP_RECOVERY_PITCH_ACC 0.2
+#define OCP_RECOVERY_PITCH_RAD 0.01  /* margins: about half a degree */
+#define OCP_RECOVERY_OMEGA     0.005 /* of the nominal rotor speed */
+#define OCP_RECOVERY_ALPHA_RAD 0.005
+#define OCP_RECOVERY_LOAD      0.02
+
+void ocp_set_recovery(ocp *o, double recovery_s)
+{
+    o->recovery_s = recovery_s > 0.0 ? recovery_s : 0.0;
+}
+
+void ocp_set_max_iterations(ocp *o, int max_iterations)
+{
+    o->max_iterations = max_iterations > 0 ? max_iterations : o->def.max_iterations;
+}
+
+/* The bounds for the next solve: the limits, relaxed where the start lies outside them
+ * (ocp_set_recovery); IPOPT's problem made again when they differ from its own. Returns 0 or
+ * -1 (IPOPT could not make the problem). */
+static int ocp_apply_recovery(ocp *o)
+{
+    const size_t n = (size_t)o->n, m = (size_t)o->m;
+    memcpy(o->yl, o->yl0, n * sizeof *o->yl);
+    memcpy(o->yu, o->yu0, n * sizeof *o->yu);
+    memcpy(o->gl, o->gl0, m * sizeof *o->gl);
+    memcpy(o->gu, o->gu0, m * sizeof *o->gu);
+    bool relax = false;
+    node_eval ne;
+    model_guess g0 = {0};
+    double *w = o->recovery_s > 0.0 ? malloc((size_t)o->M * sizeof *w) : NULL;
+    if (w && node_evaluate(&o->def.model, o->x_start, o->u_start, false, &g0, &ne) == MODEL_OK) {
+        const heli_params *p = &o->def.model.p;
+        const double T = OCP_SCALE_T * o->y[var_t()];
+        for (int j = 0; j < o->M; j++) {
+            const double t = node_tau(o, j) * T - OCP_RECOVERY_HOLD_S;
+            w[j] = t <= 0.0 ? 1.0 : fmax(0.0, 1.0 - t / o->recovery_s);
+        }
+        /* The states' boxes: pitch (rigid body) and rotor speed, between the start and the
+         * touchdown (whose bounds stay). */
+        double lo_e[NODE_NX_MAX] = {0}, hi_e[NODE_NX_MAX] = {0};
+        const int io = node_index(&o->def.model, NODE_OMEGA);
+        if (o->def.model.opts.dyn == MODEL_DYN_RIGID) {
+            const double th = o->x_start[NODE_PITCH], q = o->x_start[NODE_Q];
+            const double stop = q * fabs(q) / (2.0 * OCP_RECOVERY_PITCH_ACC);
+            lo_e[NODE_PITCH] =
+                fmax(0.0, p->pitch_min_rad + OCP_RECOVERY_PITCH_RAD - (th + fmin(stop, 0.0)));
+            hi_e[NODE_PITCH] =
+                fmax(0.0, th + fmax(stop, 0.0) - (p->pitch_max_rad - OCP_RECOVERY_PITCH_RAD));
+        }
+        const double om = o->x_start[io], dom = ne.out[io], om0 = p->rotor_speed_rad_s;
+        lo_e[io] = fmax(0.0, p->rotor_speed_min_ratio * om0 + OCP_RECOVERY_OMEGA * om0 -
+                                 (om + fmin(dom, 0.0) * OCP_RECOVERY_HOLD_S));
+        hi_e[io] = fmax(0.0, om + fmax(dom, 0.0) * OCP_RECOVERY_HOLD_S -
+                                 (p->rotor_speed_max_ratio * om0 - OCP_RECOVERY_OMEGA * om0));
+        for (int c = 0; c < o->nx; c++) {
+            if (lo_e[c] <= 0.0 && hi_e[c] <= 0.0) continue;
+            relax = true;
+            for (int j = 1; j + 1 < o->M; j++) {
+                o->yl[var_x(o, j, c)] -= lo_e[c] * w[j] / o->sx[c];
+                o->yu[var_x(o, j, c)] += hi_e[c] * w[j] / o->sx[c];
+            }
+        }
+        /* The path rows: blade angle of attack and load factor. */
+        const double n0 = 1.0 - ne.out[NODE_OUT_DW] / HELI_G_MPS2;
+        const ocp_recovery rc = {
+            .weight = w,
+            .alpha_excess_rad =
+                fmax(0.0, ne.out[NODE_OUT_ALPHA_E] - p->blade_aoa_max_rad + OCP_RECOVERY_ALPHA_RAD),
+            .load_excess = fmax(0.0, n0 - p->load_factor_max + OCP_RECOVERY_LOAD)};
+        if (rc.alpha_excess_rad > 0.0 || rc.load_excess > 0.0) {
+            relax = true;
+            ocp_rows_recover(o, &rc, o->gl, o->gu);
+        }
+    }
+    free(w);
+    int rc = 0;
+    if (relax || o->relaxed) rc = ocp_make_ipopt(o);
+    o->relaxed = relax;
+    return rc;
+}
+
 ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
 {
     memset(res, 0, sizeof *res);
+    if ((o->recovery_s > 0.0 || o->relaxed) && ocp_apply_recovery(o)) {
+        res->status = OCP_SOLVER_ERROR;
+        snprintf(res->message, sizeof res->message, "IPOPT could not make the problem again");
+        return res->status;
+    }
     /* The model must be defined at the start, or nothing else is. */
     node_eval ne;
     double x0u[NODE_NU] = {o->y[var_u(o, 0, 0)] * OCP_SCALE_U, o->y[var_u(o, 0, 1)] * OCP_SCALE_U};
@@ -904,6 +1083,7 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
         AddIpoptNumOption(o->prob, "mu_init", 0.1);
         o->mu = 0.1;
     }
+    AddIpoptIntOption(o->prob, "max_iter", o->max_iterations);
     o->iterations = 0;
     o->have_vals = o->have_jac = false;
     const double t0 = now_s();

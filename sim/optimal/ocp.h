@@ -154,6 +154,27 @@ void ocp_set_height_loss(ocp *o, double h0_m);
  * guessed touchdown). Also clears the warm-start multipliers. Returns 0 or -1. */
 int ocp_set_guess(ocp *o, const trajectory *guess);
 
+/* Moves the last solution's start to t_start_s (later than its own, seconds since the failure):
+ * the remaining flight, every node's variables and every multiplier read at the same time since
+ * the failure on the shorter horizon, so that a re-plan from where the helicopter is now starts
+ * from the plan it was flying (then ocp_set_start the state now, and solve with OCP_REPLAN).
+ * Heights stay heights above the ground. Returns 0, or -1 without a solution, for an earlier
+ * start, or when less than duration_min_s would remain (nothing changes then). */
+int ocp_shift(ocp *o, double t_start_s);
+
+/* For a start outside the limits (a pilot's state past the pitch attitude, rotor speed, blade
+ * angle of attack or load factor limit, or about to pass them): from the next solve on, each
+ * limit the start exceeds is relaxed to the start's excess (an outward pitch rate counted as
+ * arrested, the rotor's decay as going on for half a second, plus a small margin) for 0.5 s and
+ * back to the limit linearly over recovery_s, so that the landing recovers to its limits
+ * instead of being infeasible. 0 (the default): the limits hold everywhere. The problem's
+ * bounds are remade for each solve that needs it (IPOPT copies them when its problem is made);
+ * the solution and multipliers are kept. */
+void ocp_set_recovery(ocp *o, double recovery_s);
+
+/* The next solves' iteration limit (0: the definition's). */
+void ocp_set_max_iterations(ocp *o, int max_iterations);
+
 /* Where a solve starts. Both warm starts take the last solution and all its multipliers (and
  * fall back to cold without one); they differ in the barrier they restart IPOPT with. */
 typedef enum ocp_start {

@@ -47,6 +47,24 @@ typedef struct ocp_hess_weights {
 
 typedef struct ocp_block ocp_block;
 
+/* A start outside its limits (ocp_set_recovery): how far each row limit is relaxed at node j,
+ * weight[j] (1 at the start, back to 0 over the recovery) times the start's excess. */
+typedef struct ocp_recovery {
+    const double *weight;    /* per node */
+    double alpha_excess_rad; /* blade angle of attack beyond its limit, margin included */
+    double load_excess;      /* load factor beyond its limit, margin included */
+} ocp_recovery;
+
+/* How a block's rows are laid out in time, for moving its multipliers with a shifted solution
+ * (ocp_shift): `fixed` leading rows tied to no time (copied), then `positions` x `lanes` rows,
+ * position-major; the positions are the nodes 0.. (at_nodes) or the mesh intervals 0.. . */
+typedef struct ocp_row_layout {
+    int fixed;
+    int positions;
+    int lanes;
+    bool at_nodes;
+} ocp_row_layout;
+
 /* One kind of constraint row. Every function but count may be NULL where it has nothing to do
  * (weights, node_curvature, duration_curvature: rows linear in those variables). */
 typedef struct ocp_block_ops {
@@ -69,6 +87,11 @@ typedef struct ocp_block_ops {
     void (*duration_curvature)(const ocp *o, const ocp_block *b, const double *y,
                                const double *lambda, double *tt);
     bool control_duration; /* writes hw->rate_t */
+    void (*layout)(const ocp *o, const ocp_block *b, ocp_row_layout *l);
+    /* Relaxes the rows' limits (gl, gu hold the unrelaxed ones) for a start outside them; NULL:
+     * the block's limits never bind at the start. */
+    void (*recover)(const ocp *o, const ocp_block *b, const ocp_recovery *rc, double *gl,
+                    double *gu);
 } ocp_block_ops;
 
 struct ocp_block {
@@ -100,7 +123,11 @@ struct ocp {
     double t_start;
     double x_start[NODE_NX_MAX];
     double *y, *mult_g, *mult_l, *mult_u, *g;
-    double *yl, *yu, *gl, *gu;
+    double *yl, *yu, *gl, *gu;     /* the bounds IPOPT's problem was made with */
+    double *yl0, *yu0, *gl0, *gu0; /* the limits (ocp_bounds), before any recovery */
+    int max_iterations;            /* the next solve's (ocp_set_max_iterations) */
+    double recovery_s;             /* ocp_set_recovery's; 0: none */
+    bool relaxed;                  /* IPOPT's problem has relaxed bounds now */
     int *jrow, *jcol;
     int nnz_h;
     int *hrow, *hcol;
@@ -207,5 +234,17 @@ void ocp_rows_weights(const ocp *o, const double *y, const double *lambda, ocp_h
 void ocp_rows_node_curvature(const ocp *o, const double *y, const double *lambda, int j,
                              double hn[NODE_NIN][NODE_NIN]);
 void ocp_rows_duration_curvature(const ocp *o, const double *y, const double *lambda, double *tt);
+
+/* Values laid out on `positions` times taus[0..positions-1] (increasing), `lanes` values each
+ * (position-major, `stride` apart), read at the times map(tau) of the same positions: linear
+ * between the bracketing positions, the end values beyond them. */
+typedef double (*ocp_tau_map)(void *ctx, double tau);
+void ocp_resample(const double *taus, int positions, int lanes, int stride, const double *old,
+                  double *out, ocp_tau_map map, void *ctx);
+/* The constraint multipliers old moved in time into out (every block's layout). */
+void ocp_rows_resample(const ocp *o, const double *old, double *out, ocp_tau_map map, void *ctx);
+void ocp_rows_recover(const ocp *o, const ocp_recovery *rc, double *gl, double *gu);
+/* Mesh interval i's midpoint, as a fraction of the duration. */
+double ocp_interval_mid_tau(const ocp *o, int i);
 
 #endif

@@ -9,6 +9,7 @@
  * nothing in ocp.c.
  */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "sim/optimal/ocp_internal.h"
@@ -189,6 +190,17 @@ static void path_weights(const ocp *o, const ocp_block *b, const double *y, cons
     for (int j = 0; j < o->M; j++) {
         hw->w[j * NODE_NOUT + NODE_OUT_ALPHA_E] += lambda[b->row + 2 * j] / OCP_SCALE_ALPHA;
         hw->w[j * NODE_NOUT + NODE_OUT_DW] += lambda[b->row + 2 * j + 1] / HELI_G_MPS2;
+    }
+}
+
+/* A start beyond the blade angle of attack or the load factor limit: both back over the
+ * recovery (ocp_set_recovery). */
+static void path_recover(const ocp *o, const ocp_block *b, const ocp_recovery *rc, double *gl,
+                         double *gu)
+{
+    for (int j = 0; j < o->M; j++) {
+        gu[b->row + 2 * j] += rc->alpha_excess_rad * rc->weight[j] / OCP_SCALE_ALPHA;
+        gl[b->row + 2 * j + 1] -= rc->load_excess * rc->weight[j];
     }
 }
 
@@ -530,6 +542,41 @@ static void rate_weights(const ocp *o, const ocp_block *b, const double *y, cons
     }
 }
 
+/* ---- the rows' layouts in time (ocp_shift) ---- */
+
+static void start_layout(const ocp *o, const ocp_block *b, ocp_row_layout *l)
+{
+    (void)b;
+    *l = (ocp_row_layout){.fixed = o->nx};
+}
+static void defect_layout(const ocp *o, const ocp_block *b, ocp_row_layout *l)
+{
+    (void)b;
+    *l = (ocp_row_layout){.positions = o->N, .lanes = colloc_rows(ocp_method_of(o)) * o->nx};
+}
+static void path_layout(const ocp *o, const ocp_block *b, ocp_row_layout *l)
+{
+    (void)b;
+    *l = (ocp_row_layout){.positions = o->M, .lanes = 2, .at_nodes = true};
+}
+static void wheel_layout(const ocp *o, const ocp_block *b, ocp_row_layout *l)
+{
+    (void)b;
+    *l = (ocp_row_layout){.positions = o->M - 1, .lanes = 2, .at_nodes = true};
+}
+static void per_node_layout(const ocp *o, const ocp_block *b, ocp_row_layout *l)
+{
+    (void)b;
+    *l = (ocp_row_layout){.positions = o->M, .lanes = 1, .at_nodes = true};
+}
+/* The start, then per interval its slope rows (Hermite-Simpson: the start's and the end's). */
+static void rate_layout(const ocp *o, const ocp_block *b, ocp_row_layout *l)
+{
+    (void)b;
+    *l = (ocp_row_layout){
+        .fixed = 1, .positions = o->N, .lanes = o->def.method == OCP_HERMITE_SIMPSON ? 2 : 1};
+}
+
 /* ---- the table ---- */
 
 static const ocp_block_ops start_ops = {
@@ -538,6 +585,7 @@ static const ocp_block_ops start_ops = {
     .bounds = start_bounds,
     .values = start_values,
     .jacobian = start_jacobian,
+    .layout = start_layout,
 };
 static const ocp_block_ops defect_ops = {
     .name = "defect",
@@ -546,6 +594,7 @@ static const ocp_block_ops defect_ops = {
     .values = defect_values,
     .jacobian = defect_jacobian,
     .weights = defect_weights,
+    .layout = defect_layout,
 };
 static const ocp_block_ops path_ops = {
     .name = "path",
@@ -554,6 +603,8 @@ static const ocp_block_ops path_ops = {
     .values = path_values,
     .jacobian = path_jacobian,
     .weights = path_weights,
+    .layout = path_layout,
+    .recover = path_recover,
 };
 static const ocp_block_ops wheel_ops = {
     .name = "wheel",
@@ -562,6 +613,7 @@ static const ocp_block_ops wheel_ops = {
     .values = wheel_values,
     .jacobian = wheel_jacobian,
     .node_curvature = wheel_node_curvature,
+    .layout = wheel_layout,
 };
 static const ocp_block_ops resid_ops = {
     .name = "induced-flow residual",
@@ -570,6 +622,7 @@ static const ocp_block_ops resid_ops = {
     .values = resid_values,
     .jacobian = resid_jacobian,
     .weights = resid_weights,
+    .layout = per_node_layout,
 };
 static const ocp_block_ops presc_ops = {
     .name = "prescribed collective",
@@ -578,6 +631,7 @@ static const ocp_block_ops presc_ops = {
     .values = presc_values,
     .jacobian = presc_jacobian,
     .duration_curvature = presc_duration_curvature,
+    .layout = per_node_layout,
 };
 static const ocp_block_ops rate_ops = {
     .name = "rate",
@@ -587,6 +641,7 @@ static const ocp_block_ops rate_ops = {
     .jacobian = rate_jacobian,
     .weights = rate_weights,
     .control_duration = true,
+    .layout = rate_layout,
 };
 
 /* Every kind, in row order (k: the control of a per-control kind). */
@@ -668,4 +723,51 @@ void ocp_rows_duration_curvature(const ocp *o, const double *y, const double *la
     for (int i = 0; i < o->n_blocks; i++)
         if (o->blocks[i].ops->duration_curvature)
             o->blocks[i].ops->duration_curvature(o, &o->blocks[i], y, lambda, tt);
+}
+
+double ocp_interval_mid_tau(const ocp *o, int i)
+{
+    return 0.5 * (colloc_mesh_tau(o->def.mesh_grading, (double)i / o->N) +
+                  colloc_mesh_tau(o->def.mesh_grading, (double)(i + 1) / o->N));
+}
+
+void ocp_resample(const double *taus, int positions, int lanes, int stride, const double *old,
+                  double *out, ocp_tau_map map, void *ctx)
+{
+    int lo = 0; /* the old position at or below the mapped time (the times only grow) */
+    for (int q = 0; q < positions; q++) {
+        const double t = map(ctx, taus[q]);
+        while (lo + 1 < positions && taus[lo + 1] <= t) lo++;
+        const int hi = lo + 1 < positions ? lo + 1 : lo;
+        double f = 0.0;
+        if (hi > lo && t > taus[lo]) f = fmin((t - taus[lo]) / (taus[hi] - taus[lo]), 1.0);
+        for (int l = 0; l < lanes; l++) {
+            const double a = old[lo * stride + l], b = old[hi * stride + l];
+            out[q * stride + l] = a + f * (b - a);
+        }
+    }
+}
+
+void ocp_rows_resample(const ocp *o, const double *old, double *out, ocp_tau_map map, void *ctx)
+{
+    double *taus = malloc((size_t)o->M * sizeof *taus);
+    for (int i = 0; i < o->n_blocks; i++) {
+        const ocp_block *b = &o->blocks[i];
+        ocp_row_layout l;
+        b->ops->layout(o, b, &l);
+        memcpy(out + b->row, old + b->row, (size_t)l.fixed * sizeof *out);
+        if (!taus || l.positions <= 0) continue;
+        for (int q = 0; q < l.positions; q++)
+            taus[q] = l.at_nodes ? node_tau(o, q) : ocp_interval_mid_tau(o, q);
+        ocp_resample(taus, l.positions, l.lanes, l.lanes, old + b->row + l.fixed,
+                     out + b->row + l.fixed, map, ctx);
+    }
+    if (!taus) memcpy(out, old, (size_t)o->m * sizeof *out); /* out of memory: unmoved */
+    free(taus);
+}
+
+void ocp_rows_recover(const ocp *o, const ocp_recovery *rc, double *gl, double *gu)
+{
+    for (int i = 0; i < o->n_blocks; i++)
+        if (o->blocks[i].ops->recover) o->blocks[i].ops->recover(o, &o->blocks[i], rc, gl, gu);
 }

@@ -22,6 +22,28 @@ void scenario_optimal_free(scenario_optimal *so)
     landing_result_free(&so->landing);
 }
 
+void scenario_optimal_landing_def(const scenario *sc, const scenario_optimal_def *def, bool rated,
+                                  landing_def *ld)
+{
+    landing_def_default(ld);
+    model_opts mo = {.aero = def->aero, .dyn = def->dyn};
+    model_init(&ld->ocp.model, &sc->heli, sc->air_density_kg_m3, &mo);
+    ld->ocp.intervals = def->intervals;
+    ld->ocp.method = def->method;
+    ld->ocp.u_limit_mps = sc->heli.touchdown_u_max_mps;
+    ld->ocp.w_limit_mps = sc->heli.touchdown_w_max_mps;
+    ld->ocp.print_level = def->print_level;
+    /* The ghost must be flyable in the simulator, whose touchdown is the first gear contact. */
+    ld->ocp.wheel_clearance = def->wheel_clearance;
+    ld->ocp.n_prescribed = def->n_prescribed;
+    memcpy(ld->ocp.prescribed_t_s, def->prescribed_t_s, sizeof ld->ocp.prescribed_t_s);
+    memcpy(ld->ocp.prescribed_collective_rad, def->prescribed_collective_rad,
+           sizeof ld->ocp.prescribed_collective_rad);
+    ocp_def_flyable(&ld->ocp, rated ? &sc->heli : NULL);
+    ld->flight_path_rad = sc->initial_flight_path_rad;
+    ld->pilot_delay_s = sc->pilot_delay_s;
+}
+
 ocp_status scenario_optimal_solve(const scenario *sc, const scenario_optimal_def *def,
                                   scenario_optimal *out, char *msg, size_t msg_size)
 {
@@ -51,28 +73,12 @@ ocp_status scenario_optimal_solve(const scenario *sc, const scenario_optimal_def
     out->distance_at_failure_m = u0 * tf;
     out->failure_time_s = tf;
     landing_def ld;
-    landing_def_default(&ld);
-    model_opts mo = {.aero = def->aero, .dyn = def->dyn};
-    model_init(&ld.ocp.model, &sc->heli, sc->air_density_kg_m3, &mo);
-    ld.ocp.intervals = def->intervals;
-    ld.ocp.method = def->method;
-    ld.ocp.u_limit_mps = sc->heli.touchdown_u_max_mps;
-    ld.ocp.w_limit_mps = sc->heli.touchdown_w_max_mps;
-    ld.ocp.print_level = def->print_level;
-    /* The ghost must be flyable in the simulator, whose touchdown is the first gear contact. */
-    ld.ocp.wheel_clearance = def->wheel_clearance;
-    ld.ocp.n_prescribed = def->n_prescribed;
-    memcpy(ld.ocp.prescribed_t_s, def->prescribed_t_s, sizeof ld.ocp.prescribed_t_s);
-    memcpy(ld.ocp.prescribed_collective_rad, def->prescribed_collective_rad,
-           sizeof ld.ocp.prescribed_collective_rad);
-    ld.flight_path_rad = gamma;
-    ld.pilot_delay_s = sc->pilot_delay_s;
     const bool limits = def->rate_limits && (sc->heli.collective_rate_max_rad_s > 0.0 ||
                                              sc->heli.cyclic_rate_max_rad_s > 0.0);
     ocp_status st = OCP_BAD_DEFINITION;
     for (int pass = limits ? 0 : 1; pass < 2; pass++) {
         const bool rated = pass == 0;
-        ocp_def_flyable(&ld.ocp, rated ? &sc->heli : NULL);
+        scenario_optimal_landing_def(sc, def, rated, &ld);
         landing *l = landing_create(&ld, msg, msg_size);
         if (!l) return OCP_BAD_DEFINITION;
         if (pass == 1) landing_result_free(&out->landing);

@@ -26,7 +26,8 @@ typedef struct scenario_optimal_def {
     bool wheel_clearance; /* default true: no wheel on the ground before the touchdown */
     bool rate_limits;     /* default true: the helicopter's control rate limits and the pilot's
                              effort (ocp_def_flyable: a pilot can fly it), falling back to the paper's
-                             unlimited controls when that     problem has no solution; false: unlimited only
+                             unlimited controls when that     problem has no solution; false: unlimited
+                             only
                            */
     /* Fig. 11: a prescribed collective history (seconds since the failure), the cyclic
      * optimised; n_prescribed = 0: both free (the optimal landing). */
@@ -56,5 +57,11 @@ typedef struct scenario_optimal {
 ocp_status scenario_optimal_solve(const scenario *sc, const scenario_optimal_def *def,
                                   scenario_optimal *out, char *msg, size_t msg_size);
 void scenario_optimal_free(scenario_optimal *so);
+
+/* The landing definition scenario_optimal_solve solves for sc (filled by landing_def_default,
+ * then the model, limits and settings of def); rated: with the helicopter's rate limits and the
+ * pilot's effort (ocp_def_flyable), else the paper's unlimited controls. */
+void scenario_optimal_landing_def(const scenario *sc, const scenario_optimal_def *def, bool rated,
+                                  landing_def *ld);
 
 #endif

@@ -122,3 +122,26 @@ void trajectory_integrate_distance(trajectory *t)
                            0.5 * (t->t_s[i] - t->t_s[i - 1]) *
                                (t->x[i * TRAJ_NX + TRAJ_U] + t->x[(i - 1) * TRAJ_NX + TRAJ_U]);
 }
+
+int trajectory_join(const trajectory *a, const trajectory *b, trajectory *out)
+{
+    const int na = a->n - 1, n = na + b->n;
+    if (trajectory_alloc(out, n)) return -1;
+    out->dyn = b->dyn;
+    out->quadratic_controls = b->quadratic_controls;
+    out->quad_start = na;
+    for (int i = 0; i < n; i++) {
+        const trajectory *src = i < na ? a : b;
+        const int j = i < na ? i : i - na;
+        out->t_s[i] = src->t_s[j];
+        memcpy(out->x + i * TRAJ_NX, src->x + j * TRAJ_NX, TRAJ_NX * sizeof *out->x);
+        memcpy(out->u + 2 * i, src->u + 2 * j, 2 * sizeof *out->u);
+        out->v_mps[i] = src->v_mps[j];
+        out->alpha_e_rad[i] = src->alpha_e_rad[j];
+        out->load_factor[i] = src->load_factor[j];
+        out->nu_hat[i] = src->nu_hat[j];
+        out->alpha_r_rad[i] = src->alpha_r_rad[j];
+    }
+    trajectory_integrate_distance(out);
+    return 0;
+}

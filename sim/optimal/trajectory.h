@@ -46,4 +46,9 @@ void trajectory_integrate_distance(trajectory *t);
 
 double trajectory_end_time(const trajectory *t);
 
+/* a (the pilot's delay, sampled) then b (the collocated landing, whose first sample is a's last)
+ * into out (allocated): a without its last sample, b from quad_start = a->n - 1, the distance
+ * integrated from 0 at a's first sample. Returns 0 or -1 (out of memory). */
+int trajectory_join(const trajectory *a, const trajectory *b, trajectory *out);
+
 #endif

@@ -1,0 +1,122 @@
+/* replan.h: the landing problem from any state in flight, re-planned as the flight goes on
+ * (issue 12: the live ghost and the survivability gauge; planner.h runs it on a thread).
+ *
+ * After the power failure, from the helicopter's state now (its height above the ground, u, w,
+ * Theta, q, Omega, the controls now, its time since the failure) and the pilot's delay still to
+ * run (zero once the pilot is flying): the controls stay where they are for the rest of the
+ * delay (phase A, RK4 at 1 ms), then the optimal landing from there (phase B, the ocp) in the
+ * flyable form of the ghost (ocp_def_flyable: the helicopter's rate limits, starting from the
+ * controls now, and the pilot's effort; the wheels' clearance). Its E* is the touchdown
+ * ellipse of that landing, the smallest the helicopter can still reach within its limits:
+ * E* <= 1 means a safe landing still exists.
+ *
+ * A replan keeps one ocp across solves. The first solve (and the first after a failed one or
+ * replan_reset) starts cold, from a flown glide; later ones start from the previous plan
+ * shifted in time (ocp_shift: its remaining flight on the shorter horizon, every multiplier
+ * moved with it) and take a few Newton steps from the new state (OCP_REPLAN). A warm re-plan
+ * that fails is solved once more cold from the same state (retry_cold).
+ *
+ * Too short to plan: below height_min_m at the end of the delay, or when the previous plan's
+ * time to go (its touchdown time less the new start's) is under time_to_go_min_s, replan_solve
+ * returns REPLAN_TOO_SHORT without solving; the caller keeps its last plan (the helicopter is in
+ * its last second of flare, where the mesh would be a few milliseconds and the touchdown's
+ * conditions decide everything). A solve never fails silently: every outcome is a status with a
+ * message.
+ *
+ * Units SI, radians; times are seconds since the failure. The plan's heights are
+ * height_ref_m - z (z, the model's height loss, is measured from a reference the replan fixes
+ * at its first solve, so that the stored solution keeps its heights from solve to solve); its
+ * distances are from the state's position. A replan owns its ocp and IPOPT problem and is used
+ * from one thread at a time (Debian's IPOPT solves one problem at a time per process).
+ */
+#ifndef AUTOROT_REPLAN_H
+#define AUTOROT_REPLAN_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "sim/files/scenario.h"
+#include "sim/model/def_stamp.h"
+#include "sim/optimal/ocp.h"
+#include "sim/optimal/trajectory.h"
+#include "sim/world/world.h"
+
+/* Fill with replan_def_default (or replan_def_from_scenario), then change fields
+ * (sim/model/def_stamp.h). */
+typedef struct replan_def {
+    unsigned stamp;          /* set by replan_def_default (DEF_STAMP); do not set */
+    ocp_def ocp;             /* the problem: model, limits, transcription, solver settings; its
+                                height_loss_m is ignored (the replan sets the reference) */
+    double height_min_m;     /* no plan below this height after the delay (default 1 m) */
+    double time_to_go_min_s; /* no plan with less than this left of the last one (1 s) */
+    bool retry_cold;         /* a failed warm re-plan is solved again cold (default true) */
+    double recovery_s;       /* a state outside the limits gets back inside them over this
+                                (ocp_set_recovery; default 1.5 s, 0: none) */
+    int max_iterations_warm; /* a warm re-plan's iteration limit (default 60; the cold solve's
+                                is ocp.max_iterations, default 300 here) */
+} replan_def;
+
+/* ocp_def_default but tolerance 1e-4 and 300 iterations, 1 m, 1 s, retry cold, 1.5 s
+ * recovery, 60 warm iterations; the caller sets the model and limits. The tolerance: IPOPT's
+ * 1e-7 (the ghost's) costs 17 iterations a re-plan at p50 over a flight-test pilot's flight of
+ * the default scenario, 1e-4 costs 3, and leaves E* 0.1-0.5 % above its converged value (high,
+ * as an interior point stops before its barrier is down), a few thousandths at E* = 1. */
+void replan_def_default(replan_def *d);
+
+/* The ghost's problem for sc (scenario_optimal's: modified aerodynamics, rigid body, 100
+ * trapezoidal intervals, wheel clearance, the helicopter's rate limits and the pilot's effort),
+ * on one thread (threads = 1: the planner's thread is the solver's). Fills d from
+ * replan_def_default. */
+void replan_def_from_scenario(replan_def *d, const scenario *sc);
+
+/* The helicopter now. */
+typedef struct replan_state {
+    double time_since_failure_s;
+    double height_m; /* wheel height above the ground at zero pitch (the paper's h) */
+    double u_mps, w_mps, pitch_rad, q_rad_s, omega_rad_s;
+    double collective_rad, cyclic_rad; /* the controls now */
+    double delay_remaining_s;          /* the pilot's delay still to run (0: flying) */
+} replan_state;
+
+/* From a world snapshot after the failure, with the scenario's pilot delay. Returns 0, or -1
+ * if the engine has not failed. */
+int replan_state_from_snapshot(const world_snapshot *s, double pilot_delay_s, replan_state *out);
+
+typedef enum replan_status {
+    REPLAN_OK = 0,    /* solved: e_star and traj are the landing from the state */
+    REPLAN_TOO_SHORT, /* below the planning floor (message says which): keep the last plan */
+    REPLAN_FAILED,    /* the solver did not converge (ocp holds its status and message) */
+    REPLAN_BAD_STATE, /* a state that is not finite, or that the model cannot fly */
+} replan_status;
+
+typedef struct replan_result {
+    replan_status status;
+    char message[256];
+    ocp_result ocp;      /* the last solve's record (when one ran) */
+    double state_time_s; /* the state's time since the failure */
+    double e_star;       /* E at the plan's touchdown (REPLAN_OK), else -1 */
+    int iterations;      /* over this call's solves (a warm one and its cold retry) */
+    double solve_time_s; /* likewise, the solver's wall time */
+    bool warm;           /* the kept solve started from the shifted previous plan */
+    double height_ref_m; /* the plan's heights are height_ref_m - z */
+    trajectory traj;     /* REPLAN_OK: from the state's time (the delay held, then phase B) to
+                            the touchdown; else empty. Owned: replan_result_free */
+} replan_result;
+
+typedef struct replan replan;
+
+/* Returns NULL with a message if the definition is out of range or memory runs out. */
+replan *replan_create(const replan_def *def, char *err, size_t err_size);
+void replan_destroy(replan *r);
+
+/* Forgets the last plan: the next solve starts cold (a new flight). */
+void replan_reset(replan *r);
+
+/* Solves from st into res (res->traj allocated when REPLAN_OK). Returns res->status. */
+replan_status replan_solve(replan *r, const replan_state *st, replan_result *res);
+void replan_result_free(replan_result *res);
+
+const char *replan_status_name(replan_status s);
+const replan_def *replan_get_def(const replan *r);
+
+#endif
