@@ -99,7 +99,9 @@ int landing_hold(const model *m, const model_state *s0, const double c[2], const
 {
     const double dt = 1e-3;
     const int steps = (int)lround(duration_s / dt), every = 10;
-    const int n = steps / every + 1;
+    /* Every 10 ms and the last step: a delay left that is not a multiple of 10 ms (a state in
+     * the middle of it) still ends on its own last step. */
+    const int n = steps / every + 1 + (steps % every != 0);
     if (trajectory_alloc(traj, n < 2 ? 2 : n)) {
         snprintf(msg, msg_size, "out of memory");
         return -1;
@@ -119,7 +121,7 @@ int landing_hold(const model *m, const model_state *s0, const double c[2], const
             trajectory_free(traj);
             return -1;
         }
-        if (i % every == 0 && k < traj->n) {
+        if ((i % every == 0 || i == steps) && k < traj->n) {
             model_deriv(m, &s, c, 0.0, &g, &ds, &e);
             landing_store(traj, k++, t0_s + i * dt, &s, c, &e, s.omega_rad_s * omr);
         }

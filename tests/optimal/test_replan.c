@@ -138,6 +138,33 @@ TEST(warm_from_the_shifted_plan_and_cold_agree)
     replan_destroy(warm);
 }
 
+TEST(in_the_delay_the_plan_starts_at_its_end)
+{
+    /* A state 18 ms before the end of the pilot's delay: the controls are held to the delay's
+     * end (its last millisecond step, not the last 10 ms sample), where the collocated part
+     * begins, and the re-plan starts warm from the plan of the failure state (whose collocated
+     * part began at the same instant; a plan that began earlier could not be shifted back). */
+    replan_def d;
+    replan_def_from_scenario(&d, fx.sc);
+    replan *r = make(&d);
+    if (!r) return;
+    replan_result a, b;
+    const replan_state s0 = ghost_state(&fx.ghost, 0.0, fx.sc->pilot_delay_s);
+    CHECK(replan_solve(r, &s0, &a) == REPLAN_OK);
+    const replan_state s1 =
+        ghost_state(&fx.ghost, fx.sc->pilot_delay_s - 0.018, fx.sc->pilot_delay_s);
+    CHECK_NEAR(s1.delay_remaining_s, 0.018, 1e-12);
+    CHECK(replan_solve(r, &s1, &b) == REPLAN_OK);
+    CHECK(b.warm);
+    CHECK_NEAR(b.traj.t_s[b.traj.quad_start], fx.sc->pilot_delay_s, 1e-9);
+    CHECK_NEAR(b.e_star, a.e_star, 0.005);
+    printf("18 ms before the end of the delay: warm %d, %d iterations, E* %.4f\n", b.warm,
+           b.iterations, b.e_star);
+    replan_result_free(&a);
+    replan_result_free(&b);
+    replan_destroy(r);
+}
+
 /* The state of the flight-test pilot's flight of sc at time t after the failure. */
 static bool flight_test_state(const scenario *sc, double t, replan_state *out)
 {
@@ -263,6 +290,7 @@ int main(void)
               msg);
     RUN(from_the_failure_it_is_the_ghost);
     RUN(warm_from_the_shifted_plan_and_cold_agree);
+    RUN(in_the_delay_the_plan_starts_at_its_end);
     RUN(a_state_past_its_limits_recovers_to_them);
     RUN(too_short_failed_and_bad_states_are_statuses);
     scenario_optimal_free(&fx.ghost);
