@@ -12,6 +12,7 @@ add_library(autorot_optimal STATIC
   parallel.c
   psd.c
   replan.c
+  planner.c
 )
 target_include_directories(autorot_optimal PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -1,0 +1,3 @@
+add_executable(bench_planner planner.c)
+target_link_libraries(bench_planner PRIVATE autorot_optimal autorot_pilots)
+autorot_warnings(bench_planner)

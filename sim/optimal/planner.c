@@ -1,0 +1,311 @@
+/* planner.c: the live ghost's planner (see planner.h). */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime */
+#include "sim/optimal/planner.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define PLANNER_PENDING_MAX 16
+
+struct planner {
+    planner_def def;
+    replan *r;
+    /* The solver's own (the solver thread's in ASYNC): the last good plan, kept across failed
+     * solves, and the publication counter. */
+    bool have_good;
+    double good_e, good_t, good_href;
+    trajectory good_traj;
+    uint64_t seq;
+    /* The owner's. */
+    planner_plan *front;
+    /* ASYNC: three buffers (front, ready, back), the mailbox, under lock. */
+    planner_plan bufs[3];
+    planner_plan *ready, *back;
+    bool ready_fresh;
+    pthread_mutex_t lock;
+    pthread_cond_t wake;
+    pthread_t thread;
+    bool started, quit, has_mail;
+    replan_state mail;
+    uint64_t gen, mail_gen; /* planner_reset's count: a solve of an older flight is dropped */
+    /* DETERMINISTIC: the next re-plan instant and the plans solved but not yet shown. */
+    double next_instant_s;
+    int n_pending;
+    planner_plan pending[PLANNER_PENDING_MAX];
+    double visible_at_s[PLANNER_PENDING_MAX];
+};
+
+void planner_def_default(planner_def *d)
+{
+    memset(d, 0, sizeof *d);
+    d->stamp = DEF_STAMP;
+    replan_def_default(&d->replan);
+    d->mode = PLANNER_ASYNC;
+    d->max_age_s = 0.5;
+    d->replan_every_s = 0.1;
+    d->latency_s = 0.1;
+}
+
+void planner_def_from_scenario(planner_def *d, const scenario *sc)
+{
+    planner_def_default(d);
+    replan_def_from_scenario(&d->replan, sc);
+}
+
+const planner_def *planner_get_def(const planner *p)
+{
+    return &p->def;
+}
+
+static void plan_clear(planner_plan *pl)
+{
+    trajectory_free(&pl->traj);
+    memset(pl, 0, sizeof *pl);
+    pl->e_star = -1.0;
+    pl->stale = true;
+}
+
+static void planner_forget_good(planner *p)
+{
+    trajectory_free(&p->good_traj);
+    p->have_good = false;
+}
+
+/* A solve's result into pl (the solver's side): the good plan taken over when it solved, kept
+ * from before otherwise. */
+static void planner_fill(planner *p, replan_result *res, planner_plan *pl)
+{
+    if (res->status == REPLAN_OK) {
+        trajectory_free(&p->good_traj);
+        p->good_traj = res->traj; /* taken over */
+        memset(&res->traj, 0, sizeof res->traj);
+        p->have_good = true;
+        p->good_e = res->e_star;
+        p->good_t = res->state_time_s;
+        p->good_href = res->height_ref_m;
+    }
+    trajectory_free(&pl->traj);
+    memset(pl, 0, sizeof *pl);
+    pl->seq = ++p->seq;
+    pl->status = res->status;
+    pl->solved_time_s = res->state_time_s;
+    pl->iterations = res->iterations;
+    pl->solve_time_s = res->solve_time_s;
+    snprintf(pl->message, sizeof pl->message, "%s", res->message);
+    pl->has_trajectory = p->have_good && trajectory_copy(&pl->traj, &p->good_traj) == 0;
+    pl->e_star = pl->has_trajectory ? p->good_e : -1.0;
+    pl->state_time_s = pl->has_trajectory ? p->good_t : res->state_time_s;
+    pl->height_ref_m = pl->has_trajectory ? p->good_href : 0.0;
+    pl->stale = true; /* until planner_latest ages it */
+}
+
+static double thread_cpu_s(void)
+{
+    struct timespec ts;
+    return clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) == 0 ? ts.tv_sec + 1e-9 * ts.tv_nsec : 0.0;
+}
+
+static void planner_solve(planner *p, const replan_state *st, planner_plan *pl)
+{
+    replan_result res;
+    const double c0 = thread_cpu_s();
+    replan_solve(p->r, st, &res);
+    const double cpu = thread_cpu_s() - c0;
+    planner_fill(p, &res, pl);
+    pl->solve_cpu_s = cpu;
+    replan_result_free(&res);
+}
+
+static void *planner_main(void *arg)
+{
+    planner *p = arg;
+    uint64_t gen = 0;
+    pthread_mutex_lock(&p->lock);
+    for (;;) {
+        while (!p->quit && !p->has_mail) pthread_cond_wait(&p->wake, &p->lock);
+        if (p->quit) break;
+        const replan_state st = p->mail;
+        const uint64_t mg = p->mail_gen;
+        p->has_mail = false;
+        planner_plan *back = p->back; /* the solver's alone until it publishes it */
+        pthread_mutex_unlock(&p->lock);
+        if (mg != gen) { /* a new flight */
+            replan_reset(p->r);
+            planner_forget_good(p);
+            gen = mg;
+        }
+        planner_solve(p, &st, back);
+        pthread_mutex_lock(&p->lock);
+        if (mg == p->gen) { /* else planner_reset came during the solve: drop it */
+            p->back = p->ready;
+            p->ready = back;
+            p->ready_fresh = true;
+        }
+    }
+    pthread_mutex_unlock(&p->lock);
+    return NULL;
+}
+
+planner *planner_create(const planner_def *def, char *err, size_t err_size)
+{
+    if (def->stamp != DEF_STAMP) {
+        snprintf(err, err_size, "the planner_def was not filled by planner_def_default");
+        return NULL;
+    }
+    if (def->mode != PLANNER_ASYNC && def->mode != PLANNER_DETERMINISTIC) {
+        snprintf(err, err_size, "planner mode %d is neither async nor deterministic", def->mode);
+        return NULL;
+    }
+    if (!(def->max_age_s > 0.0)) {
+        snprintf(err, err_size, "max_age_s %g must be positive", def->max_age_s);
+        return NULL;
+    }
+    if (def->mode == PLANNER_DETERMINISTIC &&
+        (!(def->replan_every_s >= 0.01) || !(def->latency_s >= 0.0) ||
+         def->latency_s / def->replan_every_s > PLANNER_PENDING_MAX - 2)) {
+        snprintf(err, err_size,
+                 "replan_every_s %g (at least 0.01 s) and latency_s %g (0 to %d re-plan "
+                 "intervals) out of range",
+                 def->replan_every_s, def->latency_s, PLANNER_PENDING_MAX - 2);
+        return NULL;
+    }
+    planner *p = calloc(1, sizeof *p);
+    if (!p) {
+        snprintf(err, err_size, "out of memory");
+        return NULL;
+    }
+    p->def = *def;
+    replan_def rd = def->replan;
+    /* The same plans on any machine: the iteration limits bound the solves, not the clock. */
+    if (def->mode == PLANNER_DETERMINISTIC) rd.ocp.max_cpu_s = 1e9;
+    p->r = replan_create(&rd, err, err_size);
+    if (!p->r) {
+        free(p);
+        return NULL;
+    }
+    for (int i = 0; i < 3; i++) plan_clear(&p->bufs[i]);
+    for (int i = 0; i < PLANNER_PENDING_MAX; i++) plan_clear(&p->pending[i]);
+    p->front = &p->bufs[0];
+    p->ready = &p->bufs[1];
+    p->back = &p->bufs[2];
+    if (def->mode == PLANNER_ASYNC) {
+        pthread_mutex_init(&p->lock, NULL);
+        pthread_cond_init(&p->wake, NULL);
+        if (pthread_create(&p->thread, NULL, planner_main, p) != 0) {
+            snprintf(err, err_size, "the planner's thread could not be started");
+            planner_destroy(p);
+            return NULL;
+        }
+        p->started = true;
+    }
+    return p;
+}
+
+void planner_destroy(planner *p)
+{
+    if (!p) return;
+    if (p->def.mode == PLANNER_ASYNC) {
+        if (p->started) {
+            pthread_mutex_lock(&p->lock);
+            p->quit = true;
+            pthread_cond_signal(&p->wake);
+            pthread_mutex_unlock(&p->lock);
+            pthread_join(p->thread, NULL);
+        }
+        pthread_cond_destroy(&p->wake);
+        pthread_mutex_destroy(&p->lock);
+    }
+    for (int i = 0; i < 3; i++) trajectory_free(&p->bufs[i].traj);
+    for (int i = 0; i < PLANNER_PENDING_MAX; i++) trajectory_free(&p->pending[i].traj);
+    trajectory_free(&p->good_traj);
+    replan_destroy(p->r);
+    free(p);
+}
+
+int planner_post(planner *p, const replan_state *st)
+{
+    if (p->def.mode == PLANNER_ASYNC) {
+        pthread_mutex_lock(&p->lock);
+        p->mail = *st;
+        p->mail_gen = p->gen;
+        p->has_mail = true;
+        pthread_cond_signal(&p->wake);
+        pthread_mutex_unlock(&p->lock);
+        return 0;
+    }
+    const double t = st->time_since_failure_s;
+    if (!(t >= p->next_instant_s - 1e-9)) return 0;
+    /* The next instant after this one (instants are multiples of replan_every_s; a state that
+     * arrives late skips the instants it missed). */
+    const double every = p->def.replan_every_s;
+    p->next_instant_s = (floor(t / every + 1e-9) + 1.0) * every;
+    if (p->n_pending == PLANNER_PENDING_MAX) return 0; /* cannot happen: latency is bounded */
+    planner_plan *pl = &p->pending[p->n_pending];
+    planner_solve(p, st, pl);
+    p->visible_at_s[p->n_pending] = t + p->def.latency_s;
+    p->n_pending++;
+    return 1;
+}
+
+const planner_plan *planner_latest(planner *p, double now_s)
+{
+    if (p->def.mode == PLANNER_ASYNC) {
+        pthread_mutex_lock(&p->lock);
+        if (p->ready_fresh) {
+            planner_plan *t = p->front;
+            p->front = p->ready;
+            p->ready = t;
+            p->ready_fresh = false;
+        }
+        pthread_mutex_unlock(&p->lock);
+    } else {
+        /* The newest of the pending plans whose time has come; the older ones were never
+         * shown (they would have been, had the caller asked in between). */
+        int k = 0;
+        while (k < p->n_pending && p->visible_at_s[k] <= now_s + 1e-9) k++;
+        if (k > 0) {
+            planner_plan t = *p->front;
+            *p->front = p->pending[k - 1];
+            p->pending[k - 1] = t;
+            for (int i = 0; i < k - 1; i++) {
+                trajectory_free(&p->pending[i].traj);
+                plan_clear(&p->pending[i]);
+            }
+            plan_clear(&p->pending[k - 1]);
+            for (int i = k; i < p->n_pending; i++) {
+                planner_plan tmp = p->pending[i - k];
+                p->pending[i - k] = p->pending[i];
+                p->pending[i] = tmp;
+                p->visible_at_s[i - k] = p->visible_at_s[i];
+            }
+            p->n_pending -= k;
+        }
+    }
+    planner_plan *pl = p->front;
+    pl->age_s = pl->seq ? now_s - pl->state_time_s : 0.0;
+    pl->stale = pl->seq == 0 || !pl->has_trajectory || pl->status == REPLAN_FAILED ||
+                pl->status == REPLAN_BAD_STATE || pl->age_s > p->def.max_age_s;
+    return pl;
+}
+
+void planner_reset(planner *p)
+{
+    if (p->def.mode == PLANNER_ASYNC) {
+        pthread_mutex_lock(&p->lock);
+        p->gen++;
+        p->has_mail = false;
+        p->ready_fresh = false;
+        pthread_mutex_unlock(&p->lock);
+    } else {
+        replan_reset(p->r);
+        planner_forget_good(p);
+        for (int i = 0; i < p->n_pending; i++) plan_clear(&p->pending[i]);
+        p->n_pending = 0;
+        p->next_instant_s = 0.0;
+    }
+    plan_clear(p->front);
+}

@@ -1,0 +1,276 @@
+/* test_planner: the live ghost's planner (sim/optimal/planner.h), built with ThreadSanitizer in
+ * scripts/test (the "threads" label): the solver thread publishes the newest state's plans
+ * while the owner posts and takes them; failed, bad and old plans are marked stale and keep the
+ * last good trajectory; the deterministic mode gives the same plans bit for bit on two runs.
+ * The landing problems run at 40 intervals (TSan slows the solver about tenfold). */
+#define _POSIX_C_SOURCE 200809L /* nanosleep */
+#include "testkit.h"
+
+#include <stdlib.h>
+#include <time.h>
+
+#include "input/pilots.h"
+#include "sim/files/hash.h"
+#include "sim/model/units.h"
+#include "sim/optimal/planner.h"
+#include "sim/optimal/scenario_optimal.h"
+#include "sim/world/session.h"
+
+#define INTERVALS 40
+
+static void sleep_ms(double ms)
+{
+    const struct timespec ts = {.tv_sec = (time_t)(ms / 1000.0),
+                                .tv_nsec = (long)(fmod(ms, 1000.0) * 1e6)};
+    nanosleep(&ts, NULL);
+}
+
+static void planner_setup(planner_def *d, const scenario *sc, planner_mode mode)
+{
+    planner_def_from_scenario(d, sc);
+    d->mode = mode;
+    d->replan.ocp.intervals = INTERVALS;
+}
+
+static planner *make(const planner_def *d)
+{
+    char err[256];
+    planner *p = planner_create(d, err, sizeof err);
+    CHECK_MSG(p != NULL, "%s", err);
+    return p;
+}
+
+/* The flight-test pilot's states every step after the failure, up to t_end_s. */
+typedef struct flight {
+    int n;
+    replan_state *st;
+} flight;
+
+static bool fly(const scenario *sc, double t_end_s, flight *f)
+{
+    model m;
+    model_init(&m, &sc->heli, sc->air_density_kg_m3, NULL);
+    pilot pl;
+    char msg[256];
+    f->n = 0;
+    f->st = malloc(sizeof *f->st * (size_t)(t_end_s / 0.001 + 10));
+    if (!f->st || pilot_flight_test_create(&pl, &sc->flight_test, &m, msg, sizeof msg))
+        return false;
+    session_def sd;
+    session_def_default(&sd);
+    sd.sc = sc;
+    sd.pilot = &pl;
+    session *s = session_create(&sd, msg, sizeof msg);
+    CHECK_MSG(s != NULL, "%s", msg);
+    while (s && session_step(s) == SESSION_RUNNING) {
+        replan_state st;
+        if (replan_state_from_snapshot(session_snapshot(s), sc->pilot_delay_s, &st)) continue;
+        if (st.time_since_failure_s > t_end_s) break;
+        f->st[f->n++] = st;
+    }
+    session_destroy(s);
+    pilot_destroy(&pl);
+    return f->n > 0;
+}
+
+/* A hash of everything a plan shows but its wall-clock solve time. */
+static uint64_t plan_hash(const planner_plan *pl)
+{
+    uint64_t h = HASH_FNV1A_INIT;
+    const double v[] = {(double)pl->seq,   (double)pl->status, (double)pl->has_trajectory,
+                        (double)pl->stale, pl->e_star,         pl->state_time_s,
+                        pl->age_s,         pl->solved_time_s,  (double)pl->iterations,
+                        pl->height_ref_m};
+    h = hash_fnv1a(h, v, sizeof v);
+    const size_t n = (size_t)pl->traj.n;
+    if (n) {
+        h = hash_fnv1a(h, pl->traj.t_s, n * sizeof(double));
+        h = hash_fnv1a(h, pl->traj.x, n * TRAJ_NX * sizeof(double));
+        h = hash_fnv1a(h, pl->traj.u, n * 2 * sizeof(double));
+    }
+    return h;
+}
+
+typedef struct fixture {
+    scenario *sc;
+    flight fl; /* the default scenario's first 3 s after the failure */
+} fixture;
+
+static fixture fx;
+
+/* Waits until the planner shows a plan of the state at time t (the async solver finishing). */
+static const planner_plan *wait_for(planner *p, double t, double now)
+{
+    const planner_plan *pl = planner_latest(p, now);
+    for (int k = 0; k < 6000 && pl->solved_time_s != t; k++) {
+        sleep_ms(10.0);
+        pl = planner_latest(p, now);
+    }
+    return pl;
+}
+
+TEST(async_publishes_the_newest_states_plans)
+{
+    /* The owner posts the flight's states every 10 ms of flight time, taking the latest plan
+     * after each post while the solver thread works; after every fiftieth post it waits for
+     * that state's plan (so that some plans come however slowly the solver runs, as under
+     * TSan). Every plan shown is of a state already posted, in order; the waited-for state's
+     * plan is the one shown (the newest state won the mailbox). */
+    planner_def d;
+    planner_setup(&d, fx.sc, PLANNER_ASYNC);
+    planner *p = make(&d);
+    if (!p) return;
+    uint64_t last_seq = 0;
+    int plans = 0, ok = 0, bad_order = 0, waited = 0, waited_right = 0;
+    double last_state_t = -1.0, worst_e = 0.0;
+    for (int i = 0; i < fx.fl.n; i += 10) {
+        const replan_state *st = &fx.fl.st[i];
+        const double t = st->time_since_failure_s;
+        planner_post(p, st);
+        const planner_plan *pl;
+        if (i % 500 == 0) {
+            pl = wait_for(p, t, t);
+            waited++;
+            waited_right += pl->solved_time_s == t;
+        } else {
+            sleep_ms(1.0);
+            pl = planner_latest(p, t);
+        }
+        if (pl->seq == last_seq) continue;
+        plans++;
+        if (pl->seq < last_seq || pl->solved_time_s > t + 1e-12 || pl->solved_time_s < last_state_t)
+            bad_order++;
+        last_seq = pl->seq;
+        last_state_t = pl->solved_time_s;
+        if (pl->status == REPLAN_OK) {
+            ok++;
+            worst_e = fmax(worst_e, pl->e_star);
+            CHECK(pl->has_trajectory && pl->traj.n > INTERVALS);
+            CHECK_NEAR(pl->traj.t_s[0], pl->state_time_s, 1e-9);
+        }
+    }
+    printf("async: %d plans shown while %d states were posted (%d solved), %d of %d waited-for "
+           "states' plans shown, the worst E* %.3f\n",
+           plans, fx.fl.n / 10, ok, waited_right, waited, worst_e);
+    CHECK(waited >= 6 && waited_right == waited);
+    CHECK(plans >= waited && ok >= waited);
+    CHECK(bad_order == 0);
+    CHECK(worst_e < 1.0); /* the default scenario keeps a safe landing all along */
+    planner_destroy(p);
+}
+
+TEST(failed_bad_and_old_plans_are_stale)
+{
+    const replan_state *s0 = &fx.fl.st[0], *s1 = &fx.fl.st[fx.fl.n / 2];
+    /* ASYNC: a state that is not finite is published as a bad state, stale, with the last good
+     * trajectory and E* kept. */
+    planner_def d;
+    planner_setup(&d, fx.sc, PLANNER_ASYNC);
+    planner *p = make(&d);
+    if (!p) return;
+    const planner_plan *none = planner_latest(p, 0.0);
+    CHECK(none->seq == 0 && none->stale && !none->has_trajectory);
+    planner_post(p, s0);
+    const planner_plan *good = wait_for(p, s0->time_since_failure_s, s0->time_since_failure_s);
+    CHECK(good->status == REPLAN_OK && !good->stale);
+    const double e_good = good->e_star;
+    replan_state nan_state = *s1;
+    nan_state.u_mps = NAN;
+    planner_post(p, &nan_state);
+    const planner_plan *bad = wait_for(p, s1->time_since_failure_s, s1->time_since_failure_s);
+    CHECK(bad->status == REPLAN_BAD_STATE && bad->stale && bad->has_trajectory);
+    CHECK(bad->e_star == e_good && bad->state_time_s == s0->time_since_failure_s);
+    CHECK(strstr(bad->message, "finite") != NULL);
+    /* A reset forgets everything. */
+    planner_reset(p);
+    const planner_plan *reset = planner_latest(p, 10.0);
+    CHECK(reset->seq == 0 && reset->stale && !reset->has_trajectory);
+    planner_destroy(p);
+    /* DETERMINISTIC: a failed solve (one iteration allowed, no cold retry) is stale and keeps
+     * the good plan; a good plan past max_age_s is stale by its age alone. */
+    planner_setup(&d, fx.sc, PLANNER_DETERMINISTIC);
+    d.replan.max_iterations_warm = 1;
+    d.replan.retry_cold = false;
+    p = make(&d);
+    if (!p) return;
+    CHECK(planner_post(p, s0) == 1);
+    const double t0 = s0->time_since_failure_s;
+    CHECK(planner_latest(p, t0)->seq == 0); /* not shown before its latency */
+    const planner_plan *pl = planner_latest(p, t0 + d.latency_s);
+    CHECK(pl->seq == 1 && pl->status == REPLAN_OK && !pl->stale);
+    CHECK_NEAR(pl->age_s, d.latency_s, 1e-12);
+    const double e0 = pl->e_star;
+    pl = planner_latest(p, t0 + d.max_age_s + 0.01);
+    CHECK(pl->stale && pl->status == REPLAN_OK); /* old, not failed */
+    replan_state off = *s1;
+    off.u_mps += 10.0 * UNITS_MPS_PER_KT; /* far from the plan: one iteration cannot do */
+    CHECK(planner_post(p, &off) == 1);
+    pl = planner_latest(p, off.time_since_failure_s + d.latency_s);
+    printf("one iteration from 10 kt off the plan: %s (%s)\n", replan_status_name(pl->status),
+           pl->message);
+    CHECK(pl->seq == 2 && pl->status == REPLAN_FAILED && pl->stale);
+    CHECK(pl->has_trajectory && pl->e_star == e0 && pl->state_time_s == t0);
+    CHECK(pl->solved_time_s == off.time_since_failure_s);
+    planner_destroy(p);
+}
+
+/* One deterministic run over the fixture's flight: a plan query every 1/30 s of flight time,
+ * every state posted; the hash of every plan shown. */
+static uint64_t deterministic_run(int *shown, int *solved)
+{
+    planner_def d;
+    planner_setup(&d, fx.sc, PLANNER_DETERMINISTIC);
+    planner *p = make(&d);
+    if (!p) return 0;
+    uint64_t h = HASH_FNV1A_INIT;
+    double next_frame = 0.0;
+    *shown = *solved = 0;
+    uint64_t seq = 0;
+    for (int i = 0; i < fx.fl.n; i++) {
+        const replan_state *st = &fx.fl.st[i];
+        *solved += planner_post(p, st);
+        if (st->time_since_failure_s < next_frame) continue;
+        next_frame += 1.0 / 30.0;
+        const planner_plan *pl = planner_latest(p, st->time_since_failure_s);
+        const uint64_t ph = plan_hash(pl);
+        h = hash_fnv1a(h, &ph, sizeof ph);
+        if (pl->seq != seq) (*shown)++;
+        seq = pl->seq;
+        /* Shown no earlier than the latency after its state. */
+        if (pl->seq) CHECK(pl->age_s >= d.latency_s - 1e-9);
+    }
+    planner_destroy(p);
+    return h;
+}
+
+TEST(deterministic_runs_give_the_same_plans)
+{
+    int shown[2], solved[2];
+    const uint64_t a = deterministic_run(&shown[0], &solved[0]);
+    const uint64_t b = deterministic_run(&shown[1], &solved[1]);
+    printf("deterministic: %d plans solved, %d shown; hashes %016llx and %016llx\n", solved[0],
+           shown[0], (unsigned long long)a, (unsigned long long)b);
+    /* Re-plans every 0.1 s over 3 s of flight, each shown 0.1 s after its state. */
+    CHECK(solved[0] >= 29 && solved[0] <= 32);
+    CHECK(shown[0] >= solved[0] - 2);
+    CHECK(a == b && solved[0] == solved[1] && shown[0] == shown[1]);
+}
+
+int main(void)
+{
+    CHECK(world_system_init() == 0);
+    fx.sc = malloc(sizeof *fx.sc);
+    file_error fe;
+    if (!fx.sc || scenario_load("scenarios/default.json", fx.sc, &fe) != 0) {
+        CHECK_MSG(false, "scenarios/default.json: %s", fx.sc ? fe.message : "out of memory");
+        return TESTKIT_DONE();
+    }
+    CHECK(fly(fx.sc, 3.0, &fx.fl));
+    RUN(async_publishes_the_newest_states_plans);
+    RUN(failed_bad_and_old_plans_are_stale);
+    RUN(deterministic_runs_give_the_same_plans);
+    free(fx.fl.st);
+    free(fx.sc);
+    world_system_close();
+    return TESTKIT_DONE();
+}
