@@ -22,9 +22,11 @@ static int start_count(const ocp *o, int k)
     return o->nx;
 }
 
-static void start_bounds(const ocp *o, const ocp_block *b, double *gl, double *gu)
+/* Equality rows (the start, the defects, the residual, the prescribed collective): = 0. */
+static void equality_bounds(const ocp *o, const ocp_block *b, double *gl, double *gu)
 {
-    for (int c = 0; c < o->nx; c++) gl[b->row + c] = gu[b->row + c] = 0.0;
+    (void)o;
+    for (int r = b->row; r < b->row + b->n; r++) gl[r] = gu[r] = 0.0;
 }
 
 static void start_values(const ocp *o, const ocp_block *b, const double *y, double *g)
@@ -58,11 +60,6 @@ static int defect_count(const ocp *o, int k)
     return o->N * colloc_rows(ocp_method_of(o)) * o->nx;
 }
 
-static void defect_bounds(const ocp *o, const ocp_block *b, double *gl, double *gu)
-{
-    (void)o;
-    for (int r = b->row; r < b->row + b->n; r++) gl[r] = gu[r] = 0.0;
-}
 
 static void defect_values(const ocp *o, const ocp_block *b, const double *y, double *g)
 {
@@ -299,11 +296,6 @@ static int resid_count(const ocp *o, int k)
     return o->v_var ? o->M : 0;
 }
 
-static void resid_bounds(const ocp *o, const ocp_block *b, double *gl, double *gu)
-{
-    (void)o;
-    for (int r = b->row; r < b->row + b->n; r++) gl[r] = gu[r] = 0.0;
-}
 
 static void resid_values(const ocp *o, const ocp_block *b, const double *y, double *g)
 {
@@ -383,11 +375,6 @@ static int presc_count(const ocp *o, int k)
     return o->def.n_prescribed > 0 ? o->M : 0;
 }
 
-static void presc_bounds(const ocp *o, const ocp_block *b, double *gl, double *gu)
-{
-    (void)o;
-    for (int r = b->row; r < b->row + b->n; r++) gl[r] = gu[r] = 0.0;
-}
 
 static void presc_values(const ocp *o, const ocp_block *b, const double *y, double *g)
 {
@@ -582,7 +569,7 @@ static void rate_layout(const ocp *o, const ocp_block *b, ocp_row_layout *l)
 static const ocp_block_ops start_ops = {
     .name = "start",
     .count = start_count,
-    .bounds = start_bounds,
+    .bounds = equality_bounds,
     .values = start_values,
     .jacobian = start_jacobian,
     .layout = start_layout,
@@ -590,7 +577,7 @@ static const ocp_block_ops start_ops = {
 static const ocp_block_ops defect_ops = {
     .name = "defect",
     .count = defect_count,
-    .bounds = defect_bounds,
+    .bounds = equality_bounds,
     .values = defect_values,
     .jacobian = defect_jacobian,
     .weights = defect_weights,
@@ -618,7 +605,7 @@ static const ocp_block_ops wheel_ops = {
 static const ocp_block_ops resid_ops = {
     .name = "induced-flow residual",
     .count = resid_count,
-    .bounds = resid_bounds,
+    .bounds = equality_bounds,
     .values = resid_values,
     .jacobian = resid_jacobian,
     .weights = resid_weights,
@@ -627,7 +614,7 @@ static const ocp_block_ops resid_ops = {
 static const ocp_block_ops presc_ops = {
     .name = "prescribed collective",
     .count = presc_count,
-    .bounds = presc_bounds,
+    .bounds = equality_bounds,
     .values = presc_values,
     .jacobian = presc_jacobian,
     .duration_curvature = presc_duration_curvature,

@@ -6,6 +6,8 @@
 #define _POSIX_C_SOURCE 200809L /* mkdtemp */
 #include "testkit.h"
 
+#include "optimal/optimal_testkit.h"
+
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -33,20 +35,6 @@ static void s58_landing(landing_def *d, int intervals)
     landing_def_default(d);
     s58_model(&d->ocp, NULL);
     d->ocp.intervals = intervals;
-}
-
-/* The scenario at path (allocated: it is large), or NULL after a failed check. */
-static scenario *load(const char *path)
-{
-    scenario *sc = malloc(sizeof *sc);
-    CHECK(sc != NULL);
-    if (!sc) return NULL;
-    file_error e;
-    const int rc = scenario_load(path, sc, &e);
-    CHECK_MSG(rc == 0, "%s: %s", path, e.message);
-    if (rc == 0) return sc;
-    free(sc);
-    return NULL;
 }
 
 /* Runs IPOPT's first- and second-order checker on d at its start; returns whether it found no
@@ -239,7 +227,7 @@ static void rate_limited_ghost(scenario *sc, const scenario_optimal *lim)
 
 TEST(default_landing_inside_limits_and_reflown)
 {
-    scenario *sc = load("scenarios/default.json");
+    scenario *sc = tk_scenario("scenarios/default.json");
     if (!sc) return;
     scenario_optimal_def d;
     scenario_optimal_def_default(&d);
@@ -398,7 +386,7 @@ TEST(definitions_need_their_defaults)
     hd.landing.ocp = filled;
     CHECK(hv_compute(&hd, &hr) == -1);
     CHECK(strstr(hr.message, "hv_def_default") != NULL);
-    scenario *sc = load("scenarios/default.json");
+    scenario *sc = tk_scenario("scenarios/default.json");
     if (!sc) return;
     scenario_optimal_def sd;
     memset(&sd, 0, sizeof sd);
@@ -632,18 +620,9 @@ TEST(hv_key_points_and_climb)
 /* The flight-test pilot's collective after the failure, and the touchdown it flies. */
 static void flight_test_run(const scenario *sc, scenario_optimal_def *d, double *ellipse)
 {
-    model m;
-    model_init(&m, &sc->heli, sc->air_density_kg_m3, NULL);
     pilot pl;
-    char msg[256];
-    CHECK(pilot_flight_test_create(&pl, &sc->flight_test, &m, msg, sizeof msg) == 0);
-    session_def sd;
-    session_def_default(&sd);
-    sd.sc = sc;
-    sd.pilot = &pl;
-    sd.settle_s = 0.0;
-    session *s = session_create(&sd, msg, sizeof msg);
-    CHECK(s != NULL);
+    session *s = tk_flight_test_session(sc, &pl, 0.0);
+    if (!s) return;
     int k = 0;
     double next = 0.0;
     while (session_step(s) == SESSION_RUNNING) {
@@ -667,7 +646,7 @@ TEST(early_collective_flare_lands_harder)
      * early collective flare lands harder than the optimal solution from the same point. Here
      * the flight-test pilot's own flight, and the NLP with its collective history prescribed
      * (the cyclic optimised: the paper's non-optimal path), both against the optimum. */
-    scenario *sc = load("scenarios/hover-600ft.json");
+    scenario *sc = tk_scenario("scenarios/hover-600ft.json");
     if (!sc) return;
     scenario_optimal_def opt, non;
     scenario_optimal_def_default(&opt);
@@ -702,7 +681,7 @@ TEST(fig11_cyclic_is_flyable)
      * zigzagged between its +-20 deg/s limits: 24 reversals of more than 0.5 deg and 107 deg
      * of travel (the optimal path: 2 and 6 deg). Now 2 and 8 deg; allowed 4 reversals and
      * 20 deg, which a pilot can fly and the zigzag fails by a factor of five. */
-    scenario *sc = load("scenarios/hover-600ft.json");
+    scenario *sc = tk_scenario("scenarios/hover-600ft.json");
     if (!sc) return;
     scenario_optimal_def opt, non;
     scenario_optimal_def_default(&opt);

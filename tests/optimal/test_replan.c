@@ -4,6 +4,8 @@
  * to them; too short a horizon, a failed solve and a bad state are statuses with messages. */
 #include "testkit.h"
 
+#include "optimal/optimal_testkit.h"
+
 #include <stdlib.h>
 
 #include "input/pilots.h"
@@ -11,19 +13,6 @@
 #include "sim/optimal/replan.h"
 #include "sim/optimal/scenario_optimal.h"
 #include "sim/world/session.h"
-
-static scenario *load(const char *path)
-{
-    scenario *sc = malloc(sizeof *sc);
-    CHECK(sc != NULL);
-    if (!sc) return NULL;
-    file_error e;
-    const int rc = scenario_load(path, sc, &e);
-    CHECK_MSG(rc == 0, "%s: %s", path, e.message);
-    if (rc == 0) return sc;
-    free(sc);
-    return NULL;
-}
 
 /* The ghost's state and controls at time t since the failure (its height placed by the
  * failure's), with the pilot's delay left then. */
@@ -168,17 +157,9 @@ TEST(in_the_delay_the_plan_starts_at_its_end)
 /* The state of the flight-test pilot's flight of sc at time t after the failure. */
 static bool flight_test_state(const scenario *sc, double t, replan_state *out)
 {
-    model m;
-    model_init(&m, &sc->heli, sc->air_density_kg_m3, NULL);
     pilot pl;
-    char msg[256];
-    CHECK(pilot_flight_test_create(&pl, &sc->flight_test, &m, msg, sizeof msg) == 0);
-    session_def sd;
-    session_def_default(&sd);
-    sd.sc = sc;
-    sd.pilot = &pl;
-    session *s = session_create(&sd, msg, sizeof msg);
-    CHECK_MSG(s != NULL, "%s", msg);
+    session *s = tk_flight_test_session(sc, &pl, 3.0);
+    if (!s) return false;
     bool got = false;
     while (s && !got && session_step(s) == SESSION_RUNNING)
         got = replan_state_from_snapshot(session_snapshot(s), sc->pilot_delay_s, out) == 0 &&
@@ -195,7 +176,7 @@ TEST(a_state_past_its_limits_recovers_to_them)
      * still falling. With the limits holding from the start the problem has no solution; with
      * the recovery (replan_def.recovery_s) the plan lands and is back inside its limit once the
      * recovery is over (0.5 s held, then 1.5 s back). */
-    scenario *sc = load("scenarios/hover-600ft.json");
+    scenario *sc = tk_scenario("scenarios/hover-600ft.json");
     if (!sc) return;
     replan_state st;
     CHECK(flight_test_state(sc, 2.4, &st));
@@ -281,7 +262,7 @@ TEST(too_short_failed_and_bad_states_are_statuses)
 int main(void)
 {
     CHECK(world_system_init() == 0);
-    fx.sc = load("scenarios/default.json");
+    fx.sc = tk_scenario("scenarios/default.json");
     if (!fx.sc) return 1;
     scenario_optimal_def od;
     scenario_optimal_def_default(&od);

@@ -6,6 +6,8 @@
 #define _POSIX_C_SOURCE 200809L /* nanosleep */
 #include "testkit.h"
 
+#include "optimal/optimal_testkit.h"
+
 #include <stdlib.h>
 #include <time.h>
 
@@ -48,20 +50,12 @@ typedef struct flight {
 
 static bool fly(const scenario *sc, double t_end_s, flight *f)
 {
-    model m;
-    model_init(&m, &sc->heli, sc->air_density_kg_m3, NULL);
-    pilot pl;
-    char msg[256];
     f->n = 0;
     f->st = malloc(sizeof *f->st * (size_t)(t_end_s / 0.001 + 10));
-    if (!f->st || pilot_flight_test_create(&pl, &sc->flight_test, &m, msg, sizeof msg))
-        return false;
-    session_def sd;
-    session_def_default(&sd);
-    sd.sc = sc;
-    sd.pilot = &pl;
-    session *s = session_create(&sd, msg, sizeof msg);
-    CHECK_MSG(s != NULL, "%s", msg);
+    if (!f->st) return false;
+    pilot pl;
+    session *s = tk_flight_test_session(sc, &pl, 3.0);
+    if (!s) return false;
     while (s && session_step(s) == SESSION_RUNNING) {
         replan_state st;
         if (replan_state_from_snapshot(session_snapshot(s), sc->pilot_delay_s, &st)) continue;
@@ -259,12 +253,8 @@ TEST(deterministic_runs_give_the_same_plans)
 int main(void)
 {
     CHECK(world_system_init() == 0);
-    fx.sc = malloc(sizeof *fx.sc);
-    file_error fe;
-    if (!fx.sc || scenario_load("scenarios/default.json", fx.sc, &fe) != 0) {
-        CHECK_MSG(false, "scenarios/default.json: %s", fx.sc ? fe.message : "out of memory");
-        return TESTKIT_DONE();
-    }
+    fx.sc = tk_scenario("scenarios/default.json");
+    if (!fx.sc) return TESTKIT_DONE();
     CHECK(fly(fx.sc, 3.0, &fx.fl));
     RUN(async_publishes_the_newest_states_plans);
     RUN(failed_bad_and_old_plans_are_stale);

@@ -1,0 +1,48 @@
+/* optimal_testkit.h: what the optimizer's tests share (tests/optimal, tests/threads): a
+ * scenario loaded, and a flight-test pilot's session made, with a failed check (not an abort)
+ * when they cannot be. Include after testkit.h; link autorot_pilots. */
+#ifndef AUTOROT_OPTIMAL_TESTKIT_H
+#define AUTOROT_OPTIMAL_TESTKIT_H
+
+#include <stdlib.h>
+
+#include "input/pilots.h"
+#include "sim/files/scenario.h"
+#include "sim/world/session.h"
+
+/* The scenario at path (allocated: it is large; free it), or NULL after a failed check. */
+static inline scenario *tk_scenario(const char *path)
+{
+    scenario *sc = malloc(sizeof *sc);
+    CHECK(sc != NULL);
+    if (!sc) return NULL;
+    file_error e;
+    const int rc = scenario_load(path, sc, &e);
+    CHECK_MSG(rc == 0, "%s: %s", path, e.message);
+    if (rc == 0) return sc;
+    free(sc);
+    return NULL;
+}
+
+/* A session of sc flown by the flight-test pilot (made into *pl; pilot_destroy it after
+ * session_destroy), settle_s after the touchdown; NULL after a failed check. */
+static inline session *tk_flight_test_session(const scenario *sc, pilot *pl, double settle_s)
+{
+    model m;
+    model_init(&m, &sc->heli, sc->air_density_kg_m3, NULL);
+    char msg[256];
+    const int rc = pilot_flight_test_create(pl, &sc->flight_test, &m, msg, sizeof msg);
+    CHECK_MSG(rc == 0, "%s", msg);
+    if (rc) return NULL;
+    session_def sd;
+    session_def_default(&sd);
+    sd.sc = sc;
+    sd.pilot = pl;
+    sd.settle_s = settle_s;
+    session *s = session_create(&sd, msg, sizeof msg);
+    CHECK_MSG(s != NULL, "%s", msg);
+    if (!s) pilot_destroy(pl);
+    return s;
+}
+
+#endif
