@@ -1,6 +1,7 @@
 /* frame_writer.c: a bounded queue of frame slots served by a few encoder threads. */
 #define _POSIX_C_SOURCE 200809L
 #include "render/frame_writer.h"
+#include "sim/base/clock.h"
 
 #include <pthread.h>
 #include <stdbool.h>
@@ -49,13 +50,6 @@ void render_frame_writer_def_default(render_frame_writer_def *d)
     render_png_opts_default(&d->png);
 }
 
-static double fw_now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
-}
-
 static void *fw_worker(void *arg)
 {
     render_frame_writer *w = arg;
@@ -77,13 +71,13 @@ static void *fw_worker(void *arg)
 
         char path[FW_PATH_MAX + 96], err[512] = "";
         int rc = 0;
-        double t0 = fw_now_ms();
+        double t0 = 1e3 * clock_monotonic_s();
         if (!skip) {
             snprintf(path, sizeof path, "%s/%s%05d.png", w->dir, w->prefix, s->index);
             rc = render_png_write(path, s->pixels, s->width, s->height, s->width * 4, &w->png, err,
                                   sizeof err);
         }
-        double dt = fw_now_ms() - t0;
+        double dt = 1e3 * clock_monotonic_s() - t0;
 
         pthread_mutex_lock(&w->lock);
         if (!skip) {

@@ -1,6 +1,7 @@
 /* render.c: the render context: backend, loader table, scene, HUD and the frame's pixels. */
 #define _POSIX_C_SOURCE 200809L
 #include "render/render_internal.h"
+#include "sim/base/clock.h"
 
 #include <assert.h>
 #include <math.h>
@@ -8,13 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-
-static double now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
-}
 
 void render_def_default(render_def *d)
 {
@@ -210,10 +204,10 @@ int render_draw(render_ctx *ctx, const render_frame *f)
                           ctx->scene.flip_y, &view);
     const render_hud_mode mode = hud_mode_of(ctx);
 
-    double t0 = now_ms();
+    double t0 = 1e3 * clock_monotonic_s();
     render_scene_draw(&ctx->scene, &ctx->def, f, &view);
     gl->Finish();
-    double t1 = now_ms();
+    double t1 = 1e3 * clock_monotonic_s();
     ctx->timing.scene_ms = t1 - t0;
     ctx->timing.hud_ms = 0.0;
     ctx->timing.readback_ms = 0.0;
@@ -229,7 +223,7 @@ int render_draw(render_ctx *ctx, const render_frame *f)
                              cairo_image_surface_get_stride(ctx->hud_surface), rects,
                              RENDER_HUD_RECTS);
         gl->Finish();
-        double t2 = now_ms();
+        double t2 = 1e3 * clock_monotonic_s();
         ctx->timing.hud_ms = t2 - t1;
         t1 = t2;
         if (gl_check(ctx, "drawing the HUD overlay") != 0) return -1;
@@ -237,13 +231,13 @@ int render_draw(render_ctx *ctx, const render_frame *f)
     if (b->headless) {
         render_scene_resolve(&ctx->scene, false);
         render_scene_read(&ctx->scene, ctx->pixels, ctx->stride);
-        double t2 = now_ms();
+        double t2 = 1e3 * clock_monotonic_s();
         ctx->timing.readback_ms = t2 - t1;
         if (gl_check(ctx, "reading the frame back") != 0) return -1;
         if (ctx->def.hud && mode == RENDER_HUD_CPU) {
             cairo_surface_mark_dirty(ctx->hud_surface);
             hud_to_surface(ctx, f, NULL);
-            ctx->timing.hud_ms = now_ms() - t2;
+            ctx->timing.hud_ms = 1e3 * clock_monotonic_s() - t2;
         }
     } else {
         render_scene_resolve(&ctx->scene, true);

@@ -13,16 +13,10 @@
 #include <time.h>
 
 #include "input/pilots.h"
+#include "sim/base/clock.h"
 #include "sim/files/scenario.h"
 #include "sim/model/units.h"
 #include "sim/world/session.h"
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 static int cmp(const void *a, const void *b)
 {
@@ -66,9 +60,9 @@ int main(void)
             fprintf(stderr, "%s\n", msg);
             return 1;
         }
-        const double t0 = now_s();
+        const double t0 = clock_monotonic_s();
         const session_status st = session_run(s);
-        wall[r] = now_s() - t0;
+        wall[r] = clock_monotonic_s() - t0;
         const session_summary *sum = session_get_summary(s);
         if (st != SESSION_DONE || sum->touchdown.verdict != TOUCHDOWN_NONE) {
             fprintf(stderr, "bench flight did not glide for 30 s: %s\n", sum->message);

@@ -12,6 +12,7 @@
  * Frames go to DIR (default: a fresh directory under /tmp, removed afterwards). */
 #define _POSIX_C_SOURCE 200809L
 #include "render/frame_writer.h"
+#include "sim/base/clock.h"
 #include "render/render.h"
 #include "render/synthetic.h"
 
@@ -23,13 +24,6 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
-
-static double now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
-}
 
 /* CPU time of the whole process (all threads, user + system), ms. */
 static double cpu_ms(void)
@@ -112,7 +106,7 @@ static int run(const bench_opts *o, const heli_params *hp, bool empty, const cha
         return 1;
     }
     double scene = 0, hud = 0, readback = 0, submit = 0;
-    const double t0 = now_ms(), c0 = cpu_ms();
+    const double t0 = 1e3 * clock_monotonic_s(), c0 = cpu_ms();
     int rc = 0;
     for (int i = 0; i < o->frames && rc == 0; i++) {
         double t = t_start + (t_end - t_start) * i / (o->frames > 1 ? o->frames - 1 : 1);
@@ -126,7 +120,7 @@ static int run(const bench_opts *o, const heli_params *hp, bool empty, const cha
         scene += tm.scene_ms;
         hud += tm.hud_ms;
         readback += tm.readback_ms;
-        double s0 = now_ms();
+        double s0 = 1e3 * clock_monotonic_s();
         if (o->window) {
             if (render_present(ctx) != 0) rc = 1;
         } else if (w) {
@@ -134,10 +128,10 @@ static int run(const bench_opts *o, const heli_params *hp, bool empty, const cha
             const uint8_t *px = render_pixels(ctx, &stride);
             if (render_frame_writer_submit(w, px, o->width, o->height, stride) != 0) rc = 1;
         }
-        submit += now_ms() - s0;
+        submit += 1e3 * clock_monotonic_s() - s0;
     }
     if (w && render_frame_writer_finish(w) != 0) rc = 1;
-    const double total = now_ms() - t0, cpu = cpu_ms() - c0;
+    const double total = 1e3 * clock_monotonic_s() - t0, cpu = cpu_ms() - c0;
     if (rc != 0 && w) fprintf(stderr, "bench_render: %s\n", render_frame_writer_error(w));
     const int n = o->frames;
     const double enc = w ? render_frame_writer_encode_ms(w) / n : 0.0;

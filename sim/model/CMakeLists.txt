@@ -11,7 +11,7 @@ add_library(autorot_model STATIC
   drivetrain.c
 )
 target_include_directories(autorot_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(autorot_model PUBLIC ${MATH_LIB})
+target_link_libraries(autorot_model PUBLIC autorot_base ${MATH_LIB})
 autorot_warnings(autorot_model)
 # Complex step needs only the textbook complex product and quotient (no inf/NaN recovery):
 # exact for the finite values it sees, and several times faster than __muldc3/__divdc3.

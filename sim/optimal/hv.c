@@ -1,6 +1,7 @@
 /* hv.c: the height-velocity diagram by continuation of the landing problem (see hv.h). */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime, fork */
 #include "sim/optimal/hv.h"
+#include "sim/base/clock.h"
 
 #include <errno.h>
 #include <math.h>
@@ -42,13 +43,6 @@ typedef struct hv_ctx {
     int have_warm;
     double last_h, last_u;
 } hv_ctx;
-
-static double hv_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 const char *hv_branch_name(hv_branch b)
 {
@@ -361,7 +355,7 @@ static void hv_collect(hv_result *out, const hv_job_out *o)
 int hv_compute(const hv_def *def, hv_result *out)
 {
     memset(out, 0, sizeof *out);
-    const double t0 = hv_now();
+    const double t0 = clock_monotonic_s();
     hv_job_out *outs = calloc(2, sizeof *outs);
     hv_job *jobs = calloc(2, sizeof *jobs);
     if (!outs || !jobs) {
@@ -466,6 +460,6 @@ int hv_compute(const hv_def *def, hv_result *out)
 done:
     free(outs);
     free(jobs);
-    out->wall_time_s = hv_now() - t0;
+    out->wall_time_s = clock_monotonic_s() - t0;
     return out->ok ? 0 : -1;
 }

@@ -1,6 +1,7 @@
 /* ocp.c: the collocation NLP and its IPOPT callbacks (see ocp.h). */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include "sim/optimal/ocp.h"
+#include "sim/base/clock.h"
 
 #include <math.h>
 #ifdef __GLIBC__
@@ -1247,13 +1248,6 @@ int ocp_set_guess(ocp *o, const trajectory *tr)
     return 0;
 }
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
 static ocp_status ocp_map_status(int st)
 {
     switch (st) {
@@ -1352,10 +1346,10 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
     }
     o->iterations = 0;
     o->have_vals = o->have_jac = false;
-    const double t0 = now_s();
+    const double t0 = clock_monotonic_s();
     double obj = 0.0;
     const int st = IpoptSolve(o->prob, o->y, o->g, &obj, o->mult_g, o->mult_l, o->mult_u, o);
-    res->solve_time_s = now_s() - t0;
+    res->solve_time_s = clock_monotonic_s() - t0;
     res->ipopt_status = st;
     res->iterations = o->iterations;
     res->status = ocp_map_status(st);
