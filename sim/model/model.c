@@ -29,28 +29,45 @@ void model_init(model *m, const heli_params *heli, double rho_kg_m3, const model
     m->rho_s_r2 = rho_kg_m3 * m->d.disk_area_m2 * omr * omr;
 }
 
+/* Indexed by the enums; NULL-terminated for the command line's choices. */
+static const char *const aero_names[] = {"modified", "simple", NULL};
+static const char *const dyn_names[] = {"rigid", "point-mass", NULL};
+
+static int name_index(const char *const *names, const char *name)
+{
+    for (int i = 0; names[i]; i++)
+        if (!strcmp(name, names[i])) return i;
+    return -1;
+}
+
 const char *model_aero_name(model_aero a)
 {
-    return a == MODEL_AERO_SIMPLE ? "simple" : "modified";
+    return a == MODEL_AERO_SIMPLE ? aero_names[MODEL_AERO_SIMPLE] : aero_names[MODEL_AERO_MODIFIED];
 }
 
 int model_aero_from_name(const char *name)
 {
-    if (!strcmp(name, "modified")) return MODEL_AERO_MODIFIED;
-    if (!strcmp(name, "simple")) return MODEL_AERO_SIMPLE;
-    return -1;
+    return name_index(aero_names, name);
+}
+
+const char *const *model_aero_names(void)
+{
+    return aero_names;
 }
 
 const char *model_dyn_name(model_dyn d)
 {
-    return d == MODEL_DYN_POINT_MASS ? "point-mass" : "rigid";
+    return d == MODEL_DYN_POINT_MASS ? dyn_names[MODEL_DYN_POINT_MASS] : dyn_names[MODEL_DYN_RIGID];
 }
 
 int model_dyn_from_name(const char *name)
 {
-    if (!strcmp(name, "rigid")) return MODEL_DYN_RIGID;
-    if (!strcmp(name, "point-mass")) return MODEL_DYN_POINT_MASS;
-    return -1;
+    return name_index(dyn_names, name);
+}
+
+const char *const *model_dyn_names(void)
+{
+    return dyn_names;
 }
 
 const char *model_status_message(model_status s)

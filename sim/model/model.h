@@ -71,6 +71,9 @@ const char *model_aero_name(model_aero a);
 int model_aero_from_name(const char *name);
 const char *model_dyn_name(model_dyn d);
 int model_dyn_from_name(const char *name);
+/* All the names, in the enums' order, NULL-terminated (the command line's choices). */
+const char *const *model_aero_names(void);
+const char *const *model_dyn_names(void);
 
 /* Indices of the kernel's state and control vectors. */
 enum { MODEL_U = 0, MODEL_W, MODEL_PITCH, MODEL_Q, MODEL_OMEGA, MODEL_NX_KERNEL };
