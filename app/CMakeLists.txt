@@ -1,19 +1,18 @@
-# autorot_app: what the subcommands share (options, JSON output, pilots and the optimal landing,
-# the replay's flight, H-V file and debrief), as a library so that the tests can call it.
-add_library(autorot_app STATIC
-  cli.c
-  output.c
-  app_pilot.c
-  run_summary.c
-  run_io.c
-  replay_flight.c
-  replay_hv.c
-  replay_debrief.c
-)
-target_include_directories(autorot_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(autorot_app PUBLIC autorot_pilots autorot_optimal autorot_world
-  autorot_files autorot_render autorot_plot autorot_model PkgConfig::JANSSON)
-autorot_warnings(autorot_app)
+# app/: the autorot executable. Thin cmd_*.c entry points here; the rooms they use below, each
+# its own library (dependencies point down the list):
+#   cli/     options and JSON output
+#   run/     what a headless run shares: the --pilot choice, the optimal landing, run files
+#   view/    the flight view (a session's state as a render_frame) and the H-V inset file
+#   debrief/ the debrief figure
+#   replay/  the replay's flight sampled into frames, and the frame loop
+foreach(room cli run view debrief replay)
+  add_subdirectory(${room})
+endforeach()
+
+# Everything the subcommands share, for the executable and the tests.
+add_library(autorot_app INTERFACE)
+target_link_libraries(autorot_app INTERFACE autorot_app_cli autorot_app_run autorot_app_view
+  autorot_app_debrief autorot_app_replay)
 
 # The autorot executable: command line and subcommands.
 add_executable(autorot

@@ -4,7 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "app/cli.h"
+#include "app/cli/cli.h"
 #include "app/commands.h"
 #include "sim/files/atomic_file.h"
 #include "sim/files/heli_file.h"
@@ -45,10 +45,9 @@ int cmd_curves(int argc, char **argv)
         cli_print_error(&c);
         return 2;
     }
-    static const char *const aeros[] = {"modified", "simple", NULL};
     int aero;
     double aoa_deg = 0, ct = 0, step;
-    if (cli_choice(&c, "aero", aeros, 0, &aero) ||
+    if (cli_choice(&c, "aero", model_aero_names(), 0, &aero) ||
         cli_number(&c, "step", 0.001, 0.5, "", 0.01, &step)) {
         cli_print_error(&c);
         return 2;
@@ -85,8 +84,7 @@ int cmd_curves(int argc, char **argv)
     const char *hpath = cli_str(&c, "helicopter", NULL);
     file_error ferr;
     if (hpath && heli_file_load(hpath, &heli, &ferr)) {
-        char buf[1024];
-        fprintf(stderr, "autorot curves: %s\n", file_error_format(&ferr, buf, sizeof buf));
+        cli_report("curves", &ferr);
         return 2;
     }
     model_opts mo = {.aero = (model_aero)aero};

@@ -8,9 +8,9 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "app/cli.h"
+#include "app/cli/cli.h"
 #include "app/commands.h"
-#include "app/output.h"
+#include "app/cli/output.h"
 #include "render/plot/figures.h"
 #include "sim/files/heli_file.h"
 #include "sim/model/atmos.h"
@@ -204,16 +204,14 @@ int cmd_hv(int argc, char **argv)
     heli_params heli;
     file_error ferr;
     if (heli_file_load(c.pos[0], &heli, &ferr)) {
-        char buf[1024];
-        fprintf(stderr, "autorot hv: %s\n", file_error_format(&ferr, buf, sizeof buf));
+        cli_report("hv", &ferr);
         return 2;
     }
-    static const char *const aeros[] = {"modified", "simple", NULL};
-    static const char *const dyns[] = {"rigid", "point-mass", NULL};
     static const char *const methods[] = {"hermite-simpson", "trapezoidal", NULL}; /* ocp_method */
     int aero, dyn, method;
     double gamma_deg, gw, da_ft, intervals, points, procs;
-    if (cli_choice(&c, "aero", aeros, 0, &aero) || cli_choice(&c, "model", dyns, 0, &dyn) ||
+    if (cli_choice(&c, "aero", model_aero_names(), 0, &aero) ||
+        cli_choice(&c, "model", model_dyn_names(), 0, &dyn) ||
         cli_choice(&c, "method", methods, OCP_HERMITE_SIMPSON, &method) ||
         cli_number(&c, "flight-path-deg", -10, 10, "deg", 0, &gamma_deg) ||
         cli_number(&c, "gross-weight-kg", 0.5 * heli.mass_kg, 1.3 * heli.mass_kg, "kg",

@@ -8,9 +8,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "app/cli.h"
+#include "app/cli/cli.h"
 #include "app/commands.h"
-#include "app/output.h"
+#include "app/run/run_io.h"
+#include "app/cli/output.h"
 #include "input/pilots.h"
 #include "render/plot/figures.h"
 #include "sim/files/atomic_file.h"
@@ -334,13 +335,12 @@ int cmd_optimal(int argc, char **argv)
                        "--plot out/optimal.png");
         return 0;
     }
-    static const char *const aeros[] = {"modified", "simple", NULL};
-    static const char *const dyns[] = {"rigid", "point-mass", NULL};
     static const char *const nonopt[] = {"flight-test", NULL};
     static const char *const methods[] = {"hermite-simpson", "trapezoidal", NULL}; /* ocp_method */
     int aero, dyn, nono = -1, method;
     double intervals;
-    if (cli_choice(&c, "aero", aeros, 0, &aero) || cli_choice(&c, "model", dyns, 0, &dyn) ||
+    if (cli_choice(&c, "aero", model_aero_names(), 0, &aero) ||
+        cli_choice(&c, "model", model_dyn_names(), 0, &dyn) ||
         cli_choice(&c, "method", methods, OCP_TRAPEZOIDAL, &method) ||
         cli_number(&c, "intervals", 10, 400, "intervals", 100, &intervals) ||
         (cli_has(&c, "nonoptimal") && cli_choice(&c, "nonoptimal", nonopt, 0, &nono))) {
@@ -360,16 +360,13 @@ int cmd_optimal(int argc, char **argv)
         cli_print_error(&c);
         return 2;
     }
-    scenario *sc = malloc(sizeof *sc);
+    scenario *sc;
+    if (app_load_scenario("optimal", c.pos[0], &sc)) return 2;
     opt_run *runs = calloc(2, sizeof *runs);
-    file_error ferr;
-    if (!sc || !runs || scenario_load(c.pos[0], sc, &ferr)) {
-        char buf[1024];
-        fprintf(stderr, "autorot optimal: %s\n",
-                (sc && runs) ? file_error_format(&ferr, buf, sizeof buf) : "out of memory");
+    if (!runs) {
+        fprintf(stderr, "autorot optimal: out of memory\n");
         free(sc);
-        free(runs);
-        return 2;
+        return 1;
     }
     scenario_optimal_def *d = calloc(1, sizeof *d);
     int rc = 1, n_runs = 1;

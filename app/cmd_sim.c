@@ -6,12 +6,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "app/app_pilot.h"
-#include "app/cli.h"
+#include "app/run/app_pilot.h"
+#include "app/cli/cli.h"
 #include "app/commands.h"
-#include "app/output.h"
-#include "app/run_io.h"
-#include "app/run_summary.h"
+#include "app/cli/output.h"
+#include "app/run/run_io.h"
+#include "app/run/run_summary.h"
 #include "input/recording.h"
 #include "sim/files/scenario.h"
 #include "sim/files/telemetry.h"
@@ -28,12 +28,6 @@ static const cli_opt sim_opts[] = {
     {"no-rate-limits", false,
      "--pilot optimal: the ghost without the control rate limits (the paper's problem)"},
 };
-
-static void sim_print_file_error(const file_error *e)
-{
-    char buf[1600];
-    fprintf(stderr, "autorot sim: %s\n", file_error_format(e, buf, sizeof buf));
-}
 
 int cmd_sim(int argc, char **argv)
 {
@@ -57,24 +51,16 @@ int cmd_sim(int argc, char **argv)
             "--telemetry out/telemetry.csv");
         return 0;
     }
-    static const char *const aeros[] = {"modified", "simple", NULL};
     int aero;
     double hz;
-    if (cli_choice(&c, "aero", aeros, 0, &aero) ||
+    if (cli_choice(&c, "aero", model_aero_names(), 0, &aero) ||
         cli_number(&c, "telemetry-hz", 1, 1000, "Hz", 100, &hz)) {
         cli_print_error(&c);
         return 2;
     }
-    scenario *sc = malloc(sizeof *sc);
+    scenario *sc;
+    if (app_load_scenario("sim", c.pos[0], &sc)) return 2;
     file_error ferr;
-    if (!sc || scenario_load(c.pos[0], sc, &ferr)) {
-        if (sc)
-            sim_print_file_error(&ferr);
-        else
-            fprintf(stderr, "autorot sim: out of memory\n");
-        free(sc);
-        return 2;
-    }
     app_pilot ap;
     if (app_pilot_choose(&c, sc, &ap)) {
         cli_print_error(&c);
@@ -96,7 +82,7 @@ int cmd_sim(int argc, char **argv)
                                    !cli_has(&c, "no-rate-limits")); /* app_pilot_create says why */
     const int prc = app_pilot_create(&ap, sc, &m, &opt, &ferr, msg, sizeof msg);
     if (prc == 2) {
-        sim_print_file_error(&ferr);
+        cli_report("sim", &ferr);
         rc = 2;
         goto done;
     }
@@ -116,10 +102,7 @@ int cmd_sim(int argc, char **argv)
     d.telemetry_every = app_telemetry_every(hz, sc->physics_step_s);
     d.on_row = tpath ? telemetry_file_row : NULL;
     d.row_ctx = &io.sink;
-    if (ap.have_rec && ap.rec.failure_step >= 0) {
-        d.failure_at_step_set = true;
-        d.failure_at_step = ap.rec.failure_step;
-    }
+    app_pilot_failure_step(&ap, &d);
     if (world_system_init()) {
         fprintf(stderr, "autorot sim: cannot initialise ODE\n");
         goto done;
@@ -134,7 +117,7 @@ int cmd_sim(int argc, char **argv)
     const session_summary *sum = session_get_summary(s);
     const file_error *rec_err = pilot_recorded_input_error(&ap.pl);
     if (rec_err) { /* the recording is too short: bad input, and no output */
-        sim_print_file_error(rec_err);
+        cli_report("sim", rec_err);
         rc = 2;
         goto done;
     }

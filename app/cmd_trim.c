@@ -4,9 +4,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "app/cli.h"
+#include "app/cli/cli.h"
 #include "app/commands.h"
-#include "app/output.h"
+#include "app/cli/output.h"
 #include "sim/files/heli_file.h"
 #include "sim/model/atmos.h"
 #include "sim/model/trim.h"
@@ -44,14 +44,11 @@ int cmd_trim(int argc, char **argv)
     file_error ferr;
     heli_params heli;
     if (heli_file_load(c.pos[0], &heli, &ferr)) {
-        char buf[1024];
-        fprintf(stderr, "autorot trim: %s\n", file_error_format(&ferr, buf, sizeof buf));
+        cli_report("trim", &ferr);
         return 2;
     }
     double kt, gamma_deg, gw, da_ft, rpm;
     int aero, dyn;
-    static const char *const aeros[] = {"modified", "simple", NULL};
-    static const char *const dyns[] = {"rigid", "point-mass", NULL};
     if (!cli_has(&c, "speed-kt")) {
         file_error_set(&c.err, "command line", 0, "--speed-kt", NULL, "0 to 150 kt",
                        "the speed is required");
@@ -66,7 +63,8 @@ int cmd_trim(int argc, char **argv)
         cli_number(&c, "rotor-rpm", 0.8 * units_rpm(heli.rotor_speed_rad_s),
                    1.1 * units_rpm(heli.rotor_speed_rad_s), "rpm",
                    units_rpm(heli.rotor_speed_rad_s), &rpm) ||
-        cli_choice(&c, "aero", aeros, 0, &aero) || cli_choice(&c, "model", dyns, 0, &dyn)) {
+        cli_choice(&c, "aero", model_aero_names(), 0, &aero) ||
+        cli_choice(&c, "model", model_dyn_names(), 0, &dyn)) {
         cli_print_error(&c);
         return 2;
     }

@@ -1,5 +1,5 @@
 /* cli.c: command-line parsing and checking (see cli.h). */
-#include "app/cli.h"
+#include "app/cli/cli.h"
 
 #include <errno.h>
 #include <math.h>
@@ -161,8 +161,42 @@ void cli_print_help(const cli *c, const char *usage, const char *what)
     printf("  --%-22s %s\n", "help", "this text");
 }
 
+void cli_report(const char *command, const file_error *e)
+{
+    char buf[1600];
+    fprintf(stderr, "autorot %s: %s\n", command, file_error_format(e, buf, sizeof buf));
+}
+
 void cli_print_error(const cli *c)
 {
-    char buf[1024];
-    fprintf(stderr, "autorot %s: %s\n", c->command, file_error_format(&c->err, buf, sizeof buf));
+    cli_report(c->command, &c->err);
+}
+
+int cli_size(cli *c, const char *name, int lo, int hi, int def_w, int def_h, int *w, int *h)
+{
+    const char *v = cli_str(c, name, NULL);
+    *w = def_w;
+    *h = def_h;
+    if (!v) return 0;
+    char field[64], allowed[96];
+    snprintf(field, sizeof field, "--%s", name);
+    snprintf(allowed, sizeof allowed, "WxH, each %d to %d pixels, e.g. %dx%d", lo, hi, def_w,
+             def_h);
+    char *end;
+    errno = 0;
+    const long a = strtol(v, &end, 10);
+    if (end == v || (*end != 'x' && *end != 'X') || errno)
+        return file_error_set(&c->err, "command line", 0, field, v, allowed,
+                              "must be WIDTHxHEIGHT");
+    const char *s2 = end + 1;
+    const long b = strtol(s2, &end, 10);
+    if (end == s2 || *end || errno)
+        return file_error_set(&c->err, "command line", 0, field, v, allowed,
+                              "must be WIDTHxHEIGHT");
+    if (a < lo || a > hi || b < lo || b > hi)
+        return file_error_set(&c->err, "command line", 0, field, v, allowed,
+                              "each side must be %d to %d pixels", lo, hi);
+    *w = (int)a;
+    *h = (int)b;
+    return 0;
 }

@@ -48,10 +48,15 @@ int cli_number(cli *c, const char *name, double lo, double hi, const char *unit,
 /* One of choices (NULL-terminated); the index, def when absent. */
 int cli_choice(cli *c, const char *name, const char *const *choices, int def, int *out);
 
+/* "WxH" with both sides in [lo, hi] pixels; def_w x def_h when absent. */
+int cli_size(cli *c, const char *name, int lo, int hi, int def_w, int def_h, int *w, int *h);
+
 /* Prints "autorot CMD: usage ..." and the options to stdout. */
 void cli_print_help(const cli *c, const char *usage, const char *what);
 
 /* Prints the error to stderr as "autorot CMD: <file_error>". */
 void cli_print_error(const cli *c);
+/* The same for any bad-input record (a file's, a recording's). */
+void cli_report(const char *command, const file_error *e);
 
 #endif

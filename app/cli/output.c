@@ -1,5 +1,5 @@
 /* output.c: JSON output (see output.h). */
-#include "app/output.h"
+#include "app/cli/output.h"
 
 #include <math.h>
 #include <stdio.h>

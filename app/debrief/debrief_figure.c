@@ -1,5 +1,5 @@
-/* replay_debrief.c: the pilot-against-optimal figure (see replay_debrief.h). */
-#include "app/replay_debrief.h"
+/* debrief_figure.c: the pilot-against-optimal figure (see debrief_figure.h). */
+#include "app/debrief/debrief_figure.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -10,18 +10,19 @@
 
 enum { DB_T, DB_H, DB_U, DB_W, DB_PITCH, DB_OMEGA, DB_COLL, DB_CYC, DB_N, DB_AOA, DB_COLS };
 
-int replay_debrief_write(const replay_debrief_def *d, char *msg, size_t msg_size)
+/* Builds the figure (and writes it to path, or draws it into bgra). */
+static int debrief_figure_make(const debrief_figure_def *d, const char *path, int width, int height,
+                               uint8_t *bgra, int stride, char *msg, size_t msg_size)
 {
-    const replay_flight *f = d->flight;
-    const session_summary *sum = &f->summary;
+    const session_summary *sum = d->summary;
     /* The pilot's rows after the failure. */
     int first = -1;
-    for (int i = 0; i < f->n_rows; i++)
-        if (f->rows[i].engine_failed != 0.0 && f->rows[i].time_since_failure_s >= 0.0) {
+    for (int i = 0; i < d->n_rows; i++)
+        if (d->rows[i].engine_failed != 0.0 && d->rows[i].time_since_failure_s >= 0.0) {
             first = i;
             break;
         }
-    const size_t np = first < 0 ? 0 : (size_t)(f->n_rows - first);
+    const size_t np = first < 0 ? 0 : (size_t)(d->n_rows - first);
     if (np < 2) {
         snprintf(msg, msg_size, "debrief: the run has no flight after a power failure to show");
         return -1;
@@ -39,7 +40,7 @@ int replay_debrief_write(const replay_debrief_def *d, char *msg, size_t msg_size
         o[c] = a + (size_t)DB_COLS * np + (size_t)c * no;
     }
     for (size_t i = 0; i < np; i++) {
-        const telemetry_row *r = &f->rows[(size_t)first + i];
+        const telemetry_row *r = &d->rows[(size_t)first + i];
         p[DB_T][i] = r->time_since_failure_s;
         p[DB_H][i] = r->height_m;
         p[DB_U][i] = r->u_mps;
@@ -111,11 +112,32 @@ int replay_debrief_write(const replay_debrief_def *d, char *msg, size_t msg_size
     def.collective_min_rad = d->sc->heli.collective_min_rad;
     def.collective_max_rad = d->sc->heli.collective_max_rad;
     plot_error err;
-    const plot_status st = figures_time_write(&def, d->path, &err);
+    plot_status st;
+    if (path) {
+        st = figures_time_write(&def, path, &err);
+    } else {
+        def.page.width_px = width;
+        def.page.height_px = height;
+        plot_figure *fig = NULL;
+        st = figures_time_build(&def, &fig, &err);
+        if (st == PLOT_OK) st = plot_figure_draw_pixels(fig, bgra, width, height, stride, &err);
+        plot_figure_destroy(fig);
+    }
     free(a);
     if (st != PLOT_OK) {
         snprintf(msg, msg_size, "debrief: %s", err.message);
         return -1;
     }
     return 0;
+}
+
+int debrief_figure_write(const debrief_figure_def *d, const char *path, char *msg, size_t msg_size)
+{
+    return debrief_figure_make(d, path, 0, 0, NULL, 0, msg, msg_size);
+}
+
+int debrief_figure_draw(const debrief_figure_def *d, int width, int height, uint8_t *bgra,
+                        int stride_bytes, char *msg, size_t msg_size)
+{
+    return debrief_figure_make(d, NULL, width, height, bgra, stride_bytes, msg, msg_size);
 }

@@ -1,19 +1,12 @@
 /* app_pilot.c: the --pilot option and the optimal landing (see app_pilot.h). */
 #define _POSIX_C_SOURCE 200809L
-#include "app/app_pilot.h"
+#include "app/run/app_pilot.h"
 
 #include <stdio.h>
 #include <string.h>
-#include <time.h>
 
 #include "input/pilots.h"
-
-static double app_now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+#include "sim/base/clock.h"
 
 void app_optimal_solve(app_optimal *o, const scenario *sc, model_aero aero, bool rate_limits)
 {
@@ -22,9 +15,9 @@ void app_optimal_solve(app_optimal *o, const scenario *sc, model_aero aero, bool
     scenario_optimal_def_default(&d);
     d.aero = aero;
     d.rate_limits = rate_limits;
-    const double t0 = app_now_s();
+    const double t0 = clock_monotonic_s();
     o->status = scenario_optimal_solve(sc, &d, &o->so, o->message, sizeof o->message);
-    o->solve_s = app_now_s() - t0;
+    o->solve_s = clock_monotonic_s() - t0;
     o->attempted = true;
     o->usable = (o->status == OCP_SUCCESS || o->status == OCP_ACCEPTABLE) &&
                 o->so.landing.traj.n >= 2 && o->so.landing.traj.dyn == MODEL_DYN_RIGID;
@@ -109,4 +102,12 @@ void app_pilot_free(app_pilot *ap)
     if (ap->have_pl) pilot_destroy(&ap->pl);
     if (ap->have_rec) recording_free(&ap->rec);
     ap->have_pl = ap->have_rec = false;
+}
+
+void app_pilot_failure_step(const app_pilot *ap, session_def *d)
+{
+    if (ap->have_rec && ap->rec.failure_step >= 0) {
+        d->failure_at_step_set = true;
+        d->failure_at_step = ap->rec.failure_step;
+    }
 }

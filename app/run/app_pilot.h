@@ -14,11 +14,12 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "app/cli.h"
+#include "app/cli/cli.h"
 #include "input/recording.h"
 #include "sim/files/scenario.h"
 #include "sim/optimal/scenario_optimal.h"
 #include "sim/world/pilot.h"
+#include "sim/world/session.h"
 
 /* The optimal landing from the scenario's failure. */
 typedef struct app_optimal {
@@ -58,5 +59,8 @@ int app_pilot_choose(cli *c, const scenario *sc, app_pilot *ap);
 int app_pilot_create(app_pilot *ap, const scenario *sc, const model *m, const app_optimal *o,
                      file_error *ferr, char *msg, size_t msg_size);
 void app_pilot_free(app_pilot *ap);
+
+/* A recording's manual failure (the step it holds) into the session's definition. */
+void app_pilot_failure_step(const app_pilot *ap, session_def *d);
 
 #endif

@@ -1,9 +1,11 @@
 /* run_io.c: see run_io.h. */
-#include "app/run_io.h"
+#include "app/run/run_io.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "app/cli/cli.h"
 #include "sim/files/atomic_file.h"
 
 /* A file's failure (its path and failing step) as "autorot CMD: ...". */
@@ -11,6 +13,24 @@ static void report_file(const char *cmd, const atomic_file *f)
 {
     char msg[1024];
     fprintf(stderr, "autorot %s: %s\n", cmd, atomic_file_message(f, msg, sizeof msg));
+}
+
+int app_load_scenario(const char *cmd, const char *path, scenario **out)
+{
+    *out = NULL;
+    scenario *sc = malloc(sizeof *sc);
+    if (!sc) {
+        fprintf(stderr, "autorot %s: out of memory\n", cmd);
+        return 2;
+    }
+    file_error ferr;
+    if (scenario_load(path, sc, &ferr)) {
+        cli_report(cmd, &ferr);
+        free(sc);
+        return 2;
+    }
+    *out = sc;
+    return 0;
 }
 
 void app_optimal_solve_reported(app_optimal *o, const char *cmd, const char *what,

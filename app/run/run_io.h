@@ -11,9 +11,13 @@
 
 #include <stdbool.h>
 
-#include "app/app_pilot.h"
+#include "app/run/app_pilot.h"
 #include "input/recording.h"
 #include "sim/files/telemetry.h"
+
+/* Loads and checks the scenario file into a new *out (the caller frees it). Returns 0, or 2
+ * after printing "autorot CMD: FILE:LINE: ..." (bad input). */
+int app_load_scenario(const char *cmd, const char *path, scenario **out);
 
 /* app_optimal_solve, reported: "solving the optimal landing<what>...", the rate limits'
  * fallback if taken, and the status, time and E, or why there is none followed by

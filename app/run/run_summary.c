@@ -1,9 +1,9 @@
 /* run_summary.c: the run keys (see run_summary.h). */
-#include "app/run_summary.h"
+#include "app/run/run_summary.h"
 
 #include <stdio.h>
 
-#include "app/output.h"
+#include "app/cli/output.h"
 #include "sim/model/units.h"
 
 void run_summary_add(json_t *o, const session_summary *sum, session_status st)

@@ -1,5 +1,5 @@
-/* replay_hv.c: the H-V boundary file for the inset (see replay_hv.h). */
-#include "app/replay_hv.h"
+/* hv_inset.c: the H-V boundary file for the inset (see hv_inset.h). */
+#include "app/view/hv_inset.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -79,7 +79,7 @@ static int hv_parse(json_doc *d, render_hv_point **out, int *count)
     return 0;
 }
 
-int replay_hv_load(const char *path, render_hv_point **out, int *count, file_error *err)
+int hv_inset_load(const char *path, render_hv_point **out, int *count, file_error *err)
 {
     *out = NULL;
     *count = 0;

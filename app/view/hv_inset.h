@@ -1,4 +1,4 @@
-/* replay_hv.h: the H-V unsafe region for the replay's inset, from `autorot hv`'s output.
+/* hv_inset.h: the H-V unsafe region for the HUD inset (replay and fly), from `autorot hv`'s output.
  *
  * The file is JSON; only its "boundary" array is read (other keys, the solver's metadata, are
  * ignored): objects with "speed_kt" (0 to 300 kt), "height_ft" (0 to 10000 ft) and an
@@ -11,13 +11,13 @@
  * star-shaped from that point) and needs at least 3 points. Units: SI in the result.
  * Errors: file_error with the file, line, field, value and range (bad input, exit 2).
  */
-#ifndef AUTOROT_REPLAY_HV_H
-#define AUTOROT_REPLAY_HV_H
+#ifndef AUTOROT_APP_HV_INSET_H
+#define AUTOROT_APP_HV_INSET_H
 
 #include "render/render.h"
 #include "sim/files/file_error.h"
 
 /* Loads path into a new polygon (*out, *count; the caller frees *out). Returns 0 or -1. */
-int replay_hv_load(const char *path, render_hv_point **out, int *count, file_error *err);
+int hv_inset_load(const char *path, render_hv_point **out, int *count, file_error *err);
 
 #endif

@@ -40,6 +40,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 
 /* Status codes, from one table: X(name, description). */
 #define PLOT_STATUS_TABLE(X)                                                                       \
@@ -285,5 +286,11 @@ bool plot_panel_range(const plot_figure *fig, int panel, double *xmin, double *x
 
 /* Writes the figure to path (".png" or ".svg"), atomically. */
 plot_status plot_figure_write(plot_figure *fig, const char *path, plot_error *err);
+
+/* Draws the figure into a caller's pixels (B, G, R, A bytes in memory, top row first,
+ * premultiplied, as cairo's ARGB32), whose size must be the figure's: for a window that shows
+ * the figure. */
+plot_status plot_figure_draw_pixels(plot_figure *fig, uint8_t *bgra, int width, int height,
+                                    int stride_bytes, plot_error *err);
 
 #endif

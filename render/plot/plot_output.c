@@ -144,6 +144,30 @@ static plot_status render_png(plot_figure *fig, membuf *out, plot_error *err)
     return st;
 }
 
+plot_status plot_figure_draw_pixels(plot_figure *fig, uint8_t *bgra, int width, int height,
+                                    int stride_bytes, plot_error *err)
+{
+    assert(fig && bgra);
+    if (fig->err.status != PLOT_OK) return plot_figure_status(fig, err);
+    if (width != fig->def.width_px || height != fig->def.height_px ||
+        stride_bytes < cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, width))
+        return plot_fail(err, PLOT_ERR_ARGUMENT,
+                         "pixel buffer %dx%d (stride %d) does not fit the %dx%d figure", width,
+                         height, stride_bytes, fig->def.width_px, fig->def.height_px);
+    plot_status st = plot_figure_layout(fig, err);
+    if (st != PLOT_OK) return st;
+    cairo_surface_t *s =
+        cairo_image_surface_create_for_data(bgra, CAIRO_FORMAT_ARGB32, width, height, stride_bytes);
+    cairo_t *cr = cairo_create(s);
+    if (cairo_status(cr) != CAIRO_STATUS_SUCCESS)
+        st = plot_fail(err, PLOT_ERR_CAIRO, "cairo: %s", cairo_status_to_string(cairo_status(cr)));
+    if (st == PLOT_OK) st = plot_render(fig, cr, NULL, err);
+    cairo_destroy(cr);
+    cairo_surface_flush(s);
+    cairo_surface_destroy(s);
+    return st;
+}
+
 static void svg_text_layer(membuf *b, const plot_text_layer *tl)
 {
     mb_str(b, "<g id=\"plot-text\" fill=\"#000000\" fill-opacity=\"0\" stroke=\"none\" "

@@ -185,3 +185,25 @@ const char *heli_params_check(const heli_params *p)
 #undef FIN
     return NULL;
 }
+
+double heli_collective_position(const heli_params *p, double collective_rad)
+{
+    return (collective_rad - p->collective_min_rad) /
+           (p->collective_max_rad - p->collective_min_rad);
+}
+
+double heli_cyclic_position(const heli_params *p, double cyclic_rad)
+{
+    return 2.0 * (cyclic_rad - p->cyclic_min_rad) / (p->cyclic_max_rad - p->cyclic_min_rad) - 1.0;
+}
+
+double heli_collective_rad(const heli_params *p, double lever_position)
+{
+    return p->collective_min_rad + lever_position * (p->collective_max_rad - p->collective_min_rad);
+}
+
+double heli_cyclic_rad(const heli_params *p, double stick_position)
+{
+    return p->cyclic_min_rad +
+           0.5 * (stick_position + 1.0) * (p->cyclic_max_rad - p->cyclic_min_rad);
+}

@@ -114,6 +114,15 @@ void heli_params_s58(heli_params *p);
 /* Computes the derived constants for the air density rho_kg_m3. */
 void heli_derive(const heli_params *p, double rho_kg_m3, heli_derived *d);
 
+/* The rigging: the pilot's lever and stick positions and the blade angles they command,
+ * linearly over the rigging ranges (DESIGN.md, "Coordinates"). Collective lever 0 full down
+ * (collective_min_rad) to 1 full up; cyclic stick -1 full forward (cyclic_min_rad) to +1 full
+ * aft. Positions outside those ranges map outside the rigging (callers clamp). */
+double heli_collective_position(const heli_params *p, double collective_rad);
+double heli_cyclic_position(const heli_params *p, double cyclic_rad);
+double heli_collective_rad(const heli_params *p, double lever_position);
+double heli_cyclic_rad(const heli_params *p, double stick_position);
+
 /* Returns the name of the first parameter outside its physical range, or NULL if all are
  * acceptable. Used as a last guard by every entry point (files validate with ranges first). */
 const char *heli_params_check(const heli_params *p);

@@ -89,7 +89,10 @@ void session_destroy(session *s)
 void session_trigger_failure(session *s)
 {
     world_fail_engine(s->w);
-    if (s->sum.failure_time_s < 0.0) s->sum.failure_time_s = world_get(s->w)->t_s;
+    if (s->sum.failure_time_s < 0.0) {
+        s->sum.failure_time_s = world_get(s->w)->t_s;
+        s->sum.failure_distance_m = world_get(s->w)->s.x_m;
+    }
 }
 
 const session_summary *session_get_summary(const session *s)

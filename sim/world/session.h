@@ -53,6 +53,7 @@ typedef struct session_summary {
     char message[256];          /* why the run stopped early, if it did */
     double end_time_s;
     double failure_time_s;                   /* world time of the failure (negative: none) */
+    double failure_distance_m;               /* distance flown when the engine failed */
     double rotor_min_ratio, rotor_max_ratio; /* Omega/Omega_0 after the failure */
     double rotor_low_s, rotor_high_s;        /* time spent outside the rotor limits */
     double max_load_factor;                  /* in flight, before touchdown */

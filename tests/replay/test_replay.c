@@ -1,4 +1,4 @@
-/* test_replay: the replay's flight and frames in-process (app/replay_flight.h): golden images of
+/* test_replay: the replay's flight and frames in-process (app/replay/replay_flight.h): golden images of
  * a fixed frame of the default scenario with and without the ghost, the HUD's values drawn
  * from the very telemetry rows of the steps shown, identical frames from a second flight, the
  * ghost's placement, the warnings and the vortex-ring region shared with the plot module.
@@ -19,7 +19,7 @@
 #include <stdlib.h>
 #include <sys/stat.h>
 
-#include "app/replay_flight.h"
+#include "app/replay/replay_flight.h"
 #include "input/pilots.h"
 #include "render/plot/figures.h"
 #include "render/png_io.h"
@@ -125,14 +125,14 @@ static int fly(const scenario *sc, const trajectory *ghost, double hf, replay_fl
     if (pilot_flight_test_create(&pl, &sc->flight_test, &m, msg, sizeof msg)) return -1;
     replay_def d;
     replay_def_default(&d);
-    d.sc = sc;
-    d.pilot = &pl;
+    d.session.sc = sc;
+    d.session.pilot = &pl;
     d.fps = 30.0;
     d.ghost = ghost;
     d.ghost_height_at_failure_m = hf;
-    d.telemetry_every = 1;
-    d.on_row = all ? keep_row : NULL;
-    d.row_ctx = all;
+    d.session.telemetry_every = 1;
+    d.session.on_row = all ? keep_row : NULL;
+    d.session.row_ctx = all;
     const int rc = replay_fly(&d, fl, msg, sizeof msg);
     CHECK_MSG(rc == 0, "replay_fly: %s", msg);
     pilot_destroy(&pl);
@@ -263,7 +263,7 @@ TEST(golden_side_with_and_without_ghost)
     render_ctx *plain = make_ctx(&sc.heli, w, h, false), *with = make_ctx(&sc.heli, w, h, true);
     if (k >= 0 && plain && with) {
         render_frame f0, f1;
-        const replay_view v0 = {.ghost = false}, v1 = {.ghost = true};
+        const flight_view_opts v0 = {.ghost = false}, v1 = {.ghost = true};
         replay_frame(&fl, k, &v0, &f0);
         replay_frame(&fl, k, &v1, &f1);
         int s0 = 0, s1 = 0;
@@ -293,7 +293,7 @@ TEST(hud_values_are_the_telemetry)
     const heli_params *p = &sc.heli;
     int checked = 0;
     for (int k = 0; k < fl.n; k += 37) {
-        const replay_sample *s = &fl.samples[k];
+        const flight_sample *s = &fl.samples[k];
         /* Sample k shows step round(k / 30 / 0.001): the row of that step. */
         CHECK(s->step == (k == 0 ? 1 : lround(k / 30.0 / 0.001)));
         CHECK(s->step >= 1 && s->step <= all.n);
@@ -301,7 +301,7 @@ TEST(hud_values_are_the_telemetry)
         CHECK_MSG(memcmp(&s->row, &all.r[s->step - 1], sizeof s->row) == 0,
                   "sample %d: its row is not the telemetry of step %ld", k, s->step);
         render_frame f;
-        const replay_view v = {.ghost = true};
+        const flight_view_opts v = {.ghost = true};
         replay_frame(&fl, k, &v, &f);
         render_hud_text t;
         render_hud_format(&f, &t);
@@ -336,7 +336,7 @@ TEST(hud_values_are_the_telemetry)
     }
     CHECK(checked > 15);
     /* The verdict appears with the touchdown and stays. */
-    const replay_sample *last = &fl.samples[fl.n - 1];
+    const flight_sample *last = &fl.samples[fl.n - 1];
     CHECK(last->on_ground && last->verdict == RENDER_VERDICT_SAFE);
     CHECK(fl.samples[0].verdict == RENDER_VERDICT_NONE);
     free(all.r);
@@ -353,7 +353,7 @@ TEST(ghost_placement)
     const double gear = world_gear_height_m(&sc.heli);
     int before = 0, after = 0, landed = 0;
     for (int k = 0; k < fl.n; k++) {
-        const replay_sample *s = &fl.samples[k];
+        const flight_sample *s = &fl.samples[k];
         const double t = s->row.time_since_failure_s;
         if (s->row.engine_failed == 0.0) {
             CHECK(memcmp(&s->ghost_pose, &s->pose, sizeof s->pose) == 0);
@@ -392,7 +392,7 @@ TEST(identical_frames_on_a_second_run)
     for (size_t i = 0; c1 && c2 && i < sizeof ks / sizeof ks[0]; i++) {
         if (ks[i] >= a.n || ks[i] >= b.n) continue;
         render_frame fa, fb;
-        const replay_view v = {.ghost = true};
+        const flight_view_opts v = {.ghost = true};
         replay_frame(&a, ks[i], &v, &fa);
         replay_frame(&b, ks[i], &v, &fb);
         int sa = 0, sb = 0;

@@ -1,0 +1,96 @@
+/* flight_view.h: what a frame shows of a flight, the one place that turns a session's state into
+ * a render_frame, for the headless replay and the window alike (so that they cannot drift).
+ *
+ * A flight view collects samples of a running session (flight_view_capture, after a physics
+ * step): the step's telemetry row (the HUD's numbers come from it, through
+ * flight_view_hud_from_row, the one place that maps a row to the HUD), the helicopter's pose,
+ * the warnings, the verdict once touched down, and the ghost: the optimal landing at the same
+ * time since the failure (the row's time_since_failure_s). Before the failure the ghost flies
+ * with the helicopter; from the failure it is placed at the helicopter's distance at the failure
+ * (session_summary.failure_distance_m) and at the optimal problem's failure height; after its
+ * own touchdown it stays landed where it touched. Trails and the H-V track are the samples up
+ * to the frame. The replay captures one sample per frame time of a whole flight before drawing;
+ * the window captures one per frame as it flies and draws the newest.
+ *
+ * Warnings: LOW ROTOR RPM below the helicopter's rotor_speed_min_ratio, VORTEX RING STATE inside
+ * sim/model/vortex_ring.h's region at the step's rotor state; both only in flight (before the
+ * first gear contact).
+ *
+ * Units SI and radians. The view owns its samples and trails; the scenario and the ghost
+ * trajectory of the definition must outlive it (they are pointed to, not copied). Nothing
+ * prints. One thread.
+ */
+#ifndef AUTOROT_APP_FLIGHT_VIEW_H
+#define AUTOROT_APP_FLIGHT_VIEW_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "render/render.h"
+#include "sim/files/scenario.h"
+#include "sim/files/telemetry.h"
+#include "sim/optimal/trajectory.h"
+#include "sim/world/session.h"
+
+/* The tail rotor's turns per main-rotor turn, for the picture only (the model has no tail
+ * rotor; the S-58's is about 4.6, as render/synthetic.c uses). */
+#define FLIGHT_VIEW_TAIL_ROTOR_RATIO 4.6
+
+typedef struct flight_view_def {
+    const scenario *sc;
+    model_opts opts; /* aerodynamics (the ghost's flapping is drawn with the same model) */
+    /* The ghost: the optimal landing (times since the failure), or NULL for none. */
+    const trajectory *ghost;
+    double ghost_height_at_failure_m; /* its wheel height at t = 0 (h = this - z) */
+} flight_view_def;
+
+/* One sample: a physics step's state as a frame shows it. */
+typedef struct flight_sample {
+    long step;         /* physics steps flown when it was taken */
+    telemetry_row row; /* that step's telemetry row */
+    render_pose pose;  /* the helicopter */
+    bool low_rotor_rpm, vortex_ring;
+    bool on_ground; /* touched down at or before this step */
+    render_verdict verdict;
+    char verdict_reason[RENDER_REASON_MAX];
+    render_pose ghost_pose;
+    double ghost_collective, ghost_cyclic; /* the ghost's lever and stick, as render_hud's */
+} flight_sample;
+
+typedef struct flight_view flight_view;
+
+/* Returns NULL with msg when out of memory. */
+flight_view *flight_view_create(const flight_view_def *d, char *msg, size_t msg_size);
+void flight_view_destroy(flight_view *v);
+/* Forgets the samples, for a new flight of the same scenario (the window's retry). */
+void flight_view_reset(flight_view *v);
+
+/* Appends a sample of s's state now. Returns 0, or -1 when out of memory. */
+int flight_view_capture(flight_view *v, const session *s);
+
+int flight_view_count(const flight_view *v);
+const flight_sample *flight_view_sample(const flight_view *v, int k);
+bool flight_view_has_ghost(const flight_view *v);
+/* Where the ghost lands (the touchdown zone's centre), NaN before the failure or without one. */
+double flight_view_ghost_touchdown_x_m(const flight_view *v);
+
+/* What a frame shows besides the flight. */
+typedef struct flight_view_opts {
+    bool ghost;                         /* draw the ghost (when the view has one) */
+    const render_hv_point *hv_boundary; /* the H-V unsafe region, or NULL */
+    int hv_boundary_count;
+} flight_view_opts;
+
+/* Fills out for sample k; out points into v (trails, track) and o (boundary), valid until the
+ * next capture, reset or destroy. */
+void flight_view_frame(const flight_view *v, int k, const flight_view_opts *o, render_frame *out);
+
+/* The HUD's flight values from a telemetry row of helicopter p: rotor ratio, airspeed (the
+ * forward speed u: no wind), height, rate of descent, pitch, and the lever and stick positions
+ * (heli_collective_position, heli_cyclic_position). */
+void flight_view_hud_from_row(const telemetry_row *r, const heli_params *p, render_hud *h);
+
+/* The render camera of a scenario's camera. */
+render_camera_kind flight_view_camera(scenario_camera_kind k);
+
+#endif
