@@ -210,7 +210,8 @@ static int replay_run_flight(replay_job *j)
     }
     char tpath[1100];
     snprintf(tpath, sizeof tpath, "%s/telemetry.csv", a->dir);
-    pilot *flier = app_run_io_open(&j->io, "replay", j->sc, &j->ap, tpath, a->record_path);
+    pilot *flier = app_run_io_open(&j->io, "replay", j->sc, (model_aero)a->aero, &j->ap, tpath,
+                                   a->record_path);
     if (!flier) return 1;
 
     replay_def *rd = &j->rd;
@@ -221,7 +222,7 @@ static int replay_run_flight(replay_job *j)
     rd->session.telemetry_every = app_telemetry_every(a->hz, j->sc->physics_step_s);
     rd->session.on_row = telemetry_file_row;
     rd->session.row_ctx = &j->io.sink;
-    app_pilot_failure_step(&j->ap, &rd->session);
+    app_pilot_session_setup(&j->ap, &rd->session);
     rd->fps = a->fps;
     if (a->want_ghost && j->opt.usable) {
         rd->ghost = &j->opt.so.landing.traj;
@@ -310,6 +311,7 @@ static json_t *replay_summary(const replay_job *j, double wall_s)
     json_object_set_new(o, "last_frame_time_since_failure_s",
                         output_real(fl->samples[j->first + j->count - 1].row.time_since_failure_s));
     run_summary_add(o, &fl->summary, fl->status);
+    app_pilot_summary_add(&j->ap, o);
     const double render_s = j->frames.render_s;
     json_object_set_new(o, "fps_rendered",
                         output_real(render_s > 0 ? j->frames.drawn / render_s : 0.0));

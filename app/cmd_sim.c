@@ -92,7 +92,7 @@ int cmd_sim(int argc, char **argv)
     }
     const char *rpath = cli_str(&c, "record", NULL);
     const char *tpath = cli_str(&c, "telemetry", NULL);
-    pilot *flier = app_run_io_open(&io, "sim", sc, &ap, tpath, rpath);
+    pilot *flier = app_run_io_open(&io, "sim", sc, (model_aero)aero, &ap, tpath, rpath);
     if (!flier) goto done;
     session_def d;
     session_def_default(&d);
@@ -102,7 +102,7 @@ int cmd_sim(int argc, char **argv)
     d.telemetry_every = app_telemetry_every(hz, sc->physics_step_s);
     d.on_row = tpath ? telemetry_file_row : NULL;
     d.row_ctx = &io.sink;
-    app_pilot_failure_step(&ap, &d);
+    app_pilot_session_setup(&ap, &d);
     if (world_system_init()) {
         fprintf(stderr, "autorot sim: cannot initialise ODE\n");
         goto done;
@@ -128,6 +128,7 @@ int cmd_sim(int argc, char **argv)
     json_object_set_new(o, "pilot", json_string(ap.pl.name));
     json_object_set_new(o, "aero", json_string(model_aero_name(m.opts.aero)));
     run_summary_add(o, sum, st);
+    app_pilot_summary_add(&ap, o);
     if (tpath) json_object_set_new(o, "telemetry", json_string(tpath));
     if (rpath) json_object_set_new(o, "recording", json_string(rpath));
     if (opt.attempted) {

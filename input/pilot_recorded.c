@@ -65,6 +65,7 @@ int pilot_recorder_create(pilot *out, pilot *inner, recording_writer *w, const h
 
 typedef struct recorded {
     const recording *rec;
+    bool failure_seen;
     file_error input_error;
     char msg[600];
 } recorded;
@@ -77,7 +78,7 @@ static int recorded_controls(void *self, const pilot_obs *obs, double *th0, doub
         char value[32], allowed[96];
         snprintf(value, sizeof value, "%ld", step);
         snprintf(allowed, sizeof allowed, "0 to %ld (the rows it has)", p->rec->n - 1);
-        file_error_set(&p->input_error, p->rec->path, (int)(RECORDING_HEADER_LINES + 1 + p->rec->n),
+        file_error_set(&p->input_error, p->rec->path, p->rec->header_lines + 1 + (int)p->rec->n,
                        "step", value, allowed,
                        "too short: the recording ends at step %ld (%.3f s) but the run needs "
                        "step %ld",
@@ -86,8 +87,35 @@ static int recorded_controls(void *self, const pilot_obs *obs, double *th0, doub
         snprintf(p->msg, sizeof p->msg, "%s", file_error_format(&p->input_error, buf, sizeof buf));
         return -1;
     }
-    *th0 = p->rec->rows[step].collective_rad;
-    *ths = p->rec->rows[step].cyclic_rad;
+    /* The engine must fail where the recording says it did (a scenario's height trigger, say,
+     * is only known in flight). */
+    const recording_row *row = &p->rec->rows[step];
+    const bool failed_now = obs->engine_failed && !p->failure_seen;
+    if (obs->engine_failed) p->failure_seen = true;
+    if (failed_now != row->failure) {
+        char value[8], allowed[160];
+        snprintf(value, sizeof value, "%d", row->failure ? 1 : 0);
+        snprintf(allowed, sizeof allowed, "%d (the engine %s at this step in this run)",
+                 failed_now ? 1 : 0, failed_now ? "fails" : "does not fail");
+        if (failed_now)
+            file_error_set(&p->input_error, p->rec->path, p->rec->header_lines + 1 + (int)step,
+                           "failure", value, allowed,
+                           "the scenario fails the engine at step %ld (%.3f s) but the "
+                           "recording does not%s",
+                           step, obs->t_s,
+                           p->rec->failure_step >= 0 ? " (it has the failure elsewhere)" : "");
+        else
+            file_error_set(&p->input_error, p->rec->path, p->rec->header_lines + 1 + (int)step,
+                           "failure", value, allowed,
+                           "the recording fails the engine at step %ld (%.3f s) but the "
+                           "scenario does not fail it there",
+                           step, obs->t_s);
+        char buf[sizeof p->msg];
+        snprintf(p->msg, sizeof p->msg, "%s", file_error_format(&p->input_error, buf, sizeof buf));
+        return -1;
+    }
+    *th0 = row->collective_rad;
+    *ths = row->cyclic_rad;
     return 0;
 }
 

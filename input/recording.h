@@ -4,22 +4,33 @@
  *
  * Replaying a recording of a scenario gives that run's telemetry bit for bit: the rows hold
  * the controls the session applied (already inside the rigging) as decimal numbers that read
- * back to the same doubles (17 significant digits), and the manual failure, if any, at the
- * step where it happened. The file (docs/formats.md, "Recording"):
+ * back to the same doubles (17 significant digits), and the failure at the step where it
+ * happened. The header holds everything else that decides the flight, and a replay refuses
+ * what disagrees: the scenario (its and its helicopter's bytes, through scenario.hash), the
+ * physics step, the aerodynamics and what failed the engine. The file (docs/formats.md,
+ * "Recording"):
  *
- *   # autorot-recording format_version 1
+ *   # autorot-recording format_version 2
  *   # scenario_hash 8c0e5f0d9f3a21b7
  *   # scenario scenarios/default.json
  *   # physics_step_s 0.001
+ *   # aero modified
+ *   # failure_source scenario
  *   step,collective_rad,cyclic_rad,failure
  *   0,0.14133616421341881,-0.029921158926183713,0
  *   ...
+ *   # end 27451 steps
  *
  * step counts the physics steps from 0, one row each, in order; collective_rad (theta_0 at
  * 0.75R) and cyclic_rad (theta_s, nose up +) are the blade angles held over that step;
- * failure is 1 on the step at whose start the engine failed (whatever triggered it) and 0
- * elsewhere. The header ties the file to its scenario through scenario.hash (the scenario and
- * helicopter files' bytes): a recording of another scenario, or of an edited one, is refused.
+ * failure is 1 on the step at whose start the engine failed and 0 elsewhere. failure_source
+ * says what failed it: "scenario" (the scenario's own trigger: a replay fails the engine where
+ * the scenario does, and refuses a recording whose failure row is elsewhere), "key" (the
+ * window's failure key) or "random" (the window's seeded random time): for those two the row is
+ * the failure. The last line, "# end N steps", says the recording is complete; a recording
+ * without it is partial (a flight cut short: a killed window, a crash of the machine) and
+ * replays what it holds, every whole row up to the last flush. Version 1 files (no aero, no
+ * failure source, no end line) are read as aero modified, failure source scenario, complete.
  *
  * Units: radians and seconds, as in the file. Ownership: a recording owns its rows
  * (recording_free); the writer is plain data owned by the caller; the pilots copy or point as
@@ -36,12 +47,30 @@
 #include "sim/files/atomic_file.h"
 #include "sim/files/file_error.h"
 #include "sim/files/scenario.h"
+#include "sim/model/model.h"
 #include "sim/world/pilot.h"
+#include "sim/world/session.h"
 
 #define RECORDING_FORMAT         "autorot-recording"
-#define RECORDING_FORMAT_VERSION 1
+#define RECORDING_FORMAT_VERSION 2
 #define RECORDING_COLUMNS        "step,collective_rad,cyclic_rad,failure"
-#define RECORDING_HEADER_LINES   5 /* four comment lines and the column names */
+
+/* What failed the engine of a recorded flight. */
+typedef enum recording_failure_source {
+    RECORDING_FAILURE_SCENARIO = 0, /* the scenario's trigger */
+    RECORDING_FAILURE_KEY,          /* the window's failure key */
+    RECORDING_FAILURE_RANDOM,       /* the window's seeded random time */
+} recording_failure_source;
+
+/* "scenario", "key", "random"; -1 for an unknown name. */
+const char *recording_failure_source_name(recording_failure_source s);
+int recording_failure_source_from_name(const char *name);
+
+/* What the header says besides the scenario and the step. */
+typedef struct recording_meta {
+    model_aero aero;
+    recording_failure_source failure_source;
+} recording_meta;
 
 typedef struct recording_row {
     double collective_rad, cyclic_rad;
@@ -50,33 +79,59 @@ typedef struct recording_row {
 
 typedef struct recording {
     char path[SCENARIO_PATH_MAX];
+    int format_version;
     uint64_t scenario_hash;
     double physics_step_s;
+    recording_meta meta;
+    int header_lines;    /* the line before the first row */
     long n;              /* rows: steps 0 .. n-1 */
     recording_row *rows; /* rows[step] */
     long failure_step;   /* the row with failure = 1, or -1 */
+    int failure_line;    /* its line in the file */
+    bool partial;        /* no "# end" line: the flight was cut short */
 } recording;
 
-/* Loads and checks path against the scenario it is to be replayed in: the format and version,
- * the scenario hash and physics step, the column names, and every row (the step one more than
- * the last, from 0; finite controls inside sc's rigging; failure 0 or 1, at most once; at least
- * one row). Returns 0, or -1 with err naming the file, line, field, value and allowed range. */
-int recording_load(const char *path, const scenario *sc, recording *out, file_error *err);
+/* Loads and checks path against the scenario and aerodynamics it is to be replayed with: the
+ * format and version, the scenario hash, physics step and aerodynamics, the failure source,
+ * the column names, and every row (the step one more than the last, from 0; finite controls
+ * inside sc's rigging; failure 0 or 1, at most once, and for the failure source "scenario" of
+ * a scenario failing at a time, at that time's step; at least one row) and the end line. A last
+ * row cut short without its newline is dropped from a partial recording. Returns 0, or -1 with
+ * err naming the file, line, field, value and allowed range. */
+int recording_load(const char *path, const scenario *sc, model_aero aero, recording *out,
+                   file_error *err);
+
+/* The session settings that replay rec: which failure source, the failure step, and for a
+ * partial recording the steps it holds (session_def.max_steps). */
+void recording_session_setup(const recording *rec, session_def *d);
 void recording_free(recording *r);
 
-/* Writes a recording as the flight goes (atomic_file: the file appears whole at commit). */
+/* Writes a recording as the flight goes, in one of two ways: atomically (the file appears
+ * whole at commit, as every output of a headless run) or streamed (the window's logbook: rows
+ * go straight into the named file and recording_writer_flush hands them to the system, so that
+ * a killed process leaves a partial recording of everything up to the last flush). The
+ * atomic_file holds the stream and the first error for messages (atomic_file_message). */
 typedef struct recording_writer {
     atomic_file f;
+    bool stream;
     long next_step;
-    bool failure_written;
 } recording_writer;
 
 /* Creates the temporary file and writes the header for sc. Returns 0 or -1 (f's error). */
-int recording_writer_open(recording_writer *w, const char *path, const scenario *sc);
+int recording_writer_open(recording_writer *w, const char *path, const scenario *sc,
+                          const recording_meta *meta);
+/* Creates path itself (it must not exist) and writes the header. Returns 0 or -1. */
+int recording_writer_open_stream(recording_writer *w, const char *path, const scenario *sc,
+                                 const recording_meta *meta);
 /* Appends the row of step (which must be the next). Returns 0 or -1 (kept for commit). */
 int recording_writer_row(recording_writer *w, long step, const recording_row *row);
-/* Renames the finished file into place (or removes it); see atomic_file.h. */
+/* Streamed: hands the rows written so far to the system (fflush). Returns 0 or -1. */
+int recording_writer_flush(recording_writer *w);
+/* Ends the recording with its end line ("# end N steps": complete) and puts it in place:
+ * renamed (atomic) or synced and closed (streamed). Returns 0 or -1. */
 int recording_writer_commit(recording_writer *w);
+/* Gives up: the atomic temporary is removed; a streamed file is closed as it is, partial (no
+ * end line), so that what was flown can still be replayed. */
 void recording_writer_abort(recording_writer *w);
 
 /* The recorder: flies inner (which stays the caller's), clamps its controls into the rigging

@@ -87,7 +87,7 @@ int app_pilot_create(app_pilot *ap, const scenario *sc, const model *m, const ap
                                   &sc->heli, msg, msg_size);
         break;
     case SCENARIO_PILOT_RECORDED:
-        if (recording_load(ap->recording_path, sc, &ap->rec, ferr)) return 2;
+        if (recording_load(ap->recording_path, sc, m->opts.aero, &ap->rec, ferr)) return 2;
         ap->have_rec = true;
         rc = pilot_recorded_create(&ap->pl, &ap->rec, msg, msg_size);
         break;
@@ -104,10 +104,12 @@ void app_pilot_free(app_pilot *ap)
     ap->have_pl = ap->have_rec = false;
 }
 
-void app_pilot_failure_step(const app_pilot *ap, session_def *d)
+void app_pilot_session_setup(const app_pilot *ap, session_def *d)
 {
-    if (ap->have_rec && ap->rec.failure_step >= 0) {
-        d->failure_at_step_set = true;
-        d->failure_at_step = ap->rec.failure_step;
-    }
+    if (ap->have_rec) recording_session_setup(&ap->rec, d);
+}
+
+void app_pilot_summary_add(const app_pilot *ap, json_t *o)
+{
+    if (ap->have_rec) json_object_set_new(o, "recording_partial", json_boolean(ap->rec.partial));
 }

@@ -14,6 +14,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include <jansson.h>
+
 #include "app/cli/cli.h"
 #include "input/recording.h"
 #include "sim/files/scenario.h"
@@ -60,7 +62,12 @@ int app_pilot_create(app_pilot *ap, const scenario *sc, const model *m, const ap
                      file_error *ferr, char *msg, size_t msg_size);
 void app_pilot_free(app_pilot *ap);
 
-/* A recording's manual failure (the step it holds) into the session's definition. */
-void app_pilot_failure_step(const app_pilot *ap, session_def *d);
+/* A recorded pilot's keys of a run's summary: "recording_partial" (true when the recording was
+ * cut short and the run flew what it holds). Nothing for the other pilots. */
+void app_pilot_summary_add(const app_pilot *ap, json_t *o);
+
+/* What a recording decides of the session (recording_session_setup): its failure, and the
+ * steps of a partial recording. Nothing for the other pilots. */
+void app_pilot_session_setup(const app_pilot *ap, session_def *d);
 
 #endif

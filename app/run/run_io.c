@@ -50,8 +50,8 @@ void app_optimal_solve_reported(app_optimal *o, const char *cmd, const char *wha
             app_optimal_status_name(o), o->solve_s, o->so.landing.ocp.objective);
 }
 
-pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, app_pilot *ap,
-                       const char *telemetry_path, const char *record_path)
+pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, model_aero aero,
+                       app_pilot *ap, const char *telemetry_path, const char *record_path)
 {
     memset(io, 0, sizeof *io);
     io->cmd = cmd;
@@ -61,7 +61,10 @@ pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, app_
     pilot *flier = &ap->pl;
     if (record_path) {
         io->rec_open = true;
-        if (recording_writer_open(&io->rw, record_path, sc) ||
+        const recording_meta meta = {.aero = aero,
+                                     .failure_source = ap->have_rec ? ap->rec.meta.failure_source
+                                                                    : RECORDING_FAILURE_SCENARIO};
+        if (recording_writer_open(&io->rw, record_path, sc, &meta) ||
             pilot_recorder_create(&io->recorder, &ap->pl, &io->rw, &sc->heli, msg, sizeof msg)) {
             if (io->rw.f.error)
                 report_file(cmd, &io->rw.f);

@@ -35,11 +35,12 @@ typedef struct app_run_io {
     bool sink_open, rec_open, have_recorder;
 } app_run_io;
 
-/* Opens the recording around ap's pilot (record_path) and the telemetry file (telemetry_path);
- * either may be NULL. Returns the pilot to fly (the recorder or ap's own), or NULL after
- * printing why. */
-pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, app_pilot *ap,
-                       const char *telemetry_path, const char *record_path);
+/* Opens the recording around ap's pilot (record_path; its header names the run's aerodynamics
+ * and, for a recording flown again, its failure source) and the telemetry file
+ * (telemetry_path); either may be NULL. Returns the pilot to fly (the recorder or ap's own), or
+ * NULL after printing why. */
+pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, model_aero aero,
+                       app_pilot *ap, const char *telemetry_path, const char *record_path);
 
 /* Renames both files into place. Returns 0, or 1 after printing why. */
 int app_run_io_commit(app_run_io *io);

@@ -115,7 +115,11 @@ const telemetry_row *session_last_row(const session *s)
 static double session_time_since_failure(const session *s, double t)
 {
     if (s->sum.failure_time_s >= 0.0) return t - s->sum.failure_time_s;
-    if (s->sc->failure_kind == SCENARIO_FAILURE_AT_TIME) return t - s->sc->failure_time_s;
+    /* A countdown only to a failure the scenario announces: an external one (a key, a random
+     * time) is a surprise, and its row must not depend on how it will be triggered. */
+    if (s->def.failure_source == SESSION_FAILURE_SCENARIO &&
+        s->sc->failure_kind == SCENARIO_FAILURE_AT_TIME)
+        return t - s->sc->failure_time_s;
     return 0.0;
 }
 
@@ -179,7 +183,7 @@ session_status session_step(session *s)
     /* The failure happens at the start of the step in which its condition is met. */
     if (!sn->engine_failed && s->def.failure_at_step_set && sn->step == s->def.failure_at_step)
         session_trigger_failure(s);
-    if (!sn->engine_failed) {
+    if (!sn->engine_failed && s->def.failure_source == SESSION_FAILURE_SCENARIO) {
         if ((sc->failure_kind == SCENARIO_FAILURE_AT_TIME &&
              sn->t_s >= sc->failure_time_s - 1e-9) ||
             (sc->failure_kind == SCENARIO_FAILURE_BELOW_HEIGHT &&
@@ -246,6 +250,13 @@ session_status session_step(session *s)
         s->def.on_row(s->def.row_ctx, &s->row);
 
     if (s->touched && sn->t_s - s->touchdown_t >= s->def.settle_s - 1e-9) s->done = true;
+    if (s->def.max_steps > 0 && s->sum.steps >= s->def.max_steps && !s->done) {
+        s->done = true;
+        if (!s->touched)
+            snprintf(s->sum.message, sizeof s->sum.message,
+                     "the inputs end after %ld steps (%.3f s), before a touchdown", s->sum.steps,
+                     sn->t_s);
+    }
     if (sn->t_s >= sc->time_limit_s - 1e-9) {
         s->done = true;
         if (!s->touched)

@@ -23,6 +23,15 @@
 
 typedef struct session session;
 
+/* What fails the engine. */
+typedef enum session_failure_source {
+    SESSION_FAILURE_SCENARIO = 0, /* the scenario's trigger: a time, a height, or (manual) a call
+                                     to session_trigger_failure() */
+    SESSION_FAILURE_EXTERNAL,     /* only session_trigger_failure() or failure_at_step: the
+                                     window's failure key or random time, or a recording of
+                                     one of those replayed */
+} session_failure_source;
+
 typedef struct session_def {
     const scenario *sc;
     model_opts opts; /* aerodynamics and switches; the dynamics are always rigid */
@@ -36,6 +45,10 @@ typedef struct session_def {
      * many steps), exactly as session_trigger_failure() called before that session_step. */
     bool failure_at_step_set;
     long failure_at_step;
+    session_failure_source failure_source; /* default SCENARIO */
+    /* Stop after this many steps (0: no limit): a partial recording replays what it holds. The
+     * run then ends DONE without a touchdown unless it had one, and the message says why. */
+    long max_steps;
 } session_def;
 
 void session_def_default(session_def *def);

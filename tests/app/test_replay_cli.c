@@ -117,16 +117,20 @@ TEST(record_and_replay_bit_for_bit)
     char *r = slurp(rec_path, &n);
     CHECK(r != NULL);
     if (r) {
-        static const char head[] = "# autorot-recording format_version 1\n# scenario_hash ";
+        static const char head[] = "# autorot-recording format_version 2\n# scenario_hash ";
         CHECK(strncmp(r, head, sizeof head - 1) == 0);
-        CHECK(strstr(r, "\nstep,collective_rad,cyclic_rad,failure\n0,") != NULL);
+        CHECK(strstr(r, "\n# aero modified\n# failure_source scenario\n"
+                        "step,collective_rad,cyclic_rad,failure\n0,") != NULL);
+        char end[64];
+        snprintf(end, sizeof end, "\n# end %d steps\n", rec ? (int)num(rec, "steps") : -1);
+        CHECK(strstr(r, end) != NULL && strstr(r, end)[strlen(end)] == '\0');
         int lines = 0, failures = 0;
         for (const char *p = r; *p; p++) {
             if (*p != '\n') continue;
             lines++;
             if (p > r + 2 && p[-1] == '1' && p[-2] == ',') failures++;
         }
-        CHECK(rec && lines == 5 + (int)num(rec, "steps"));
+        CHECK(rec && lines == 8 + (int)num(rec, "steps")); /* 7 header lines and the end */
         CHECK(failures == 1);
         CHECK(strstr(r, "\n2000,") != NULL && strstr(strstr(r, "\n2000,"), ",1\n") != NULL);
         free(r);
@@ -174,21 +178,25 @@ TEST(bad_recordings)
         const char *where, *what;
     } cases[] = {
         {"fmt.csv", 1, "# some-other-format format_version 1\n", "fmt.csv:1", "'format'"},
-        {"ver.csv", 1, "# autorot-recording format_version 2\n", "ver.csv:1", "format_version"},
+        {"ver.csv", 1, "# autorot-recording format_version 3\n", "ver.csv:1", "format_version"},
         {"hash.csv", 2, "# scenario_hash 0123456789abcdef\n", "hash.csv:2", "scenario_hash"},
         {"step.csv", 4, "# physics_step_s 0.002\n", "step.csv:4", "physics_step_s"},
-        {"cols.csv", 5, "step,collective,cyclic,failure\n", "cols.csv:5", "columns"},
-        {"mono.csv", 107, "100,0.14,-0.03,0\n", "mono.csv:107", "'step' = 100"},
-        {"gap.csv", 107, "103,0.14,-0.03,0\n", "gap.csv:107", "'step' = 103"},
-        {"nan.csv", 108, "102,nan,-0.03,0\n", "nan.csv:108", "collective_rad"},
-        {"inf.csv", 108, "102,0.14,inf,0\n", "inf.csv:108", "cyclic_rad"},
-        {"rig.csv", 109, "103,0.5,-0.03,0\n", "rig.csv:109", "rigging"},
-        {"cyc.csv", 109, "103,0.14,-0.5,0\n", "cyc.csv:109", "cyclic_rad"},
-        {"fail2.csv", 110, "104,0.14,-0.03,1\n", "fail2.csv:2006", "only once"},
-        {"flag.csv", 110, "104,0.14,-0.03,2\n", "flag.csv:110", "'failure' = 2"},
-        {"fields.csv", 110, "104,0.14,-0.03\n", "fields.csv:110", "fields"},
-        {"empty.csv", 6, NULL, "empty.csv:6", "too short"},
-        {"short.csv", 3006, NULL, "short.csv:3006", "too short"},
+        {"aero.csv", 5, "# aero fancy\n", "aero.csv:5", "'aero'"},
+        {"aero2.csv", 5, "# aero simple\n", "aero2.csv:5", "--aero simple"},
+        {"src.csv", 6, "# failure_source wind\n", "src.csv:6", "failure_source"},
+        {"cols.csv", 7, "step,collective,cyclic,failure\n", "cols.csv:7", "columns"},
+        {"mono.csv", 109, "100,0.14,-0.03,0\n", "mono.csv:109", "'step' = 100"},
+        {"gap.csv", 109, "103,0.14,-0.03,0\n", "gap.csv:109", "'step' = 103"},
+        {"nan.csv", 110, "102,nan,-0.03,0\n", "nan.csv:110", "collective_rad"},
+        {"inf.csv", 110, "102,0.14,inf,0\n", "inf.csv:110", "cyclic_rad"},
+        {"rig.csv", 111, "103,0.5,-0.03,0\n", "rig.csv:111", "rigging"},
+        {"cyc.csv", 111, "103,0.14,-0.5,0\n", "cyc.csv:111", "cyclic_rad"},
+        /* The failure row moved (to step 104, or off the scenario's step 2000). */
+        {"fail2.csv", 112, "104,0.14,-0.03,1\n", "fail2.csv:112", "scenario fails it at 2.000 s"},
+        {"nofail.csv", 2008, "2000,0.14,-0.03,0\n", "nofail.csv:2008", "recording does not"},
+        {"flag.csv", 112, "104,0.14,-0.03,2\n", "flag.csv:112", "'failure' = 2"},
+        {"fields.csv", 112, "104,0.14,-0.03\n", "fields.csv:112", "fields"},
+        {"empty.csv", 8, NULL, "empty.csv:8", "too short"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         char path[400], args[600];
@@ -197,8 +205,51 @@ TEST(bad_recordings)
         snprintf(args, sizeof args, "sim scenarios/default.json --pilot 'recorded:%s'", path);
         cli_bad(tmp, args, cases[i].where, cases[i].what);
     }
-    /* Another scenario's recording. */
+    /* Another scenario's recording, or one asked to fly with other aerodynamics. */
     char args[1000];
+    snprintf(args, sizeof args, "sim scenarios/default.json --aero simple --pilot 'recorded:%s'",
+             rec_path);
+    cli_bad(tmp, args, "ft.csv:5", "replay it with --aero modified");
+    /* An end line that does not count the rows, rows after it, a complete recording too short
+     * for its run (a lying end line): refused. */
+    {
+        char path[400];
+        snprintf(path, sizeof path, "%s/cut.csv", tmp);
+        mutate(path, 3008, NULL); /* 3000 rows, no end line: a partial recording */
+        char *cut = slurp(path, NULL);
+        CHECK(cut != NULL);
+        const char *tails[][3] = {
+            {"endn.csv", "# end 5 steps\n", "the end line counts 5 steps"},
+            {"after.csv", "# end 3000 steps\n3000,0.14,-0.03,0\n", "goes on after its end"},
+            {"short.csv", "# end 3000 steps\n", "too short"},
+        };
+        for (int i = 0; i < 3 && cut; i++) {
+            char p2[400], a2[600];
+            snprintf(p2, sizeof p2, "%s/%s", tmp, tails[i][0]);
+            FILE *f = fopen(p2, "wb");
+            CHECK(f != NULL);
+            if (!f) continue;
+            fputs(cut, f);
+            fputs(tails[i][1], f);
+            fclose(f);
+            snprintf(a2, sizeof a2, "sim scenarios/default.json --pilot 'recorded:%s'", p2);
+            cli_bad(tmp, a2, tails[i][0], tails[i][2]);
+        }
+        free(cut);
+        /* The partial recording flies what it holds and says so. */
+        snprintf(args, sizeof args, "sim scenarios/default.json --pilot 'recorded:%s'", path);
+        json_t *part = run_json(args, 0, NULL, 0);
+        if (part) {
+            CHECK(json_is_true(json_object_get(part, "recording_partial")));
+            CHECK(num(part, "steps") == 3000);
+            CHECK_STR(str(part, "verdict"), "none");
+        }
+        json_decref(part);
+        snprintf(args, sizeof args, "sim scenarios/default.json --pilot 'recorded:%s'", rec_path);
+        json_t *whole = run_json(args, 0, NULL, 0);
+        if (whole) CHECK(json_is_false(json_object_get(whole, "recording_partial")));
+        json_decref(whole);
+    }
     snprintf(args, sizeof args, "sim scenarios/level-60kt-500ft.json --pilot 'recorded:%s'",
              rec_path);
     cli_bad(tmp, args, "ft.csv:2", "another scenario");
@@ -211,7 +262,7 @@ TEST(bad_recordings)
     snprintf(dir, sizeof dir, "%s/badrec", tmp);
     snprintf(args, sizeof args, "replay scenarios/default.json --pilot 'recorded:%s' --frames '%s'",
              path, dir);
-    cli_bad(tmp, args, "short.csv:3006", "too short");
+    cli_bad(tmp, args, "short.csv:3008", "too short");
     char frame[500];
     snprintf(frame, sizeof frame, "%s/frame_00000.png", dir);
     struct stat st;
