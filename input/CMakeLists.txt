@@ -1,5 +1,5 @@
-# autorot_pilots: the non-human pilots (hold, schedule, flight-test, optimal, recorded) and the
-# recording file.
+# autorot_pilots: the pilots (hold, schedule, flight-test, optimal, recorded, and the human at the
+# window's controls), the recording file, and the input mapping with its file.
 add_library(autorot_pilots STATIC
   pilot_hold.c
   pilot_schedule.c
@@ -7,7 +7,11 @@ add_library(autorot_pilots STATIC
   pilot_optimal.c
   pilot_recorded.c
   recording.c
+  pilot_human.c
+  controls.c
+  mapping.c
 )
 target_include_directories(autorot_pilots PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(autorot_pilots PUBLIC autorot_optimal autorot_world autorot_files autorot_model)
+target_link_libraries(autorot_pilots PUBLIC autorot_optimal autorot_world autorot_files autorot_model
+  PRIVATE PkgConfig::SDL2) # mapping.c: SDL's key names (SDL_GetKeyFromName needs no SDL_Init)
 autorot_warnings(autorot_pilots)

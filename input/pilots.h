@@ -11,6 +11,10 @@
  * optimal:     tracks the optimal landing (a trajectory from sim/optimal, the ghost) with
  *              feedback (input/pilot_optimal.c documents the law and its gains).
  * recorded:    flies a recording again (input/recording.h, with the recorder).
+ * human:       the trainee in the window: flies the positions of input/controls.h, advancing
+ *              its keys and rate axes one physics step at a time (the loop feeds the devices
+ *              between frames), through the helicopter's rigging; no reaction delay is
+ *              imposed (the trainee has their own).
  * Each create function fills a pilot whose self it allocates; pilot_destroy frees it.
  * Returns 0, or -1 with msg filled.
  */
@@ -19,6 +23,7 @@
 
 #include <stddef.h>
 
+#include "input/controls.h"
 #include "sim/files/scenario.h"
 #include "sim/model/model.h"
 #include "sim/optimal/trajectory.h"
@@ -32,5 +37,8 @@ int pilot_flight_test_create(pilot *out, const scenario_flight_test *ft, const m
  * height at the failure, which places it (h = height_at_failure_m - z). */
 int pilot_optimal_create(pilot *out, const trajectory *traj, double height_at_failure_m,
                          const heli_params *heli, char *msg, size_t msg_size);
+
+/* ic: the window's controls (the caller's; it must outlive the pilot). */
+int pilot_human_create(pilot *out, input_controls *ic, char *msg, size_t msg_size);
 
 #endif
