@@ -22,6 +22,8 @@ struct render_backend {
     const char *name;  /* "osmesa", "sdl" */
     int width, height; /* pixels of a frame (a window's size; headless: the FBOs' size) */
     bool headless;     /* true: nothing to present; frames are read back */
+    int window_width, window_height; /* the window's drawable (a full-screen window's may
+                                        differ from the frame's size); headless: the frame's */
     char error[256];
     /* Makes the GL context current on the calling thread. */
     int (*make_current)(render_backend *b);
@@ -35,10 +37,12 @@ struct render_backend {
 /* Headless OSMesa context of width x height (core profile, 24-bit depth, 8-bit stencil). */
 render_backend *render_backend_osmesa_create(int width, int height, char *err, size_t err_size);
 
-/* An SDL2 window of width x height with a GL 3.3 core context (double-buffered, no vsync).
- * Initialises SDL's video subsystem. */
-render_backend *render_backend_sdl_create(int width, int height, const char *title, char *err,
-                                          size_t err_size);
+/* An SDL2 window of width x height with a GL 3.3 core context (double-buffered), swapping on
+ * the display's vertical retrace when vsync (where the driver has it: adaptive if it can, else
+ * plain, else none), full screen on the desktop when fullscreen. Initialises SDL's video
+ * subsystem. */
+render_backend *render_backend_sdl_create(int width, int height, const char *title, bool vsync,
+                                          bool fullscreen, char *err, size_t err_size);
 
 /* The get-proc callback for render_gl_load() over a backend (user is the backend). */
 render_gl_proc render_backend_get_proc(void *user, const char *name);

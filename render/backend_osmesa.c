@@ -65,6 +65,8 @@ render_backend *render_backend_osmesa_create(int width, int height, char *err, s
     o->base.width = width;
     o->base.height = height;
     o->base.headless = true;
+    o->base.window_width = width;
+    o->base.window_height = height;
     o->base.make_current = osmesa_make_current;
     o->base.get_proc = osmesa_get_proc;
     o->base.present = osmesa_present;

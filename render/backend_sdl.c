@@ -61,8 +61,8 @@ static void sdl_destroy(render_backend *b)
     free(s);
 }
 
-render_backend *render_backend_sdl_create(int width, int height, const char *title, char *err,
-                                          size_t err_size)
+render_backend *render_backend_sdl_create(int width, int height, const char *title, bool vsync,
+                                          bool fullscreen, char *err, size_t err_size)
 {
     sdl_backend *s = calloc(1, sizeof *s);
     if (!s) {
@@ -89,7 +89,9 @@ render_backend *render_backend_sdl_create(int width, int height, const char *tit
     SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
     SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 0);
     s->window = SDL_CreateWindow(title ? title : "autorot", SDL_WINDOWPOS_UNDEFINED,
-                                 SDL_WINDOWPOS_UNDEFINED, width, height, SDL_WINDOW_OPENGL);
+                                 SDL_WINDOWPOS_UNDEFINED, width, height,
+                                 SDL_WINDOW_OPENGL |
+                                     (fullscreen ? SDL_WINDOW_FULLSCREEN_DESKTOP : 0));
     if (!s->window) {
         if (err) snprintf(err, err_size, "sdl: SDL_CreateWindow: %s", SDL_GetError());
         sdl_destroy(&s->base);
@@ -101,6 +103,8 @@ render_backend *render_backend_sdl_create(int width, int height, const char *tit
         sdl_destroy(&s->base);
         return NULL;
     }
-    SDL_GL_SetSwapInterval(0);
+    if (!vsync || (SDL_GL_SetSwapInterval(-1) != 0 && SDL_GL_SetSwapInterval(1) != 0))
+        SDL_GL_SetSwapInterval(0);
+    SDL_GL_GetDrawableSize(s->window, &s->base.window_width, &s->base.window_height);
     return &s->base;
 }

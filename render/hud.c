@@ -382,9 +382,18 @@ static double hud_scale(int width, int height)
     return fmax(fmin(width / 1280.0, height / 720.0), 0.6);
 }
 
-void render_hud_rects(int width, int height, render_rect out[RENDER_HUD_RECTS])
+/* The notice panel: bottom left, a line each (design units). */
+#define NOTICE_X      20.0
+#define NOTICE_W      600.0
+#define NOTICE_LINE_H 30.0
+
+int render_hud_rects(int width, int height, const render_frame *f,
+                     render_rect out[RENDER_HUD_RECTS])
 {
     const double s = hud_scale(width, height), W = width / s, H = height / s;
+    const int nn = f->hud.notice_count < RENDER_NOTICES_MAX ? f->hud.notice_count
+                                                            : RENDER_NOTICES_MAX;
+    const double nh = 12.0 + NOTICE_LINE_H * nn;
     /* The panels of the draw_* functions (design units), the centre column as one. */
     const double r[RENDER_HUD_RECTS][4] = {
         {20, 20, 200, 215},            /* rotor dial */
@@ -392,14 +401,33 @@ void render_hud_rects(int width, int height, render_rect out[RENDER_HUD_RECTS])
         {0.5 * W - 252, 18, 504, 300}, /* time, warnings, verdict */
         {W - 230, 20, 210, 300},       /* controls */
         {W - 350, H - 260, 330, 240},  /* H-V inset */
+        {NOTICE_X, H - 20 - nh, NOTICE_W, nh}, /* notices */
     };
-    for (int i = 0; i < RENDER_HUD_RECTS; i++) {
+    const int n = nn > 0 ? RENDER_HUD_RECTS : RENDER_HUD_RECTS - 1;
+    for (int i = 0; i < n; i++) {
         int x0 = (int)floor(r[i][0] * s) - 2, y0 = (int)floor(r[i][1] * s) - 2;
         int x1 = (int)ceil((r[i][0] + r[i][2]) * s) + 2,
             y1 = (int)ceil((r[i][1] + r[i][3]) * s) + 2;
         x0 = x0 < 0 ? 0 : x0, y0 = y0 < 0 ? 0 : y0;
         x1 = x1 > width ? width : x1, y1 = y1 > height ? height : y1;
         out[i] = (render_rect){x0, y0, x1 > x0 ? x1 - x0 : 0, y1 > y0 ? y1 - y0 : 0};
+    }
+    return n;
+}
+
+static void draw_notices(cairo_t *cr, double H, const render_hud *h)
+{
+    const int n = h->notice_count < RENDER_NOTICES_MAX ? h->notice_count : RENDER_NOTICES_MAX;
+    if (n <= 0) return;
+    const double nh = 12.0 + NOTICE_LINE_H * n, y0 = H - 20 - nh;
+    panel(cr, NOTICE_X, y0, NOTICE_W, nh);
+    for (int i = 0; i < n; i++) {
+        const render_notice *k = &h->notices[i];
+        const hud_rgb c = k->level == RENDER_NOTICE_WARNING   ? c_red
+                          : k->level == RENDER_NOTICE_CAUTION ? c_yellow
+                                                              : c_white;
+        text(cr, NOTICE_X + 14, y0 + 6 + NOTICE_LINE_H * (i + 0.75), 18,
+             k->level != RENDER_NOTICE_INFO, AL_LEFT, c, k->text);
     }
 }
 
@@ -418,5 +446,6 @@ void render_hud_draw(cairo_t *cr, int width, int height, const render_def *def,
     draw_controls(cr, W, f, &t);
     if (def->hv_inset) draw_hv_inset(cr, W, H, &f->hud);
     draw_verdict(cr, W, H, &f->hud, &t);
+    draw_notices(cr, H, &f->hud);
     cairo_restore(cr);
 }

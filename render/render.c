@@ -79,7 +79,8 @@ render_ctx *render_create(const render_def *def, const heli_params *heli, char *
     const int w = def->width_px, h = def->height_px;
 
     if (def->backend == RENDER_BACKEND_SDL)
-        ctx->backend = render_backend_sdl_create(w, h, ctx->window_title, msg, sizeof msg);
+        ctx->backend = render_backend_sdl_create(w, h, ctx->window_title, def->vsync,
+                                                 def->fullscreen, msg, sizeof msg);
     else
         ctx->backend = render_backend_osmesa_create(w, h, msg, sizeof msg);
     if (!ctx->backend) goto fail;
@@ -150,12 +151,13 @@ static int gl_check(render_ctx *ctx, const char *where)
 }
 
 /* Draws the HUD on the context's surface; with rects, clears those first (GL overlay). */
-static void hud_to_surface(render_ctx *ctx, const render_frame *f, const render_rect *rects)
+static void hud_to_surface(render_ctx *ctx, const render_frame *f, const render_rect *rects,
+                           int n_rects)
 {
     cairo_t *cr = cairo_create(ctx->hud_surface);
     if (rects) {
         cairo_set_operator(cr, CAIRO_OPERATOR_CLEAR);
-        for (int i = 0; i < RENDER_HUD_RECTS; i++)
+        for (int i = 0; i < n_rects; i++)
             cairo_rectangle(cr, rects[i].x, rects[i].y, rects[i].w, rects[i].h);
         cairo_fill(cr);
         cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
@@ -217,11 +219,10 @@ int render_draw(render_ctx *ctx, const render_frame *f)
         /* Only the HUD's panels are cleared, uploaded and blended (a full-frame overlay cost
          * three times as much on llvmpipe). */
         render_rect rects[RENDER_HUD_RECTS];
-        render_hud_rects(ctx->def.width_px, ctx->def.height_px, rects);
-        hud_to_surface(ctx, f, rects);
+        const int n = render_hud_rects(ctx->def.width_px, ctx->def.height_px, f, rects);
+        hud_to_surface(ctx, f, rects, n);
         render_scene_overlay(&ctx->scene, cairo_image_surface_get_data(ctx->hud_surface),
-                             cairo_image_surface_get_stride(ctx->hud_surface), rects,
-                             RENDER_HUD_RECTS);
+                             cairo_image_surface_get_stride(ctx->hud_surface), rects, n);
         gl->Finish();
         double t2 = 1e3 * clock_monotonic_s();
         ctx->timing.hud_ms = t2 - t1;
@@ -229,21 +230,50 @@ int render_draw(render_ctx *ctx, const render_frame *f)
         if (gl_check(ctx, "drawing the HUD overlay") != 0) return -1;
     }
     if (b->headless) {
-        render_scene_resolve(&ctx->scene, false);
+        render_scene_resolve(&ctx->scene, false, 0, 0);
         render_scene_read(&ctx->scene, ctx->pixels, ctx->stride);
         double t2 = 1e3 * clock_monotonic_s();
         ctx->timing.readback_ms = t2 - t1;
         if (gl_check(ctx, "reading the frame back") != 0) return -1;
         if (ctx->def.hud && mode == RENDER_HUD_CPU) {
             cairo_surface_mark_dirty(ctx->hud_surface);
-            hud_to_surface(ctx, f, NULL);
+            hud_to_surface(ctx, f, NULL, 0);
             ctx->timing.hud_ms = 1e3 * clock_monotonic_s() - t2;
         }
     } else {
-        render_scene_resolve(&ctx->scene, true);
+        render_scene_resolve(&ctx->scene, true, b->window_width, b->window_height);
         if (gl_check(ctx, "showing the frame") != 0) return -1;
     }
     return 0;
+}
+
+int render_draw_picture(render_ctx *ctx, const uint8_t *bgra, int stride_bytes)
+{
+    assert(ctx && bgra);
+    render_backend *b = ctx->backend;
+    if (stride_bytes < 4 * ctx->def.width_px) {
+        snprintf(ctx->error, sizeof ctx->error, "render: picture stride %d too small",
+                 stride_bytes);
+        return -1;
+    }
+    if (b->make_current(b) != 0) {
+        snprintf(ctx->error, sizeof ctx->error, "render: %s", b->error);
+        return -1;
+    }
+    const double t0 = 1e3 * clock_monotonic_s();
+    render_scene_clear(&ctx->scene, 0.0f, 0.0f, 0.0f);
+    const render_rect all = {0, 0, ctx->def.width_px, ctx->def.height_px};
+    render_scene_overlay(&ctx->scene, bgra, stride_bytes, &all, 1);
+    ctx->gl.Finish();
+    ctx->timing = (render_timing){.hud_ms = 1e3 * clock_monotonic_s() - t0};
+    if (gl_check(ctx, "drawing a picture") != 0) return -1;
+    if (b->headless) {
+        render_scene_resolve(&ctx->scene, false, 0, 0);
+        render_scene_read(&ctx->scene, ctx->pixels, ctx->stride);
+    } else {
+        render_scene_resolve(&ctx->scene, true, b->window_width, b->window_height);
+    }
+    return gl_check(ctx, "showing a picture");
 }
 
 const uint8_t *render_pixels(render_ctx *ctx, int *stride_bytes)
@@ -254,7 +284,7 @@ const uint8_t *render_pixels(render_ctx *ctx, int *stride_bytes)
             snprintf(ctx->error, sizeof ctx->error, "render: %s", ctx->backend->error);
             return NULL;
         }
-        render_scene_resolve(&ctx->scene, false);
+        render_scene_resolve(&ctx->scene, false, 0, 0);
         render_scene_read(&ctx->scene, ctx->pixels, ctx->stride);
         if (gl_check(ctx, "reading the window's frame") != 0) return NULL;
         const int h = ctx->def.height_px;

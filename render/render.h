@@ -78,6 +78,9 @@ typedef struct render_def {
     render_hud_mode hud_mode;    /* AUTO */
     double ghost_alpha;          /* 0.35: opacity of the ghost, 0..1 */
     render_rpm_arcs rpm_arcs;    /* S-58: 80 / 90 / 110 / 115 % */
+    bool vsync;                  /* false; SDL: swap on the display's retrace where it can */
+    bool fullscreen;             /* false; SDL: full screen on the desktop (the frame is scaled
+                                    to it, aspect kept) */
 } render_def;
 
 /* The helicopter's pose in the world (the ghost uses the same type). */
@@ -112,6 +115,21 @@ typedef enum render_verdict {
 } render_verdict;
 
 /* What the HUD shows; values as the simulation computed them. */
+/* A line of the HUD's notice panel (bottom left): what the window tells the trainee. */
+typedef enum render_notice_level {
+    RENDER_NOTICE_INFO = 0, /* white: keys, the device, pause */
+    RENDER_NOTICE_CAUTION,  /* amber: move a control to take over, slowed down */
+    RENDER_NOTICE_WARNING,  /* red: a device unplugged */
+} render_notice_level;
+
+#define RENDER_NOTICES_MAX 5
+#define RENDER_NOTICE_LEN  96
+
+typedef struct render_notice {
+    char text[RENDER_NOTICE_LEN]; /* UTF-8 */
+    render_notice_level level;
+} render_notice;
+
 typedef struct render_hud {
     double rotor_speed_ratio; /* Omega / Omega_0 (1 = 100 %) */
     double airspeed_mps;      /* shown in kt */
@@ -134,6 +152,8 @@ typedef struct render_hud {
     int hv_track_count;
     render_verdict verdict;                 /* NONE until touchdown */
     char verdict_reason[RENDER_REASON_MAX]; /* e.g. "sink rate 11.2 ft/s > 8 ft/s" */
+    render_notice notices[RENDER_NOTICES_MAX]; /* the notice panel, drawn when count > 0 */
+    int notice_count;
 } render_hud;
 
 typedef struct render_frame {
@@ -179,6 +199,11 @@ void render_destroy(render_ctx *ctx);
 /* Draws one frame (scene, then HUD). Returns 0, or -1 with render_error() set: a GL error, or
  * a non-finite pose or time (non-finite trail points are skipped, HUD values shown "---"). */
 int render_draw(render_ctx *ctx, const render_frame *frame);
+
+/* Draws a whole picture instead of a scene (the window's debrief and calibration screens):
+ * width x height opaque pixels, B, G, R, A bytes, top row first (cairo's ARGB32), stride_bytes
+ * apart. Then render_present() shows it, or render_pixels() reads it. Returns 0 or -1. */
+int render_draw_picture(render_ctx *ctx, const uint8_t *bgra, int stride_bytes);
 
 /* The last drawn frame: width x height pixels, top row first, 4 bytes a pixel in memory order
  * B, G, R, X (X undefined), stride_bytes apart. Owned by ctx, valid until the next draw or

@@ -68,22 +68,27 @@ void render_scene_draw(render_scene *s, const render_def *def, const render_fram
 typedef struct render_rect {
     int x, y, w, h;
 } render_rect;
-#define RENDER_HUD_RECTS 5
+#define RENDER_HUD_RECTS 6 /* at most */
 
 /* Blends a premultiplied B,G,R,A overlay (top row first, stride_bytes) over the frame, only
  * inside the n rectangles (uploaded and drawn there alone). */
 void render_scene_overlay(render_scene *s, const uint8_t *bgra, int stride_bytes,
                           const render_rect *rects, int n);
-/* Resolves multisampling into the read target (or framebuffer 0 when to_window). */
-void render_scene_resolve(render_scene *s, bool to_window);
+/* Resolves multisampling into the read target, or shows the frame in framebuffer 0 of a window
+ * of window_w x window_h (scaled to fit, aspect kept, when that is not the frame's size). */
+void render_scene_resolve(render_scene *s, bool to_window, int window_w, int window_h);
+/* Clears the frame to a colour (and the depth). */
+void render_scene_clear(render_scene *s, float r, float g, float b);
 /* Reads the resolved frame as B,G,R,A rows in GL order (bottom first unless flip_y). */
 void render_scene_read(render_scene *s, uint8_t *bgra, int stride_bytes);
 
 /* Draws the HUD of frame on cr over a width x height area (cairo user units = pixels). */
 void render_hud_draw(cairo_t *cr, int width, int height, const render_def *def,
                      const render_frame *f);
-/* The RENDER_HUD_RECTS rectangles (pixels) that hold everything render_hud_draw draws. */
-void render_hud_rects(int width, int height, render_rect out[RENDER_HUD_RECTS]);
+/* The rectangles (pixels) that hold everything render_hud_draw draws for frame f (the notice
+ * panel only when it has notices); returns how many, at most RENDER_HUD_RECTS. */
+int render_hud_rects(int width, int height, const render_frame *f,
+                     render_rect out[RENDER_HUD_RECTS]);
 
 struct render_ctx {
     render_def def;

@@ -709,14 +709,36 @@ void render_scene_overlay(render_scene *s, const uint8_t *bgra, int stride_bytes
     gl->Enable(GL_DEPTH_TEST);
 }
 
-void render_scene_resolve(render_scene *s, bool to_window)
+void render_scene_resolve(render_scene *s, bool to_window, int window_w, int window_h)
 {
     const render_gl *gl = s->gl;
     if (!to_window && s->samples <= 1) return;
     gl->BindFramebuffer(GL_READ_FRAMEBUFFER, s->fbo_draw);
     gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, to_window ? 0 : s->fbo_read);
-    gl->BlitFramebuffer(0, 0, s->width, s->height, 0, 0, s->width, s->height, GL_COLOR_BUFFER_BIT,
-                        GL_NEAREST);
+    if (to_window && (window_w != s->width || window_h != s->height) && window_w > 0 &&
+        window_h > 0 && s->samples <= 1) {
+        /* A full-screen window larger or smaller than the frame: scaled, aspect kept, the
+         * rest black. */
+        const double k = fmin((double)window_w / s->width, (double)window_h / s->height);
+        const int w = (int)(k * s->width), h = (int)(k * s->height);
+        const int x0 = (window_w - w) / 2, y0 = (window_h - h) / 2;
+        gl->ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+        gl->Clear(GL_COLOR_BUFFER_BIT);
+        gl->BlitFramebuffer(0, 0, s->width, s->height, x0, y0, x0 + w, y0 + h,
+                            GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    } else {
+        gl->BlitFramebuffer(0, 0, s->width, s->height, 0, 0, s->width, s->height,
+                            GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    gl->BindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void render_scene_clear(render_scene *s, float r, float g, float b)
+{
+    const render_gl *gl = s->gl;
+    gl->BindFramebuffer(GL_FRAMEBUFFER, s->fbo_draw);
+    gl->ClearColor(r, g, b, 1.0f);
+    gl->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl->BindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

@@ -599,6 +599,82 @@ TEST(hud_overlay_gl_matches_cpu)
     flight_free(&fl);
 }
 
+TEST(notices_and_pictures)
+{
+    /* The notice panel (bottom left) appears only with notices, the same in the GL overlay
+     * (the window's way, only its rectangles uploaded) and drawn on the CPU; a picture replaces
+     * the scene pixel for pixel (an opaque overlay blends to itself). */
+    const int w = 640, h = 360;
+    flight fl;
+    flight_make(&fl);
+    render_def d;
+    render_def_default(&d);
+    d.width_px = w;
+    d.height_px = h;
+    char err[512];
+    d.hud_mode = RENDER_HUD_GL;
+    render_ctx *g = render_create(&d, &s58, err, sizeof err);
+    d.hud_mode = RENDER_HUD_CPU;
+    render_ctx *c = render_create(&d, &s58, err, sizeof err);
+    CHECK(g && c);
+    uint8_t *plain = malloc((size_t)w * h * 4);
+    if (g && c && plain) {
+        render_frame f;
+        render_synth_frame(&fl.pilot, &fl.ghost, 5.0, &f);
+        int sg = 0, sc = 0;
+        const uint8_t *a = draw(g, &f, &sg);
+        CHECK(a != NULL);
+        if (a) memcpy(plain, a, (size_t)w * h * 4);
+        f.hud.notice_count = 2;
+        snprintf(f.hud.notices[0].text, RENDER_NOTICE_LEN, "Move the collective to take over");
+        f.hud.notices[0].level = RENDER_NOTICE_CAUTION;
+        snprintf(f.hud.notices[1].text, RENDER_NOTICE_LEN, "JOYSTICK UNPLUGGED");
+        f.hud.notices[1].level = RENDER_NOTICE_WARNING;
+        a = draw(g, &f, &sg);
+        const uint8_t *b = draw(c, &f, &sc);
+        if (a && b) {
+            CHECK(diff_fraction(a, sg, b, sc, w, h, GOLDEN_CHANNEL_TOL) <= 0.001);
+            /* The panel's corner (design 20..620 x 280..340 at scale 0.6) changed; the top
+             * right (the controls' panel) did not. */
+            long changed_panel = 0, changed_top = 0;
+            for (int y = 0; y < h; y++)
+                for (int x = 0; x < w; x++) {
+                    const uint8_t *p = a + (size_t)y * sg + 4 * x, *q = plain + (size_t)y * 4 * w + 4 * x;
+                    const bool diff = abs(p[0] - q[0]) + abs(p[1] - q[1]) + abs(p[2] - q[2]) > 24;
+                    if (x < 0.6 * 620 && y > h - 0.6 * 90) changed_panel += diff;
+                    if (y < h / 2) changed_top += diff;
+                }
+            CHECK_MSG(changed_panel > 2000, "%ld pixels of the notice panel changed", changed_panel);
+            CHECK_MSG(changed_top == 0, "%ld pixels above changed", changed_top);
+        }
+        /* A picture: a gradient, exactly. */
+        uint8_t *pic = malloc((size_t)w * h * 4);
+        if (pic) {
+            for (int y = 0; y < h; y++)
+                for (int x = 0; x < w; x++) {
+                    uint8_t *p = pic + (size_t)y * 4 * w + 4 * x;
+                    p[0] = (uint8_t)x, p[1] = (uint8_t)y, p[2] = (uint8_t)(x ^ y), p[3] = 255;
+                }
+            CHECK_MSG(render_draw_picture(g, pic, 4 * w) == 0, "%s", render_error(g));
+            int st = 0;
+            const uint8_t *r = render_pixels(g, &st);
+            long off = 0;
+            for (int y = 0; r && y < h; y++)
+                for (int x = 0; x < w; x++)
+                    for (int k = 0; k < 3; k++)
+                        off += r[(size_t)y * st + 4 * x + k] != pic[(size_t)y * 4 * w + 4 * x + k];
+            CHECK(r != NULL);
+            CHECK_MSG(off == 0, "%ld bytes of the picture differ", off);
+            CHECK(render_draw_picture(g, pic, 8) == -1); /* a stride too small */
+            free(pic);
+        }
+    }
+    free(plain);
+    render_destroy(g);
+    render_destroy(c);
+    flight_free(&fl);
+}
+
 TEST(side_camera_keeps_the_ground_below_in_view)
 {
     /* Up to 80 m of height the ground under the helicopter is in the frame and the helicopter
@@ -698,5 +774,6 @@ int main(void)
     RUN(cameras_differ_and_show_something);
     RUN(hud_overlay_gl_matches_cpu);
     RUN(side_camera_keeps_the_ground_below_in_view);
+    RUN(notices_and_pictures);
     return TESTKIT_DONE();
 }
