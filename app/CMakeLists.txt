@@ -5,7 +5,8 @@
 #   view/    the flight view (a session's state as a render_frame) and the H-V inset file
 #   debrief/ the debrief figure
 #   replay/  the replay's flight sampled into frames, and the frame loop
-foreach(room cli run view debrief replay)
+#   fly/     the trainee's cockpit: the real-time window loop, its screens, the logbook
+foreach(room cli run view debrief replay fly)
   add_subdirectory(${room})
 endforeach()
 
@@ -23,6 +24,7 @@ add_executable(autorot
   cmd_replay.c
   cmd_optimal.c
   cmd_hv.c
+  cmd_fly.c
 )
-target_link_libraries(autorot PRIVATE autorot_app)
+target_link_libraries(autorot PRIVATE autorot_app autorot_app_fly)
 autorot_warnings(autorot)

@@ -203,7 +203,7 @@ static int replay_solve_and_pilot(replay_job *j)
 static int replay_run_flight(replay_job *j)
 {
     const replay_args *a = &j->a;
-    if (replay_mkdirs(a->dir)) {
+    if (app_mkdirs(a->dir)) {
         fprintf(stderr, "autorot replay: cannot create the frames directory '%s': %s\n", a->dir,
                 strerror(errno));
         return 1;

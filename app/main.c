@@ -12,6 +12,7 @@ typedef struct command {
 } command;
 
 static const command commands[] = {
+    {"fly", cmd_fly, "the trainee's cockpit: fly a power failure in a window, beside the ghost"},
     {"sim", cmd_sim, "fly a scenario headless to a graded touchdown, with telemetry"},
     {"replay", cmd_replay, "fly a scenario headless and render it to PNG frames, with the ghost"},
     {"optimal", cmd_optimal,

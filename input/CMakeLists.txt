@@ -15,3 +15,10 @@ target_include_directories(autorot_pilots PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(autorot_pilots PUBLIC autorot_optimal autorot_world autorot_files autorot_model
   PRIVATE PkgConfig::SDL2) # mapping.c: SDL's key names (SDL_GetKeyFromName needs no SDL_Init)
 autorot_warnings(autorot_pilots)
+
+# autorot_input_sdl: the window's devices through SDL2 (joysticks, game controllers, keys) and the
+# input script played through a virtual SDL device.
+add_library(autorot_input_sdl STATIC devices.c script.c)
+target_include_directories(autorot_input_sdl PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(autorot_input_sdl PUBLIC autorot_pilots autorot_files PkgConfig::SDL2)
+autorot_warnings(autorot_input_sdl)

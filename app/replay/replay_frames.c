@@ -12,28 +12,6 @@
 #include "render/frame_writer.h"
 #include "sim/base/clock.h"
 
-int replay_mkdirs(const char *dir)
-{
-    char p[1024];
-    if (snprintf(p, sizeof p, "%s", dir) >= (int)sizeof p) {
-        errno = ENAMETOOLONG;
-        return -1;
-    }
-    for (char *s = p + 1; *s; s++) {
-        if (*s != '/') continue;
-        *s = '\0';
-        if (mkdir(p, 0777) && errno != EEXIST) return -1;
-        *s = '/';
-    }
-    if (mkdir(p, 0777) && errno != EEXIST) return -1;
-    struct stat st;
-    if (stat(p, &st) || !S_ISDIR(st.st_mode)) {
-        errno = ENOTDIR;
-        return -1;
-    }
-    return 0;
-}
-
 typedef struct replay_progress {
     bool tty;
     double t0, last;

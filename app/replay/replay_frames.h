@@ -33,7 +33,4 @@ typedef struct replay_frames_result {
 int replay_frames_write(const replay_frames_def *d, replay_frames_result *out, char *msg,
                         size_t msg_size);
 
-/* mkdir -p. Returns 0 or -1 (errno). */
-int replay_mkdirs(const char *dir);
-
 #endif

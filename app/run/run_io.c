@@ -1,5 +1,9 @@
 /* run_io.c: see run_io.h. */
+#define _POSIX_C_SOURCE 200809L
 #include "app/run/run_io.h"
+
+#include <errno.h>
+#include <sys/stat.h>
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -118,4 +122,26 @@ int app_telemetry_every(double hz, double physics_step_s)
 {
     const int every = (int)(1.0 / (hz * physics_step_s) + 0.5);
     return every < 1 ? 1 : every;
+}
+
+int app_mkdirs(const char *dir)
+{
+    char p[1024];
+    if (snprintf(p, sizeof p, "%s", dir) >= (int)sizeof p) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    for (char *s = p + 1; *s; s++) {
+        if (*s != '/') continue;
+        *s = '\0';
+        if (mkdir(p, 0777) && errno != EEXIST) return -1;
+        *s = '/';
+    }
+    if (mkdir(p, 0777) && errno != EEXIST) return -1;
+    struct stat st;
+    if (stat(p, &st) || !S_ISDIR(st.st_mode)) {
+        errno = ENOTDIR;
+        return -1;
+    }
+    return 0;
 }

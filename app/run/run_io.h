@@ -48,6 +48,9 @@ int app_run_io_commit(app_run_io *io);
 /* Removes what was not committed and frees the recorder. */
 void app_run_io_close(app_run_io *io);
 
+/* mkdir -p. Returns 0 or -1 (errno). */
+int app_mkdirs(const char *dir);
+
 /* Telemetry rows every so many physics steps for hz rows per second (at least 1). */
 int app_telemetry_every(double hz, double physics_step_s);
 

@@ -1,0 +1,95 @@
+/* fly.h: the trainee's cockpit, `autorot fly`: a real-time window flown with a joystick, a
+ * gamepad or the keyboard, beside the ghost, to a graded touchdown and an on-screen debrief.
+ *
+ * The loop (fly_loop.c) owns SDL's event pump and the window. Physics stays on the scenario's
+ * fixed step: each frame adds the wall time since the last (at most FLY_MAX_FRAME_S, so that a
+ * stalled machine slows the flight down instead of spiralling) or, with --clock steps, exactly
+ * 1/FLY_STEPS_FPS s, to an accumulator that whole steps drain; the frame then draws the newest
+ * state through the flight view (app/view/flight_view.h), the same scene, ghost and HUD as the
+ * replay. Pausing stops the accumulator; nothing else can change what the physics computes, so
+ * the window's flight and its recording flown headless give the same telemetry hash.
+ *
+ * Every flight is recorded into the logbook (FLIGHT.csv streamed and flushed at least every
+ * FLY_FLUSH_S of wall time, FLIGHT.json its summary and FLIGHT.png its debrief figure at the
+ * end). The run's figures come back in fly_result for the summary printed on exit. Units SI
+ * inside; the HUD and summary speak pilots' units. Nothing here exits the process.
+ */
+#ifndef AUTOROT_APP_FLY_H
+#define AUTOROT_APP_FLY_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include <jansson.h>
+
+#include "input/devices.h"
+#include "input/mapping.h"
+#include "input/script.h"
+#include "render/render.h"
+#include "sim/files/scenario.h"
+#include "sim/model/model.h"
+
+#define FLY_MAX_FRAME_S 0.25 /* wall time one frame may add to the flight (Fiedler's clamp) */
+#define FLY_STEPS_FPS   60.0 /* --clock steps: frames per second of flight time */
+#define FLY_FLUSH_S     0.5  /* the recording reaches the system at least this often */
+#define FLY_LANDED_S    2.0  /* the verdict stays on the flying screen this long */
+
+typedef enum fly_clock {
+    FLY_CLOCK_REAL = 0, /* the wall clock; frames at the display's rate */
+    FLY_CLOCK_STEPS,    /* 1/60 s of flight per frame, no wall clock (tests) */
+} fly_clock;
+
+typedef enum fly_failure {
+    FLY_FAILURE_SCENARIO = 0, /* as the scenario says (a manual one: the failure key) */
+    FLY_FAILURE_KEY,          /* the failure key, an instructor's surprise */
+    FLY_FAILURE_RANDOM,       /* at a seeded random time in [min, max] */
+} fly_failure;
+
+typedef struct fly_def {
+    const char *scenario_path;
+    model_aero aero;
+    int width, height;
+    bool fullscreen, ghost, hud, rate_limits;
+    int camera; /* scenario_camera_kind, or -1 for the scenario's */
+    const char *hv_path;
+    input_choice input;
+    int input_index;
+    const input_script *script; /* --input script:FILE, or NULL */
+    const input_mapping *mapping;
+    bool calibrate;
+    const char *mapping_out; /* where --calibrate writes */
+    fly_failure failure;
+    double failure_min_s, failure_max_s;
+    uint64_t seed;
+    const char *record_path; /* also copy each flight's recording here */
+    const char *logbook_dir;
+    fly_clock clock;
+    long max_frames; /* 0: until the trainee quits */
+    const char *screenshot_path;
+    double slow_frame_s; /* test hook: each frame takes at least this long (0: none) */
+} fly_def;
+
+/* What a run measured, for the summary printed on exit. */
+typedef struct fly_result {
+    json_t *last_flight; /* the last flight's summary (the `autorot sim` keys and more) */
+    int flights;
+    long frames;
+    double frame_ms_p50, frame_ms_p99, frame_ms_max;
+    double lag_ms_p99, lag_ms_max;
+    double slowed_s;       /* flight time lost to frames longer than FLY_MAX_FRAME_S */
+    double sim_speed_min;  /* the slowest second, flight time over wall time */
+    double input_latency_ms_p99; /* script events to the physics step that flew them */
+    char device[192];
+    char recording[1100];
+    bool calibrated;
+    char calibration_path[1024];
+    double wall_s;
+} fly_result;
+
+/* Runs the window until the trainee quits or max_frames. Returns the exit status: 0, 1 (no
+ * display, a failed run, an output that could not be written; printed) or 2 (bad input met in
+ * the run, e.g. a scenario of the list that does not load; printed). */
+int fly_run(const fly_def *d, fly_result *out);
+void fly_result_free(fly_result *r);
+
+#endif

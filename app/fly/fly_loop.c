@@ -1,0 +1,946 @@
+/* fly_loop.c: the window's real-time loop (see fly.h).
+ *
+ * One frame: the input script plays what is due; SDL's events go to the devices (axes, plugs,
+ * the control keys) and to the loop's own keys; the flight advances by whole physics steps out
+ * of the accumulator; the flight view samples the newest state; the frame is drawn and shown;
+ * the recording is flushed when FLY_FLUSH_S of wall time has passed. Screens: the ghost being
+ * solved, the calibration, the flight, the verdict (FLY_LANDED_S) and the debrief.
+ *
+ * Keys (the README lists them): F the engine failure (key mode and manual scenarios), P or
+ * Pause pause, Esc pause (and quit while paused or in the debrief), Q quit, R fly the scenario
+ * again, N the next scenario of the directory, C the camera, G the ghost on or off; a gamepad's
+ * Start pauses, Y flies again, X the next scenario, Back quits. The controls' keys are the
+ * mapping's (input/mapping.h).
+ */
+#define _POSIX_C_SOURCE 200809L
+#include "app/fly/fly.h"
+
+#include <SDL.h>
+#include <dirent.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include "app/cli/output.h"
+#include "app/debrief/debrief_figure.h"
+#include "app/fly/fly_calibrate.h"
+#include "app/fly/fly_screens.h"
+#include "app/fly/logbook.h"
+#include "app/run/app_pilot.h"
+#include "app/run/run_io.h"
+#include "app/run/run_summary.h"
+#include "app/view/flight_view.h"
+#include "app/view/hv_inset.h"
+#include "input/pilots.h"
+#include "input/recording.h"
+#include "render/png_io.h"
+#include "sim/base/clock.h"
+#include "sim/files/atomic_file.h"
+#include "sim/model/units.h"
+#include "sim/world/session.h"
+
+typedef enum fly_state {
+    FLY_SOLVING = 0,
+    FLY_CALIBRATING,
+    FLY_FLYING,
+    FLY_LANDED,
+    FLY_DEBRIEF,
+    FLY_QUIT,
+} fly_state;
+
+/* One flight: the session, the human pilot and its recorder, the view and the kept rows. */
+typedef struct fly_flight {
+    bool active;
+    session *s;
+    pilot human, recorder;
+    bool have_human, have_recorder;
+    recording_writer rw;
+    bool rec_open;
+    flight_view *view;
+    telemetry_row *rows;
+    int n_rows, cap_rows;
+    bool rows_oom;
+    logbook_entry entry;
+    double flushed_wall_s;
+    session_status status;
+    bool done;
+    double done_wall_s;
+    double random_failure_s; /* FLY_FAILURE_RANDOM: world time */
+    recording_failure_source failure_source;
+    bool picture_ready;
+    bool finished; /* its logbook entry is written */
+} fly_flight;
+
+typedef struct fly_ctx {
+    const fly_def *d;
+    fly_result *res;
+    int rc;
+    fly_state state;
+    render_def rdef;
+    render_ctx *r;
+    fly_picture pic;
+    input_devices *dev;
+    input_script_player *script;
+    input_controls ic;
+    input_mapping mapping;
+    /* The scenarios of the directory ("next"), and the one flown. */
+    char **scen;
+    int n_scen, cur;
+    scenario *sc;
+    app_optimal opt;
+    render_hv_point *hv;
+    int hv_n;
+    bool hv_inset;
+    fly_flight fl;
+    fly_calibration cal;
+    /* The clock. */
+    double clock_s;  /* the window's: frames / 60 (steps) or wall time since the start */
+    double start_wall_s, last_wall_s, acc_s;
+    bool paused;
+    double flight_s, flight_wall_s; /* flight time and the wall time it took, for the speed */
+    double speed_t0_wall, speed_t0_flight, speed;
+    /* Per-frame figures. */
+    double *frame_ms, *lag_ms;
+    long n_frames, cap_frames;
+    double latency_ms[4096];
+    int n_latency;
+    double script_event_wall;
+    bool show_ghost;
+    int camera; /* render_camera_kind */
+    uint64_t rng;
+    char msg[1600];
+} fly_ctx;
+
+/* ---- Small helpers ------------------------------------------------------------------------- */
+
+/* splitmix64: the seeded random failure time (reproducible from --seed). */
+static double next_uniform(uint64_t *s)
+{
+    uint64_t z = (*s += UINT64_C(0x9e3779b97f4a7c15));
+    z = (z ^ (z >> 30)) * UINT64_C(0xbf58476d1ce4e5b9);
+    z = (z ^ (z >> 27)) * UINT64_C(0x94d049bb133111eb);
+    z ^= z >> 31;
+    return (double)(z >> 11) * 0x1.0p-53;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* The p-quantile (0..1) of n values (sorted copy), 0 for none. */
+static double quantile(const double *v, long n, double p)
+{
+    if (n <= 0) return 0.0;
+    double *c = malloc((size_t)n * sizeof *c);
+    if (!c) return NAN;
+    memcpy(c, v, (size_t)n * sizeof *c);
+    qsort(c, (size_t)n, sizeof *c, cmp_double);
+    long k = (long)ceil(p * (double)n) - 1;
+    if (k < 0) k = 0;
+    if (k >= n) k = n - 1;
+    const double q = c[k];
+    free(c);
+    return q;
+}
+
+static int record_frame(fly_ctx *c, double frame_ms, double lag_ms)
+{
+    if (c->n_frames == c->cap_frames) {
+        const long cap = c->cap_frames ? 2 * c->cap_frames : 4096;
+        double *f = realloc(c->frame_ms, (size_t)cap * sizeof *f);
+        if (f) c->frame_ms = f;
+        double *l = realloc(c->lag_ms, (size_t)cap * sizeof *l);
+        if (l) c->lag_ms = l;
+        if (!f || !l) return -1;
+        c->cap_frames = cap;
+    }
+    c->frame_ms[c->n_frames] = frame_ms;
+    c->lag_ms[c->n_frames] = lag_ms;
+    c->n_frames++;
+    return 0;
+}
+
+static void keep_row(void *ctx, const telemetry_row *row)
+{
+    fly_flight *f = ctx;
+    if (f->rows_oom) return;
+    if (f->n_rows == f->cap_rows) {
+        const int cap = f->cap_rows ? 2 * f->cap_rows : 4096;
+        telemetry_row *r = realloc(f->rows, (size_t)cap * sizeof *r);
+        if (!r) {
+            f->rows_oom = true;
+            return;
+        }
+        f->rows = r;
+        f->cap_rows = cap;
+    }
+    f->rows[f->n_rows++] = *row;
+}
+
+/* The *.json scenarios beside the first one, sorted, for "next"; the first is always in. */
+static int list_scenarios(fly_ctx *c, const char *first)
+{
+    char dir[1024];
+    const char *slash = strrchr(first, '/');
+    snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - first) : 1, slash ? first : ".");
+    c->scen = calloc(256, sizeof *c->scen);
+    if (!c->scen) return -1;
+    c->scen[c->n_scen++] = strdup(first);
+    DIR *dd = opendir(dir);
+    while (dd && c->n_scen < 256) {
+        struct dirent *e = readdir(dd);
+        if (!e) break;
+        const size_t n = strlen(e->d_name);
+        if (n < 6 || strcmp(e->d_name + n - 5, ".json") != 0 || e->d_name[0] == '.') continue;
+        char path[1300];
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        struct stat st;
+        if (stat(path, &st) || !S_ISREG(st.st_mode)) continue;
+        const char *base = slash ? slash + 1 : first;
+        if (!strcmp(e->d_name, base)) continue;
+        c->scen[c->n_scen++] = strdup(path);
+    }
+    if (dd) closedir(dd);
+    /* The others in name order after the first. */
+    for (int i = 1; i < c->n_scen; i++)
+        for (int j = i + 1; j < c->n_scen; j++)
+            if (strcmp(c->scen[j], c->scen[i]) < 0) {
+                char *t = c->scen[i];
+                c->scen[i] = c->scen[j];
+                c->scen[j] = t;
+            }
+    return 0;
+}
+
+static int present_picture(fly_ctx *c)
+{
+    if (render_draw_picture(c->r, c->pic.px, c->pic.stride) != 0 || render_present(c->r) != 0) {
+        fprintf(stderr, "autorot fly: %s\n", render_error(c->r));
+        return -1;
+    }
+    return 0;
+}
+
+/* ---- The flight ---------------------------------------------------------------------------- */
+
+static const char *failure_name(const fly_ctx *c)
+{
+    switch (c->fl.failure_source) {
+    case RECORDING_FAILURE_KEY:
+        return "key";
+    case RECORDING_FAILURE_RANDOM:
+        return "random";
+    default:
+        return "scenario";
+    }
+}
+
+/* The flight's summary: the `autorot sim` keys and the cockpit's. */
+static json_t *flight_summary(fly_ctx *c)
+{
+    fly_flight *f = &c->fl;
+    const session_summary *sum = session_get_summary(f->s);
+    json_t *o = json_object();
+    json_object_set_new(o, "scenario", json_string(c->sc->path));
+    json_object_set_new(o, "pilot", json_string("human"));
+    json_object_set_new(o, "aero", json_string(model_aero_name(c->d->aero)));
+    run_summary_add(o, sum, f->status);
+    json_object_set_new(o, "complete", json_boolean(f->done));
+    json_object_set_new(o, "failure", json_string(failure_name(c)));
+    if (f->failure_source == RECORDING_FAILURE_RANDOM) {
+        json_object_set_new(o, "failure_random_time_s", output_real(f->random_failure_s));
+        json_object_set_new(o, "seed", json_integer((json_int_t)(c->d->seed & 0x7fffffffffffffff)));
+    }
+    json_object_set_new(o, "failure_time_s",
+                        sum->failure_time_s >= 0 ? output_real(sum->failure_time_s) : json_null());
+    json_object_set_new(o, "input_device", json_string(input_devices_name(c->dev)));
+    json_object_set_new(o, "device_pickups", json_integer(c->ic.pickups));
+    json_object_set_new(o, "device_unplugs", json_integer(input_devices_unplugs(c->dev)));
+    json_object_set_new(o, "recording", json_string(f->entry.recording));
+    json_object_set_new(o, "ghost", json_boolean(c->opt.usable && c->d->ghost));
+    if (c->opt.attempted)
+        json_object_set_new(o, "optimal_touchdown_ellipse",
+                            c->opt.usable ? output_real(c->opt.so.landing.ocp.objective)
+                                          : json_null());
+    return o;
+}
+
+static debrief_figure_def flight_debrief_def(const fly_ctx *c)
+{
+    return (debrief_figure_def){.rows = c->fl.rows,
+                                .n_rows = c->fl.n_rows,
+                                .summary = session_get_summary(c->fl.s),
+                                .sc = c->sc,
+                                .pilot_label = "trainee",
+                                .optimal = c->opt.usable ? &c->opt.so.landing.traj : NULL,
+                                .optimal_height_at_failure_m = c->opt.so.height_at_failure_m};
+}
+
+/* Finishes the flight: the recording completed (or left partial), the summary and the debrief
+ * figure into the logbook, a copy for --record. The flight stays for the debrief screen. */
+static void flight_finish(fly_ctx *c)
+{
+    fly_flight *f = &c->fl;
+    if (!f->active || f->finished) return;
+    f->finished = true;
+    if (f->rec_open) {
+        f->rec_open = false;
+        if (f->done ? recording_writer_commit(&f->rw) : (recording_writer_abort(&f->rw), 0)) {
+            char m[1200];
+            fprintf(stderr, "autorot fly: %s\n", atomic_file_message(&f->rw.f, m, sizeof m));
+            c->rc = 1;
+        }
+    }
+    json_t *o = flight_summary(c);
+    const debrief_figure_def dd = flight_debrief_def(c);
+    if (session_get_summary(f->s)->failure_time_s >= 0.0 &&
+        debrief_figure_write(&dd, f->entry.debrief, c->msg, sizeof c->msg) == 0)
+        json_object_set_new(o, "debrief", json_string(f->entry.debrief));
+    else
+        json_object_set_new(o, "debrief", json_null());
+    if (output_json_file(o, f->entry.summary, c->msg, sizeof c->msg)) {
+        fprintf(stderr, "autorot fly: %s\n", c->msg);
+        c->rc = 1;
+    }
+    if (c->d->record_path) {
+        if (logbook_copy(f->entry.recording, c->d->record_path, c->msg, sizeof c->msg)) {
+            fprintf(stderr, "autorot fly: %s\n", c->msg);
+            c->rc = 1;
+        }
+    }
+    json_decref(c->res->last_flight);
+    c->res->last_flight = o;
+    c->res->flights++;
+    snprintf(c->res->recording, sizeof c->res->recording, "%s",
+             c->d->record_path ? c->d->record_path : f->entry.recording);
+    fprintf(stderr, "autorot fly: %s flight: %s (%s)\n", f->done ? "a" : "an unfinished",
+            touchdown_verdict_name(session_get_summary(f->s)->touchdown.verdict),
+            f->entry.recording);
+}
+
+/* Finishes the flight if it is not yet, and frees it. */
+static void flight_end(fly_ctx *c)
+{
+    fly_flight *f = &c->fl;
+    if (!f->active) return;
+    flight_finish(c);
+    session_destroy(f->s);
+    if (f->have_recorder) pilot_destroy(&f->recorder);
+    if (f->have_human) pilot_destroy(&f->human);
+    flight_view_destroy(f->view);
+    free(f->rows);
+    memset(f, 0, sizeof *f);
+}
+
+/* Starts a flight of c->sc: trims, opens the logbook's recording, resets the controls. */
+static int flight_start(fly_ctx *c)
+{
+    fly_flight *f = &c->fl;
+    flight_end(c); /* the last one, kept for its debrief */
+    const fly_def *d = c->d;
+    const scenario *sc = c->sc;
+    if (pilot_human_create(&f->human, &c->ic, c->msg, sizeof c->msg)) goto fail;
+    f->have_human = true;
+    session_def sd;
+    session_def_default(&sd);
+    sd.sc = sc;
+    sd.opts.aero = d->aero;
+    sd.telemetry_every = app_telemetry_every(100.0, sc->physics_step_s);
+    sd.on_row = keep_row;
+    sd.row_ctx = f;
+    f->failure_source = RECORDING_FAILURE_SCENARIO;
+    if (d->failure == FLY_FAILURE_KEY || sc->failure_kind == SCENARIO_FAILURE_MANUAL)
+        f->failure_source = RECORDING_FAILURE_KEY;
+    if (d->failure == FLY_FAILURE_RANDOM) {
+        f->failure_source = RECORDING_FAILURE_RANDOM;
+        f->random_failure_s =
+            d->failure_min_s + next_uniform(&c->rng) * (d->failure_max_s - d->failure_min_s);
+        sd.failure_at_step_set = true;
+        sd.failure_at_step = lround(f->random_failure_s / sc->physics_step_s);
+    }
+    if (f->failure_source != RECORDING_FAILURE_SCENARIO)
+        sd.failure_source = SESSION_FAILURE_EXTERNAL;
+    /* The recorder wraps the human pilot: what the session applies goes to the file. */
+    if (logbook_new_entry(d->logbook_dir, sc, &f->entry, c->msg, sizeof c->msg)) goto fail;
+    const recording_meta meta = {.aero = d->aero, .failure_source = f->failure_source};
+    f->rec_open = true;
+    if (recording_writer_open_stream(&f->rw, f->entry.recording, sc, &meta) ||
+        pilot_recorder_create(&f->recorder, &f->human, &f->rw, &sc->heli, c->msg,
+                              sizeof c->msg)) {
+        if (f->rw.f.error) atomic_file_message(&f->rw.f, c->msg, sizeof c->msg);
+        goto fail;
+    }
+    f->have_recorder = true;
+    sd.pilot = &f->recorder;
+    f->s = session_create(&sd, c->msg, sizeof c->msg);
+    if (!f->s) goto fail;
+    /* The controls start at the powered trim: the trainee takes them over from there. */
+    const trim_result *tr = &session_get_summary(f->s)->trim;
+    input_controls_init(&c->ic, heli_collective_position(&sc->heli, tr->c[MODEL_COLLECTIVE]),
+                        heli_cyclic_position(&sc->heli, tr->c[MODEL_CYCLIC]),
+                        c->mapping.keyboard.collective_rate_travel_per_s,
+                        c->mapping.keyboard.cyclic_rate_travel_per_s);
+    input_devices_reset_controls(c->dev);
+    const flight_view_def vd = {.sc = sc,
+                                .opts = {.aero = d->aero},
+                                .ghost = c->opt.usable ? &c->opt.so.landing.traj : NULL,
+                                .ghost_height_at_failure_m = c->opt.so.height_at_failure_m};
+    f->view = flight_view_create(&vd, c->msg, sizeof c->msg);
+    if (!f->view) goto fail;
+    f->active = true;
+    /* The solve and the screens before are not flight time. */
+    f->flushed_wall_s = c->last_wall_s = c->speed_t0_wall = clock_monotonic_s();
+    c->speed_t0_flight = c->flight_s;
+    c->acc_s = 0.0;
+    c->paused = false;
+    c->state = FLY_FLYING;
+    fprintf(stderr, "autorot fly: flying %s (%s); recording %s\n", sc->path,
+            input_devices_name(c->dev), f->entry.recording);
+    return 0;
+fail:
+    fprintf(stderr, "autorot fly: %s\n", c->msg);
+    if (f->rec_open) recording_writer_abort(&f->rw);
+    session_destroy(f->s);
+    if (f->have_recorder) pilot_destroy(&f->recorder);
+    if (f->have_human) pilot_destroy(&f->human);
+    flight_view_destroy(f->view);
+    memset(f, 0, sizeof *f);
+    return -1;
+}
+
+/* ---- The scenario -------------------------------------------------------------------------- */
+
+/* Loads scenario k of the list and solves its ghost (the window shows that it does). */
+static int load_scenario(fly_ctx *c, int k)
+{
+    scenario *sc;
+    if (app_load_scenario("fly", c->scen[k], &sc)) {
+        c->rc = 2;
+        return -1;
+    }
+    free(c->sc);
+    c->sc = sc;
+    c->cur = k;
+    app_optimal_free(&c->opt);
+    if (c->camera < 0 || c->d->camera < 0)
+        c->camera = (int)flight_view_camera(c->d->camera >= 0 ? (scenario_camera_kind)c->d->camera
+                                                              : sc->camera);
+    if (c->d->ghost) {
+        const char *lines[] = {sc->name, "the optimal landing from the scenario's failure",
+                               "(a second or two)"};
+        fly_screen_message(&c->pic, "Solving the ghost", lines, 3);
+        if (present_picture(c)) return -1;
+        app_optimal_solve_reported(&c->opt, "fly", " (the ghost)", ": flying without a ghost", sc,
+                                   c->d->aero, c->d->rate_limits);
+    }
+    return 0;
+}
+
+/* ---- Notices ------------------------------------------------------------------------------- */
+
+static void notice(render_hud *h, render_notice_level level, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void notice(render_hud *h, render_notice_level level, const char *fmt, ...)
+{
+    if (h->notice_count >= RENDER_NOTICES_MAX) return;
+    render_notice *n = &h->notices[h->notice_count++];
+    n->level = level;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(n->text, sizeof n->text, fmt, ap);
+    va_end(ap);
+}
+
+static void flight_notices(fly_ctx *c, render_hud *h)
+{
+    static const char *const names[INPUT_CONTROLS] = {"collective lever", "cyclic stick"};
+    const input_device_state ds = input_devices_state(c->dev);
+    if (ds == INPUT_DEVICE_UNPLUGGED)
+        notice(h, RENDER_NOTICE_WARNING, "DEVICE UNPLUGGED: controls held, keyboard live");
+    for (int i = 0; i < INPUT_CONTROLS; i++) {
+        const input_control *k = &c->ic.c[i];
+        if (k->state == INPUT_WAIT_MOTION)
+            notice(h, RENDER_NOTICE_CAUTION, "Move the %s to take it over", names[i]);
+        else if (k->state == INPUT_WAIT_PICKUP && k->have_device)
+            notice(h, RENDER_NOTICE_CAUTION, "Bring the %s to %.0f %% (it is at %.0f %%)",
+                   names[i], 100.0 * (i ? 0.5 * (k->position + 1) : k->position),
+                   100.0 * (i ? 0.5 * (k->device_position + 1) : k->device_position));
+    }
+    if (c->paused)
+        notice(h, RENDER_NOTICE_INFO, "PAUSED: P to fly on, R to start again, Q to quit");
+    if (c->d->clock == FLY_CLOCK_REAL && c->speed < 0.95 && !c->paused)
+        notice(h, RENDER_NOTICE_CAUTION, "SLOW MOTION: %.2fx (this computer is behind)",
+               c->speed);
+    const session_summary *sum = session_get_summary(c->fl.s);
+    if (sum->failure_time_s < 0.0) {
+        if (c->fl.failure_source == RECORDING_FAILURE_KEY)
+            notice(h, RENDER_NOTICE_INFO, "F: fail the engine");
+        if (c->clock_s < 10.0 || c->paused) {
+            if (ds == INPUT_DEVICE_NONE)
+                notice(h, RENDER_NOTICE_INFO, "Keyboard: %s/%s collective, %s/%s cyclic",
+                       input_devices_key_name(c->dev, INPUT_KEY_COLLECTIVE_UP),
+                       input_devices_key_name(c->dev, INPUT_KEY_COLLECTIVE_DOWN),
+                       input_devices_key_name(c->dev, INPUT_KEY_CYCLIC_FORWARD),
+                       input_devices_key_name(c->dev, INPUT_KEY_CYCLIC_AFT));
+            else
+                notice(h, RENDER_NOTICE_INFO, "%.80s", input_devices_name(c->dev));
+        }
+    }
+}
+
+/* ---- One frame ----------------------------------------------------------------------------- */
+
+static void loop_keys(fly_ctx *c, const SDL_Event *e, bool *retry, bool *next)
+{
+    SDL_Keycode k = 0;
+    if (e->type == SDL_KEYDOWN && !e->key.repeat) k = e->key.keysym.sym;
+    if (e->type == SDL_CONTROLLERBUTTONDOWN) {
+        switch (e->cbutton.button) {
+        case SDL_CONTROLLER_BUTTON_START:
+            k = SDLK_p;
+            break;
+        case SDL_CONTROLLER_BUTTON_Y:
+            k = SDLK_r;
+            break;
+        case SDL_CONTROLLER_BUTTON_X:
+            k = SDLK_n;
+            break;
+        case SDL_CONTROLLER_BUTTON_BACK:
+            k = SDLK_q;
+            break;
+        default:
+            break;
+        }
+    }
+    if (!k) return;
+    const bool flying = c->state == FLY_FLYING || c->state == FLY_LANDED;
+    switch (k) {
+    case SDLK_q:
+        c->state = FLY_QUIT;
+        break;
+    case SDLK_ESCAPE:
+        if (flying && !c->paused)
+            c->paused = true;
+        else if (c->state != FLY_CALIBRATING)
+            c->state = FLY_QUIT;
+        break;
+    case SDLK_p:
+    case SDLK_PAUSE:
+        if (flying) c->paused = !c->paused;
+        break;
+    case SDLK_r:
+        *retry = true;
+        break;
+    case SDLK_n:
+        *next = true;
+        break;
+    case SDLK_c:
+        c->camera = c->camera == RENDER_CAMERA_SIDE    ? RENDER_CAMERA_CHASE
+                    : c->camera == RENDER_CAMERA_CHASE ? RENDER_CAMERA_COCKPIT
+                                                       : RENDER_CAMERA_SIDE;
+        break;
+    case SDLK_g:
+        c->show_ghost = !c->show_ghost;
+        break;
+    case SDLK_f:
+        if (c->state == FLY_FLYING && c->fl.failure_source == RECORDING_FAILURE_KEY &&
+            session_get_summary(c->fl.s)->failure_time_s < 0.0)
+            session_trigger_failure(c->fl.s); /* at the start of the next step */
+        break;
+    default:
+        break;
+    }
+}
+
+/* Steps the flight for this frame. Returns the accumulator left (s). */
+static void advance(fly_ctx *c, double wall_dt_s)
+{
+    fly_flight *f = &c->fl;
+    const double dt = c->sc->physics_step_s;
+    double add = c->d->clock == FLY_CLOCK_STEPS ? 1.0 / FLY_STEPS_FPS : wall_dt_s;
+    if (add > FLY_MAX_FRAME_S) {
+        c->res->slowed_s += add - FLY_MAX_FRAME_S; /* the flight slows down; no spiral */
+        add = FLY_MAX_FRAME_S;
+    }
+    c->acc_s += add;
+    bool first = true;
+    while (c->acc_s >= dt - 1e-12 && !f->done) {
+        f->status = session_step(f->s);
+        c->acc_s -= dt;
+        c->flight_s += dt;
+        if (first && c->script_event_wall > 0.0) {
+            /* A scripted device event of this frame reached the physics step just flown. */
+            if (c->n_latency < (int)(sizeof c->latency_ms / sizeof c->latency_ms[0]))
+                c->latency_ms[c->n_latency++] = 1e3 * (clock_monotonic_s() - c->script_event_wall);
+            c->script_event_wall = 0.0;
+        }
+        first = false;
+        if (f->status != SESSION_RUNNING) {
+            f->done = true;
+            f->done_wall_s = clock_monotonic_s();
+            const session_summary *sum = session_get_summary(f->s);
+            if (f->status == SESSION_ERROR || sum->message[0])
+                fprintf(stderr, "autorot fly: %s\n", sum->message);
+        }
+    }
+    if (f->done) c->acc_s = 0.0;
+}
+
+static int draw_flight(fly_ctx *c)
+{
+    render_frame fr;
+    const flight_view_opts vo = {.ghost = c->show_ghost && c->d->ghost,
+                                 .hv_boundary = c->hv,
+                                 .hv_boundary_count = c->hv_n};
+    flight_view_frame(c->fl.view, flight_view_count(c->fl.view) - 1, &vo, &fr);
+    fr.camera = (render_camera_kind)c->camera;
+    flight_notices(c, &fr.hud);
+    if (render_draw(c->r, &fr) != 0 || render_present(c->r) != 0) {
+        fprintf(stderr, "autorot fly: %s\n", render_error(c->r));
+        return -1;
+    }
+    return 0;
+}
+
+static int draw_debrief(fly_ctx *c)
+{
+    fly_flight *f = &c->fl;
+    if (!f->picture_ready) {
+        const session_summary *sum = session_get_summary(f->s);
+        const touchdown_result *td = &sum->touchdown;
+        char l0[256], l1[256], l2[256], l3[256];
+        snprintf(l0, sizeof l0, "%s   %s", touchdown_verdict_name(td->verdict), td->reason);
+        if (td->verdict != TOUCHDOWN_NONE)
+            snprintf(l1, sizeof l1,
+                     "touchdown %.1f s after the failure: %.1f ft/s down, %.0f kt, pitch %+.1f "
+                     "deg, rotor %.0f %%, ellipse E = %.2f",
+                     sum->failure_time_s >= 0 ? td->t_s - sum->failure_time_s : NAN,
+                     units_ft(td->w_mps), units_kt(td->u_mps), units_deg(td->pitch_rad),
+                     100.0 * td->omega_rad_s / c->sc->heli.rotor_speed_rad_s, td->ellipse);
+        else
+            snprintf(l1, sizeof l1, "no touchdown: %.200s", sum->message);
+        if (c->opt.usable)
+            snprintf(l2, sizeof l2, "the optimal landing: %.1f ft/s down, %.0f kt, E = %.2f",
+                     units_ft(c->opt.so.landing.ocp.touchdown_w_mps),
+                     units_kt(c->opt.so.landing.ocp.touchdown_u_mps),
+                     c->opt.so.landing.ocp.objective);
+        else
+            snprintf(l2, sizeof l2, "no optimal landing to compare with");
+        snprintf(l3, sizeof l3, "R: fly it again    N: the next scenario (%d of %d)    Q: quit",
+                 c->cur + 1, c->n_scen);
+        const char *lines[] = {l0, l1, l2, l3};
+        const debrief_figure_def dd = flight_debrief_def(c);
+        char m[256] = "";
+        (void)fly_screen_debrief(&c->pic, &dd, lines, 4, m, sizeof m);
+        f->picture_ready = true;
+    }
+    return present_picture(c);
+}
+
+/* The sim speed over the last second of wall time (flight time per wall time). */
+static void track_speed(fly_ctx *c, double now)
+{
+    if (c->paused || c->state != FLY_FLYING) {
+        c->speed_t0_wall = now;
+        c->speed_t0_flight = c->flight_s;
+        return;
+    }
+    if (now - c->speed_t0_wall >= 1.0) {
+        c->speed = (c->flight_s - c->speed_t0_flight) / (now - c->speed_t0_wall);
+        if (c->speed < c->res->sim_speed_min) c->res->sim_speed_min = c->speed;
+        c->speed_t0_wall = now;
+        c->speed_t0_flight = c->flight_s;
+    }
+}
+
+static int frame(fly_ctx *c)
+{
+    const double t0 = clock_monotonic_s();
+    const double wall_dt = t0 - c->last_wall_s;
+    c->last_wall_s = t0;
+    c->clock_s = c->d->clock == FLY_CLOCK_STEPS ? (double)c->res->frames / FLY_STEPS_FPS
+                                                : t0 - c->start_wall_s;
+    if (c->script && input_script_player_play(c->script, c->clock_s) > 0)
+        c->script_event_wall = clock_monotonic_s();
+    bool retry = false, next = false;
+    SDL_Event e;
+    while (SDL_PollEvent(&e)) {
+        if (e.type == SDL_QUIT ||
+            (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE)) {
+            c->state = FLY_QUIT;
+            continue;
+        }
+        if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_FOCUS_LOST)
+            input_devices_release_keys(c->dev);
+        if (c->state == FLY_CALIBRATING) {
+            (void)input_devices_event(c->dev, &e);
+            fly_calibration_event(&c->cal, &e);
+            continue;
+        }
+        if (input_devices_event(c->dev, &e)) continue;
+        loop_keys(c, &e, &retry, &next);
+    }
+    if (c->state == FLY_QUIT) return 0;
+
+    int rc = 0;
+    double lag_ms = 0.0;
+    if (c->state == FLY_CALIBRATING) {
+        const int st = fly_calibration_frame(&c->cal, c->dev, &c->pic);
+        rc = present_picture(c);
+        if (st != 0) {
+            /* Done (written or cancelled): fly with what there is. */
+            if (st > 0) {
+                c->res->calibrated = true;
+                snprintf(c->res->calibration_path, sizeof c->res->calibration_path, "%s",
+                         c->d->mapping_out);
+                c->mapping = c->cal.result;
+                input_devices_destroy(c->dev);
+                const input_devices_def dd = {.mapping = &c->mapping,
+                                              .choice = c->d->input,
+                                              .index = c->d->input_index};
+                c->dev = input_devices_create(&dd, &c->ic, c->msg, sizeof c->msg);
+                if (!c->dev) return -1;
+                /* SDL announces the devices again to a new listener only at a replug: open the
+                 * present one through the same ADDED event. */
+                for (int i = 0; i < SDL_NumJoysticks(); i++) {
+                    SDL_Event add = {.type = SDL_JOYDEVICEADDED};
+                    add.jdevice.which = i;
+                    input_devices_event(c->dev, &add);
+                }
+            }
+            if (load_scenario(c, 0) || flight_start(c)) return -1;
+        }
+    } else if (c->state == FLY_FLYING || c->state == FLY_LANDED) {
+        if (retry || next) {
+            flight_end(c);
+            if (next && load_scenario(c, (c->cur + 1) % c->n_scen)) return -1;
+            if (flight_start(c)) return -1;
+        }
+        if (!c->paused) advance(c, wall_dt);
+        lag_ms = 1e3 * c->acc_s;
+        if (c->state == FLY_FLYING && c->fl.done) c->state = FLY_LANDED;
+        /* A sample of the newest state (none before the first step: its row is empty). */
+        if (session_get_summary(c->fl.s)->steps > 0 && flight_view_capture(c->fl.view, c->fl.s)) {
+            fprintf(stderr, "autorot fly: out of memory\n");
+            return -1;
+        }
+        /* The recording reaches the system at least every FLY_FLUSH_S. */
+        if (t0 - c->fl.flushed_wall_s >= FLY_FLUSH_S) {
+            recording_writer_flush(&c->fl.rw);
+            c->fl.flushed_wall_s = t0;
+        }
+        if (flight_view_count(c->fl.view) > 0) rc = draw_flight(c);
+        if (c->state == FLY_LANDED && clock_monotonic_s() - c->fl.done_wall_s >= FLY_LANDED_S) {
+            flight_finish(c); /* the logbook has it now; the debrief shows it */
+            c->state = FLY_DEBRIEF;
+        }
+        /* --clock steps: the verdict's two seconds are frames, so that a test sees them. */
+        if (c->state == FLY_LANDED && c->d->clock == FLY_CLOCK_STEPS)
+            c->fl.done_wall_s -= 1.0 / FLY_STEPS_FPS;
+    } else if (c->state == FLY_DEBRIEF) {
+        if (retry || next) {
+            flight_end(c); /* before its scenario goes */
+            if (next && load_scenario(c, (c->cur + 1) % c->n_scen)) return -1;
+            if (flight_start(c)) return -1;
+        } else {
+            rc = draw_debrief(c);
+        }
+    }
+    if (c->d->slow_frame_s > 0.0) {
+        const double until = t0 + c->d->slow_frame_s;
+        for (double now = clock_monotonic_s(); now < until; now = clock_monotonic_s())
+            SDL_Delay((Uint32)ceil(1e3 * (until - now)));
+    }
+    const double t1 = clock_monotonic_s();
+    if (record_frame(c, 1e3 * (t1 - t0), lag_ms)) return -1;
+    track_speed(c, t1);
+    c->res->frames++;
+    return rc;
+}
+
+/* ---- The run ------------------------------------------------------------------------------- */
+
+static void pace(const fly_ctx *c, double frame_start, double period)
+{
+    if (c->d->clock != FLY_CLOCK_REAL) return;
+    const double until = frame_start + period;
+    double now = clock_monotonic_s();
+    if (now < until - 0.0005) SDL_Delay((Uint32)(1e3 * (until - now)));
+}
+
+static int open_window(fly_ctx *c)
+{
+    const fly_def *d = c->d;
+    render_def_default(&c->rdef);
+    c->rdef.backend = RENDER_BACKEND_SDL;
+    c->rdef.width_px = d->width;
+    c->rdef.height_px = d->height;
+    c->rdef.window_title = "autorot fly";
+    c->rdef.hud = d->hud;
+    c->rdef.ghost = d->ghost;
+    c->rdef.vsync = d->clock == FLY_CLOCK_REAL;
+    c->rdef.fullscreen = d->fullscreen;
+    c->rdef.hv_inset = c->hv_inset;
+    c->r = render_create(&c->rdef, &c->sc->heli, c->msg, sizeof c->msg);
+    if (!c->r) {
+        fprintf(stderr,
+                "autorot fly: cannot open the window (%s).\n"
+                "autorot fly: the cockpit needs a display; `autorot replay` flies a scenario "
+                "headless and renders it to PNG frames.\n",
+                c->msg);
+        return -1;
+    }
+    c->pic.width = d->width;
+    c->pic.height = d->height;
+    c->pic.stride = 4 * d->width;
+    c->pic.px = calloc((size_t)c->pic.stride * (size_t)d->height, 1);
+    if (!c->pic.px) {
+        fprintf(stderr, "autorot fly: out of memory\n");
+        return -1;
+    }
+    return 0;
+}
+
+static void summarize(fly_ctx *c)
+{
+    fly_result *r = c->res;
+    r->frame_ms_p50 = quantile(c->frame_ms, c->n_frames, 0.50);
+    r->frame_ms_p99 = quantile(c->frame_ms, c->n_frames, 0.99);
+    r->frame_ms_max = quantile(c->frame_ms, c->n_frames, 1.0);
+    r->lag_ms_p99 = quantile(c->lag_ms, c->n_frames, 0.99);
+    r->lag_ms_max = quantile(c->lag_ms, c->n_frames, 1.0);
+    r->input_latency_ms_p99 = c->n_latency ? quantile(c->latency_ms, c->n_latency, 0.99) : NAN;
+    snprintf(r->device, sizeof r->device, "%s", c->dev ? input_devices_name(c->dev) : "none");
+    r->wall_s = clock_monotonic_s() - c->start_wall_s;
+}
+
+static void screenshot(fly_ctx *c)
+{
+    if (!c->d->screenshot_path || !c->r) return;
+    int stride = 0;
+    const uint8_t *px = render_pixels(c->r, &stride);
+    char m[1024];
+    if (!px ||
+        render_png_write(c->d->screenshot_path, px, c->d->width, c->d->height, stride, NULL, m,
+                         sizeof m)) {
+        fprintf(stderr, "autorot fly: screenshot: %s\n", px ? m : render_error(c->r));
+        c->rc = 1;
+    }
+}
+
+int fly_run(const fly_def *d, fly_result *out)
+{
+    memset(out, 0, sizeof *out);
+    out->sim_speed_min = 1.0;
+    fly_ctx *c = calloc(1, sizeof *c);
+    if (!c) {
+        fprintf(stderr, "autorot fly: out of memory\n");
+        return 1;
+    }
+    c->d = d;
+    c->res = out;
+    c->rc = 0;
+    c->camera = -1;
+    c->show_ghost = true;
+    c->speed = 1.0;
+    c->rng = d->seed;
+    c->mapping = *d->mapping;
+    c->start_wall_s = c->last_wall_s = c->speed_t0_wall = clock_monotonic_s();
+    int rc = 1;
+    if (list_scenarios(c, d->scenario_path)) goto done;
+    /* The first scenario loads before the window, so that bad input exits 2 at once. */
+    if (app_load_scenario("fly", c->scen[0], &c->sc)) {
+        rc = 2;
+        goto done;
+    }
+    c->hv_inset = true;
+    if (d->hv_path) {
+        struct stat st;
+        file_error ferr;
+        if (stat(d->hv_path, &st) != 0 && errno == ENOENT) {
+            fprintf(stderr, "autorot fly: %s does not exist yet (autorot hv writes it); the H-V "
+                            "inset is left out\n",
+                    d->hv_path);
+            c->hv_inset = false;
+        } else if (hv_inset_load(d->hv_path, &c->hv, &c->hv_n, &ferr)) {
+            cli_report("fly", &ferr);
+            rc = 2;
+            goto done;
+        }
+    }
+    if (open_window(c)) goto done;
+    const input_devices_def dd = {.mapping = &c->mapping, .choice = d->input,
+                                  .index = d->input_index};
+    c->dev = input_devices_create(&dd, &c->ic, c->msg, sizeof c->msg);
+    if (!c->dev) goto done;
+    if (d->script) {
+        c->script = input_script_player_create(d->script, c->msg, sizeof c->msg);
+        if (!c->script) {
+            fprintf(stderr, "autorot fly: %s\n", c->msg);
+            goto done;
+        }
+    }
+    /* SDL's ADDED events for the devices present: the device opens now. */
+    SDL_PumpEvents();
+    if (d->calibrate) {
+        fly_calibration_init(&c->cal, &c->mapping, d->mapping_out);
+        c->state = FLY_CALIBRATING;
+    } else {
+        free(c->sc);
+        c->sc = NULL;
+        if (load_scenario(c, 0) || flight_start(c)) goto done;
+    }
+    /* The display's rate (vsync paces the swap where it exists; the sleep where it does not). */
+    SDL_DisplayMode mode;
+    const double period = SDL_GetCurrentDisplayMode(0, &mode) == 0 && mode.refresh_rate > 0
+                              ? 1.0 / mode.refresh_rate
+                              : 1.0 / 60.0;
+    bool said_device = false;
+    while (c->state != FLY_QUIT && (d->max_frames <= 0 || out->frames < d->max_frames)) {
+        const double fs = clock_monotonic_s();
+        if (frame(c)) {
+            c->rc = 1;
+            break;
+        }
+        if (!said_device && c->state == FLY_FLYING) {
+            said_device = true;
+            if (input_devices_state(c->dev) == INPUT_DEVICE_NONE)
+                fprintf(stderr, "autorot fly: no joystick or gamepad: flying on the keyboard (%s "
+                                "and %s the collective, arrows the cyclic)\n",
+                        input_devices_key_name(c->dev, INPUT_KEY_COLLECTIVE_UP),
+                        input_devices_key_name(c->dev, INPUT_KEY_COLLECTIVE_DOWN));
+        }
+        pace(c, fs, period);
+    }
+    screenshot(c);
+    flight_end(c);
+    rc = c->rc;
+done:
+    summarize(c);
+    input_script_player_destroy(c->script);
+    input_devices_destroy(c->dev);
+    render_destroy(c->r);
+    free(c->pic.px);
+    app_optimal_free(&c->opt);
+    for (int i = 0; i < c->n_scen; i++) free(c->scen[i]);
+    free(c->scen);
+    free(c->sc);
+    free(c->hv);
+    free(c->frame_ms);
+    free(c->lag_ms);
+    free(c);
+    return rc;
+}
+
+void fly_result_free(fly_result *r)
+{
+    json_decref(r->last_flight);
+    r->last_flight = NULL;
+}

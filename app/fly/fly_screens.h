@@ -1,0 +1,42 @@
+/* fly_screens.h: the window's whole-screen pictures, drawn with cairo into a B, G, R, A pixel
+ * buffer the size of the window (then render_draw_picture shows it): a message (the ghost being
+ * solved), the calibration steps with the joystick's axes, and the debrief after a touchdown
+ * (the debrief figure, the verdict and touchdown figures, the keys). Sizes in pixels; text in
+ * DejaVu Sans as the HUD's. Nothing here keeps state; errors come back as -1 with msg.
+ */
+#ifndef AUTOROT_APP_FLY_SCREENS_H
+#define AUTOROT_APP_FLY_SCREENS_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "app/debrief/debrief_figure.h"
+
+typedef struct fly_picture {
+    uint8_t *px;
+    int width, height, stride;
+} fly_picture;
+
+/* A title and up to 8 lines, centred on a dark background. */
+void fly_screen_message(fly_picture *p, const char *title, const char *const *lines, int n);
+
+/* A calibration step: the instruction, the joystick's axes as bars (raw -32768..32767, with the
+ * travel seen in this step from lo to hi), the axis it has picked marked. */
+typedef struct fly_calibration_view {
+    const char *device;
+    const char *step;        /* "1 of 4: the collective" */
+    const char *instruction; /* what to do */
+    const char *status;      /* what it has found, or what is wrong */
+    int axes;
+    const int *raw, *lo, *hi; /* per axis */
+    int picked;               /* -1: none */
+} fly_calibration_view;
+void fly_screen_calibration(fly_picture *p, const fly_calibration_view *v);
+
+/* The debrief: the figure over most of the window and a band of text below it (up to 6
+ * lines: the verdict, the touchdown, the flare, the keys). Returns 0, or -1 with msg (the
+ * band is drawn anyway). */
+int fly_screen_debrief(fly_picture *p, const debrief_figure_def *d, const char *const *lines,
+                       int n, char *msg, size_t msg_size);
+
+#endif
