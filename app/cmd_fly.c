@@ -30,7 +30,7 @@ static const cli_opt fly_opts[] = {
     {"mapping", true, "input mapping FILE.json (default: $XDG_CONFIG_HOME/autorot/input.json, "
                       "else assets/input/default.json)"},
     {"calibrate", false, "calibrate the joystick on screen first, and write the mapping file"},
-    {"size", true, "window size WxH in pixels, 320x180 to 7680x4320 (default 1280x720)"},
+    {"size", true, "window size WxH in pixels, each side 160 to 7680 (default 1280x720)"},
     {"fullscreen", false, "full screen on the desktop"},
     {"camera", true, "side, chase or cockpit (default: the scenario's; C changes it in flight)"},
     {"no-ghost", false, "no ghost (the optimal landing is then not solved)"},
@@ -207,6 +207,15 @@ static json_t *fly_summary(const fly_result *r, const char *logbook)
     json_object_set_new(o, "slowed_s", output_real(r->slowed_s));
     json_object_set_new(o, "sim_speed_min", output_real(r->sim_speed_min));
     json_object_set_new(o, "input_latency_p99_ms", output_real(r->input_latency_ms_p99));
+    json_object_set_new(o, "flight_time_s", output_real(r->flight_s));
+    json_object_set_new(o, "flight_wall_s", output_real(r->flight_wall_s));
+    json_t *n = json_object();
+    json_object_set_new(n, "move_to_take_over", json_integer(r->notice_move));
+    json_object_set_new(n, "bring_to_pick_up", json_integer(r->notice_pickup));
+    json_object_set_new(n, "unplugged", json_integer(r->notice_unplugged));
+    json_object_set_new(n, "paused", json_integer(r->notice_paused));
+    json_object_set_new(n, "slow_motion", json_integer(r->notice_slow));
+    json_object_set_new(o, "notice_frames", n);
     json_object_set_new(o, "input_device", json_string(r->device));
     json_object_set_new(o, "recording", r->recording[0] ? json_string(r->recording) : json_null());
     json_object_set_new(o, "logbook", json_string(logbook));
@@ -247,7 +256,7 @@ int cmd_fly(int argc, char **argv)
     static const char *const cameras[] = {"side", "chase", "cockpit", NULL};
     static const char *const clocks[] = {"real", "steps", NULL};
     if (cli_choice(&c, "aero", model_aero_names(), 0, &aero) ||
-        cli_size(&c, "size", 320, 7680, 1280, 720, &d.width, &d.height) ||
+        cli_size(&c, "size", 160, 7680, 1280, 720, &d.width, &d.height) ||
         (cli_has(&c, "camera") && cli_choice(&c, "camera", cameras, 0, &camera)) ||
         cli_choice(&c, "clock", clocks, 0, &clock_kind) ||
         cli_number(&c, "max-frames", 1, 1e9, "frames", 0, &max_frames) ||

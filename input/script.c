@@ -208,7 +208,9 @@ struct input_script_player {
 /* The virtual joystick's raw value of a script value. */
 static Sint16 raw_value(const input_script_player *p, int axis, double v)
 {
+    /* SDL's axes run from -32768 to 32767: -1 and 1 are the two ends. */
     double r = p->s->device == INPUT_SCRIPT_GAMEPAD && axis >= 4 ? v * 65535.0 - 32768.0
+               : v < 0.0                                         ? v * 32768.0
                                                                  : v * 32767.0;
     r = fmin(fmax(r, -32768.0), 32767.0);
     return (Sint16)lround(r);

@@ -79,6 +79,9 @@ typedef struct fly_result {
     double slowed_s;       /* flight time lost to frames longer than FLY_MAX_FRAME_S */
     double sim_speed_min;  /* the slowest second, flight time over wall time */
     double input_latency_ms_p99; /* script events to the physics step that flew them */
+    double flight_s, flight_wall_s; /* flight time flown, and the wall time it took (unpaused) */
+    /* Frames that showed each notice (what the HUD told the trainee). */
+    long notice_move, notice_pickup, notice_unplugged, notice_paused, notice_slow;
     char device[192];
     char recording[1100];
     bool calibrated;

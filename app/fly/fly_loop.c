@@ -102,8 +102,8 @@ typedef struct fly_ctx {
     double clock_s;  /* the window's: frames / 60 (steps) or wall time since the start */
     double start_wall_s, last_wall_s, acc_s;
     bool paused;
-    double flight_s, flight_wall_s; /* flight time and the wall time it took, for the speed */
-    double speed_t0_wall, speed_t0_flight, speed;
+    double flight_s;                       /* flight time flown */
+    double speed_flight_s, speed_wall_s, speed; /* this second's flight and wall time */
     /* Per-frame figures. */
     double *frame_ms, *lag_ms;
     long n_frames, cap_frames;
@@ -396,8 +396,8 @@ static int flight_start(fly_ctx *c)
     if (!f->view) goto fail;
     f->active = true;
     /* The solve and the screens before are not flight time. */
-    f->flushed_wall_s = c->last_wall_s = c->speed_t0_wall = clock_monotonic_s();
-    c->speed_t0_flight = c->flight_s;
+    f->flushed_wall_s = c->last_wall_s = clock_monotonic_s();
+    c->speed_wall_s = c->speed_flight_s = 0.0;
     c->acc_s = 0.0;
     c->paused = false;
     c->state = FLY_FLYING;
@@ -462,22 +462,35 @@ static void flight_notices(fly_ctx *c, render_hud *h)
 {
     static const char *const names[INPUT_CONTROLS] = {"collective lever", "cyclic stick"};
     const input_device_state ds = input_devices_state(c->dev);
-    if (ds == INPUT_DEVICE_UNPLUGGED)
+    fly_result *r = c->res;
+    if (ds == INPUT_DEVICE_UNPLUGGED) {
         notice(h, RENDER_NOTICE_WARNING, "DEVICE UNPLUGGED: controls held, keyboard live");
+        r->notice_unplugged++;
+    }
+    bool move = false, pickup = false;
     for (int i = 0; i < INPUT_CONTROLS; i++) {
         const input_control *k = &c->ic.c[i];
-        if (k->state == INPUT_WAIT_MOTION)
+        if (k->state == INPUT_WAIT_MOTION) {
             notice(h, RENDER_NOTICE_CAUTION, "Move the %s to take it over", names[i]);
-        else if (k->state == INPUT_WAIT_PICKUP && k->have_device)
+            move = true;
+        } else if (k->state == INPUT_WAIT_PICKUP && k->have_device) {
             notice(h, RENDER_NOTICE_CAUTION, "Bring the %s to %.0f %% (it is at %.0f %%)",
                    names[i], 100.0 * (i ? 0.5 * (k->position + 1) : k->position),
                    100.0 * (i ? 0.5 * (k->device_position + 1) : k->device_position));
+            pickup = true;
+        }
     }
-    if (c->paused)
+    r->notice_move += move;
+    r->notice_pickup += pickup;
+    if (c->paused) {
         notice(h, RENDER_NOTICE_INFO, "PAUSED: P to fly on, R to start again, Q to quit");
-    if (c->d->clock == FLY_CLOCK_REAL && c->speed < 0.95 && !c->paused)
+        r->notice_paused++;
+    }
+    if (c->d->clock == FLY_CLOCK_REAL && c->speed < 0.95 && !c->paused) {
         notice(h, RENDER_NOTICE_CAUTION, "SLOW MOTION: %.2fx (this computer is behind)",
                c->speed);
+        r->notice_slow++;
+    }
     const session_summary *sum = session_get_summary(c->fl.s);
     if (sum->failure_time_s < 0.0) {
         if (c->fl.failure_source == RECORDING_FAILURE_KEY)
@@ -575,6 +588,7 @@ static void advance(fly_ctx *c, double wall_dt_s)
         f->status = session_step(f->s);
         c->acc_s -= dt;
         c->flight_s += dt;
+        c->res->flight_s += dt;
         if (first && c->script_event_wall > 0.0) {
             /* A scripted device event of this frame reached the physics step just flown. */
             if (c->n_latency < (int)(sizeof c->latency_ms / sizeof c->latency_ms[0]))
@@ -644,26 +658,27 @@ static int draw_debrief(fly_ctx *c)
     return present_picture(c);
 }
 
-/* The sim speed over the last second of wall time (flight time per wall time). */
-static void track_speed(fly_ctx *c, double now)
+/* The sim speed over each second of wall time flown (the flight time the frames added over
+ * the wall time they were given). */
+static void track_speed(fly_ctx *c, double wall_dt, double flight_dt)
 {
     if (c->paused || c->state != FLY_FLYING) {
-        c->speed_t0_wall = now;
-        c->speed_t0_flight = c->flight_s;
+        c->speed_wall_s = c->speed_flight_s = 0.0;
         return;
     }
-    if (now - c->speed_t0_wall >= 1.0) {
-        c->speed = (c->flight_s - c->speed_t0_flight) / (now - c->speed_t0_wall);
+    c->speed_wall_s += wall_dt;
+    c->speed_flight_s += flight_dt;
+    if (c->speed_wall_s >= 1.0) {
+        c->speed = c->speed_flight_s / c->speed_wall_s;
         if (c->speed < c->res->sim_speed_min) c->res->sim_speed_min = c->speed;
-        c->speed_t0_wall = now;
-        c->speed_t0_flight = c->flight_s;
+        c->speed_wall_s = c->speed_flight_s = 0.0;
     }
 }
 
 static int frame(fly_ctx *c)
 {
     const double t0 = clock_monotonic_s();
-    const double wall_dt = t0 - c->last_wall_s;
+    double wall_dt = t0 - c->last_wall_s;
     c->last_wall_s = t0;
     c->clock_s = c->d->clock == FLY_CLOCK_STEPS ? (double)c->res->frames / FLY_STEPS_FPS
                                                 : t0 - c->start_wall_s;
@@ -691,6 +706,7 @@ static int frame(fly_ctx *c)
 
     int rc = 0;
     double lag_ms = 0.0;
+    const double flight_before = c->flight_s;
     if (c->state == FLY_CALIBRATING) {
         const int st = fly_calibration_frame(&c->cal, c->dev, &c->pic);
         rc = present_picture(c);
@@ -722,8 +738,12 @@ static int frame(fly_ctx *c)
             flight_end(c);
             if (next && load_scenario(c, (c->cur + 1) % c->n_scen)) return -1;
             if (flight_start(c)) return -1;
+            wall_dt = 0.0; /* the new flight starts now */
         }
-        if (!c->paused) advance(c, wall_dt);
+        if (!c->paused) {
+            advance(c, wall_dt);
+            if (!c->fl.done || c->state == FLY_FLYING) c->res->flight_wall_s += wall_dt;
+        }
         lag_ms = 1e3 * c->acc_s;
         if (c->state == FLY_FLYING && c->fl.done) c->state = FLY_LANDED;
         /* A sample of the newest state (none before the first step: its row is empty). */
@@ -760,7 +780,7 @@ static int frame(fly_ctx *c)
     }
     const double t1 = clock_monotonic_s();
     if (record_frame(c, 1e3 * (t1 - t0), lag_ms)) return -1;
-    track_speed(c, t1);
+    track_speed(c, wall_dt, c->flight_s - flight_before);
     c->res->frames++;
     return rc;
 }
@@ -852,7 +872,7 @@ int fly_run(const fly_def *d, fly_result *out)
     c->speed = 1.0;
     c->rng = d->seed;
     c->mapping = *d->mapping;
-    c->start_wall_s = c->last_wall_s = c->speed_t0_wall = clock_monotonic_s();
+    c->start_wall_s = c->last_wall_s = clock_monotonic_s();
     int rc = 1;
     if (list_scenarios(c, d->scenario_path)) goto done;
     /* The first scenario loads before the window, so that bad input exits 2 at once. */

@@ -1,0 +1,721 @@
+/* test_fly: the cockpit for real, through the autorot executable in an X server (ctest runs the
+ * whole test under xvfb-run; llvmpipe draws the window) with SDL's virtual joystick driven by
+ * input scripts (input/script.h), so that every input behaviour runs the window's own input
+ * path. Each check reads the flight's recording (one row per physics step: exactly what the
+ * blades were given), its summary and the summary printed on exit:
+ *  - the default scenario flown end to end by a scripted joystick (the flight-test pilot's
+ *    controls, sampled once a frame), its recording flown headless to the same telemetry hash,
+ *    and a window screenshot against a golden;
+ *  - unknown until moved and pick-up, the collective's dead zone at the idle end only,
+ *    inversion, unplug and replug in flight, the keyboard fallback, calibration writing its file;
+ *  - --clock real keeping physics time with wall time, and slow frames slowing the flight down
+ *    (and the HUD saying so) instead of spiralling;
+ *  - a window killed with SIGKILL leaving a partial recording that replays what it holds;
+ *  - no display and bad input.
+ * AUTOROT_REGEN_GOLDEN=1 rewrites the golden screenshot (look at it before committing). */
+#define _POSIX_C_SOURCE 200809L
+#include "testkit.h"
+
+#include "../app/cli_run.h"
+
+#include <dirent.h>
+#include <jansson.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "input/mapping.h"
+#include "render/png_io.h"
+
+static char tmp[256];
+static const double DEG = 3.14159265358979323846 / 180.0;
+
+/* S-58 rigging (scenarios/helicopters/s58.json): collective 2..18 deg, cyclic -10..+10 deg. */
+#define COLL_MIN (2.0 * DEG)
+#define COLL_MAX (18.0 * DEG)
+#define CYC_MIN  (-10.0 * DEG)
+#define CYC_MAX  (10.0 * DEG)
+
+static void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "wb");
+    CHECK(f != NULL);
+    if (!f) return;
+    fputs(text, f);
+    fclose(f);
+}
+
+/* Runs "autorot ARGS" (cli_run) and parses its stdout as JSON (NULL if it is not). */
+static json_t *fly_json(const char *args, int status, cli_result *r)
+{
+    cli_run(r, tmp, args);
+    CHECK_MSG(r->status == status, "autorot %s: exit %d, stderr: %s", args, r->status, r->err);
+    json_error_t je;
+    json_t *j = r->out[0] ? json_loads(r->out, 0, &je) : NULL;
+    if (status == 0) CHECK_MSG(j != NULL, "autorot %s: stdout is not JSON: %.300s", args, r->out);
+    return j;
+}
+
+static double num(const json_t *j, const char *key)
+{
+    const json_t *v = json_object_get(j, key);
+    CHECK_MSG(json_is_number(v), "key %s missing or not a number", key);
+    return json_is_number(v) ? json_number_value(v) : NAN;
+}
+
+static const char *str(const json_t *j, const char *key)
+{
+    const char *s = json_string_value(json_object_get(j, key));
+    CHECK_MSG(s != NULL, "key %s missing or not a string", key);
+    return s ? s : "";
+}
+
+/* A recording's rows. */
+typedef struct rows {
+    long n;
+    double *coll, *cyc;
+    int *fail;
+    bool ended;
+} rows;
+
+static int read_rows(const char *path, rows *r)
+{
+    memset(r, 0, sizeof *r);
+    FILE *f = fopen(path, "r");
+    if (!f) return -1;
+    char line[256];
+    long cap = 0;
+    while (fgets(line, sizeof line, f)) {
+        if (!strncmp(line, "# end ", 6)) r->ended = true;
+        long step;
+        double a, b;
+        int k;
+        if (line[0] < '0' || line[0] > '9' || sscanf(line, "%ld,%lf,%lf,%d", &step, &a, &b, &k) != 4)
+            continue;
+        if (r->n == cap) {
+            cap = cap ? 2 * cap : 32768;
+            r->coll = realloc(r->coll, (size_t)cap * sizeof *r->coll);
+            r->cyc = realloc(r->cyc, (size_t)cap * sizeof *r->cyc);
+            r->fail = realloc(r->fail, (size_t)cap * sizeof *r->fail);
+        }
+        r->coll[r->n] = a;
+        r->cyc[r->n] = b;
+        r->fail[r->n] = k;
+        r->n++;
+    }
+    fclose(f);
+    return 0;
+}
+
+static void free_rows(rows *r)
+{
+    free(r->coll);
+    free(r->cyc);
+    free(r->fail);
+    memset(r, 0, sizeof *r);
+}
+
+/* The row of flight time t (1 ms steps). */
+static long at(double t_s)
+{
+    return (long)(t_s * 1000.0 + 0.5);
+}
+
+static void fresh_dir(char *out, size_t size, const char *name)
+{
+    snprintf(out, size, "%s/%s", tmp, name);
+    char cmd[700];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", out, out);
+    CHECK(system(cmd) == 0);
+}
+
+/* Writes a mapping for the tests: the joystick's axis 2 the collective, axis 1 the cyclic, with
+ * the dead zone, inversion and curve given; no trim-centring (positions are the axis's). */
+static void write_mapping(const char *path, double idle_dz, bool invert)
+{
+    char text[1024];
+    snprintf(text, sizeof text,
+             "{\"format\": \"autorot-input-mapping\", \"format_version\": 1,\n"
+             " \"joystick\": {\n"
+             "  \"collective\": {\"mode\": \"position\", \"axis\": 2, \"invert\": %s,\n"
+             "    \"idle_dead_zone_fraction\": %g, \"curve_exponent\": 1},\n"
+             "  \"cyclic\": {\"mode\": \"position\", \"axis\": 1, \"invert\": false,\n"
+             "    \"centre_dead_zone_fraction\": 0, \"curve_exponent\": 1, \"centre_is_trim\": "
+             "false}}}\n",
+             invert ? "true" : "false", idle_dz);
+    write_text(path, text);
+}
+
+/* The only recording in a logbook directory. */
+static int logbook_recording(const char *dir, char *out, size_t size)
+{
+    DIR *d = opendir(dir);
+    int n = 0;
+    while (d) {
+        struct dirent *e = readdir(d);
+        if (!e) break;
+        const size_t k = strlen(e->d_name);
+        if (k > 4 && !strcmp(e->d_name + k - 4, ".csv")) {
+            snprintf(out, size, "%s/%s", dir, e->d_name);
+            n++;
+        }
+    }
+    if (d) closedir(d);
+    return n;
+}
+
+/* ---- End to end ---------------------------------------------------------------------------- */
+
+static char script_ft[400], mapping_linear[400];
+
+/* The flight-test pilot's controls, a frame at a time (the first step of each 1/60 s frame), as
+ * a joystick script for the linear mapping: axis value = 2 * lever - 1 and the stick position.
+ * The first two frames move the axes off and onto the trim so that both are picked up. */
+static void make_flight_test_script(void)
+{
+    char rec[400], args[900];
+    snprintf(rec, sizeof rec, "%s/ft.csv", tmp);
+    snprintf(args, sizeof args, "sim scenarios/default.json --pilot flight-test --record '%s'",
+             rec);
+    cli_result *r = malloc(sizeof *r);
+    cli_run(r, tmp, args);
+    CHECK_MSG(r->status == 0, "%s", r->err);
+    free(r);
+    rows ft;
+    CHECK(read_rows(rec, &ft) == 0 && ft.n > 20000);
+    snprintf(script_ft, sizeof script_ft, "%s/ft-script.json", tmp);
+    FILE *f = fopen(script_ft, "w");
+    CHECK(f != NULL);
+    if (!f || ft.n == 0) return;
+    fprintf(f, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+               " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": 4},\n"
+               " \"events\": [\n");
+#define AXC(k) (2.0 * (ft.coll[k] - COLL_MIN) / (COLL_MAX - COLL_MIN) - 1.0)
+#define AXY(k) (2.0 * (ft.cyc[k] - CYC_MIN) / (CYC_MAX - CYC_MIN) - 1.0)
+    fprintf(f, "  {\"t_s\": 0, \"axis\": 2, \"value\": %.6f},\n", AXC(0) - 0.2);
+    fprintf(f, "  {\"t_s\": 0, \"axis\": 1, \"value\": %.6f}", AXY(0) - 0.2);
+    for (long k = 1;; k++) {
+        const long step = (long)((double)k * 1000.0 / 60.0 + 1e-9);
+        if (step >= ft.n) break;
+        const double t = (double)k / 60.0;
+        fprintf(f, ",\n  {\"t_s\": %.9f, \"axis\": 2, \"value\": %.6f}", t, AXC(step));
+        fprintf(f, ",\n  {\"t_s\": %.9f, \"axis\": 1, \"value\": %.6f}", t, AXY(step));
+    }
+#undef AXC
+#undef AXY
+    fprintf(f, "]}\n");
+    fclose(f);
+    free_rows(&ft);
+}
+
+TEST(joystick_flies_the_default_scenario_end_to_end)
+{
+    make_flight_test_script();
+    snprintf(mapping_linear, sizeof mapping_linear, "%s/linear.json", tmp);
+    write_mapping(mapping_linear, 0.0, false);
+    char log[400], args[2000];
+    fresh_dir(log, sizeof log, "log-e2e");
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --input 'script:%s' --mapping '%s' --clock steps "
+             "--logbook '%s' --max-frames 1900 --size 320x180",
+             script_ft, mapping_linear, log);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 0, r);
+    if (j) {
+        /* The flight reached a graded touchdown in the window, flown by the virtual stick. */
+        CHECK_STR(str(j, "pilot"), "human");
+        CHECK(strstr(str(j, "input_device"), "joystick 0: autorot script joystick") != NULL);
+        CHECK(json_is_true(json_object_get(j, "complete")));
+        CHECK_STR(str(j, "verdict"), "safe"); /* the flight-test pilot lands the default safely */
+        CHECK(num(j, "flights") == 1 && num(j, "frames") == 1900);
+        CHECK(num(j, "device_pickups") == 2);
+        CHECK(json_is_true(json_object_get(j, "ghost")));
+    }
+    char rec[600];
+    CHECK(logbook_recording(log, rec, sizeof rec) == 1);
+    /* The logbook holds the summary and the debrief figure beside it. */
+    char other[700];
+    struct stat st;
+    snprintf(other, sizeof other, "%.*s.json", (int)strlen(rec) - 4, rec);
+    CHECK(stat(other, &st) == 0);
+    snprintf(other, sizeof other, "%.*s.png", (int)strlen(rec) - 4, rec);
+    CHECK(stat(other, &st) == 0 && st.st_size > 10000);
+    rows rw;
+    CHECK(read_rows(rec, &rw) == 0);
+    CHECK(rw.ended);
+    if (j) CHECK(rw.n == (long)num(j, "steps"));
+    /* Flown headless, the recording gives the window's telemetry hash bit for bit. */
+    snprintf(args, sizeof args, "sim scenarios/default.json --pilot 'recorded:%s'", rec);
+    cli_result *h = malloc(sizeof *h);
+    json_t *hj = fly_json(args, 0, h);
+    if (j && hj) {
+        CHECK_STR(str(hj, "telemetry_hash"), str(j, "telemetry_hash"));
+        CHECK_STR(str(hj, "verdict"), str(j, "verdict"));
+        CHECK(json_is_false(json_object_get(hj, "recording_partial")));
+    }
+    json_decref(hj);
+    json_decref(j);
+    free_rows(&rw);
+    free(h);
+    free(r);
+}
+
+/* Golden comparison as tests/render's: a pixel differs when a channel is off by more than
+ * 8/255, and at most 1 % may (llvmpipe's rounding and FreeType's glyph edges across machines;
+ * a misplaced helicopter or HUD panel changes far more). */
+TEST(window_screenshot_matches_its_golden)
+{
+    char log[400], shot[400], args[2000];
+    fresh_dir(log, sizeof log, "log-shot");
+    snprintf(shot, sizeof shot, "%s/shot.png", tmp);
+    /* 600 frames: 10 s of flight, 8 s into the glide; no ghost (a solver's last digits are
+     * not the window's to test). */
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --input 'script:%s' --mapping '%s' --clock steps "
+             "--logbook '%s' --max-frames 600 --size 640x360 --no-ghost --screenshot '%s'",
+             script_ft, mapping_linear, log, shot);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 0, r);
+    json_decref(j);
+    free(r);
+    const char *src = getenv("AUTOROT_SOURCE_DIR");
+    char golden[600];
+    snprintf(golden, sizeof golden, "%s/tests/fly/golden/glide_frame600.png", src ? src : ".");
+    int w = 0, h = 0, gw = 0, gh = 0;
+    uint8_t *a = NULL, *b = NULL;
+    char err[512];
+    CHECK_MSG(render_png_read(shot, &a, &w, &h, err, sizeof err) == 0, "%s", err);
+    if (getenv("AUTOROT_REGEN_GOLDEN") && a) {
+        char cmd[1300];
+        snprintf(cmd, sizeof cmd, "cp '%s' '%s'", shot, golden);
+        CHECK(system(cmd) == 0);
+        printf("     regenerated %s\n", golden);
+    }
+    CHECK_MSG(render_png_read(golden, &b, &gw, &gh, err, sizeof err) == 0, "%s", err);
+    if (a && b) {
+        CHECK(w == 640 && h == 360 && gw == w && gh == h);
+        long diff = 0;
+        for (long i = 0; w == gw && h == gh && i < (long)w * h; i++)
+            for (int k = 0; k < 3; k++)
+                if (abs(a[4 * i + k] - b[4 * i + k]) > 8) {
+                    diff++;
+                    break;
+                }
+        CHECK_MSG(diff <= 0.01 * w * h, "the screenshot differs from the golden in %ld pixels",
+                  diff);
+    }
+    free(a);
+    free(b);
+}
+
+/* ---- Input behaviours ---------------------------------------------------------------------- */
+
+/* Flies a short scripted flight (no ghost, a small window) and reads its recording. */
+static json_t *short_flight(const char *name, const char *mapping, const char *events, int frames,
+                            rows *rw, cli_result *r, const char *extra)
+{
+    char log[400], script[400], args[2000];
+    fresh_dir(log, sizeof log, name);
+    snprintf(script, sizeof script, "%s/%s.json", tmp, name);
+    char text[8192];
+    snprintf(text, sizeof text,
+             "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+             " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": 4},\n"
+             " \"events\": [%s]}\n",
+             events);
+    write_text(script, text);
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --input 'script:%s' --mapping '%s' --clock steps "
+             "--logbook '%s' --max-frames %d --size 320x180 --no-ghost %s",
+             script, mapping, log, frames, extra ? extra : "");
+    json_t *j = fly_json(args, 0, r);
+    char rec[600];
+    CHECK(logbook_recording(log, rec, sizeof rec) == 1);
+    CHECK(read_rows(rec, rw) == 0);
+    return j;
+}
+
+TEST(unknown_until_moved_then_picked_up_and_the_idle_dead_zone)
+{
+    char map[400];
+    snprintf(map, sizeof map, "%s/dz.json", tmp);
+    write_mapping(map, 0.1, false); /* a 10 % dead zone at the idle end */
+    /* The axis rests (SDL's 0 of an untouched axis) for 1 s, goes to the bottom (moved, below
+     * the trim: held), rises through the trim (picked up), drops into the idle dead zone, then
+     * to mid-travel. */
+    const char *ev = "{\"t_s\": 1.0, \"axis\": 2, \"value\": -1},"
+                     "{\"t_s\": 1.5, \"axis\": 2, \"value\": 0.0, \"ramp_s\": 0.5},"
+                     "{\"t_s\": 2.5, \"axis\": 2, \"value\": -0.9},"
+                     "{\"t_s\": 3.0, \"axis\": 2, \"value\": 0.0}";
+    rows rw;
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = short_flight("pickup", map, ev, 220, &rw, r, NULL);
+    if (rw.n > at(3.5)) {
+        const double trim = rw.coll[0];
+        /* Untouched and then moved below the trim: the blades stayed at the trim exactly. */
+        bool held = true;
+        for (long k = 0; k < at(1.5); k++) held &= rw.coll[k] == trim;
+        CHECK(held);
+        /* Picked up where the rising lever crossed the trim, without a jump: the first step
+         * that changed moved by less than one frame's travel of the ramp (1/30 of the lever
+         * a frame: 0.53 deg). */
+        long first = at(1.5);
+        while (first < at(2.5) && rw.coll[first] == trim) first++;
+        CHECK(first < at(2.2));
+        CHECK_MSG(fabs(rw.coll[first] - trim) < 0.6 * DEG, "jumped %.3f deg",
+                  (rw.coll[first] - trim) / DEG);
+        /* 5 % of the travel is inside the idle end's 10 % dead zone: full down exactly. */
+        CHECK_NEAR(rw.coll[at(2.8)], COLL_MIN, 0.0);
+        /* Mid-travel is not stuck: (0.5 - 0.1) / 0.9 of the live travel (raw steps of
+         * 1/65535 of the travel: 2.4e-4 deg). */
+        CHECK_NEAR(rw.coll[at(3.4)], COLL_MIN + (0.4 / 0.9) * (COLL_MAX - COLL_MIN), 1e-5);
+        /* The cyclic's axis never moved: it held its trim the whole time. */
+        bool cyc = true;
+        for (long k = 0; k < rw.n; k++) cyc &= rw.cyc[k] == rw.cyc[0];
+        CHECK(cyc);
+    } else {
+        CHECK_MSG(false, "the recording has %ld rows", rw.n);
+    }
+    if (j) {
+        CHECK(num(j, "device_pickups") == 1);
+        const json_t *n = json_object_get(j, "notice_frames");
+        CHECK(json_integer_value(json_object_get(n, "move_to_take_over")) >= 60);
+        CHECK(json_integer_value(json_object_get(n, "bring_to_pick_up")) >= 20);
+    }
+    json_decref(j);
+    free_rows(&rw);
+    free(r);
+}
+
+TEST(inverted_lever)
+{
+    char map[400];
+    snprintf(map, sizeof map, "%s/inv.json", tmp);
+    write_mapping(map, 0.0, true);
+    /* Inverted: the axis's low end (-1, a throttle pushed forward) is full up. From +1 (full
+     * down) the lever goes forward through the trim (picked up) to -1. */
+    const char *ev = "{\"t_s\": 0.2, \"axis\": 2, \"value\": 1},"
+                     "{\"t_s\": 0.5, \"axis\": 2, \"value\": -1, \"ramp_s\": 1.0}";
+    rows rw;
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = short_flight("invert", map, ev, 130, &rw, r, NULL);
+    if (rw.n > at(2.0)) {
+        CHECK_NEAR(rw.coll[at(0.4)], rw.coll[0], 0.0); /* held: not crossed yet */
+        CHECK_NEAR(rw.coll[at(2.0)], COLL_MAX, 0.0);   /* full up */
+        CHECK(rw.coll[at(1.2)] > rw.coll[at(1.0)]);     /* rising as the axis falls */
+    }
+    json_decref(j);
+    free_rows(&rw);
+    free(r);
+}
+
+TEST(unplugged_in_flight_and_plugged_back)
+{
+    /* Live on the lever, unplugged at 2 s: the blades hold; the keyboard still moves them
+     * (PageUp for 0.4 s: 0.2 of the travel at 0.5 a second); plugged back at 3 s the axis is
+     * unknown again: a jump of the lever moves nothing until it is brought across. */
+    const char *ev = "{\"t_s\": 0.2, \"axis\": 2, \"value\": -1},"
+                     "{\"t_s\": 0.4, \"axis\": 2, \"value\": 0.0, \"ramp_s\": 0.6},"
+                     "{\"t_s\": 2.0, \"unplug\": true},"
+                     "{\"t_s\": 2.2, \"key\": \"PageUp\", \"down\": true},"
+                     "{\"t_s\": 2.6, \"key\": \"PageUp\", \"down\": false},"
+                     "{\"t_s\": 3.0, \"plug\": true},"
+                     "{\"t_s\": 3.5, \"axis\": 2, \"value\": -1},"
+                     "{\"t_s\": 4.0, \"axis\": 2, \"value\": 1, \"ramp_s\": 1.0}";
+    rows rw;
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = short_flight("unplug", mapping_linear, ev, 330, &rw, r, NULL);
+    if (rw.n > at(5.3)) {
+        const double live = rw.coll[at(1.9)]; /* the lever at mid-travel: 10 deg */
+        CHECK_NEAR(live, 0.5 * (COLL_MIN + COLL_MAX), 1e-5);
+        bool held = true;
+        for (long k = at(2.05); k < at(2.2); k++) held &= rw.coll[k] == live;
+        CHECK(held);
+        const double keyed = rw.coll[at(2.9)];
+        CHECK_NEAR(keyed - live, 0.2 * (COLL_MAX - COLL_MIN), 0.02 * (COLL_MAX - COLL_MIN));
+        held = true;
+        for (long k = at(2.9); k < at(4.0); k++) held &= rw.coll[k] == keyed;
+        CHECK(held); /* plugged back, jumped to the bottom: still held */
+        CHECK_NEAR(rw.coll[at(5.2)], COLL_MAX, 0.0); /* brought up across it: live again */
+    } else {
+        CHECK_MSG(false, "the recording has %ld rows", rw.n);
+    }
+    if (j) {
+        CHECK(num(j, "device_unplugs") == 1);
+        CHECK(num(j, "device_pickups") == 2);
+        const json_t *n = json_object_get(j, "notice_frames");
+        CHECK(json_integer_value(json_object_get(n, "unplugged")) >= 50); /* 2 s to 3 s */
+    }
+    json_decref(j);
+    free_rows(&rw);
+    free(r);
+}
+
+TEST(keyboard_fallback)
+{
+    char log[400], script[400], args[2000];
+    fresh_dir(log, sizeof log, "log-keys");
+    snprintf(script, sizeof script, "%s/keys.json", tmp);
+    /* No device: PageUp for 1 s raises the lever by half its travel (0.5 a second), the Up
+     * arrow for 0.5 s pushes the stick forward by a quarter of its travel. */
+    write_text(script, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                       " \"device\": {\"kind\": \"none\"},\n"
+                       " \"events\": [{\"t_s\": 0.5, \"key\": \"PageUp\", \"down\": true},\n"
+                       "  {\"t_s\": 1.5, \"key\": \"PageUp\", \"down\": false},\n"
+                       "  {\"t_s\": 2.0, \"key\": \"Up\", \"down\": true},\n"
+                       "  {\"t_s\": 2.5, \"key\": \"Up\", \"down\": false}]}\n");
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --input 'script:%s' --clock steps --logbook '%s' "
+             "--max-frames 200 --size 320x180 --no-ghost",
+             script, log);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 0, r);
+    CHECK(strstr(r->err, "flying on the keyboard") != NULL);
+    if (j) CHECK_STR(str(j, "input_device"), "keyboard");
+    char rec[600];
+    rows rw = {0};
+    CHECK(logbook_recording(log, rec, sizeof rec) == 1 && read_rows(rec, &rw) == 0);
+    if (rw.n > at(3.0)) {
+        /* Held for 60 frames: within one frame's worth (17 steps) of 1 s. */
+        CHECK_NEAR(rw.coll[at(1.9)] - rw.coll[0], 0.5 * (COLL_MAX - COLL_MIN),
+                   0.5 * 0.017 * (COLL_MAX - COLL_MIN));
+        CHECK_NEAR(rw.cyc[at(3.0)] - rw.cyc[0], -0.25 * (CYC_MAX - CYC_MIN),
+                   0.5 * 0.017 * (CYC_MAX - CYC_MIN));
+    }
+    json_decref(j);
+    free_rows(&rw);
+    free(r);
+}
+
+TEST(calibration_writes_its_file)
+{
+    char log[400], script[400], out[400], args[2000];
+    fresh_dir(log, sizeof log, "log-cal");
+    snprintf(script, sizeof script, "%s/cal.json", tmp);
+    snprintf(out, sizeof out, "%s/cal-out/input.json", tmp);
+    /* A throttle on axis 3 (forward, -1, is up) and a stick on axis 0 (forward, -1). */
+    write_text(script,
+               "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+               " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": 4},\n"
+               " \"events\": [\n"
+               "  {\"t_s\": 0.2, \"axis\": 3, \"value\": -1},\n"
+               "  {\"t_s\": 0.3, \"axis\": 3, \"value\": 1, \"ramp_s\": 0.4},\n"
+               "  {\"t_s\": 0.8, \"key\": \"Return\"},\n"
+               "  {\"t_s\": 1.0, \"axis\": 0, \"value\": -1, \"ramp_s\": 0.2},\n"
+               "  {\"t_s\": 1.3, \"axis\": 0, \"value\": 1, \"ramp_s\": 0.3},\n"
+               "  {\"t_s\": 1.7, \"axis\": 0, \"value\": 0.01},\n"
+               "  {\"t_s\": 1.9, \"key\": \"Return\"},\n"
+               "  {\"t_s\": 2.1, \"axis\": 3, \"value\": -1},\n"
+               "  {\"t_s\": 2.3, \"key\": \"Return\"},\n"
+               "  {\"t_s\": 2.5, \"axis\": 0, \"value\": -1},\n"
+               "  {\"t_s\": 2.7, \"key\": \"Return\"}]}\n");
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --calibrate --mapping '%s' --input 'script:%s' "
+             "--clock steps --logbook '%s' --max-frames 200 --size 640x360 --no-ghost",
+             out, script, log);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 0, r);
+    if (j) CHECK_STR(str(j, "calibration"), out);
+    input_mapping m;
+    file_error e;
+    CHECK_MSG(input_mapping_load(out, &m, &e) == 0, "%s:%d %s: %s", e.file, e.line, e.field,
+              e.message);
+    CHECK(m.joystick.collective.mode == INPUT_AXIS_POSITION && m.joystick.collective.axis == 3);
+    CHECK(m.joystick.collective.invert); /* up at the low end */
+    CHECK(m.joystick.collective.raw_min <= -32000 && m.joystick.collective.raw_max >= 32000);
+    CHECK(m.joystick.cyclic.axis == 0 && !m.joystick.cyclic.invert); /* forward at the low end */
+    CHECK_NEAR(m.joystick.cyclic.raw_centre, 0.01 * 32767, 2.0);
+    /* Cancelled: nothing is written. */
+    char out2[400];
+    snprintf(out2, sizeof out2, "%s/cal-out/cancelled.json", tmp);
+    write_text(script, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                       " \"device\": {\"kind\": \"joystick\"},\n"
+                       " \"events\": [{\"t_s\": 0.2, \"axis\": 3, \"value\": -1},\n"
+                       "  {\"t_s\": 0.5, \"key\": \"Escape\"}]}\n");
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --calibrate --mapping '%s' --input 'script:%s' "
+             "--clock steps --logbook '%s' --max-frames 60 --size 640x360 --no-ghost",
+             out2, script, log);
+    json_t *j2 = fly_json(args, 0, r);
+    struct stat st;
+    CHECK(stat(out2, &st) != 0);
+    json_decref(j2);
+    json_decref(j);
+    free(r);
+}
+
+/* ---- The clock ----------------------------------------------------------------------------- */
+
+TEST(real_clock_keeps_wall_time)
+{
+    /* 20 s of the wall clock at the display's rate (60 Hz under Xvfb). The flight's time is the
+     * wall time the flight took, less what slow frames (longer than 0.25 s) dropped, to the
+     * accumulator's remainder (under a step): checked to 2 ms. At most 10 % may be dropped even
+     * on a loaded machine; physics lags the wall clock by less than a step at p99. */
+    char log[400], args[1000];
+    fresh_dir(log, sizeof log, "log-real");
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --input keyboard --clock real --logbook '%s' "
+             "--max-frames 1200 --size 320x180 --no-ghost",
+             log);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 0, r);
+    if (j) {
+        const double fs = num(j, "flight_time_s"), fw = num(j, "flight_wall_s"),
+                     slowed = num(j, "slowed_s");
+        printf("     flight %.3f s in %.3f s of wall time, %.3f s dropped, lag p99 %.2f ms, "
+               "frame p50 %.1f ms\n",
+               fs, fw, slowed, num(j, "physics_lag_p99_ms"), num(j, "frame_time_p50_ms"));
+        CHECK(fw > 15.0);
+        CHECK_NEAR(fs + slowed, fw, 0.002);
+        CHECK(fs >= 0.9 * fw);
+        CHECK(num(j, "physics_lag_p99_ms") <= 1.0);
+    }
+    json_decref(j);
+    free(r);
+}
+
+TEST(slow_frames_slow_the_flight_down)
+{
+    /* Every frame made to take 400 ms: each adds only 250 ms of flight (the clamp), so the flight
+     * runs at 0.62x, the HUD says so, and the frames stay 400 ms (no spiral: the work of a frame
+     * is bounded). */
+    char log[400], args[1000];
+    fresh_dir(log, sizeof log, "log-slow");
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --input keyboard --clock real --logbook '%s' "
+             "--max-frames 14 --size 320x180 --no-ghost",
+             log);
+    setenv("AUTOROT_FLY_TEST_SLOW_FRAME_MS", "400", 1);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 0, r);
+    unsetenv("AUTOROT_FLY_TEST_SLOW_FRAME_MS");
+    if (j) {
+        printf("     speed %.3f, dropped %.2f s, frames p50 %.0f ms, max %.0f ms\n",
+               num(j, "sim_speed_min"), num(j, "slowed_s"), num(j, "frame_time_p50_ms"),
+               num(j, "frame_time_max_ms"));
+        CHECK_NEAR(num(j, "sim_speed_min"), 0.625, 0.08);
+        CHECK_NEAR(num(j, "slowed_s"), 13 * 0.15, 0.4);
+        CHECK(num(j, "frame_time_max_ms") < 800);
+        const json_t *n = json_object_get(j, "notice_frames");
+        CHECK(json_integer_value(json_object_get(n, "slow_motion")) >= 5);
+    }
+    json_decref(j);
+    free(r);
+}
+
+/* ---- Faults and bad input ------------------------------------------------------------------ */
+
+TEST(killed_window_leaves_a_partial_recording)
+{
+    char log[400];
+    fresh_dir(log, sizeof log, "log-kill");
+    const char *bin = getenv("AUTOROT_BIN"), *src = getenv("AUTOROT_SOURCE_DIR");
+    const pid_t pid = fork();
+    if (pid == 0) {
+        if (src && chdir(src) != 0) _exit(127);
+        freopen("/dev/null", "w", stdout);
+        freopen("/dev/null", "w", stderr);
+        execl(bin ? bin : "autorot", "autorot", "fly", "scenarios/default.json", "--input",
+              "keyboard", "--clock", "real", "--logbook", log, "--size", "320x180", "--no-ghost",
+              (char *)NULL);
+        _exit(127);
+    }
+    /* Wait until at least 2 s of flight has reached the file, then kill it. */
+    char rec[600] = "";
+    rows rw = {0};
+    for (int i = 0; i < 300; i++) {
+        struct timespec ts = {0, 100000000};
+        nanosleep(&ts, NULL);
+        if (logbook_recording(log, rec, sizeof rec) != 1) continue;
+        free_rows(&rw);
+        if (read_rows(rec, &rw) == 0 && rw.n > 2000) break;
+    }
+    kill(pid, SIGKILL);
+    int st = 0;
+    waitpid(pid, &st, 0);
+    CHECK(WIFSIGNALED(st));
+    free_rows(&rw);
+    CHECK(read_rows(rec, &rw) == 0);
+    CHECK(rw.n > 2000 && !rw.ended);
+    char args[1000];
+    snprintf(args, sizeof args, "sim scenarios/default.json --pilot 'recorded:%s'", rec);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 0, r);
+    if (j) {
+        CHECK(json_is_true(json_object_get(j, "recording_partial")));
+        CHECK(num(j, "steps") == rw.n);
+    }
+    json_decref(j);
+    free_rows(&rw);
+    free(r);
+}
+
+TEST(no_display_and_bad_input)
+{
+    cli_result *r = malloc(sizeof *r);
+    char args[1000], log[400];
+    fresh_dir(log, sizeof log, "log-bad");
+    /* No display: says so, points to the headless replay, exit 1. */
+    const char *display = getenv("DISPLAY");
+    char saved[256] = "";
+    if (display) snprintf(saved, sizeof saved, "%s", display);
+    unsetenv("DISPLAY");
+    setenv("SDL_VIDEODRIVER", "x11", 1);
+    snprintf(args, sizeof args, "fly --logbook '%s' --max-frames 5 --no-ghost", log);
+    cli_run(r, tmp, args);
+    CHECK_MSG(r->status == 1, "exit %d: %s", r->status, r->err);
+    CHECK(strstr(r->err, "display") != NULL && strstr(r->err, "autorot replay") != NULL);
+    setenv("SDL_VIDEODRIVER", "dummy", 1);
+    cli_run(r, tmp, args);
+    CHECK_MSG(r->status == 1, "exit %d: %s", r->status, r->err);
+    CHECK(strstr(r->err, "autorot replay") != NULL);
+    if (saved[0]) setenv("DISPLAY", saved, 1);
+    setenv("SDL_VIDEODRIVER", "x11", 1);
+    /* A bad mapping file: file, line, field, value and range; exit 2. */
+    char map[400];
+    snprintf(map, sizeof map, "%s/badmap.json", tmp);
+    write_text(map, "{\"format\": \"autorot-input-mapping\", \"format_version\": 1,\n"
+                    " \"joystick\": {\"collective\": {\"mode\": \"position\", \"axis\": 2,\n"
+                    "   \"idle_dead_zone_fraction\": 0.9}}}\n");
+    snprintf(args, sizeof args, "fly --mapping '%s' --logbook '%s'", map, log);
+    cli_bad(tmp, args, "badmap.json:3", "idle_dead_zone_fraction");
+    write_text(map, "{\"format\": \"autorot-input-mapping\", \"format_version\": 1,\n"
+                    " \"joystick\": {\"cyclic\": {\"mode\": \"position\", \"axis\": 2}}}\n");
+    cli_bad(tmp, args, "badmap.json:2", "mapped twice");
+    /* Bad options, before any window. */
+    cli_bad(tmp, "fly --input joystick:x", "--input", "0 to 15");
+    cli_bad(tmp, "fly --input wheel", "--input", "gamepad");
+    cli_bad(tmp, "fly --failure random:9-3", "--failure", "MIN <= MAX");
+    cli_bad(tmp, "fly --failure random:100-200", "--failure", "time limit");
+    cli_bad(tmp, "fly --clock fast", "--clock", "steps");
+    cli_bad(tmp, "fly --size 100x100", "--size", "160 to 7680");
+    cli_bad(tmp, "fly --max-frames 0", "--max-frames", "1 to");
+    cli_bad(tmp, "fly --screenshot shot.jpg", "--screenshot", ".png");
+    cli_bad(tmp, "fly --input script:/nonexistent.json", "/nonexistent.json", "cannot open");
+    cli_bad(tmp, "fly scenarios/nonexistent.json", "nonexistent.json", "cannot open");
+    free(r);
+}
+
+int main(void)
+{
+    snprintf(tmp, sizeof tmp, "/tmp/autorot-fly-XXXXXX");
+    if (!mkdtemp(tmp)) return 1;
+    RUN(joystick_flies_the_default_scenario_end_to_end);
+    RUN(window_screenshot_matches_its_golden);
+    RUN(unknown_until_moved_then_picked_up_and_the_idle_dead_zone);
+    RUN(inverted_lever);
+    RUN(unplugged_in_flight_and_plugged_back);
+    RUN(keyboard_fallback);
+    RUN(calibration_writes_its_file);
+    RUN(real_clock_keeps_wall_time);
+    RUN(slow_frames_slow_the_flight_down);
+    RUN(killed_window_leaves_a_partial_recording);
+    RUN(no_display_and_bad_input);
+    char cmd[300];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);
+    if (system(cmd)) return 1;
+    return TESTKIT_DONE();
+}
