@@ -67,6 +67,7 @@ typedef struct fly_def {
     long max_frames; /* 0: until the trainee quits */
     const char *screenshot_path;
     double slow_frame_s; /* test hook: each frame takes at least this long (0: none) */
+    bool empty_scene;    /* bench_fly's floor: clear and present only, no scene, no HUD */
 } fly_def;
 
 /* What a run measured, for the summary printed on exit. */

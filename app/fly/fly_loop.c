@@ -803,7 +803,8 @@ static int open_window(fly_ctx *c)
     c->rdef.width_px = d->width;
     c->rdef.height_px = d->height;
     c->rdef.window_title = "autorot fly";
-    c->rdef.hud = d->hud;
+    c->rdef.hud = d->hud && !d->empty_scene;
+    c->rdef.draw_scene = !d->empty_scene;
     c->rdef.ghost = d->ghost;
     c->rdef.vsync = d->clock == FLY_CLOCK_REAL;
     c->rdef.fullscreen = d->fullscreen;

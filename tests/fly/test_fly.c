@@ -368,6 +368,10 @@ TEST(unknown_until_moved_then_picked_up_and_the_idle_dead_zone)
                   (rw.coll[first] - trim) / DEG);
         /* 5 % of the travel is inside the idle end's 10 % dead zone: full down exactly. */
         CHECK_NEAR(rw.coll[at(2.8)], COLL_MIN, 0.0);
+        /* The event of 2.5 s is read at the start of frame 150, whose first physics step is
+         * step 2500 (frames of 1000/60 steps): that step flies it, the one before does not. */
+        CHECK_NEAR(rw.coll[2500], COLL_MIN, 0.0);
+        CHECK(rw.coll[2499] > COLL_MIN + 0.3 * (COLL_MAX - COLL_MIN));
         /* Mid-travel is not stuck: (0.5 - 0.1) / 0.9 of the live travel (raw steps of
          * 1/65535 of the travel: 2.4e-4 deg). */
         CHECK_NEAR(rw.coll[at(3.4)], COLL_MIN + (0.4 / 0.9) * (COLL_MAX - COLL_MIN), 1e-5);

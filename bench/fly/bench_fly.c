@@ -1,0 +1,200 @@
+/* bench_fly: the cockpit's real-time loop (app/fly) in a 1280x720 window, flown by a scripted
+ * virtual joystick (the flight-test pilot's controls), on the wall clock. Prints the frame time
+ * (a frame's work: events, physics, drawing and presenting; not the wait for the next frame)
+ * p50 and p99, the physics lag behind the wall clock at p99, the time from a device event to
+ * the physics step that flies it, and beside each the ratio to the floor measured in the same
+ * run: the same loop drawing an empty frame (clear and present only). Budgets on the
+ * development machine (DESIGN.md): frame p99 <= 33 ms with llvmpipe, lag p99 <= 5 ms, an event
+ * flown by the next physics step after the frame that read it.
+ *
+ *   bench_fly [--frames N] [--size WxH] [--no-ghost]
+ *
+ * Without a display it runs itself again under xvfb-run (Debian package xvfb). */
+#define _POSIX_C_SOURCE 200809L
+#include <SDL.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "app/fly/fly.h"
+#include "input/pilots.h"
+#include "sim/files/scenario.h"
+#include "sim/world/session.h"
+
+typedef struct script_out {
+    FILE *f;
+    long step;
+    const heli_params *p;
+} script_out;
+
+/* Every 1/60 s of flight, the flight-test pilot's controls as the linear mapping's axes. */
+static void on_row(void *ctx, const telemetry_row *r)
+{
+    script_out *o = ctx;
+    const long k = o->step++;
+    const long frame = (long)((double)k * 60.0 / 1000.0);
+    if ((long)((double)frame * 1000.0 / 60.0 + 1e-9) != k) return;
+    const double c = 2.0 * heli_collective_position(o->p, r->collective_rad) - 1.0;
+    const double y = heli_cyclic_position(o->p, r->cyclic_rad);
+    fprintf(o->f, "\n  {\"t_s\": %.9f, \"axis\": 2, \"value\": %.6f},",
+            (double)frame / 60.0 + 0.001, c);
+    fprintf(o->f, "\n  {\"t_s\": %.9f, \"axis\": 1, \"value\": %.6f},", (double)frame / 60.0 + 0.001,
+            y);
+}
+
+static int write_script(const scenario *sc, const char *path)
+{
+    model m;
+    model_init(&m, &sc->heli, sc->air_density_kg_m3, NULL);
+    pilot pl;
+    char msg[512];
+    if (pilot_flight_test_create(&pl, &sc->flight_test, &m, msg, sizeof msg)) return -1;
+    FILE *f = fopen(path, "w");
+    if (!f) return -1;
+    fprintf(f, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+               " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": 4},\n"
+               " \"events\": [\n  {\"t_s\": 0, \"axis\": 2, \"value\": -1},"
+               "\n  {\"t_s\": 0, \"axis\": 1, \"value\": -1},");
+    script_out o = {.f = f, .p = &sc->heli};
+    session_def d;
+    session_def_default(&d);
+    d.sc = sc;
+    d.pilot = &pl;
+    d.telemetry_every = 1;
+    d.on_row = on_row;
+    d.row_ctx = &o;
+    session *s = session_create(&d, msg, sizeof msg);
+    if (s) session_run(s);
+    session_destroy(s);
+    pilot_destroy(&pl);
+    fprintf(f, "\n  {\"t_s\": 3600, \"axis\": 1, \"value\": 0}]}\n");
+    fclose(f);
+    return s ? 0 : -1;
+}
+
+static int run(const fly_def *base, bool empty, long frames, fly_result *r)
+{
+    fly_def d = *base;
+    d.empty_scene = empty;
+    d.max_frames = frames;
+    d.ghost = base->ghost && !empty;
+    return fly_run(&d, r);
+}
+
+int main(int argc, char **argv)
+{
+    long frames = 1200;
+    int w = 1280, h = 720;
+    bool ghost = true;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--frames") && i + 1 < argc)
+            frames = atol(argv[++i]);
+        else if (!strcmp(argv[i], "--size") && i + 1 < argc && sscanf(argv[++i], "%dx%d", &w, &h) == 2)
+            ;
+        else if (!strcmp(argv[i], "--no-ghost"))
+            ghost = false;
+        else {
+            fprintf(stderr, "usage: bench_fly [--frames N] [--size WxH] [--no-ghost]\n");
+            return 2;
+        }
+    }
+    if (!getenv("DISPLAY") && !getenv("WAYLAND_DISPLAY") && !getenv("BENCH_FLY_XVFB")) {
+        /* No display: again under Xvfb. */
+        setenv("BENCH_FLY_XVFB", "1", 1);
+        char size[64];
+        snprintf(size, sizeof size, "-screen 0 %dx%dx24", w, h);
+        char **args = calloc((size_t)argc + 5, sizeof *args);
+        args[0] = "xvfb-run";
+        args[1] = "-a";
+        args[2] = "-s";
+        args[3] = size;
+        for (int i = 0; i < argc; i++) args[4 + i] = argv[i];
+        execvp("xvfb-run", args);
+        fprintf(stderr, "bench_fly: no display, and xvfb-run cannot be run (Debian: xvfb)\n");
+        return 1;
+    }
+    scenario sc;
+    file_error fe;
+    if (scenario_load("scenarios/default.json", &sc, &fe)) {
+        fprintf(stderr, "bench_fly: run it from the repository root: %s\n", fe.message);
+        return 1;
+    }
+    char dir[] = "/tmp/autorot-bench-fly-XXXXXX";
+    if (!mkdtemp(dir)) return 1;
+    char script_path[128], mapping_path[128];
+    snprintf(script_path, sizeof script_path, "%s/script.json", dir);
+    snprintf(mapping_path, sizeof mapping_path, "%s/linear.json", dir);
+    FILE *mf = fopen(mapping_path, "w");
+    if (!mf) return 1;
+    fprintf(mf, "{\"format\": \"autorot-input-mapping\", \"format_version\": 1, \"joystick\": {\n"
+                " \"collective\": {\"mode\": \"position\", \"axis\": 2, \"idle_dead_zone_fraction\": 0},\n"
+                " \"cyclic\": {\"mode\": \"position\", \"axis\": 1, \"centre_dead_zone_fraction\": 0,\n"
+                "   \"curve_exponent\": 1, \"centre_is_trim\": false}}}\n");
+    fclose(mf);
+    input_mapping map;
+    input_script script;
+    if (world_system_init() || write_script(&sc, script_path) ||
+        input_mapping_load(mapping_path, &map, &fe) || input_script_load(script_path, &script, &fe)) {
+        fprintf(stderr, "bench_fly: cannot set the flight up: %s\n", fe.message);
+        return 1;
+    }
+    SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");
+    if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_JOYSTICK | SDL_INIT_GAMECONTROLLER | SDL_INIT_EVENTS)) {
+        fprintf(stderr, "bench_fly: SDL: %s\n", SDL_GetError());
+        return 1;
+    }
+    fly_def d = {.scenario_path = "scenarios/default.json",
+                 .width = w,
+                 .height = h,
+                 .ghost = ghost,
+                 .hud = true,
+                 .rate_limits = true,
+                 .camera = -1,
+                 .input = INPUT_CHOICE_JOYSTICK,
+                 .script = &script,
+                 .mapping = &map,
+                 .logbook_dir = dir,
+                 .clock = FLY_CLOCK_REAL,
+                 .failure = FLY_FAILURE_SCENARIO};
+    fly_result floor_r, scene_r;
+    /* The floor first (a third of the frames: its spread is small). */
+    int rc = run(&d, true, frames / 3 > 60 ? frames / 3 : 60, &floor_r);
+    input_script_free(&script);
+    if (!rc) input_script_load(script_path, &script, &fe);
+    if (!rc) rc = run(&d, false, frames, &scene_r);
+    if (rc) {
+        fprintf(stderr, "bench_fly: the window loop failed\n");
+        return 1;
+    }
+    SDL_DisplayMode mode;
+    SDL_GetCurrentDisplayMode(0, &mode);
+    printf("bench_fly: %dx%d, %ld frames, %s, display %d Hz (%s)\n", w, h, scene_r.frames,
+           ghost ? "ghost" : "no ghost", mode.refresh_rate, SDL_GetCurrentVideoDriver());
+    printf("  floor (empty frame): frame p50 %.2f ms, p99 %.2f ms\n", floor_r.frame_ms_p50,
+           floor_r.frame_ms_p99);
+    printf("  frame time p50      %7.2f ms  (%.1fx the floor)\n", scene_r.frame_ms_p50,
+           scene_r.frame_ms_p50 / floor_r.frame_ms_p50);
+    printf("  frame time p99      %7.2f ms  (%.1fx the floor)   budget 33 ms: %s\n",
+           scene_r.frame_ms_p99, scene_r.frame_ms_p99 / floor_r.frame_ms_p99,
+           scene_r.frame_ms_p99 <= 33.0 ? "met" : "MISSED");
+    printf("  physics lag p99     %7.2f ms  (%.1fx the floor's %.2f ms)   budget 5 ms: %s\n",
+           scene_r.lag_ms_p99, scene_r.lag_ms_p99 / fmax(floor_r.lag_ms_p99, 1e-6),
+           floor_r.lag_ms_p99, scene_r.lag_ms_p99 <= 5.0 ? "met" : "MISSED");
+    printf("  input to physics p99 %6.3f ms  (%.1fx the floor's %.3f ms): the event is flown by "
+           "the first step after the frame that read it\n",
+           scene_r.input_latency_ms_p99,
+           scene_r.input_latency_ms_p99 / fmax(floor_r.input_latency_ms_p99, 1e-6),
+           floor_r.input_latency_ms_p99);
+    printf("  slowed %.3f s, slowest second %.2fx real time, %s\n", scene_r.slowed_s,
+           scene_r.sim_speed_min, scene_r.device);
+    fly_result_free(&floor_r);
+    fly_result_free(&scene_r);
+    input_script_free(&script);
+    SDL_Quit();
+    world_system_close();
+    char cmd[200];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    return system(cmd) ? 1 : 0;
+}
