@@ -6,8 +6,9 @@
  * the trainee quits or --max-frames. On exit the last flight's summary (the `autorot sim` keys)
  * and the window's figures are printed as JSON on stdout.
  */
-#define _POSIX_C_SOURCE 200809L
+#define _GNU_SOURCE /* RTLD_NODELETE, for the sanitizer build below */
 #include <SDL.h>
+#include <dlfcn.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -27,8 +28,9 @@
 
 static const cli_opt fly_opts[] = {
     {"input", true, "auto, keyboard, joystick[:N], gamepad[:N] or script:FILE.json (default auto)"},
-    {"mapping", true, "input mapping FILE.json (default: $XDG_CONFIG_HOME/autorot/input.json, "
-                      "else assets/input/default.json)"},
+    {"mapping", true,
+     "input mapping FILE.json (default: $XDG_CONFIG_HOME/autorot/input.json, "
+     "else assets/input/default.json)"},
     {"calibrate", false, "calibrate the joystick on screen first, and write the mapping file"},
     {"size", true, "window size WxH in pixels, each side 160 to 7680 (default 1280x720)"},
     {"fullscreen", false, "full screen on the desktop"},
@@ -40,8 +42,9 @@ static const cli_opt fly_opts[] = {
     {"failure", true, "scenario, key (F fails the engine) or random:MIN-MAX (s after the start)"},
     {"seed", true, "seed of the random failure time, 0 to 2^53 (default: from the clock, printed)"},
     {"record", true, "also copy each flight's recording to FILE.csv (the last flight stays)"},
-    {"logbook", true, "DIR for every flight's recording, summary and debrief (default "
-                      "$XDG_DATA_HOME/autorot/flights)"},
+    {"logbook", true,
+     "DIR for every flight's recording, summary and debrief (default "
+     "$XDG_DATA_HOME/autorot/flights)"},
     {"clock", true, "real (the wall clock, default) or steps (1/60 s of flight a frame: tests)"},
     {"max-frames", true, "exit after N frames, 1 to 10^9 (default: when the trainee quits)"},
     {"screenshot", true, "write the last frame to FILE.png on exit"},
@@ -219,8 +222,7 @@ static json_t *fly_summary(const fly_result *r, const char *logbook)
     json_object_set_new(o, "input_device", json_string(r->device));
     json_object_set_new(o, "recording", r->recording[0] ? json_string(r->recording) : json_null());
     json_object_set_new(o, "logbook", json_string(logbook));
-    if (r->calibrated)
-        json_object_set_new(o, "calibration", json_string(r->calibration_path));
+    if (r->calibrated) json_object_set_new(o, "calibration", json_string(r->calibration_path));
     json_object_set_new(o, "wall_time_s", output_real(r->wall_s));
     return o;
 }
@@ -313,8 +315,8 @@ int cmd_fly(int argc, char **argv)
         snprintf(v, sizeof v, "%g", d.failure_max_s);
         snprintf(allowed, sizeof allowed, "below the scenario's time limit, %g s",
                  sc->time_limit_s);
-        file_error_set(&c.err, "command line", 0, "--failure", cli_str(&c, "failure", v),
-                       allowed, "the random window must end before the run's time limit");
+        file_error_set(&c.err, "command line", 0, "--failure", cli_str(&c, "failure", v), allowed,
+                       "the random window must end before the run's time limit");
         cli_print_error(&c);
         free(sc);
         return 2;
@@ -347,6 +349,14 @@ int cmd_fly(int argc, char **argv)
         fprintf(stderr, "autorot fly: random failure seed %llu (--seed to fly it again)\n",
                 (unsigned long long)d.seed);
 
+#if defined(__SANITIZE_ADDRESS__)
+    /* The sanitizer build only: SDL unloads the GL driver at exit, and LeakSanitizer then
+     * cannot name (nor tests/lsan.supp suppress) the driver's own unreleased allocations; keep
+     * Mesa's GLX driver mapped, as test_render_sdl does. */
+    static const char *const gl_drivers[] = {"libGLX_mesa.so.0",
+                                             "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so"};
+    for (int i = 0; i < 2; i++) (void)dlopen(gl_drivers[i], RTLD_NOW | RTLD_NODELETE);
+#endif
     /* SDL: joystick events also while the window is not in front (a trainee's stick must work
      * whatever has the focus; under Xvfb nothing has it). */
     SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");

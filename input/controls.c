@@ -56,9 +56,8 @@ void input_controls_device(input_controls *ic, input_control_id id, double posit
     position = clamp(position, c->lo, c->hi);
     if (c->state == INPUT_WAIT_PICKUP) {
         /* Crossed the held value since the last report, or close enough to it. */
-        const bool crossed = c->have_device && (c->device_position - c->position) *
-                                                       (position - c->position) <=
-                                                   0.0;
+        const bool crossed =
+            c->have_device && (c->device_position - c->position) * (position - c->position) <= 0.0;
         const double tol = INPUT_PICKUP_TOLERANCE * (c->hi - c->lo);
         if (crossed || fabs(position - c->position) <= tol) {
             c->state = INPUT_LIVE;

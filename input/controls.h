@@ -43,9 +43,9 @@ typedef enum input_pickup {
 } input_pickup;
 
 typedef struct input_control {
-    double position;        /* applied */
-    double lo, hi;          /* range: 0..1 or -1..1 */
-    double trim;            /* the powered trim's position (the centring key's target) */
+    double position; /* applied */
+    double lo, hi;   /* range: 0..1 or -1..1 */
+    double trim;     /* the powered trim's position (the centring key's target) */
     input_pickup state;
     double device_position; /* the device's latest, from WAIT_PICKUP on */
     bool have_device;       /* device_position is known (moved at least once) */
@@ -53,7 +53,7 @@ typedef struct input_control {
     double key_rate_per_s;  /* travel per second while a key is held */
     double axis_rate;       /* a rate axis: -1..1 of axis_rate_per_s */
     double axis_rate_per_s;
-    bool rate_axis;         /* a rate axis drives it (no pick-up: it moves, never jumps) */
+    bool rate_axis; /* a rate axis drives it (no pick-up: it moves, never jumps) */
 } input_control;
 
 typedef struct input_controls {

@@ -123,9 +123,10 @@ static int get_axis(const json_doc *d, const json_t *obj, const char *path, cons
     const json_t *v = json_object_get(obj, key);
     if (!v) {
         if (!required) return 0;
-        return json_doc_error(d, p, gamepad ? "leftx, lefty, rightx, righty, lefttrigger or "
-                                              "righttrigger"
-                                            : "an axis index, 0 to 15",
+        return json_doc_error(d, p,
+                              gamepad ? "leftx, lefty, rightx, righty, lefttrigger or "
+                                        "righttrigger"
+                                      : "an axis index, 0 to 15",
                               "missing");
     }
     if (gamepad) {
@@ -156,16 +157,21 @@ static int load_control(const json_doc *d, const json_t *sec, const char *sec_pa
     char path[JSON_DOC_PATH_MAX];
     json_doc_path(path, sizeof path, sec_path, name);
     const char *dz_key = collective ? "idle_dead_zone_fraction" : "centre_dead_zone_fraction";
-    static const char *const keys_lever[] = {"mode",           "axis",    "invert",
-                                             "idle_dead_zone_fraction", "curve_exponent",
-                                             "raw_min",        "raw_max", NULL};
-    static const char *const keys_stick[] = {
-        "mode",           "axis",    "invert",     "centre_dead_zone_fraction", "curve_exponent",
-        "centre_is_trim", "raw_min", "raw_centre", "raw_max",                   NULL};
+    static const char *const keys_lever[] = {
+        "mode",           "axis",    "invert",  "idle_dead_zone_fraction",
+        "curve_exponent", "raw_min", "raw_max", NULL};
+    static const char *const keys_stick[] = {"mode",           "axis",
+                                             "invert",         "centre_dead_zone_fraction",
+                                             "curve_exponent", "centre_is_trim",
+                                             "raw_min",        "raw_centre",
+                                             "raw_max",        NULL};
     const char *const *keys_pos = collective ? keys_lever : keys_stick;
-    const char *const keys_rate[] = {"mode",    "axis_up", "axis_down", "axis",
-                                     "invert",  "dead_zone_fraction", "raw_min", "raw_max",
-                                     "raw_centre", "rate_travel_per_s", NULL};
+    const char *const keys_rate[] = {"mode",       "axis_up",
+                                     "axis_down",  "axis",
+                                     "invert",     "dead_zone_fraction",
+                                     "raw_min",    "raw_max",
+                                     "raw_centre", "rate_travel_per_s",
+                                     NULL};
     const char *const keys_none[] = {"mode", NULL};
     char mode[16] = "";
     if (json_doc_get_string(d, obj, path, "mode", true, mode, sizeof mode) < 0) return -1;
@@ -314,8 +320,7 @@ static int load_keyboard(const json_doc *d, input_keyboard_map *k)
             char ip[JSON_DOC_PATH_MAX];
             json_doc_index_path(ip, sizeof ip, path, i);
             const char *s = json_string_value(json_array_get(arr, i));
-            if (!s || !*s || strlen(s) >= INPUT_NAME_MAX ||
-                SDL_GetKeyFromName(s) == SDLK_UNKNOWN)
+            if (!s || !*s || strlen(s) >= INPUT_NAME_MAX || SDL_GetKeyFromName(s) == SDLK_UNKNOWN)
                 return json_doc_error(d, ip, "an SDL key name, e.g. \"PageUp\", \"W\", \"Up\"",
                                       "not a key name");
             snprintf(k->keys[a][i], INPUT_NAME_MAX, "%s", s);
@@ -355,8 +360,8 @@ int input_mapping_load(const char *path, input_mapping *m, file_error *err)
     json_doc d;
     int rc = json_doc_parse(&d, path, text, len, err);
     if (!rc) {
-        static const char *const top[] = {"format", "format_version", "joystick", "gamepad",
-                                          "keyboard", "notes", NULL};
+        static const char *const top[] = {"format",   "format_version", "joystick", "gamepad",
+                                          "keyboard", "notes",          NULL};
         rc = json_doc_check_format(&d, INPUT_MAPPING_FORMAT, INPUT_MAPPING_VERSION) ||
                      json_doc_check_keys(&d, d.root, "", top) ||
                      load_device(&d, "joystick", false, &m->joystick) < 0 ||

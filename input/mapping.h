@@ -55,11 +55,11 @@ typedef enum input_axis_mode {
  * names them); for a joystick, indices. */
 typedef struct input_axis_map {
     input_axis_mode mode;
-    int axis;          /* position: the axis; rate: the one that raises the control */
-    int axis_down;     /* rate: the one that lowers it (-1: none; the axis's sign then) */
-    bool invert;       /* position: reverse the travel */
-    double dead_zone;  /* fraction of travel: at the idle end (collective) or centre (cyclic) */
-    double curve;      /* exponent >= 1 */
+    int axis;            /* position: the axis; rate: the one that raises the control */
+    int axis_down;       /* rate: the one that lowers it (-1: none; the axis's sign then) */
+    bool invert;         /* position: reverse the travel */
+    double dead_zone;    /* fraction of travel: at the idle end (collective) or centre (cyclic) */
+    double curve;        /* exponent >= 1 */
     bool centre_is_trim; /* cyclic position: the centre is the trim */
     double raw_min, raw_centre, raw_max; /* calibrated travel (raw_centre: cyclic only) */
     double rate_travel_per_s;            /* rate mode */

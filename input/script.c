@@ -56,8 +56,8 @@ static int load_device(const json_doc *d, input_script *s)
 static int load_event(const json_doc *d, const input_script *s, const json_t *o, const char *path,
                       double t_prev, input_script_event *e)
 {
-    static const char *const keys[] = {"t_s",   "axis",   "value", "ramp_s", "key",
-                                       "down",  "button", "plug",  "unplug", NULL};
+    static const char *const keys[] = {"t_s",  "axis",   "value", "ramp_s", "key",
+                                       "down", "button", "plug",  "unplug", NULL};
     if (!json_is_object(o)) return json_doc_error(d, path, "an object", "not an event");
     if (json_doc_check_keys(d, o, path, keys)) return -1;
     memset(e, 0, sizeof *e);
@@ -95,8 +95,9 @@ static int load_event(const json_doc *d, const input_script *s, const json_t *o,
             for (int i = 0; i < 6 && json_is_string(a); i++)
                 if (!strcmp(json_string_value(a), gamepad_axes[i])) e->axis = i;
             if (e->axis < 0)
-                return json_doc_error(d, ap, "leftx, lefty, rightx, righty, lefttrigger or "
-                                             "righttrigger",
+                return json_doc_error(d, ap,
+                                      "leftx, lefty, rightx, righty, lefttrigger or "
+                                      "righttrigger",
                                       "not a gamepad axis");
         } else {
             const json_doc_range r = {0, s->axes - 1, NULL, true, "the device's axes"};
@@ -155,8 +156,8 @@ int input_script_load(const char *path, input_script *s, file_error *err)
         free(text);
         return -1;
     }
-    static const char *const top[] = {"format", "format_version", "device", "events", "notes",
-                                      NULL};
+    static const char *const top[] = {"format", "format_version", "device",
+                                      "events", "notes",          NULL};
     const json_t *ev = NULL;
     rc = json_doc_check_format(&d, INPUT_SCRIPT_FORMAT, INPUT_SCRIPT_VERSION) ||
                  json_doc_check_keys(&d, d.root, "", top) || load_device(&d, s) ||
@@ -335,8 +336,8 @@ int input_script_player_play(input_script_player *p, double clock_s)
         switch (e->kind) {
         case INPUT_SCRIPT_AXIS:
             if (e->ramp_s > 0.0)
-                p->ramps[e->axis] = (ramp){true, e->t_s, e->t_s + e->ramp_s, p->axis[e->axis],
-                                           e->value};
+                p->ramps[e->axis] =
+                    (ramp){true, e->t_s, e->t_s + e->ramp_s, p->axis[e->axis], e->value};
             else {
                 p->ramps[e->axis].on = false;
                 set_axis(p, e->axis, e->value);

@@ -11,7 +11,8 @@
  *      {"t_s": 0.5, "axis": 2, "value": 0.1},
  *      {"t_s": 4.0, "axis": 2, "value": 0.6, "ramp_s": 1.5},
  *      {"t_s": 9.0, "key": "F"},
- *      {"t_s": 9.5, "key": "PageDown", "down": true}, {"t_s": 10.0, "key": "PageDown", "down": false},
+ *      {"t_s": 9.5, "key": "PageDown", "down": true}, {"t_s": 10.0, "key": "PageDown", "down":
+ * false},
  *      {"t_s": 12.0, "unplug": true}, {"t_s": 13.0, "plug": true}]}
  * t_s is the window's clock: seconds since the window opened, the frames times 1/60 s with
  * --clock steps (so a script replays identically), the wall clock with --clock real. Events act
@@ -46,13 +47,13 @@ typedef enum input_script_kind {
 typedef struct input_script_event {
     double t_s;
     input_script_kind kind;
-    int axis;          /* joystick index or SDL_GameControllerAxis */
-    double value;      /* axis: -1..1 (gamepad triggers 0..1) */
-    double ramp_s;     /* axis: 0 for a jump */
+    int axis;      /* joystick index or SDL_GameControllerAxis */
+    double value;  /* axis: -1..1 (gamepad triggers 0..1) */
+    double ramp_s; /* axis: 0 for a jump */
     char key[INPUT_NAME_MAX];
     int button;
-    int press;         /* key or button: 1 down, 0 up, -1 press and release */
-    int line;          /* in the file, for messages */
+    int press; /* key or button: 1 down, 0 up, -1 press and release */
+    int line;  /* in the file, for messages */
 } input_script_event;
 
 typedef enum input_script_device {

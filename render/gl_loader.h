@@ -72,6 +72,7 @@ typedef render_gl_proc (*render_gl_get_proc)(void *user, const char *name);
     X(PFNGLGENBUFFERSPROC, GenBuffers)                                                             \
     X(PFNGLBINDBUFFERPROC, BindBuffer)                                                             \
     X(PFNGLBUFFERDATAPROC, BufferData)                                                             \
+X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                                                           \
     X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                                       \
     X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)                                           \
     X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)                                   \

@@ -391,16 +391,16 @@ int render_hud_rects(int width, int height, const render_frame *f,
                      render_rect out[RENDER_HUD_RECTS])
 {
     const double s = hud_scale(width, height), W = width / s, H = height / s;
-    const int nn = f->hud.notice_count < RENDER_NOTICES_MAX ? f->hud.notice_count
-                                                            : RENDER_NOTICES_MAX;
+    const int nn =
+        f->hud.notice_count < RENDER_NOTICES_MAX ? f->hud.notice_count : RENDER_NOTICES_MAX;
     const double nh = 12.0 + NOTICE_LINE_H * nn;
     /* The panels of the draw_* functions (design units), the centre column as one. */
     const double r[RENDER_HUD_RECTS][4] = {
-        {20, 20, 200, 215},            /* rotor dial */
-        {20, 245, 240, 180},           /* flight data */
-        {0.5 * W - 252, 18, 504, 300}, /* time, warnings, verdict */
-        {W - 230, 20, 210, 300},       /* controls */
-        {W - 350, H - 260, 330, 240},  /* H-V inset */
+        {20, 20, 200, 215},                    /* rotor dial */
+        {20, 245, 240, 180},                   /* flight data */
+        {0.5 * W - 252, 18, 504, 300},         /* time, warnings, verdict */
+        {W - 230, 20, 210, 300},               /* controls */
+        {W - 350, H - 260, 330, 240},          /* H-V inset */
         {NOTICE_X, H - 20 - nh, NOTICE_W, nh}, /* notices */
     };
     const int n = nn > 0 ? RENDER_HUD_RECTS : RENDER_HUD_RECTS - 1;

@@ -35,6 +35,7 @@ void render_camera_compute(render_camera_kind kind, const render_heli_geom *g,
 typedef struct scene_gpu_mesh {
     GLuint vao, vbo;
     GLsizei count;
+    GLsizeiptr capacity; /* bytes of the buffer (streamed meshes grow it, then update in place) */
 } scene_gpu_mesh;
 
 typedef struct render_scene {

@@ -188,7 +188,20 @@ static void upload(const render_gl *gl, scene_gpu_mesh *g, const mesh *m, GLenum
         for (GLuint i = 0; i < 4; i++) gl->EnableVertexAttribArray(i);
     }
     gl->BindBuffer(GL_ARRAY_BUFFER, g->vbo);
-    gl->BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(m->count * sizeof(mesh_vertex)), m->v, usage);
+    const GLsizeiptr bytes = (GLsizeiptr)(m->count * sizeof(mesh_vertex));
+    if (usage != GL_STREAM_DRAW) {
+        gl->BufferData(GL_ARRAY_BUFFER, bytes, m->v, usage);
+        g->capacity = bytes;
+    } else {
+        /* A mesh rebuilt every frame (trails, the touchdown zone): the buffer grows by doubling
+         * and is updated in place, instead of a new one a frame (which the driver allocates,
+         * and llvmpipe touches afresh). */
+        if (bytes > g->capacity) {
+            g->capacity = bytes < 65536 ? 65536 : 2 * bytes;
+            gl->BufferData(GL_ARRAY_BUFFER, g->capacity, NULL, usage);
+        }
+        if (bytes > 0) gl->BufferSubData(GL_ARRAY_BUFFER, 0, bytes, m->v);
+    }
     g->count = (GLsizei)m->count;
 }
 
@@ -724,8 +737,8 @@ void render_scene_resolve(render_scene *s, bool to_window, int window_w, int win
         const int x0 = (window_w - w) / 2, y0 = (window_h - h) / 2;
         gl->ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
         gl->Clear(GL_COLOR_BUFFER_BIT);
-        gl->BlitFramebuffer(0, 0, s->width, s->height, x0, y0, x0 + w, y0 + h,
-                            GL_COLOR_BUFFER_BIT, GL_LINEAR);
+        gl->BlitFramebuffer(0, 0, s->width, s->height, x0, y0, x0 + w, y0 + h, GL_COLOR_BUFFER_BIT,
+                            GL_LINEAR);
     } else {
         gl->BlitFramebuffer(0, 0, s->width, s->height, 0, 0, s->width, s->height,
                             GL_COLOR_BUFFER_BIT, GL_NEAREST);

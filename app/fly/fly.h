@@ -77,9 +77,9 @@ typedef struct fly_result {
     long frames;
     double frame_ms_p50, frame_ms_p99, frame_ms_max;
     double lag_ms_p99, lag_ms_max;
-    double slowed_s;       /* flight time lost to frames longer than FLY_MAX_FRAME_S */
-    double sim_speed_min;  /* the slowest second, flight time over wall time */
-    double input_latency_ms_p99; /* script events to the physics step that flew them */
+    double slowed_s;                /* flight time lost to frames longer than FLY_MAX_FRAME_S */
+    double sim_speed_min;           /* the slowest second, flight time over wall time */
+    double input_latency_ms_p99;    /* script events to the physics step that flew them */
     double flight_s, flight_wall_s; /* flight time flown, and the wall time it took (unpaused) */
     /* Frames that showed each notice (what the HUD told the trainee). */
     long notice_move, notice_pickup, notice_unplugged, notice_paused, notice_slow;

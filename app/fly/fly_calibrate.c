@@ -73,7 +73,8 @@ static int write_result(fly_calibration *c)
     if (n < 0 || atomic_file_write_all(c->out_path, text, (size_t)n, &f)) {
         char m[1200];
         snprintf(c->status, sizeof c->status, "%.250s",
-                 n < 0 ? "the mapping does not fit its buffer" : atomic_file_message(&f, m, sizeof m));
+                 n < 0 ? "the mapping does not fit its buffer"
+                       : atomic_file_message(&f, m, sizeof m));
         return -1;
     }
     return 0;

@@ -99,10 +99,10 @@ typedef struct fly_ctx {
     fly_flight fl;
     fly_calibration cal;
     /* The clock. */
-    double clock_s;  /* the window's: frames / 60 (steps) or wall time since the start */
+    double clock_s; /* the window's: frames / 60 (steps) or wall time since the start */
     double start_wall_s, last_wall_s, acc_s;
     bool paused;
-    double flight_s;                       /* flight time flown */
+    double flight_s;                            /* flight time flown */
     double speed_flight_s, speed_wall_s, speed; /* this second's flight and wall time */
     /* Per-frame figures. */
     double *frame_ms, *lag_ms;
@@ -372,8 +372,7 @@ static int flight_start(fly_ctx *c)
     const recording_meta meta = {.aero = d->aero, .failure_source = f->failure_source};
     f->rec_open = true;
     if (recording_writer_open_stream(&f->rw, f->entry.recording, sc, &meta) ||
-        pilot_recorder_create(&f->recorder, &f->human, &f->rw, &sc->heli, c->msg,
-                              sizeof c->msg)) {
+        pilot_recorder_create(&f->recorder, &f->human, &f->rw, &sc->heli, c->msg, sizeof c->msg)) {
         if (f->rw.f.error) atomic_file_message(&f->rw.f, c->msg, sizeof c->msg);
         goto fail;
     }
@@ -474,8 +473,8 @@ static void flight_notices(fly_ctx *c, render_hud *h)
             notice(h, RENDER_NOTICE_CAUTION, "Move the %s to take it over", names[i]);
             move = true;
         } else if (k->state == INPUT_WAIT_PICKUP && k->have_device) {
-            notice(h, RENDER_NOTICE_CAUTION, "Bring the %s to %.0f %% (it is at %.0f %%)",
-                   names[i], 100.0 * (i ? 0.5 * (k->position + 1) : k->position),
+            notice(h, RENDER_NOTICE_CAUTION, "Bring the %s to %.0f %% (it is at %.0f %%)", names[i],
+                   100.0 * (i ? 0.5 * (k->position + 1) : k->position),
                    100.0 * (i ? 0.5 * (k->device_position + 1) : k->device_position));
             pickup = true;
         }
@@ -487,8 +486,7 @@ static void flight_notices(fly_ctx *c, render_hud *h)
         r->notice_paused++;
     }
     if (c->d->clock == FLY_CLOCK_REAL && c->speed < 0.95 && !c->paused) {
-        notice(h, RENDER_NOTICE_CAUTION, "SLOW MOTION: %.2fx (this computer is behind)",
-               c->speed);
+        notice(h, RENDER_NOTICE_CAUTION, "SLOW MOTION: %.2fx (this computer is behind)", c->speed);
         r->notice_slow++;
     }
     const session_summary *sum = session_get_summary(c->fl.s);
@@ -610,9 +608,8 @@ static void advance(fly_ctx *c, double wall_dt_s)
 static int draw_flight(fly_ctx *c)
 {
     render_frame fr;
-    const flight_view_opts vo = {.ghost = c->show_ghost && c->d->ghost,
-                                 .hv_boundary = c->hv,
-                                 .hv_boundary_count = c->hv_n};
+    const flight_view_opts vo = {
+        .ghost = c->show_ghost && c->d->ghost, .hv_boundary = c->hv, .hv_boundary_count = c->hv_n};
     flight_view_frame(c->fl.view, flight_view_count(c->fl.view) - 1, &vo, &fr);
     fr.camera = (render_camera_kind)c->camera;
     flight_notices(c, &fr.hud);
@@ -718,9 +715,8 @@ static int frame(fly_ctx *c)
                          c->d->mapping_out);
                 c->mapping = c->cal.result;
                 input_devices_destroy(c->dev);
-                const input_devices_def dd = {.mapping = &c->mapping,
-                                              .choice = c->d->input,
-                                              .index = c->d->input_index};
+                const input_devices_def dd = {
+                    .mapping = &c->mapping, .choice = c->d->input, .index = c->d->input_index};
                 c->dev = input_devices_create(&dd, &c->ic, c->msg, sizeof c->msg);
                 if (!c->dev) return -1;
                 /* SDL announces the devices again to a new listener only at a replug: open the
@@ -848,9 +844,8 @@ static void screenshot(fly_ctx *c)
     int stride = 0;
     const uint8_t *px = render_pixels(c->r, &stride);
     char m[1024];
-    if (!px ||
-        render_png_write(c->d->screenshot_path, px, c->d->width, c->d->height, stride, NULL, m,
-                         sizeof m)) {
+    if (!px || render_png_write(c->d->screenshot_path, px, c->d->width, c->d->height, stride, NULL,
+                                m, sizeof m)) {
         fprintf(stderr, "autorot fly: screenshot: %s\n", px ? m : render_error(c->r));
         c->rc = 1;
     }
@@ -886,8 +881,9 @@ int fly_run(const fly_def *d, fly_result *out)
         struct stat st;
         file_error ferr;
         if (stat(d->hv_path, &st) != 0 && errno == ENOENT) {
-            fprintf(stderr, "autorot fly: %s does not exist yet (autorot hv writes it); the H-V "
-                            "inset is left out\n",
+            fprintf(stderr,
+                    "autorot fly: %s does not exist yet (autorot hv writes it); the H-V "
+                    "inset is left out\n",
                     d->hv_path);
             c->hv_inset = false;
         } else if (hv_inset_load(d->hv_path, &c->hv, &c->hv_n, &ferr)) {
@@ -897,8 +893,8 @@ int fly_run(const fly_def *d, fly_result *out)
         }
     }
     if (open_window(c)) goto done;
-    const input_devices_def dd = {.mapping = &c->mapping, .choice = d->input,
-                                  .index = d->input_index};
+    const input_devices_def dd = {
+        .mapping = &c->mapping, .choice = d->input, .index = d->input_index};
     c->dev = input_devices_create(&dd, &c->ic, c->msg, sizeof c->msg);
     if (!c->dev) goto done;
     if (d->script) {
@@ -933,8 +929,9 @@ int fly_run(const fly_def *d, fly_result *out)
         if (!said_device && c->state == FLY_FLYING) {
             said_device = true;
             if (input_devices_state(c->dev) == INPUT_DEVICE_NONE)
-                fprintf(stderr, "autorot fly: no joystick or gamepad: flying on the keyboard (%s "
-                                "and %s the collective, arrows the cyclic)\n",
+                fprintf(stderr,
+                        "autorot fly: no joystick or gamepad: flying on the keyboard (%s "
+                        "and %s the collective, arrows the cyclic)\n",
                         input_devices_key_name(c->dev, INPUT_KEY_COLLECTIVE_UP),
                         input_devices_key_name(c->dev, INPUT_KEY_COLLECTIVE_DOWN));
         }

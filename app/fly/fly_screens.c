@@ -27,8 +27,7 @@ static void screen_end(cairo_t *cr, cairo_surface_t *s)
 }
 
 /* Text at (x, y) baseline; align -1 left, 0 centre, 1 right. */
-static void text(cairo_t *cr, double x, double y, double size, bool bold, int align,
-                 const char *s)
+static void text(cairo_t *cr, double x, double y, double size, bool bold, int align, const char *s)
 {
     cairo_select_font_face(cr, SCREEN_FONT, CAIRO_FONT_SLANT_NORMAL,
                            bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
@@ -110,14 +109,14 @@ void fly_screen_calibration(fly_picture *p, const fly_calibration_view *v)
     screen_end(cr, s);
 }
 
-int fly_screen_debrief(fly_picture *p, const debrief_figure_def *d, const char *const *lines,
-                       int n, char *msg, size_t msg_size)
+int fly_screen_debrief(fly_picture *p, const debrief_figure_def *d, const char *const *lines, int n,
+                       char *msg, size_t msg_size)
 {
     const double k = scale_of(p);
     const int band = (int)(30 * k + 30 * k * (n < 6 ? n : 6));
     const int fig_h = p->height - band;
-    cairo_surface_t *s = cairo_image_surface_create_for_data(
-        p->px, CAIRO_FORMAT_ARGB32, p->width, p->height, p->stride);
+    cairo_surface_t *s = cairo_image_surface_create_for_data(p->px, CAIRO_FORMAT_ARGB32, p->width,
+                                                             p->height, p->stride);
     cairo_t *cr = cairo_create(s);
     /* The figure needs about 1200 x 560 pixels for its ten panels: a smaller window gets it
      * drawn at that size and scaled down. */

@@ -36,7 +36,7 @@ void fly_screen_calibration(fly_picture *p, const fly_calibration_view *v);
 /* The debrief: the figure over most of the window and a band of text below it (up to 6
  * lines: the verdict, the touchdown, the flare, the keys). Returns 0, or -1 with msg (the
  * band is drawn anyway). */
-int fly_screen_debrief(fly_picture *p, const debrief_figure_def *d, const char *const *lines,
-                       int n, char *msg, size_t msg_size);
+int fly_screen_debrief(fly_picture *p, const debrief_figure_def *d, const char *const *lines, int n,
+                       char *msg, size_t msg_size);
 
 #endif

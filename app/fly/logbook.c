@@ -24,8 +24,9 @@ int logbook_dir(const char *dir, char *out, size_t size, char *msg, size_t msg_s
         else if (home && home[0])
             snprintf(out, size, "%s/.local/share/autorot/flights", home);
         else {
-            snprintf(msg, msg_size, "no logbook directory: neither XDG_DATA_HOME nor HOME is set "
-                                    "(give --logbook DIR)");
+            snprintf(msg, msg_size,
+                     "no logbook directory: neither XDG_DATA_HOME nor HOME is set "
+                     "(give --logbook DIR)");
             return -1;
         }
     }

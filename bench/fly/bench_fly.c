@@ -40,8 +40,8 @@ static void on_row(void *ctx, const telemetry_row *r)
     const double y = heli_cyclic_position(o->p, r->cyclic_rad);
     fprintf(o->f, "\n  {\"t_s\": %.9f, \"axis\": 2, \"value\": %.6f},",
             (double)frame / 60.0 + 0.001, c);
-    fprintf(o->f, "\n  {\"t_s\": %.9f, \"axis\": 1, \"value\": %.6f},", (double)frame / 60.0 + 0.001,
-            y);
+    fprintf(o->f, "\n  {\"t_s\": %.9f, \"axis\": 1, \"value\": %.6f},",
+            (double)frame / 60.0 + 0.001, y);
 }
 
 static int write_script(const scenario *sc, const char *path)
@@ -91,7 +91,8 @@ int main(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--frames") && i + 1 < argc)
             frames = atol(argv[++i]);
-        else if (!strcmp(argv[i], "--size") && i + 1 < argc && sscanf(argv[++i], "%dx%d", &w, &h) == 2)
+        else if (!strcmp(argv[i], "--size") && i + 1 < argc &&
+                 sscanf(argv[++i], "%dx%d", &w, &h) == 2)
             ;
         else if (!strcmp(argv[i], "--no-ghost"))
             ghost = false;
@@ -128,15 +129,18 @@ int main(int argc, char **argv)
     snprintf(mapping_path, sizeof mapping_path, "%s/linear.json", dir);
     FILE *mf = fopen(mapping_path, "w");
     if (!mf) return 1;
-    fprintf(mf, "{\"format\": \"autorot-input-mapping\", \"format_version\": 1, \"joystick\": {\n"
-                " \"collective\": {\"mode\": \"position\", \"axis\": 2, \"idle_dead_zone_fraction\": 0},\n"
-                " \"cyclic\": {\"mode\": \"position\", \"axis\": 1, \"centre_dead_zone_fraction\": 0,\n"
-                "   \"curve_exponent\": 1, \"centre_is_trim\": false}}}\n");
+    fprintf(
+        mf,
+        "{\"format\": \"autorot-input-mapping\", \"format_version\": 1, \"joystick\": {\n"
+        " \"collective\": {\"mode\": \"position\", \"axis\": 2, \"idle_dead_zone_fraction\": 0},\n"
+        " \"cyclic\": {\"mode\": \"position\", \"axis\": 1, \"centre_dead_zone_fraction\": 0,\n"
+        "   \"curve_exponent\": 1, \"centre_is_trim\": false}}}\n");
     fclose(mf);
     input_mapping map;
     input_script script;
     if (world_system_init() || write_script(&sc, script_path) ||
-        input_mapping_load(mapping_path, &map, &fe) || input_script_load(script_path, &script, &fe)) {
+        input_mapping_load(mapping_path, &map, &fe) ||
+        input_script_load(script_path, &script, &fe)) {
         fprintf(stderr, "bench_fly: cannot set the flight up: %s\n", fe.message);
         return 1;
     }

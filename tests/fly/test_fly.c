@@ -92,7 +92,8 @@ static int read_rows(const char *path, rows *r)
         long step;
         double a, b;
         int k;
-        if (line[0] < '0' || line[0] > '9' || sscanf(line, "%ld,%lf,%lf,%d", &step, &a, &b, &k) != 4)
+        if (line[0] < '0' || line[0] > '9' ||
+            sscanf(line, "%ld,%lf,%lf,%d", &step, &a, &b, &k) != 4)
             continue;
         if (r->n == cap) {
             cap = cap ? 2 * cap : 32768;
@@ -270,11 +271,11 @@ TEST(window_screenshot_matches_its_golden)
     char log[400], shot[400], args[2000];
     fresh_dir(log, sizeof log, "log-shot");
     snprintf(shot, sizeof shot, "%s/shot.png", tmp);
-    /* 600 frames: 10 s of flight, 8 s into the glide; no ghost (a solver's last digits are
-     * not the window's to test). */
+    /* 270 frames: 4.5 s of flight, the collective lowered after the failure; no ghost (a
+     * solver's last digits are not the window's to test). */
     snprintf(args, sizeof args,
              "fly scenarios/default.json --input 'script:%s' --mapping '%s' --clock steps "
-             "--logbook '%s' --max-frames 600 --size 640x360 --no-ghost --screenshot '%s'",
+             "--logbook '%s' --max-frames 270 --size 640x360 --no-ghost --screenshot '%s'",
              script_ft, mapping_linear, log, shot);
     cli_result *r = malloc(sizeof *r);
     json_t *j = fly_json(args, 0, r);
@@ -282,14 +283,16 @@ TEST(window_screenshot_matches_its_golden)
     free(r);
     const char *src = getenv("AUTOROT_SOURCE_DIR");
     char golden[600];
-    snprintf(golden, sizeof golden, "%s/tests/fly/golden/glide_frame600.png", src ? src : ".");
+    snprintf(golden, sizeof golden, "%s/tests/fly/golden/after_failure_frame270.png",
+             src ? src : ".");
     int w = 0, h = 0, gw = 0, gh = 0;
     uint8_t *a = NULL, *b = NULL;
     char err[512];
     CHECK_MSG(render_png_read(shot, &a, &w, &h, err, sizeof err) == 0, "%s", err);
     if (getenv("AUTOROT_REGEN_GOLDEN") && a) {
-        char cmd[1300];
-        snprintf(cmd, sizeof cmd, "cp '%s' '%s'", shot, golden);
+        char cmd[2200];
+        snprintf(cmd, sizeof cmd, "mkdir -p \"$(dirname '%s')\" && cp '%s' '%s'", golden, shot,
+                 golden);
         CHECK(system(cmd) == 0);
         printf("     regenerated %s\n", golden);
     }
@@ -408,7 +411,7 @@ TEST(inverted_lever)
     if (rw.n > at(2.0)) {
         CHECK_NEAR(rw.coll[at(0.4)], rw.coll[0], 0.0); /* held: not crossed yet */
         CHECK_NEAR(rw.coll[at(2.0)], COLL_MAX, 0.0);   /* full up */
-        CHECK(rw.coll[at(1.2)] > rw.coll[at(1.0)]);     /* rising as the axis falls */
+        CHECK(rw.coll[at(1.2)] > rw.coll[at(1.0)]);    /* rising as the axis falls */
     }
     json_decref(j);
     free_rows(&rw);
@@ -500,21 +503,20 @@ TEST(calibration_writes_its_file)
     snprintf(script, sizeof script, "%s/cal.json", tmp);
     snprintf(out, sizeof out, "%s/cal-out/input.json", tmp);
     /* A throttle on axis 3 (forward, -1, is up) and a stick on axis 0 (forward, -1). */
-    write_text(script,
-               "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
-               " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": 4},\n"
-               " \"events\": [\n"
-               "  {\"t_s\": 0.2, \"axis\": 3, \"value\": -1},\n"
-               "  {\"t_s\": 0.3, \"axis\": 3, \"value\": 1, \"ramp_s\": 0.4},\n"
-               "  {\"t_s\": 0.8, \"key\": \"Return\"},\n"
-               "  {\"t_s\": 1.0, \"axis\": 0, \"value\": -1, \"ramp_s\": 0.2},\n"
-               "  {\"t_s\": 1.3, \"axis\": 0, \"value\": 1, \"ramp_s\": 0.3},\n"
-               "  {\"t_s\": 1.7, \"axis\": 0, \"value\": 0.01},\n"
-               "  {\"t_s\": 1.9, \"key\": \"Return\"},\n"
-               "  {\"t_s\": 2.1, \"axis\": 3, \"value\": -1},\n"
-               "  {\"t_s\": 2.3, \"key\": \"Return\"},\n"
-               "  {\"t_s\": 2.5, \"axis\": 0, \"value\": -1},\n"
-               "  {\"t_s\": 2.7, \"key\": \"Return\"}]}\n");
+    write_text(script, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                       " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": 4},\n"
+                       " \"events\": [\n"
+                       "  {\"t_s\": 0.2, \"axis\": 3, \"value\": -1},\n"
+                       "  {\"t_s\": 0.3, \"axis\": 3, \"value\": 1, \"ramp_s\": 0.4},\n"
+                       "  {\"t_s\": 0.8, \"key\": \"Return\"},\n"
+                       "  {\"t_s\": 1.0, \"axis\": 0, \"value\": -1, \"ramp_s\": 0.2},\n"
+                       "  {\"t_s\": 1.3, \"axis\": 0, \"value\": 1, \"ramp_s\": 0.3},\n"
+                       "  {\"t_s\": 1.7, \"axis\": 0, \"value\": 0.01},\n"
+                       "  {\"t_s\": 1.9, \"key\": \"Return\"},\n"
+                       "  {\"t_s\": 2.1, \"axis\": 3, \"value\": -1},\n"
+                       "  {\"t_s\": 2.3, \"key\": \"Return\"},\n"
+                       "  {\"t_s\": 2.5, \"axis\": 0, \"value\": -1},\n"
+                       "  {\"t_s\": 2.7, \"key\": \"Return\"}]}\n");
     snprintf(args, sizeof args,
              "fly scenarios/default.json --calibrate --mapping '%s' --input 'script:%s' "
              "--clock steps --logbook '%s' --max-frames 200 --size 640x360 --no-ghost",
@@ -602,7 +604,8 @@ TEST(slow_frames_slow_the_flight_down)
                num(j, "frame_time_max_ms"));
         CHECK_NEAR(num(j, "sim_speed_min"), 0.625, 0.08);
         CHECK_NEAR(num(j, "slowed_s"), 13 * 0.15, 0.4);
-        CHECK(num(j, "frame_time_max_ms") < 800);
+        /* No spiral: the frames stay near 400 ms (the first one also compiles the shaders). */
+        CHECK(num(j, "frame_time_p50_ms") < 600 && num(j, "frame_time_max_ms") < 2000);
         const json_t *n = json_object_get(j, "notice_frames");
         CHECK(json_integer_value(json_object_get(n, "slow_motion")) >= 5);
     }

@@ -40,8 +40,8 @@ static bool axis_equal(const char *what, const input_axis_map *a, const input_ax
                 "raw %g %g %g / %g %g %g rate %g/%g\n",
                 what, a->mode, b->mode, a->axis, b->axis, a->axis_down, b->axis_down, a->invert,
                 b->invert, a->dead_zone, b->dead_zone, a->curve, b->curve, a->centre_is_trim,
-                b->centre_is_trim, a->raw_min, a->raw_centre, a->raw_max, b->raw_min,
-                b->raw_centre, b->raw_max, a->rate_travel_per_s, b->rate_travel_per_s);
+                b->centre_is_trim, a->raw_min, a->raw_centre, a->raw_max, b->raw_min, b->raw_centre,
+                b->raw_max, a->rate_travel_per_s, b->rate_travel_per_s);
     return eq;
 }
 
