@@ -460,6 +460,46 @@ TEST(unplugged_in_flight_and_plugged_back)
     free(r);
 }
 
+TEST(gamepad_through_the_game_controller_api)
+{
+    /* A virtual game controller (SDL maps it itself): auto picks it as a gamepad; the default
+     * mapping's right trigger raises the lever at half its travel a second, the left lowers it,
+     * the left stick's y is the cyclic centred on the trim (pulled back, +1, is full aft). */
+    char log[400], script[400], args[2000];
+    fresh_dir(log, sizeof log, "log-pad");
+    snprintf(script, sizeof script, "%s/pad.json", tmp);
+    write_text(script, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                       " \"device\": {\"kind\": \"gamepad\"},\n"
+                       " \"events\": [{\"t_s\": 0.5, \"axis\": \"righttrigger\", \"value\": 1},\n"
+                       "  {\"t_s\": 1.5, \"axis\": \"righttrigger\", \"value\": 0},\n"
+                       "  {\"t_s\": 2.0, \"axis\": \"lefttrigger\", \"value\": 1},\n"
+                       "  {\"t_s\": 2.5, \"axis\": \"lefttrigger\", \"value\": 0},\n"
+                       "  {\"t_s\": 2.6, \"axis\": \"lefty\", \"value\": 1, \"ramp_s\": 0.3}]}\n");
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --input 'script:%s' --clock steps --logbook '%s' "
+             "--max-frames 200 --size 320x180 --no-ghost",
+             script, log);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 0, r);
+    if (j) CHECK(strstr(str(j, "input_device"), "gamepad 0:") != NULL);
+    char rec[600];
+    rows rw = {0};
+    CHECK(logbook_recording(log, rec, sizeof rec) == 1 && read_rows(rec, &rw) == 0);
+    if (rw.n > at(3.2)) {
+        /* Up for 60 frames (within a frame's 17 steps), then down for 30. */
+        const double travel = COLL_MAX - COLL_MIN;
+        CHECK_NEAR(rw.coll[at(1.9)] - rw.coll[0], 0.5 * travel, 0.5 * 0.017 * travel);
+        CHECK_NEAR(rw.coll[at(2.55)] - rw.coll[at(1.9)], -0.25 * travel, 0.5 * 0.017 * travel);
+        /* The stick: held at the trim until it moved (its centre, in the dead zone, is the
+         * trim: picked up at once), then pulled full aft. */
+        CHECK(rw.cyc[at(2.55)] == rw.cyc[0]);
+        CHECK_NEAR(rw.cyc[at(3.1)], CYC_MAX, 0.0);
+    }
+    json_decref(j);
+    free_rows(&rw);
+    free(r);
+}
+
 TEST(keyboard_fallback)
 {
     char log[400], script[400], args[2000];
@@ -715,6 +755,7 @@ int main(void)
     RUN(unknown_until_moved_then_picked_up_and_the_idle_dead_zone);
     RUN(inverted_lever);
     RUN(unplugged_in_flight_and_plugged_back);
+    RUN(gamepad_through_the_game_controller_api);
     RUN(keyboard_fallback);
     RUN(calibration_writes_its_file);
     RUN(real_clock_keeps_wall_time);
