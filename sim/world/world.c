@@ -261,64 +261,31 @@ static void world_contacts(world *w, int *n_main, int *n_tail, double *depth)
     }
 }
 
-world_status world_step(world *w, double collective_rad, double cyclic_rad)
+/* The body's state in ODE, to put back when a step fails. */
+typedef struct body_state {
+    dReal pos[3], quat[4], vel[3], ang[3];
+} body_state;
+
+static void body_save(const world *w, body_state *b)
 {
-    world_snapshot *sn = &w->snap;
+    memcpy(b->pos, dBodyGetPosition(w->body), sizeof b->pos);
+    memcpy(b->quat, dBodyGetQuaternion(w->body), sizeof b->quat);
+    memcpy(b->vel, dBodyGetLinearVel(w->body), sizeof b->vel);
+    memcpy(b->ang, dBodyGetAngularVel(w->body), sizeof b->ang);
+}
+
+static void body_restore(world *w, const body_state *b)
+{
+    dBodySetPosition(w->body, b->pos[0], b->pos[1], b->pos[2]);
+    dBodySetQuaternion(w->body, b->quat);
+    dBodySetLinearVel(w->body, b->vel[0], b->vel[1], b->vel[2]);
+    dBodySetAngularVel(w->body, b->ang[0], b->ang[1], b->ang[2]);
+}
+
+/* Names what is wrong with a stepped state (non-finite, out of the envelope), or WORLD_OK. */
+static world_status world_check(world *w, const world_snapshot *sn)
+{
     const heli_params *p = &w->m.p;
-    if (!isfinite(collective_rad) || !isfinite(cyclic_rad))
-        return world_fail(w, WORLD_NONFINITE, "non-finite controls at t = %.3f s", sn->t_s);
-
-    const double qe = drivetrain_torque(&w->engine, p, sn->t_s, w->omega, w->dt);
-    double x[MODEL_NX_KERNEL];
-    model_state_kernel(&sn->s, x);
-    const double c[MODEL_NU] = {collective_rad, cyclic_rad};
-    model_eval e;
-    const model_status ms = model_eval_full(&w->m, x, c, qe, &w->guess, &e);
-    if (ms != MODEL_OK)
-        return world_fail(w, WORLD_MODEL_ERROR, "rotor model at t = %.3f s: %s", sn->t_s,
-                          model_status_message(ms));
-
-    /* The model's accelerations as forces at the c.g.: ODE adds gravity itself. */
-    const double mass = p->mass_kg;
-    dBodyAddForce(w->body, mass * e.du, mass * (HELI_G_MPS2 - e.dw), 0.0);
-    dBodyAddTorque(w->body, 0.0, 0.0, p->pitch_inertia_kg_m2 * e.dq);
-
-    int n_main, n_tail;
-    double depth;
-    world_contacts(w, &n_main, &n_tail, &depth);
-
-    const int msgs = ode_message_count;
-    const double w_before = sn->s.w_mps;
-    if (!dWorldStep(w->ode, w->dt))
-        return world_fail(w, WORLD_ODE_ERROR, "ODE step failed at t = %.3f s (out of memory)",
-                          sn->t_s);
-    dJointGroupEmpty(w->contacts);
-    if (ode_message_count != msgs)
-        return world_fail(w, WORLD_ODE_ERROR, "ODE at t = %.3f s: %s", sn->t_s, ode_last_message);
-
-    w->omega += w->dt * e.domega;
-    w->azimuth = fmod(w->azimuth + w->dt * w->omega, 2.0 * UNITS_PI);
-
-    sn->step++;
-    sn->t_s = sn->step * w->dt;
-    world_read_body(w, &sn->s, &sn->cg_height_m);
-    sn->height_m = sn->cg_height_m - w->gear_height;
-    sn->rotor_azimuth_rad = w->azimuth;
-    sn->collective_rad = collective_rad;
-    sn->cyclic_rad = cyclic_rad;
-    sn->engine_torque_n_m = qe;
-    sn->eval = e;
-    sn->load_factor = 1.0 - (sn->s.w_mps - w_before) / (w->dt * HELI_G_MPS2);
-    sn->main_contact = n_main > 0;
-    sn->tail_contact = n_tail > 0;
-    sn->gear_compression_m = depth;
-    double fy = 0.0;
-    for (int i = 0; i < WHEEL_COUNT; i++) {
-        fy += w->feedback[i].f1[1];
-        memset(&w->feedback[i], 0, sizeof w->feedback[i]);
-    }
-    sn->gear_force_n = fy;
-
     const model_state *s = &sn->s;
     if (!isfinite(s->x_m) || !isfinite(s->z_m) || !isfinite(s->u_mps) || !isfinite(s->w_mps) ||
         !isfinite(s->pitch_rad) || !isfinite(s->q_rad_s) || !isfinite(s->omega_rad_s))
@@ -342,5 +309,79 @@ world_status world_step(world *w, double collective_rad, double cyclic_rad)
     if (sn->height_m > 20000.0)
         return world_fail(w, WORLD_ENVELOPE, "height %.0f m at t = %.3f s exceeds 20 km",
                           sn->height_m, sn->t_s);
+    return WORLD_OK;
+}
+
+world_status world_step(world *w, double collective_rad, double cyclic_rad)
+{
+    const world_snapshot *last = &w->snap;
+    const heli_params *p = &w->m.p;
+    if (!isfinite(collective_rad) || !isfinite(cyclic_rad))
+        return world_fail(w, WORLD_NONFINITE, "non-finite controls at t = %.3f s", last->t_s);
+
+    const double qe = drivetrain_torque(&w->engine, p, last->t_s, w->omega, w->dt);
+    double x[MODEL_NX_KERNEL];
+    model_state_kernel(&last->s, x);
+    const double c[MODEL_NU] = {collective_rad, cyclic_rad};
+    model_eval e;
+    const model_status ms = model_eval_full(&w->m, x, c, qe, &w->guess, &e);
+    if (ms != MODEL_OK)
+        return world_fail(w, WORLD_MODEL_ERROR, "rotor model at t = %.3f s: %s", last->t_s,
+                          model_status_message(ms));
+
+    /* What a failing step must put back: the world keeps its last good state. */
+    body_state before;
+    body_save(w, &before);
+
+    /* The model's accelerations as forces at the c.g.: ODE adds gravity itself. */
+    const double mass = p->mass_kg;
+    dBodyAddForce(w->body, mass * e.du, mass * (HELI_G_MPS2 - e.dw), 0.0);
+    dBodyAddTorque(w->body, 0.0, 0.0, p->pitch_inertia_kg_m2 * e.dq);
+
+    int n_main, n_tail;
+    double depth;
+    world_contacts(w, &n_main, &n_tail, &depth);
+
+    const int msgs = ode_message_count;
+    world_status st = WORLD_OK;
+    if (!dWorldStep(w->ode, w->dt))
+        st = world_fail(w, WORLD_ODE_ERROR, "ODE step failed at t = %.3f s (out of memory)",
+                        last->t_s);
+    dJointGroupEmpty(w->contacts);
+    if (st == WORLD_OK && ode_message_count != msgs)
+        st = world_fail(w, WORLD_ODE_ERROR, "ODE at t = %.3f s: %s", last->t_s, ode_last_message);
+
+    /* The new state, published only once it is checked. */
+    world_snapshot sn = *last;
+    const double omega = w->omega + w->dt * e.domega;
+    const double azimuth = fmod(w->azimuth + w->dt * omega, 2.0 * UNITS_PI);
+    sn.step++;
+    sn.t_s = sn.step * w->dt;
+    world_read_body(w, &sn.s, &sn.cg_height_m);
+    sn.s.omega_rad_s = omega;
+    sn.height_m = sn.cg_height_m - w->gear_height;
+    sn.rotor_azimuth_rad = azimuth;
+    sn.collective_rad = collective_rad;
+    sn.cyclic_rad = cyclic_rad;
+    sn.engine_torque_n_m = qe;
+    sn.eval = e;
+    sn.load_factor = 1.0 - (sn.s.w_mps - last->s.w_mps) / (w->dt * HELI_G_MPS2);
+    sn.main_contact = n_main > 0;
+    sn.tail_contact = n_tail > 0;
+    sn.gear_compression_m = depth;
+    double fy = 0.0;
+    for (int i = 0; i < WHEEL_COUNT; i++) {
+        fy += w->feedback[i].f1[1];
+        memset(&w->feedback[i], 0, sizeof w->feedback[i]);
+    }
+    sn.gear_force_n = fy;
+    if (st == WORLD_OK) st = world_check(w, &sn);
+    if (st != WORLD_OK) {
+        body_restore(w, &before);
+        return st;
+    }
+    w->omega = omega;
+    w->azimuth = azimuth;
+    w->snap = sn;
     return WORLD_OK;
 }

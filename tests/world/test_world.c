@@ -133,8 +133,56 @@ TEST(ode_against_rk4_10s)
     world_system_close();
 }
 
+TEST(a_failed_step_keeps_the_last_good_state)
+{
+    /* world.h's contract: on failure the world keeps its last good state. In a 60 kt cruise the
+     * cyclic goes full aft and stays: the nose rises until the envelope check (75 deg of pitch)
+     * stops the step. The snapshot then is the last step's, inside the envelope, and a second
+     * attempt fails the same way from the same state (the ODE body was put back too). Before
+     * the fix the snapshot held the failing state. */
+    const model m = make();
+    flight_plan fp;
+    plan(&m, &fp);
+    world_def def;
+    world_def_default(&def);
+    def.model = m;
+    def.height_m = 3000.0;
+    const trim_result *tr = &fp.powered;
+    def.initial = (model_state){.u_mps = tr->x[MODEL_U],
+                                .w_mps = tr->x[MODEL_W],
+                                .pitch_rad = tr->x[MODEL_PITCH],
+                                .omega_rad_s = tr->x[MODEL_OMEGA]};
+    def.engine_torque_n_m = tr->engine_torque_n_m;
+    def.v_guess = tr->eval.v;
+    char err[256];
+    CHECK(world_system_init() == 0);
+    world *w = world_create(&def, err, sizeof err);
+    CHECK_MSG(w != NULL, "%s", err);
+    if (!w) return;
+    const double coll = tr->c[MODEL_COLLECTIVE], aft = m.p.cyclic_max_rad;
+    world_status st = WORLD_OK;
+    world_snapshot good = *world_get(w);
+    for (long i = 0; i < 60000 && st == WORLD_OK; i++) {
+        good = *world_get(w);
+        st = world_step(w, coll, aft);
+    }
+    CHECK_MSG(st == WORLD_ENVELOPE, "status %d: %s", st, world_message(w));
+    const world_snapshot *now = world_get(w);
+    CHECK(now->step == good.step);
+    CHECK(memcmp(&now->s, &good.s, sizeof good.s) == 0);
+    CHECK(fabs(now->s.pitch_rad) <= units_rad(75.0));
+    CHECK(strstr(world_message(w), "exceeds 75 deg") != NULL);
+    /* Again from the same state: the same failure, the same snapshot. */
+    CHECK(world_step(w, coll, aft) == WORLD_ENVELOPE);
+    CHECK(world_get(w)->step == good.step);
+    CHECK(memcmp(&world_get(w)->s, &good.s, sizeof good.s) == 0);
+    world_destroy(w);
+    world_system_close();
+}
+
 int main(void)
 {
     RUN(ode_against_rk4_10s);
+    RUN(a_failed_step_keeps_the_last_good_state);
     return TESTKIT_DONE();
 }
