@@ -2,6 +2,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include "render/png_io.h"
 
+#include "sim/files/atomic_file.h"
+
 #include <errno.h>
 #include <png.h>
 #include <setjmp.h>
@@ -116,49 +118,26 @@ int render_png_write(const char *path, const uint8_t *bgrx, int width, int heigh
         if (err) snprintf(err, err_size, "%s: bad image size or zlib level", path);
         return -1;
     }
-    size_t n = strlen(path);
-    char *tmp = malloc(n + 16);
-    if (!tmp) {
-        if (err) snprintf(err, err_size, "%s: out of memory", path);
-        return -1;
-    }
-    memcpy(tmp, path, n);
-    memcpy(tmp + n, ".tmp-XXXXXX", 12);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        if (err)
-            snprintf(err, err_size, "%s: cannot create a temporary file: %s", path,
-                     strerror(errno));
-        free(tmp);
-        return -1;
-    }
-    (void)fchmod(fd, 0644); /* mkstemp makes 0600; frames are ordinary files */
-    FILE *fp = fdopen(fd, "wb");
-    if (!fp) {
-        if (err) snprintf(err, err_size, "%s: fdopen: %s", path, strerror(errno));
-        close(fd);
-        unlink(tmp);
-        free(tmp);
+    /* The one atomic writer of the project: a temporary beside the target, renamed into
+     * place once whole. */
+    atomic_file f;
+    if (atomic_file_open(&f, path)) {
+        if (err) atomic_file_message(&f, err, err_size);
         return -1;
     }
     char buf[1 << 16];
-    setvbuf(fp, buf, _IOFBF, sizeof buf);
+    setvbuf(f.fp, buf, _IOFBF, sizeof buf);
     png_err_ctx e = {""};
-    int rc = encode(fp, bgrx, width, height, stride_bytes, opts, &e);
-    if (fclose(fp) != 0 && rc == 0) {
-        snprintf(e.msg, sizeof e.msg, "write: %s", strerror(errno));
-        rc = -1;
-    }
-    if (rc == 0 && rename(tmp, path) != 0) {
-        snprintf(e.msg, sizeof e.msg, "rename into place: %s", strerror(errno));
-        rc = -1;
-    }
-    if (rc != 0) {
-        unlink(tmp);
+    if (encode(f.fp, bgrx, width, height, stride_bytes, opts, &e) != 0) {
+        atomic_file_abort(&f);
         if (err) snprintf(err, err_size, "%s: %s", path, e.msg);
+        return -1;
     }
-    free(tmp);
-    return rc;
+    if (atomic_file_commit(&f) != 0) {
+        if (err) atomic_file_message(&f, err, err_size);
+        return -1;
+    }
+    return 0;
 }
 
 int render_png_read(const char *path, uint8_t **bgra, int *width, int *height, char *err,

@@ -18,7 +18,7 @@ add_library(autorot_plot STATIC
   figures_model.c
 )
 target_include_directories(autorot_plot PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(autorot_plot PUBLIC PkgConfig::CAIRO ${MATH_LIB})
+target_link_libraries(autorot_plot PUBLIC autorot_files PkgConfig::CAIRO ${MATH_LIB})
 autorot_warnings(autorot_plot)
 
 # The demo: every figure from synthetic data, for reviewers (not installed).

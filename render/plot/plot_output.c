@@ -1,13 +1,14 @@
 /* plot_output.c: writing a figure to PNG or SVG, atomically.
  *
- * The file is written to a temporary file beside the target (same directory, so that rename is
- * atomic), flushed to disk and renamed into place; on any error the temporary file is removed
- * and the target is left as it was. The SVG is rendered into memory first and given a <title>
+ * The file is written through sim/files/atomic_file.h: a temporary file beside the target, flushed
+ * to disk and renamed into place; on any error the temporary file is removed and the target is
+ * left as it was. The SVG is rendered into memory first and given a <title>
  * and an invisible text layer before it is written.
  */
 #define _POSIX_C_SOURCE 200809L
 
 #include "render/plot/plot_internal.h"
+#include "sim/files/atomic_file.h"
 
 #include <cairo-svg.h>
 
@@ -302,73 +303,13 @@ static plot_status render_svg(plot_figure *fig, membuf *out, plot_error *err)
 
 /* ---- The atomic write ----------------------------------------------------------------------- */
 
-/* strerror is not thread-safe; this is (the POSIX strerror_r into a caller's buffer). */
-typedef struct errtext {
-    char text[128];
-} errtext;
-
-static errtext err_text(int e)
-{
-    errtext t;
-    if (strerror_r(e, t.text, sizeof t.text) != 0) snprintf(t.text, sizeof t.text, "error %d", e);
-    return t;
-}
-
-/* The process umask without changing it (Linux reports it in /proc); 022 if unknown. */
-static mode_t current_umask(void)
-{
-    mode_t mask = 022;
-    FILE *f = fopen("/proc/self/status", "r");
-    if (!f) return mask;
-    char line[256];
-    while (fgets(line, sizeof line, f))
-        if (strncmp(line, "Umask:", 6) == 0) {
-            mask = (mode_t)strtol(line + 6, NULL, 8);
-            break;
-        }
-    fclose(f);
-    return mask;
-}
-
+/* Through the project's one atomic writer (sim/files/atomic_file.h). */
 static plot_status write_atomic(const char *path, const membuf *bytes, plot_error *err)
 {
-    size_t n = strlen(path);
-    char *tmp = malloc(n + 16);
-    if (!tmp) return plot_fail(err, PLOT_ERR_MEMORY, "out of memory writing '%s'", path);
-    memcpy(tmp, path, n);
-    memcpy(tmp + n, ".tmp-XXXXXX", 12);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        int e = errno;
-        free(tmp);
-        return plot_fail(err, PLOT_ERR_IO, "cannot create a file beside '%s': %s", path,
-                         err_text(e).text);
-    }
-    plot_status st = PLOT_OK;
-    /* mkstemp makes the file private; a figure is for sharing, as an ordinary file would be. */
-    if (fchmod(fd, 0666 & ~current_umask()) != 0)
-        st = plot_fail(err, PLOT_ERR_IO, "cannot set the mode of '%s': %s", tmp,
-                       err_text(errno).text);
-    size_t done = 0;
-    while (st == PLOT_OK && done < bytes->len) {
-        ssize_t w = write(fd, bytes->data + done, bytes->len - done);
-        if (w < 0 && errno == EINTR) continue;
-        if (w <= 0)
-            st = plot_fail(err, PLOT_ERR_IO, "cannot write '%s': %s", tmp,
-                           w < 0 ? err_text(errno).text : "no progress");
-        else
-            done += (size_t)w;
-    }
-    if (st == PLOT_OK && fsync(fd) != 0)
-        st = plot_fail(err, PLOT_ERR_IO, "cannot flush '%s': %s", tmp, err_text(errno).text);
-    if (close(fd) != 0 && st == PLOT_OK)
-        st = plot_fail(err, PLOT_ERR_IO, "cannot close '%s': %s", tmp, err_text(errno).text);
-    if (st == PLOT_OK && rename(tmp, path) != 0)
-        st = plot_fail(err, PLOT_ERR_IO, "cannot rename '%s' to '%s': %s", tmp, path,
-                       err_text(errno).text);
-    if (st != PLOT_OK) unlink(tmp);
-    free(tmp);
-    return st;
+    atomic_file f;
+    if (atomic_file_write_all(path, bytes->data, bytes->len, &f) == 0) return PLOT_OK;
+    char msg[1200];
+    return plot_fail(err, PLOT_ERR_IO, "%s", atomic_file_message(&f, msg, sizeof msg));
 }
 
 plot_status plot_figure_write(plot_figure *fig, const char *path, plot_error *err)
