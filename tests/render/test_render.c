@@ -182,7 +182,7 @@ static void golden(const char *name, const uint8_t *px, int stride, int w, int h
                   100.0 * frac, GOLDEN_CHANNEL_TOL);
         if (frac > GOLDEN_FRACTION) {
             char dir[1024], out[1100];
-            snprintf(dir, sizeof dir, "%s/tests/render/out", env_or("AUTOROT_BINARY_DIR", "."));
+            snprintf(dir, sizeof dir, "%s/tests/render/out", env_or("AUTOROT_BINARY_DIR", "/tmp"));
             mkdir(dir, 0755);
             snprintf(out, sizeof out, "%s/%s.png", dir, name);
             if (render_png_write(out, px, w, h, stride, NULL, err, sizeof err) == 0)
