@@ -18,3 +18,6 @@ if(XVFB_RUN)
 endif()
 set_property(TEST test_render_sdl APPEND PROPERTY ENVIRONMENT
   "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
+
+# render/math3d.h, the scene's linear algebra (header only).
+autorot_test(test_math3d SOURCES test_math3d.c LIBS autorot_render)
