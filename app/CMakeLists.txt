@@ -3,7 +3,7 @@
 #   cli/     options and JSON output
 #   run/     what a headless run shares: the --pilot choice, the optimal landing, run files
 #   view/    the flight view (a session's state as a render_frame) and the H-V inset file
-#   debrief/ the debrief figure
+#   debrief/ the debrief: the time-history figure, the flare measured and compared
 #   replay/  the replay's flight sampled into frames, and the frame loop
 foreach(room cli run view debrief replay)
   add_subdirectory(${room})
@@ -23,6 +23,7 @@ add_executable(autorot
   cmd_replay.c
   cmd_optimal.c
   cmd_hv.c
+  cmd_debrief.c
 )
 target_link_libraries(autorot PRIVATE autorot_app)
 autorot_warnings(autorot)

@@ -21,6 +21,7 @@
 #include "app/cli/output.h"
 #include "app/commands.h"
 #include "app/debrief/debrief_figure.h"
+#include "app/debrief/flare_debrief.h"
 #include "app/replay/replay_flight.h"
 #include "app/replay/replay_frames.h"
 #include "app/run/app_pilot.h"
@@ -42,7 +43,9 @@ static const cli_opt replay_opts[] = {
     {"no-rate-limits", false, "the ghost without the control rate limits (the paper's problem)"},
     {"no-hud", false, "the 3D scene only"},
     {"hv", true, "H-V diagram FILE.json (autorot hv's output) for the HUD inset"},
-    {"debrief", true, "also write the pilot-against-optimal time histories to FILE.png/.svg"},
+    {"debrief", true,
+     "also write the pilot-against-optimal time histories to FILE.png/.svg, and the flare "
+     "against height to FILE-flare.png/.svg"},
     {"from", true, "first frame, s since the failure, -3600 to 3600 (default: the start)"},
     {"to", true, "last frame, s since the failure, -3600 to 3600 (default: the end)"},
     {"aero", true, "induced flow and stall: modified (default) or simple"},
@@ -80,6 +83,9 @@ typedef struct replay_job {
     int first, count;
     replay_frames_result frames;
     bool debrief_ok;
+    flare_debrief fd; /* --debrief: the flare against the optimum's */
+    bool have_fd;
+    char flare_path[1100];
     char msg[1600];
 } replay_job;
 
@@ -335,8 +341,40 @@ static json_t *replay_summary(const replay_job *j, double wall_s)
     json_object_set_new(o, "debrief",
                         a->debrief_path && j->debrief_ok ? json_string(a->debrief_path)
                                                          : json_null());
+    json_object_set_new(o, "debrief_flare",
+                        j->have_fd && j->debrief_ok ? json_string(j->flare_path) : json_null());
+    if (j->have_fd) json_object_set_new(o, "flare", flare_debrief_flight_json(&j->fd, 0));
     json_object_set_new(o, "wall_time_s", output_real(wall_s));
     return o;
+}
+
+/* The flare against the optimum's: measured for the summary and drawn beside the debrief
+ * figure (FILE-flare.png). Returns 0, or -1 after printing why. */
+static int replay_flare(replay_job *j, const char *label)
+{
+    const trajectory *t = j->opt.usable ? &j->opt.so.landing.traj : NULL;
+    if (flare_debrief_figure_path(j->a.debrief_path, j->flare_path, sizeof j->flare_path)) {
+        fprintf(stderr, "autorot replay: --debrief %s: the name is too long\n", j->a.debrief_path);
+        return -1;
+    }
+    if (flare_debrief_init(&j->fd, j->sc, t, j->opt.so.height_at_failure_m, j->msg,
+                           sizeof j->msg)) {
+        fprintf(stderr, "autorot replay: the flare debrief: %s\n", j->msg);
+        return -1;
+    }
+    j->have_fd = true;
+    if (flare_debrief_add(&j->fd, label, j->fl.rows, j->fl.n_rows, &j->fl.summary, j->msg,
+                          sizeof j->msg) ||
+        flare_debrief_figure_write(&j->fd, j->flare_path, j->msg, sizeof j->msg)) {
+        fprintf(stderr, "autorot replay: the flare debrief: %s\n", j->msg);
+        if (j->fd.n_flights == 0) { /* nothing measured: no flare keys */
+            flare_debrief_free(&j->fd);
+            j->have_fd = false;
+        }
+        return -1;
+    }
+    fprintf(stderr, "autorot replay: %s\n", j->fd.flights[0].words);
+    return 0;
 }
 
 /* Telemetry, recording, debrief, summary. Returns 0 or 1. */
@@ -360,6 +398,7 @@ static int replay_outputs(replay_job *j, double t_start)
             fprintf(stderr, "autorot replay: %s\n", j->msg);
             j->debrief_ok = false;
         }
+        if (j->debrief_ok && replay_flare(j, label)) j->debrief_ok = false;
     }
     json_t *o = replay_summary(j, clock_monotonic_s() - t_start);
     char spath[1100];
@@ -383,6 +422,7 @@ static void replay_job_free(replay_job *j)
     replay_flight_free(&j->fl);
     if (j->ode) world_system_close();
     app_pilot_free(&j->ap);
+    if (j->have_fd) flare_debrief_free(&j->fd);
     app_optimal_free(&j->opt);
     free(j->hv);
     free(j->sc);

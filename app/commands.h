@@ -9,5 +9,6 @@ int cmd_curves(int argc, char **argv);
 int cmd_replay(int argc, char **argv);
 int cmd_optimal(int argc, char **argv);
 int cmd_hv(int argc, char **argv);
+int cmd_debrief(int argc, char **argv);
 
 #endif

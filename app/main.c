@@ -14,6 +14,8 @@ typedef struct command {
 static const command commands[] = {
     {"sim", cmd_sim, "fly a scenario headless to a graded touchdown, with telemetry"},
     {"replay", cmd_replay, "fly a scenario headless and render it to PNG frames, with the ghost"},
+    {"debrief", cmd_debrief,
+     "each pilot's flare against the optimal landing's, in numbers, words and a figure"},
     {"optimal", cmd_optimal,
      "the optimal landing from a scenario's failure, verified by re-flight"},
     {"hv", cmd_hv, "the height-velocity diagram from the optimal landing"},

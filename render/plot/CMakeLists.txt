@@ -9,6 +9,7 @@ add_library(autorot_plot STATIC
   plot_text.c
   plot_layout.c
   plot_render.c
+  plot_table.c
   plot_output.c
   figures_common.c
   figures_hv.c
@@ -16,6 +17,7 @@ add_library(autorot_plot STATIC
   figures_vrs.c
   figures_path.c
   figures_model.c
+  figures_flare.c
 )
 target_include_directories(autorot_plot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(autorot_plot PUBLIC PkgConfig::CAIRO ${MATH_LIB})

@@ -104,6 +104,45 @@ figures_time_def figures_time_def_default(void);
 plot_status figures_time_build(const figures_time_def *def, plot_figure **out, plot_error *err);
 plot_status figures_time_write(const figures_time_def *def, const char *path, plot_error *err);
 
+/* ---- The flare against height (the debrief) ------------------------------------------------ */
+
+/* Collective, pitch attitude, rotor speed and sink rate against height over the last part of
+ * the descent, height up the side as a pilot thinks of the flare, one line per run (the first,
+ * the optimum, solid black); each run's collective flare start is a filled circle and its
+ * cyclic flare start an open triangle on every panel. A table of the runs' flare figures (one
+ * row per run, its line as the swatch) and a note may follow under the panels. */
+typedef struct figures_flare_run {
+    const char *label;
+    size_t count;           /* >= 2 samples, from the failure to the touchdown */
+    const double *height_m; /* required */
+    const double *collective_rad, *pitch_rad, *rotor_speed_rad_s, *w_mps; /* each may be NULL */
+    long collective_start; /* sample index of the collective flare's start, -1 none */
+    long cyclic_start;     /* of the cyclic flare's start, -1 none */
+} figures_flare_run;
+
+typedef struct figures_flare_def {
+    figures_page page;
+    const figures_flare_run *runs;
+    size_t run_count;                 /* 1..8 */
+    double height_max_m;              /* top of the height axis; NaN: automatic (below) */
+    double nominal_rotor_speed_rad_s; /* Omega_0, required */
+    double collective_min_rad, collective_max_rad; /* reference lines; NaN none (default) */
+    double rotor_min_ratio;          /* the touchdown's rotor minimum, a line; NaN none (default) */
+    double touchdown_w_limit_mps;    /* a line on the sink-rate panel; default 8 ft/s; NaN none */
+    int table_cols;                  /* 0: no table */
+    const char *const *table_header; /* table_cols strings or NULL */
+    const char *const *table_cells;  /* run_count x table_cols, row-major */
+    const char *note;                /* under the table, or NULL */
+} figures_flare_def;
+
+figures_flare_def figures_flare_def_default(void);
+/* The automatic top of the height axis: 1.3 times the highest flare start of any run, at least
+ * 60 ft, rounded up to 10 ft (below 100 ft), 20 ft (below 300 ft) or 50 ft, and at most the
+ * highest height of any run. */
+double figures_flare_auto_height_m(const figures_flare_def *def);
+plot_status figures_flare_build(const figures_flare_def *def, plot_figure **out, plot_error *err);
+plot_status figures_flare_write(const figures_flare_def *def, const char *path, plot_error *err);
+
 /* ---- Rotor angle of attack against descent ratio (Fig. 13) ---------------------------------- */
 
 typedef struct figures_vrs_locus {

@@ -270,6 +270,28 @@ plot_status plot_add_text(plot_figure *fig, int panel, const plot_text_def *def)
 plot_status plot_add_legend_entry(plot_figure *fig, int panel, const char *label,
                                   const plot_series_def *line, const plot_fill_def *fill);
 
+/* ---- Table ---------------------------------------------------------------------------------- */
+
+/* A table under the panels, across the figure: an optional header row (bold) and body rows of
+ * text cells (markup as above), the first column left-aligned, the others right-aligned; each
+ * body row may begin with a line swatch (the style of the series the row describes), and a note
+ * (wrapped to the figure's width) may follow in smaller text. The layout takes the table's
+ * height from the bottom of the figure before it sizes the panels; a table too wide for the
+ * figure is set in a smaller font (down to 60 %), then clipped. Setting a table again replaces
+ * it. */
+#define PLOT_TABLE_COLS_MAX 16
+#define PLOT_TABLE_ROWS_MAX 16
+
+typedef struct plot_table_def {
+    int cols, rows;                /* 1..16 each (body rows) */
+    const char *const *header;     /* cols strings, or NULL: no header row */
+    const char *const *cells;      /* rows x cols strings, row-major; a NULL cell is empty */
+    const plot_series_def *swatch; /* rows styles, or NULL: no swatches */
+    const char *note;              /* text under the table, or NULL */
+} plot_table_def;
+
+plot_status plot_figure_set_table(plot_figure *fig, const plot_table_def *def);
+
 /* ---- Layout and output ----------------------------------------------------------------------- */
 
 /* Computes ranges, ticks and the panel rectangles (done by plot_figure_write too). */

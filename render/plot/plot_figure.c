@@ -162,6 +162,7 @@ void plot_figure_destroy(plot_figure *fig)
     if (fig->panels)
         for (int i = 0; i < fig->panel_count; i++) panel_free(&fig->panels[i]);
     free(fig->panels);
+    plot_table_free(fig->table);
     free(fig->title);
     free(fig);
 }

@@ -55,8 +55,32 @@ typedef struct plot_panel {
     double ylabel_x;   /* baseline of the rotated y label, aligned down a column */
 } plot_panel;
 
+/* Text with markup (plot_text.c). Sizes in pixels; y is the baseline. */
+typedef struct plot_font {
+    double size;
+    bool bold;
+} plot_font;
+
+/* The table under the panels (plot_table.c); the layout fills the fields after the copies. */
+typedef struct plot_table {
+    int cols, rows;
+    char **header;           /* cols strings or NULL */
+    char **cells;            /* rows x cols, each owned (an empty string for a NULL cell) */
+    plot_series_def *swatch; /* rows or NULL */
+    char *note;
+    /* Layout. */
+    double top, height; /* pixels */
+    plot_font font, head_font, note_font;
+    double row_h, note_h, col_gap;
+    double swatch_w, swatch_line_w; /* the swatch column and its line */
+    double col_w[PLOT_TABLE_COLS_MAX];
+    char **note_lines; /* wrapped, owned */
+    int note_count;
+} plot_table;
+
 struct plot_figure {
     plot_figure_def def;
+    plot_table *table; /* or NULL */
     char *title;
     plot_panel *panels;
     int panel_count;
@@ -79,12 +103,6 @@ const char *plot_tick_label(double v, int decimals, char *buf, size_t size);
 
 /* Ticks with a given step inside [lo, hi] (plot_ticks.c). */
 void plot_ticks_with_step(double lo, double hi, double step, plot_ticks *out);
-
-/* Text with markup (plot_text.c). Sizes in pixels; y is the baseline. */
-typedef struct plot_font {
-    double size;
-    bool bold;
-} plot_font;
 
 void plot_text_setup(cairo_t *cr);
 double plot_text_width(cairo_t *cr, const char *markup, plot_font font);
@@ -128,6 +146,11 @@ void plot_metrics_get(const plot_figure *fig, cairo_t *cr, plot_metrics *m);
 #define PLOT_FIGURE_LEGEND_MAX 64
 size_t plot_figure_legend_items(const plot_figure *fig, const plot_item **out, size_t max);
 double plot_figure_legend_entry_w(cairo_t *cr, const plot_metrics *m, const plot_item *it);
+
+/* The table (plot_table.c): frees it; fits it to width (fonts, column widths, the wrapped note)
+ * and returns its height in pixels. */
+void plot_table_free(plot_table *t);
+double plot_table_layout(plot_table *t, cairo_t *cr, const plot_metrics *m, double width);
 
 /* Legend entries of a panel in add order (items with a label, not refline or text). */
 bool plot_item_in_legend(const plot_item *it);

@@ -293,7 +293,13 @@ static plot_status layout_pass(plot_figure *fig, cairo_t *cr, const plot_metrics
     double sum_w = 0.0;
     for (int c = 0; c < cols; c++) sum_w += left[c] + right[c];
     double aw = (W - 2.0 * m->pad - sum_w - (cols - 1) * col_gap) / cols;
-    const double avail_h = H - y0 - m->pad;
+    /* The table takes its height from the bottom. */
+    double table_h = 0.0;
+    if (fig->table) {
+        table_h = plot_table_layout(fig->table, cr, m, W - 2.0 * m->pad);
+        fig->table->top = H - m->pad - table_h;
+    }
+    const double avail_h = H - y0 - m->pad - table_h;
     double ah;
     if (fig->def.share_x) {
         /* Each column stacks its own visible panels (a column may end higher); the panels

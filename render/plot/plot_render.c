@@ -845,6 +845,72 @@ static void draw_figure_legend(render_ctx *rc)
     }
 }
 
+/* The table under the panels (plot_table.c laid it out): centred, its header ruled off. */
+static void draw_table(render_ctx *rc)
+{
+    const plot_table *t = rc->fig->table;
+    if (!t) return;
+    cairo_t *cr = rc->cr;
+    const plot_metrics *m = &rc->m;
+    const plot_color ink = {0.1, 0.1, 0.1, 1.0}, grey = {0.3, 0.3, 0.3, 1.0};
+    const double W = rc->fig->def.width_px;
+    double total = t->swatch_w;
+    for (int c = 0; c < t->cols; c++) total += t->col_w[c] + (c ? t->col_gap : 0.0);
+    const double x0 = fmax(m->pad, 0.5 * (W - total));
+    double a, d;
+    plot_text_vmetrics(cr, t->font, &a, &d);
+    cairo_save(cr);
+    cairo_rectangle(cr, 0.0, t->top, W, t->height);
+    cairo_clip(cr);
+    double y = t->top + 0.6 * m->f;
+    for (int r = t->header ? -1 : 0; r < t->rows; r++) {
+        const double base = y + 0.5 * t->row_h + 0.5 * (a - d);
+        if (r >= 0 && t->swatch) {
+            const plot_series_def *s = &t->swatch[r];
+            const double ymid = y + 0.5 * t->row_h, w = t->swatch_line_w;
+            if (s->line_width_px > 0.0) {
+                cairo_save(cr);
+                cairo_move_to(cr, x0, ymid);
+                cairo_line_to(cr, x0 + w, ymid);
+                set_color(cr, s->color);
+                cairo_set_line_width(cr, s->line_width_px);
+                set_dash(cr, s->dash, s->line_width_px);
+                cairo_stroke(cr);
+                cairo_restore(cr);
+            }
+            draw_marker(cr, s, x0 + 0.5 * w, ymid);
+        }
+        double x = x0 + t->swatch_w;
+        for (int c = 0; c < t->cols; c++) {
+            const char *text = r < 0 ? t->header[c] : t->cells[r * t->cols + c];
+            const plot_font f = r < 0 ? t->head_font : t->font;
+            const double tw = plot_text_width(cr, text, f);
+            text_at(rc, text, c == 0 ? x : x + t->col_w[c] - tw, base, f, ink);
+            x += t->col_w[c] + t->col_gap;
+        }
+        y += t->row_h;
+        if (r < 0) { /* the rule under the header */
+            cairo_save(cr);
+            cairo_set_dash(cr, NULL, 0, 0.0);
+            cairo_set_line_width(cr, 1.0);
+            set_color(cr, grey);
+            cairo_move_to(cr, x0, y - 0.12 * t->row_h);
+            cairo_line_to(cr, x0 + total, y - 0.12 * t->row_h);
+            cairo_stroke(cr);
+            cairo_restore(cr);
+        }
+    }
+    if (t->note_count) {
+        y += 0.4 * m->f;
+        plot_text_vmetrics(cr, t->note_font, &a, &d);
+        for (int i = 0; i < t->note_count; i++) {
+            text_at(rc, t->note_lines[i], m->pad, y + a, t->note_font, grey);
+            y += t->note_h;
+        }
+    }
+    cairo_restore(cr);
+}
+
 plot_status plot_render(plot_figure *fig, cairo_t *cr, plot_text_layer *tl, plot_error *err)
 {
     render_ctx rc = {.fig = fig, .cr = cr, .tl = tl};
@@ -862,6 +928,7 @@ plot_status plot_render(plot_figure *fig, cairo_t *cr, plot_text_layer *tl, plot
     draw_figure_legend(&rc);
     for (int i = 0; i < fig->panel_count; i++)
         if (!fig->panels[i].def.hidden) draw_panel(&rc, &fig->panels[i]);
+    draw_table(&rc);
     free(rc.samples);
     /* Not sticky: a later write may succeed. */
     if (tl && tl->failed)

@@ -412,9 +412,27 @@ TEST(replay_optimal_pilot_and_debrief)
         CHECK_STR(str(j, "camera"), "chase");
         CHECK(num(j, "frames") == 4);
         CHECK(num(j, "optimal_solve_s") > 0);
+        /* --debrief: the flare keys; the optimal pilot pulls where the optimum does (within
+         * the detector's 2 ft and the tracking's centimetres: docs/debrief.md). */
+        const json_t *fl = json_object_get(j, "flare");
+        const json_t *fp = json_object_get(fl, "pilot"), *fo = json_object_get(fl, "optimal");
+        CHECK(json_is_object(fp) && json_is_object(fo));
+        CHECK(json_is_string(json_object_get(json_object_get(fl, "difference"), "words")));
+        CHECK(fabs(num(fp, "collective_flare_start_height_ft") -
+                   num(fo, "collective_flare_start_height_ft")) < 3.0);
+        CHECK(strstr(str(j, "debrief_flare"), "debrief-flare.png") != NULL);
         json_decref(j);
     }
     CHECK(strstr(err, "solving the optimal landing") != NULL);
+    {
+        char fp[600], e3[512];
+        snprintf(fp, sizeof fp, "%s/debrief-flare.png", dir);
+        uint8_t *fpx = NULL;
+        int fw = 0, fh = 0;
+        CHECK_MSG(render_png_read(fp, &fpx, &fw, &fh, e3, sizeof e3) == 0, "%s", e3);
+        CHECK(fw == 1500 && fh > 800);
+        free(fpx);
+    }
     snprintf(p, sizeof p, "%s/debrief.png", dir);
     char e2[512];
     uint8_t *px = NULL;

@@ -1,0 +1,381 @@
+/* cmd_debrief.c: `autorot debrief SCENARIO --pilot P [--pilot P ...] [-o FILE.json]
+ * [--plot FILE.png|.svg]` flies each pilot through the scenario (recordings included: a
+ * trainee's attempts in a row), solves the optimal landing once, and measures each flight's
+ * flare against the optimum's (app/debrief/flare_debrief.h, docs/debrief.md): JSON in pilots'
+ * units with the differences in numbers and words, and the figure against height.
+ *
+ * Phases, as the replay's: every option, file and recording is checked before any work (bad
+ * input exits 2 naming the option or file, the value and the allowed range); then the solve,
+ * the flights, the measurement; last the figure and the JSON, each written whole or not at all.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <libgen.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <unistd.h>
+
+#include "app/cli/cli.h"
+#include "app/cli/output.h"
+#include "app/commands.h"
+#include "app/debrief/flare_debrief.h"
+#include "app/run/app_pilot.h"
+#include "app/run/run_io.h"
+#include "app/run/run_summary.h"
+#include "input/recording.h"
+#include "sim/world/session.h"
+
+static const cli_opt debrief_opts[] = {
+    {"pilot", true,
+     "hold, schedule, flight-test, optimal or recorded:FILE.csv; 1 to 7 times, one flight each "
+     "(default: the scenario's pilot)"},
+    {"output", true, "write the JSON to FILE.json (also -o; default: stdout)"},
+    {"plot", true, "write the flare figure against height to FILE.png or FILE.svg"},
+    {"aero", true, "induced flow and stall: modified (default) or simple"},
+    {"no-rate-limits", false, "the optimum without the control rate limits (the paper's problem)"},
+};
+#define DEBRIEF_NOPTS ((int)(sizeof debrief_opts / sizeof debrief_opts[0]))
+
+/* One flight: its pilot, its rows and its summary. */
+typedef struct debrief_run {
+    const char *choice; /* the --pilot value, or the scenario's pilot's name */
+    char label[FLARE_LABEL_MAX];
+    app_pilot ap;
+    telemetry_row *rows;
+    int n_rows, cap;
+    bool oom;
+    session_status status;
+    session_summary summary;
+} debrief_run;
+
+typedef struct debrief_job {
+    cli c;
+    const char *scenario_path, *json_path, *plot_path;
+    int aero;
+    bool rate_limits;
+    scenario *sc;
+    model m;
+    int n_runs;
+    debrief_run runs[FLARE_DEBRIEF_FLIGHTS_MAX];
+    app_optimal opt;
+    bool ode;
+    flare_debrief fd;
+    bool have_fd;
+    char msg[1600];
+} debrief_job;
+
+/* Every --pilot value in argv, in order (cli keeps the last one only). Returns the count, or -1
+ * after filling c->err (more than the maximum). */
+static int collect_pilots(cli *c, int argc, char **argv, const char **out)
+{
+    int n = 0;
+    for (int i = 0; i < argc; i++) {
+        const char *a = argv[i], *v = NULL;
+        if (!strcmp(a, "--pilot") && i + 1 < argc)
+            v = argv[++i];
+        else if (!strncmp(a, "--pilot=", 8))
+            v = a + 8;
+        else if (a[0] == '-') {
+            /* Skip the value of another option that takes one. */
+            const char *name = !strcmp(a, "-o") ? "output" : a + 2;
+            for (int k = 0; k < DEBRIEF_NOPTS; k++)
+                if (a[1] && debrief_opts[k].takes_value && !strchr(a, '=') &&
+                    !strcmp(name, debrief_opts[k].name))
+                    i++;
+            continue;
+        }
+        if (!v) continue;
+        if (n == FLARE_DEBRIEF_FLIGHTS_MAX) {
+            char count[32];
+            snprintf(count, sizeof count, "%d or more", n + 1);
+            return file_error_set(&c->err, "command line", 0, "--pilot", count, "1 to 7 flights",
+                                  "at most %d flights in one debrief (the figure's lines)",
+                                  FLARE_DEBRIEF_FLIGHTS_MAX);
+        }
+        out[n++] = v;
+    }
+    return n;
+}
+
+/* An output path: the extension among exts ("a .json file"), a directory that exists. */
+static int check_output(cli *c, const char *opt, const char *path, const char *const *exts,
+                        const char *allowed)
+{
+    const char *dot = strrchr(path, '.');
+    bool ok = false;
+    for (int i = 0; exts[i] && dot; i++) ok = ok || !strcasecmp(dot, exts[i]);
+    if (!ok)
+        return file_error_set(&c->err, "command line", 0, opt, path, allowed, "must be %s",
+                              allowed);
+    char *copy = malloc(strlen(path) + 1);
+    if (!copy) return file_error_set(&c->err, "command line", 0, opt, path, NULL, "out of memory");
+    strcpy(copy, path);
+    const char *dir = dirname(copy);
+    const int writable = access(dir, W_OK | X_OK) == 0;
+    char d[256];
+    snprintf(d, sizeof d, "%s", dir);
+    free(copy);
+    if (!writable)
+        return file_error_set(&c->err, "command line", 0, opt, path,
+                              "a file in an existing, writable directory",
+                              "the directory '%s' does not exist or cannot be written", d);
+    return 0;
+}
+
+/* A flight's label: the pilot's name, a recording's file name without its directory and .csv;
+ * a repeated label gets its flight's number. */
+static void run_label(debrief_job *j, int i)
+{
+    debrief_run *r = &j->runs[i];
+    if (r->ap.kind == SCENARIO_PILOT_RECORDED) {
+        const char *base = strrchr(r->ap.recording_path, '/');
+        base = base ? base + 1 : r->ap.recording_path;
+        const char *dot = strrchr(base, '.');
+        const int len = dot && dot != base ? (int)(dot - base) : (int)strlen(base);
+        snprintf(r->label, sizeof r->label, "%.*s", len < 48 ? len : 48, base);
+    } else {
+        snprintf(r->label, sizeof r->label, "%s pilot", scenario_pilot_name(r->ap.kind));
+    }
+    for (int k = 0; k < i; k++)
+        if (!strcmp(j->runs[k].label, r->label)) {
+            char l[FLARE_LABEL_MAX];
+            snprintf(l, sizeof l, "%.48s (%d)", r->label, i + 1);
+            snprintf(r->label, sizeof r->label, "%s", l);
+            break;
+        }
+}
+
+/* Options, the scenario, the pilots and their recordings. Returns 0, 2 (printed) or -1 (--help
+ * printed). */
+static int debrief_check(debrief_job *j, int argc, char **argv)
+{
+    cli *c = &j->c;
+    const char *pilots[FLARE_DEBRIEF_FLIGHTS_MAX];
+    if (cli_parse(c, "debrief", debrief_opts, DEBRIEF_NOPTS, argc, argv, 1, 1, "scenario file")) {
+        cli_print_error(c);
+        return 2;
+    }
+    if (c->help) {
+        cli_print_help(
+            c, "SCENARIO.json --pilot P [--pilot P ...] [-o FILE.json] [--plot FILE.png|.svg]",
+            "Flies each pilot through the scenario (a recording is flown again as recorded),\n"
+            "solves the optimal landing once (a few seconds) and measures every flight's\n"
+            "flare against the optimum's: the collective flare (where the collective starts\n"
+            "its last sustained rise before the touchdown: height, time before the\n"
+            "touchdown, airspeed, sink rate, rotor speed; peak, fastest rate, reserve), the\n"
+            "cyclic flare (the nose-up attitude's start and peak), the rotor energy it spent\n"
+            "and the touchdown, with the differences in numbers and in words. The figure\n"
+            "shows collective, pitch, rotor speed and sink rate against height, the flare\n"
+            "starts marked, with a table of each flight's figures. Definitions:\n"
+            "docs/debrief.md.\n"
+            "example: autorot debrief scenarios/hover-600ft.json --pilot flight-test "
+            "--pilot recorded:out/try1.csv -o out/debrief.json --plot out/flare.png");
+        return -1;
+    }
+    j->scenario_path = c->pos[0];
+    const int np = collect_pilots(c, argc, argv, pilots);
+    static const char *const json_ext[] = {".json", NULL}, *const plot_ext[] = {".png", ".svg",
+                                                                                NULL};
+    j->json_path = cli_str(c, "output", NULL);
+    j->plot_path = cli_str(c, "plot", NULL);
+    if (np < 0 || cli_choice(c, "aero", model_aero_names(), 0, &j->aero) ||
+        (j->json_path && check_output(c, "--output", j->json_path, json_ext, "a .json file")) ||
+        (j->plot_path &&
+         check_output(c, "--plot", j->plot_path, plot_ext, "a .png or .svg file"))) {
+        cli_print_error(c);
+        return 2;
+    }
+    j->rate_limits = !cli_has(c, "no-rate-limits");
+    if (app_load_scenario("debrief", j->scenario_path, &j->sc)) return 2;
+    model_opts mo = {.aero = (model_aero)j->aero};
+    model_init(&j->m, &j->sc->heli, j->sc->air_density_kg_m3, &mo);
+
+    /* Each pilot through the shared --pilot check (cli holds one value at a time). */
+    int k = 0;
+    while (k < DEBRIEF_NOPTS && strcmp(debrief_opts[k].name, "pilot")) k++;
+    j->n_runs = np > 0 ? np : 1;
+    for (int i = 0; i < j->n_runs; i++) {
+        debrief_run *r = &j->runs[i];
+        c->value[k] = np > 0 ? pilots[i] : NULL;
+        c->present[k] = np > 0;
+        if (app_pilot_choose(c, j->sc, &r->ap)) {
+            cli_print_error(c);
+            return 2;
+        }
+        r->choice = np > 0 ? pilots[i] : scenario_pilot_name(r->ap.kind);
+        run_label(j, i);
+        if (r->ap.kind != SCENARIO_PILOT_RECORDED) continue;
+        file_error ferr;
+        const int prc = app_pilot_create(&r->ap, j->sc, &j->m, NULL, &ferr, j->msg, sizeof j->msg);
+        if (prc == 2) cli_report("debrief", &ferr);
+        if (prc == 1) fprintf(stderr, "autorot debrief: %s\n", j->msg);
+        if (prc) return prc;
+    }
+    return 0;
+}
+
+static void keep_row(void *ctx, const telemetry_row *row)
+{
+    debrief_run *r = ctx;
+    if (r->oom) return;
+    if (r->n_rows == r->cap) {
+        const int cap = r->cap ? 2 * r->cap : 4096;
+        telemetry_row *nr = realloc(r->rows, (size_t)cap * sizeof *nr);
+        if (!nr) {
+            r->oom = true;
+            return;
+        }
+        r->rows = nr;
+        r->cap = cap;
+    }
+    r->rows[r->n_rows++] = *row;
+}
+
+/* One flight at 100 rows a second. Returns 0, 1 or 2 (printed). */
+static int debrief_fly(debrief_job *j, debrief_run *r)
+{
+    if (r->ap.kind != SCENARIO_PILOT_RECORDED) {
+        file_error ferr;
+        const int prc =
+            app_pilot_create(&r->ap, j->sc, &j->m, &j->opt, &ferr, j->msg, sizeof j->msg);
+        if (prc == 2) cli_report("debrief", &ferr);
+        if (prc == 1) fprintf(stderr, "autorot debrief: %s: %s\n", r->label, j->msg);
+        if (prc) return prc;
+    }
+    session_def d;
+    session_def_default(&d);
+    d.sc = j->sc;
+    d.opts = j->m.opts;
+    d.pilot = &r->ap.pl;
+    d.telemetry_every = app_telemetry_every(100.0, j->sc->physics_step_s);
+    d.on_row = keep_row;
+    d.row_ctx = r;
+    app_pilot_failure_step(&r->ap, &d);
+    session *s = session_create(&d, j->msg, sizeof j->msg);
+    if (!s) {
+        fprintf(stderr, "autorot debrief: %s: %s\n", r->label, j->msg);
+        return 1;
+    }
+    r->status = session_run(s);
+    r->summary = *session_get_summary(s);
+    session_destroy(s);
+    const file_error *rec_err = pilot_recorded_input_error(&r->ap.pl);
+    if (rec_err) { /* a recording too short for the run: bad input */
+        cli_report("debrief", rec_err);
+        return 2;
+    }
+    if (r->oom) {
+        fprintf(stderr, "autorot debrief: %s: out of memory keeping the telemetry\n", r->label);
+        return 1;
+    }
+    if (r->summary.message[0])
+        fprintf(stderr, "autorot debrief: %s: %s\n", r->label, r->summary.message);
+    return 0;
+}
+
+static json_t *debrief_json(const debrief_job *j)
+{
+    json_t *o = json_object();
+    json_object_set_new(o, "scenario", json_string(j->sc->path));
+    json_object_set_new(o, "aero", json_string(model_aero_name(j->m.opts.aero)));
+    const app_optimal *opt = &j->opt;
+    json_t *oj = json_object();
+    json_object_set_new(oj, "status", json_string(app_optimal_status_name(opt)));
+    json_object_set_new(oj, "usable", json_boolean(opt->usable));
+    json_object_set_new(oj, "solve_s", output_real(opt->solve_s));
+    json_object_set_new(oj, "rate_limited", json_boolean(opt->usable && opt->so.rate_limited));
+    if (!opt->usable) json_object_set_new(oj, "message", json_string(opt->message));
+    json_object_set_new(o, "optimal_landing", oj);
+    json_t *flights = json_array();
+    for (int i = 0; i < j->n_runs; i++) {
+        const debrief_run *r = &j->runs[i];
+        json_t *f = flare_debrief_flight_json(&j->fd, i);
+        if (!f) continue;
+        json_object_set_new(f, "pilot_choice", json_string(r->choice));
+        json_t *run = json_object();
+        run_summary_add(run, &r->summary, r->status);
+        json_object_set_new(f, "run", run);
+        json_array_append_new(flights, f);
+    }
+    json_object_set_new(o, "flights", flights);
+    json_object_set_new(o, "plot", j->plot_path ? json_string(j->plot_path) : json_null());
+    return o;
+}
+
+/* The solve, the flights, the measurement and the outputs. Returns 0, 1 or 2. */
+static int debrief_run_all(debrief_job *j)
+{
+    app_optimal_solve_reported(&j->opt, "debrief", "", ": the flights are debriefed alone", j->sc,
+                               (model_aero)j->aero, j->rate_limits);
+    if (world_system_init()) {
+        fprintf(stderr, "autorot debrief: cannot initialise ODE\n");
+        return 1;
+    }
+    j->ode = true;
+    bool failed = false;
+    for (int i = 0; i < j->n_runs; i++) {
+        const int rc = debrief_fly(j, &j->runs[i]);
+        if (rc) return rc;
+        failed = failed || j->runs[i].status == SESSION_ERROR;
+    }
+    const trajectory *t = j->opt.usable ? &j->opt.so.landing.traj : NULL;
+    if (flare_debrief_init(&j->fd, j->sc, t, j->opt.so.height_at_failure_m, j->msg,
+                           sizeof j->msg)) {
+        fprintf(stderr, "autorot debrief: the optimal landing: %s\n", j->msg);
+        return 1;
+    }
+    j->have_fd = true;
+    for (int i = 0; i < j->n_runs; i++) {
+        const debrief_run *r = &j->runs[i];
+        if (flare_debrief_add(&j->fd, r->label, r->rows, r->n_rows, &r->summary, j->msg,
+                              sizeof j->msg)) {
+            fprintf(stderr, "autorot debrief: %s: %s\n", r->label, j->msg);
+            return 1;
+        }
+    }
+    if (j->plot_path && flare_debrief_figure_write(&j->fd, j->plot_path, j->msg, sizeof j->msg)) {
+        fprintf(stderr, "autorot debrief: %s\n", j->msg);
+        return 1;
+    }
+    json_t *o = debrief_json(j);
+    int rc = 0;
+    if (j->json_path) {
+        if (output_json_file(o, j->json_path, j->msg, sizeof j->msg)) {
+            fprintf(stderr, "autorot debrief: %s\n", j->msg);
+            rc = 1;
+        }
+    } else if (output_json_stdout(o)) {
+        fprintf(stderr, "autorot debrief: cannot write the JSON to stdout\n");
+        rc = 1;
+    }
+    json_decref(o);
+    for (int i = 0; i < j->fd.n_flights; i++)
+        fprintf(stderr, "autorot debrief: %s: %s\n", j->fd.flights[i].label,
+                j->fd.flights[i].words);
+    return rc ? rc : (failed ? 1 : 0);
+}
+
+int cmd_debrief(int argc, char **argv)
+{
+    debrief_job *j = calloc(1, sizeof *j);
+    if (!j) {
+        fprintf(stderr, "autorot debrief: out of memory\n");
+        return 1;
+    }
+    int rc = debrief_check(j, argc, argv);
+    if (rc < 0)
+        rc = 0; /* --help */
+    else if (rc == 0)
+        rc = debrief_run_all(j);
+    if (j->have_fd) flare_debrief_free(&j->fd);
+    for (int i = 0; i < j->n_runs; i++) {
+        app_pilot_free(&j->runs[i].ap);
+        free(j->runs[i].rows);
+    }
+    if (j->ode) world_system_close();
+    app_optimal_free(&j->opt);
+    free(j->sc);
+    free(j);
+    return rc;
+}
