@@ -42,9 +42,7 @@ typedef struct debrief_run {
     const char *choice; /* the --pilot value, or the scenario's pilot's name */
     char label[FLARE_LABEL_MAX];
     app_pilot ap;
-    telemetry_row *rows;
-    int n_rows, cap;
-    bool oom;
+    flare_rows kept;
     session_status status;
     session_summary summary;
 } debrief_run;
@@ -215,23 +213,6 @@ static int debrief_check(debrief_job *j, int argc, char **argv)
     return 0;
 }
 
-static void keep_row(void *ctx, const telemetry_row *row)
-{
-    debrief_run *r = ctx;
-    if (r->oom) return;
-    if (r->n_rows == r->cap) {
-        const int cap = r->cap ? 2 * r->cap : 4096;
-        telemetry_row *nr = realloc(r->rows, (size_t)cap * sizeof *nr);
-        if (!nr) {
-            r->oom = true;
-            return;
-        }
-        r->rows = nr;
-        r->cap = cap;
-    }
-    r->rows[r->n_rows++] = *row;
-}
-
 /* One flight at 100 rows a second. Returns 0, 1 or 2 (printed). */
 static int debrief_fly(debrief_job *j, debrief_run *r)
 {
@@ -249,8 +230,8 @@ static int debrief_fly(debrief_job *j, debrief_run *r)
     d.opts = j->m.opts;
     d.pilot = &r->ap.pl;
     d.telemetry_every = app_telemetry_every(100.0, j->sc->physics_step_s);
-    d.on_row = keep_row;
-    d.row_ctx = r;
+    d.on_row = flare_rows_keep;
+    d.row_ctx = &r->kept;
     app_pilot_failure_step(&r->ap, &d);
     session *s = session_create(&d, j->msg, sizeof j->msg);
     if (!s) {
@@ -265,7 +246,7 @@ static int debrief_fly(debrief_job *j, debrief_run *r)
         cli_report("debrief", rec_err);
         return 2;
     }
-    if (r->oom) {
+    if (r->kept.oom) {
         fprintf(stderr, "autorot debrief: %s: out of memory keeping the telemetry\n", r->label);
         return 1;
     }
@@ -328,7 +309,7 @@ static int debrief_run_all(debrief_job *j)
     j->have_fd = true;
     for (int i = 0; i < j->n_runs; i++) {
         const debrief_run *r = &j->runs[i];
-        if (flare_debrief_add(&j->fd, r->label, r->rows, r->n_rows, &r->summary, j->msg,
+        if (flare_debrief_add(&j->fd, r->label, r->kept.rows, r->kept.n, &r->summary, j->msg,
                               sizeof j->msg)) {
             fprintf(stderr, "autorot debrief: %s: %s\n", r->label, j->msg);
             return 1;
@@ -371,7 +352,7 @@ int cmd_debrief(int argc, char **argv)
     if (j->have_fd) flare_debrief_free(&j->fd);
     for (int i = 0; i < j->n_runs; i++) {
         app_pilot_free(&j->runs[i].ap);
-        free(j->runs[i].rows);
+        flare_rows_free(&j->runs[i].kept);
     }
     if (j->ode) world_system_close();
     app_optimal_free(&j->opt);

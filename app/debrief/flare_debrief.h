@@ -42,6 +42,18 @@
 #include "sim/files/scenario.h"
 #include "sim/world/session.h"
 
+/* A flight's telemetry rows kept in memory for its debrief: flare_rows_keep is a session's
+ * on_row callback (ctx: the flare_rows), as the window or a headless run flies. A row that
+ * cannot be kept (out of memory) sets oom and the rest are dropped. */
+typedef struct flare_rows {
+    telemetry_row *rows;
+    int n, cap;
+    bool oom;
+} flare_rows;
+
+void flare_rows_keep(void *ctx, const telemetry_row *row);
+void flare_rows_free(flare_rows *r);
+
 /* At most this many flights in one debrief (with the optimum, the figure's eight lines). */
 #define FLARE_DEBRIEF_FLIGHTS_MAX 7
 #define FLARE_LABEL_MAX           64

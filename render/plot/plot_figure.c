@@ -78,8 +78,7 @@ plot_text_def plot_text_def_default(void)
     };
 }
 
-/* strdup is not C17. NULL stays NULL; *ok turns false when out of memory. */
-static char *dup_str(const char *s, bool *ok)
+char *plot_dup_str(const char *s, bool *ok)
 {
     if (!s) return NULL;
     size_t n = strlen(s) + 1;
@@ -145,7 +144,7 @@ plot_status plot_figure_create(const plot_figure_def *def, plot_figure **out, pl
     fig->panel_count = def->rows * def->cols;
     fig->panels = calloc((size_t)fig->panel_count, sizeof *fig->panels);
     bool ok = fig->panels != NULL;
-    fig->title = dup_str(def->title, &ok);
+    fig->title = plot_dup_str(def->title, &ok);
     fig->def.title = fig->title;
     if (!ok) {
         plot_figure_destroy(fig);
@@ -197,9 +196,9 @@ plot_status plot_panel_setup(plot_figure *fig, int panel, const plot_panel_def *
     if (st != PLOT_OK) return st;
     plot_panel *p = &fig->panels[panel];
     bool ok = true;
-    char *title = dup_str(def->title, &ok);
-    char *xl = dup_str(def->x.label, &ok);
-    char *yl = dup_str(def->y.label, &ok);
+    char *title = plot_dup_str(def->title, &ok);
+    char *xl = plot_dup_str(def->x.label, &ok);
+    char *yl = plot_dup_str(def->y.label, &ok);
     if (!ok) {
         free(title);
         free(xl);
@@ -282,7 +281,7 @@ plot_status plot_add_series(plot_figure *fig, int panel, const plot_series_def *
     it->count = def->count;
     it->x = dup_array(def->x, def->count, &ok);
     it->y = dup_array(def->y, def->count, &ok);
-    it->label = dup_str(def->label, &ok);
+    it->label = plot_dup_str(def->label, &ok);
     it->series = *def;
     it->series.x = it->series.y = NULL;
     it->series.label = NULL;
@@ -320,7 +319,7 @@ plot_status plot_add_fill(plot_figure *fig, int panel, const plot_fill_def *def)
     it->count = def->count;
     it->x = dup_array(def->x, def->count, &ok);
     it->y = dup_array(def->y, def->count, &ok);
-    it->label = dup_str(def->label, &ok);
+    it->label = plot_dup_str(def->label, &ok);
     it->fill = *def;
     it->fill.x = it->fill.y = NULL;
     it->fill.label = NULL;
@@ -350,7 +349,7 @@ plot_status plot_add_refline(plot_figure *fig, int panel, const plot_refline_def
     if (!it) return plot_fig_fail(fig, NULL, PLOT_ERR_MEMORY, "out of memory adding a line");
     bool ok = true;
     it->kind = PLOT_ITEM_REFLINE;
-    it->label = dup_str(def->label, &ok);
+    it->label = plot_dup_str(def->label, &ok);
     it->ref = *def;
     it->ref.label = NULL;
     if (!ok) {
@@ -381,7 +380,7 @@ plot_status plot_add_text(plot_figure *fig, int panel, const plot_text_def *def)
     if (!it) return plot_fig_fail(fig, NULL, PLOT_ERR_MEMORY, "out of memory adding an annotation");
     bool ok = true;
     it->kind = PLOT_ITEM_TEXT;
-    it->label = dup_str(def->text, &ok);
+    it->label = plot_dup_str(def->text, &ok);
     it->text = *def;
     it->text.text = NULL;
     if (!ok) {
@@ -415,7 +414,7 @@ plot_status plot_add_legend_entry(plot_figure *fig, int panel, const char *label
         return plot_fig_fail(fig, NULL, PLOT_ERR_MEMORY, "out of memory adding a legend entry");
     bool ok = true;
     it->kind = PLOT_ITEM_LEGEND;
-    it->label = dup_str(label, &ok);
+    it->label = plot_dup_str(label, &ok);
     if (fill) {
         it->legend_fill = true;
         it->fill = *fill;

@@ -90,6 +90,10 @@ struct plot_figure {
     double legend_row_h;
 };
 
+/* A copy of s (strdup is not C17; plot_figure.c). NULL stays NULL; *ok turns false when out of
+ * memory. */
+char *plot_dup_str(const char *s, bool *ok);
+
 /* Errors (plot_error.c). Sets *err (if any) and returns status. */
 plot_status plot_fail(plot_error *err, plot_status status, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));

@@ -567,6 +567,22 @@ typedef struct legend_box {
     size_t n;
 } legend_box;
 
+/* A series' look over w pixels from (x, ymid): its line and a marker in the middle. */
+static void line_swatch(cairo_t *cr, const plot_series_def *s, double x, double ymid, double w)
+{
+    if (s->line_width_px > 0.0) {
+        cairo_save(cr);
+        cairo_move_to(cr, x, ymid);
+        cairo_line_to(cr, x + w, ymid);
+        set_color(cr, s->color);
+        cairo_set_line_width(cr, s->line_width_px);
+        set_dash(cr, s->dash, s->line_width_px);
+        cairo_stroke(cr);
+        cairo_restore(cr);
+    }
+    draw_marker(cr, s, x + 0.5 * w, ymid);
+}
+
 static void legend_swatch(render_ctx *rc, const plot_item *it, double x, double ymid)
 {
     cairo_t *cr = rc->cr;
@@ -594,16 +610,7 @@ static void legend_swatch(render_ctx *rc, const plot_item *it, double x, double 
             cairo_new_path(cr);
         }
     } else {
-        const plot_series_def *s = &it->series;
-        if (s->line_width_px > 0.0) {
-            cairo_move_to(cr, x, ymid);
-            cairo_line_to(cr, x + w, ymid);
-            set_color(cr, s->color);
-            cairo_set_line_width(cr, s->line_width_px);
-            set_dash(cr, s->dash, s->line_width_px);
-            cairo_stroke(cr);
-        }
-        draw_marker(cr, s, x + 0.5 * w, ymid);
+        line_swatch(cr, &it->series, x, ymid, w);
     }
     cairo_restore(cr);
 }
@@ -865,21 +872,8 @@ static void draw_table(render_ctx *rc)
     double y = t->top + 0.6 * m->f;
     for (int r = t->header ? -1 : 0; r < t->rows; r++) {
         const double base = y + 0.5 * t->row_h + 0.5 * (a - d);
-        if (r >= 0 && t->swatch) {
-            const plot_series_def *s = &t->swatch[r];
-            const double ymid = y + 0.5 * t->row_h, w = t->swatch_line_w;
-            if (s->line_width_px > 0.0) {
-                cairo_save(cr);
-                cairo_move_to(cr, x0, ymid);
-                cairo_line_to(cr, x0 + w, ymid);
-                set_color(cr, s->color);
-                cairo_set_line_width(cr, s->line_width_px);
-                set_dash(cr, s->dash, s->line_width_px);
-                cairo_stroke(cr);
-                cairo_restore(cr);
-            }
-            draw_marker(cr, s, x0 + 0.5 * w, ymid);
-        }
+        if (r >= 0 && t->swatch)
+            line_swatch(cr, &t->swatch[r], x0, y + 0.5 * t->row_h, t->swatch_line_w);
         double x = x0 + t->swatch_w;
         for (int c = 0; c < t->cols; c++) {
             const char *text = r < 0 ? t->header[c] : t->cells[r * t->cols + c];

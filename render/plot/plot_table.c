@@ -7,17 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* A cell's copy: a NULL cell is an empty string. */
 static char *dup_or_empty(const char *s, bool *ok)
 {
-    if (!s) s = "";
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (!d) {
-        *ok = false;
-        return NULL;
-    }
-    memcpy(d, s, n);
-    return d;
+    return plot_dup_str(s ? s : "", ok);
 }
 
 static void free_strings(char **v, int n)

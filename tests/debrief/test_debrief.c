@@ -27,21 +27,6 @@
 #include "sim/model/units.h"
 #include "sim/world/session.h"
 
-typedef struct rows {
-    telemetry_row *r;
-    int n, cap;
-} rows;
-
-static void keep(void *ctx, const telemetry_row *row)
-{
-    rows *k = ctx;
-    if (k->n == k->cap) {
-        k->cap = k->cap ? 2 * k->cap : 4096;
-        k->r = realloc(k->r, (size_t)k->cap * sizeof *k->r);
-    }
-    k->r[k->n++] = *row;
-}
-
 /* Flies sc with pl at 100 rows a second and adds it to the debrief. */
 static void fly_and_add(flare_debrief *d, const scenario *sc, pilot *pl, const char *label)
 {
@@ -50,18 +35,20 @@ static void fly_and_add(flare_debrief *d, const scenario *sc, pilot *pl, const c
     sd.sc = sc;
     sd.pilot = pl;
     sd.telemetry_every = 10;
-    rows k = {0};
-    sd.on_row = keep;
+    flare_rows k = {0};
+    sd.on_row = flare_rows_keep;
     sd.row_ctx = &k;
     char msg[256];
     session *s = session_create(&sd, msg, sizeof msg);
     CHECK_MSG(s != NULL, "%s", msg);
     if (!s) return;
     CHECK(session_run(s) == SESSION_DONE);
-    const int rc = flare_debrief_add(d, label, k.r, k.n, session_get_summary(s), msg, sizeof msg);
+    CHECK(!k.oom);
+    const int rc =
+        flare_debrief_add(d, label, k.rows, k.n, session_get_summary(s), msg, sizeof msg);
     CHECK_MSG(rc == 0, "%s", msg);
     session_destroy(s);
-    free(k.r);
+    flare_rows_free(&k);
 }
 
 static void print_flare(const char *label, const flare_figures *f, double om0)

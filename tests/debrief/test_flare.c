@@ -118,6 +118,39 @@ static void debrief_one(flare_debrief *d, const scenario *sc, flight *f)
     CHECK_MSG(rc == 0, "%s", msg);
 }
 
+/* A test's scenario, flight buffer and latest debrief. */
+typedef struct fixture {
+    scenario *sc;
+    flight *f;
+    flare_debrief d;
+    bool have;
+} fixture;
+
+static void fx_open(fixture *x)
+{
+    x->sc = test_scenario();
+    x->f = malloc(sizeof *x->f);
+    x->have = false;
+}
+
+/* Flies a synthetic case (make_flight's arguments) into a new debrief; its figures. */
+static const flare_figures *fx_fly(fixture *x, const knots *coll, const knots *pitch, double hz,
+                                   double noise_deg, double rotor_drop_t)
+{
+    if (x->have) flare_debrief_free(&x->d);
+    make_flight(x->f, &x->sc->heli, coll, pitch, hz, noise_deg, rotor_drop_t);
+    debrief_one(&x->d, x->sc, x->f);
+    x->have = true;
+    return &x->d.flights[0].figures;
+}
+
+static void fx_close(fixture *x)
+{
+    if (x->have) flare_debrief_free(&x->d);
+    free(x->f);
+    free(x->sc);
+}
+
 static const knots level_pitch = {2, {0, 20}, {5, 5}};
 
 /* ---- The collective flare ------------------------------------------------------------------ */
@@ -125,14 +158,12 @@ static const knots level_pitch = {2, {0, 20}, {5, 5}};
 TEST(ramp_at_known_height)
 {
     /* 3 deg until 50 ft (12.5 s), then 8 deg/s to 15 deg, held to the touchdown. */
-    scenario *sc = test_scenario();
+    fixture x;
+    fx_open(&x);
+    const scenario *sc = x.sc;
     const double tf = time_at_ft(50.0);
     const knots coll = {3, {0, tf, tf + 1.5}, {3, 3, 15}};
-    flight *f = malloc(sizeof *f);
-    make_flight(f, &sc->heli, &coll, &level_pitch, 100.0, 0.0, tf);
-    flare_debrief d;
-    debrief_one(&d, sc, f);
-    const flare_figures *g = &d.flights[0].figures;
+    const flare_figures *g = fx_fly(&x, &coll, &level_pitch, 100.0, 0.0, tf);
     CHECK(g->collective_found);
     /* The 0.2 s window sees the ramp coming up to a tenth of a second early: 2 ft at 20 ft/s. */
     CHECK_NEAR(units_ft(g->collective_start.height_m), 50.0, 2.0);
@@ -155,9 +186,7 @@ TEST(ramp_at_known_height)
     CHECK_REL(g->rotor_energy_spent_j, e0 - e1, 1e-6);
     CHECK_REL(g->rotor_energy_usable_j, e0 - emin, 1e-9);
     CHECK(g->graded.verdict != TOUCHDOWN_NONE);
-    flare_debrief_free(&d);
-    free(f);
-    free(sc);
+    fx_close(&x);
 }
 
 TEST(dip_before_rising)
@@ -166,62 +195,46 @@ TEST(dip_before_rising)
      * deg), back down to the 2 deg stop, then the pull from 58 ft. The pause between the two
      * rises (1.35 s) is short enough to join them, but the dip gives back all that the first
      * rise gained: the flare is the last rise alone. */
-    scenario *sc = test_scenario();
+    fixture x;
+    fx_open(&x);
     const double t1 = time_at_ft(100.0), tp = 12.1;
     const knots coll = {
         7, {0, t1, t1 + 0.75, t1 + 1.0, t1 + 2.0, tp, tp + 1.75}, {3, 3, 6, 6, 2, 2, 16}};
-    flight *f = malloc(sizeof *f);
-    make_flight(f, &sc->heli, &coll, &level_pitch, 100.0, 0.0, tp);
-    flare_debrief d;
-    debrief_one(&d, sc, f);
-    const flare_figures *g = &d.flights[0].figures;
+    const flare_figures *g = fx_fly(&x, &coll, &level_pitch, 100.0, 0.0, tp);
     CHECK(g->collective_found);
     CHECK_NEAR(units_ft(g->collective_start.height_m), height_ft(tp), 2.0);
     CHECK_NEAR(units_deg(g->collective_start.collective_rad), 2.0, 0.05);
     CHECK_NEAR(units_deg(g->collective_peak_rad), 16.0, 1e-9);
-    flare_debrief_free(&d);
-    free(f);
 
     /* The same first rise held at 6 deg instead (no dip): one flare from 100 ft. */
     const knots held = {5, {0, t1, t1 + 0.75, tp, tp + 1.25}, {3, 3, 6, 6, 16}};
-    f = malloc(sizeof *f);
-    make_flight(f, &sc->heli, &held, &level_pitch, 100.0, 0.0, tp);
-    debrief_one(&d, sc, f);
-    g = &d.flights[0].figures;
+    g = fx_fly(&x, &held, &level_pitch, 100.0, 0.0, tp);
     /* The pause (1.35 s) joins them; the 100 ft start within the window's 2 ft. */
     CHECK(g->collective_found);
     CHECK_NEAR(units_ft(g->collective_start.height_m), 100.0, 2.0);
-    flare_debrief_free(&d);
-    free(f);
-    free(sc);
+    fx_close(&x);
 }
 
 TEST(hesitation_inside_the_pull)
 {
     /* A pull from 45 ft to 9 deg, a 0.7 deg dip and a 0.3 s pause, then on to 14 deg (the
      * flight-test pilot's pull does this near the ground): one flare from 45 ft. */
-    scenario *sc = test_scenario();
+    fixture x;
+    fx_open(&x);
     const double tf = time_at_ft(45.0);
     const knots coll = {
         6, {0, tf, tf + 0.75, tf + 0.925, tf + 1.225, tf + 2.175}, {3, 3, 9, 8.3, 8.3, 14}};
-    flight *f = malloc(sizeof *f);
-    make_flight(f, &sc->heli, &coll, &level_pitch, 100.0, 0.0, tf);
-    flare_debrief d;
-    debrief_one(&d, sc, f);
-    const flare_figures *g = &d.flights[0].figures;
+    const flare_figures *g = fx_fly(&x, &coll, &level_pitch, 100.0, 0.0, tf);
     CHECK(g->collective_found);
     CHECK_NEAR(units_ft(g->collective_start.height_m), 45.0, 2.0);
     CHECK_NEAR(units_deg(g->collective_peak_rad), 14.0, 1e-9);
-    flare_debrief_free(&d);
-    free(f);
-    free(sc);
+    fx_close(&x);
 }
 
 TEST(no_flare)
 {
-    scenario *sc = test_scenario();
-    flight *f = malloc(sizeof *f);
-    flare_debrief d;
+    fixture x;
+    fx_open(&x);
     /* Frozen, a governing drift of 0.3 deg/s for 10 s (3 deg, slower than any pull), and
      * +-0.4 deg corrections at 0.5 Hz (up to 1.3 deg/s, but each gives back what it gained). */
     const knots frozen = {2, {0, 20}, {4.4, 4.4}};
@@ -233,66 +246,52 @@ TEST(no_flare)
     }
     const knots *cases[3] = {&frozen, &drift, &wiggle};
     for (int c = 0; c < 3; c++) {
-        make_flight(f, &sc->heli, cases[c], &(knots){2, {0, 20}, {-5, -5}}, 100.0, 0.0, 5.0);
-        debrief_one(&d, sc, f);
-        const flare_figures *g = &d.flights[0].figures;
+        const flare_figures *g =
+            fx_fly(&x, cases[c], &(knots){2, {0, 20}, {-5, -5}}, 100.0, 0.0, 5.0);
         CHECK_MSG(!g->collective_found, "case %d found a collective flare at %.1f ft", c,
                   units_ft(g->collective_start.height_m));
         CHECK_MSG(!g->cyclic_found, "case %d found a cyclic flare", c);
         CHECK(isnan(g->collective_start.height_m) && isnan(g->rotor_energy_spent_j));
-        CHECK(strstr(d.flights[0].words, "No collective flare") != NULL);
-        CHECK(strstr(d.flights[0].words, "No cyclic flare") != NULL);
-        json_t *j = flare_figures_json(g, &sc->heli);
+        CHECK(strstr(x.d.flights[0].words, "No collective flare") != NULL);
+        CHECK(strstr(x.d.flights[0].words, "No cyclic flare") != NULL);
+        json_t *j = flare_figures_json(g, &x.sc->heli);
         CHECK(json_is_false(json_object_get(j, "collective_flare")));
         CHECK(json_is_null(json_object_get(j, "collective_flare_start_height_ft")));
         CHECK(json_is_number(json_object_get(j, "collective_reserve_deg")));
         json_decref(j);
-        flare_debrief_free(&d);
     }
-    free(f);
-    free(sc);
+    fx_close(&x);
 }
 
 TEST(noise)
 {
     /* The ramp at 50 ft with 0.05 deg of noise on every row (a shaky hand, or a lever
      * sensor's), and 0.2 deg of noise on a frozen lever. */
-    scenario *sc = test_scenario();
+    fixture x;
+    fx_open(&x);
     const double tf = time_at_ft(50.0);
     const knots coll = {3, {0, tf, tf + 1.5}, {3, 3, 15}};
-    flight *f = malloc(sizeof *f);
-    make_flight(f, &sc->heli, &coll, &level_pitch, 100.0, 0.05, tf);
-    flare_debrief d;
-    debrief_one(&d, sc, f);
-    const flare_figures *g = &d.flights[0].figures;
+    const flare_figures *g = fx_fly(&x, &coll, &level_pitch, 100.0, 0.05, tf);
     CHECK(g->collective_found);
     /* The smoothed rate's noise (0.2 deg/s) moves the start by a sample or two more. */
     CHECK_NEAR(units_ft(g->collective_start.height_m), 50.0, 3.0);
     /* The raw peak carries the noise: within three standard deviations. */
     CHECK_NEAR(units_deg(g->collective_peak_rad), 15.0, 0.15);
-    flare_debrief_free(&d);
     const knots frozen = {2, {0, 20}, {4.4, 4.4}};
-    make_flight(f, &sc->heli, &frozen, &level_pitch, 100.0, 0.2, tf);
-    debrief_one(&d, sc, f);
-    CHECK(!d.flights[0].figures.collective_found);
-    flare_debrief_free(&d);
-    free(f);
-    free(sc);
+    CHECK(!fx_fly(&x, &frozen, &level_pitch, 100.0, 0.2, tf)->collective_found);
+    fx_close(&x);
 }
 
 TEST(cyclic_flare)
 {
     /* Pitch -5 deg until 120 ft (9 s), nose up at 10 deg/s to 20 deg (at 70 ft), held, then
      * levelled to 3 deg in the last second. */
-    scenario *sc = test_scenario();
+    fixture x;
+    fx_open(&x);
     const double tc = time_at_ft(120.0);
     const knots pitch = {5, {0, tc, tc + 2.5, T_END_S - 1.0, T_END_S}, {-5, -5, 20, 20, 3}};
     const knots coll = {2, {0, 20}, {3, 3}};
-    flight *f = malloc(sizeof *f);
-    make_flight(f, &sc->heli, &coll, &pitch, 100.0, 0.0, tc);
-    flare_debrief d;
-    debrief_one(&d, sc, f);
-    const flare_figures *g = &d.flights[0].figures;
+    const flare_figures *g = fx_fly(&x, &coll, &pitch, 100.0, 0.0, tc);
     CHECK(g->cyclic_found);
     CHECK_NEAR(units_ft(g->cyclic_start.height_m), 120.0, 2.0);
     CHECK_NEAR(units_deg(g->cyclic_start.pitch_rad), -5.0, 0.1);
@@ -300,30 +299,24 @@ TEST(cyclic_flare)
     /* Within 0.5 deg of the peak 0.05 s before the end of the rotation: 1 ft above 70 ft. */
     CHECK_NEAR(units_ft(g->pitch_peak_height_m), 71.0, 0.3);
     CHECK(!g->collective_found);
-    flare_debrief_free(&d);
-    free(f);
-    free(sc);
+    fx_close(&x);
 }
 
 TEST(sparse_telemetry)
 {
     /* The same ramp logged at 10 rows a second: the resampled history finds the same start
      * within the window's 2 ft plus a row's 2 ft. */
-    scenario *sc = test_scenario();
+    fixture x;
+    fx_open(&x);
     const double tf = time_at_ft(50.0);
     const knots coll = {3, {0, tf, tf + 1.5}, {3, 3, 15}};
-    flight *f = malloc(sizeof *f);
-    make_flight(f, &sc->heli, &coll, &level_pitch, 10.0, 0.0, tf);
-    flare_debrief d;
-    debrief_one(&d, sc, f);
-    const flare_figures *g = &d.flights[0].figures;
+    const flare_figures *g = fx_fly(&x, &coll, &level_pitch, 10.0, 0.0, tf);
     CHECK(g->collective_found);
     CHECK_NEAR(units_ft(g->collective_start.height_m), 50.0, 4.0);
     /* The history ends at the touchdown, not at the last row of the roll-out. */
-    CHECK_NEAR(d.flights[0].history.t_s[d.flights[0].history.n - 1], T_END_S, 1e-9);
-    flare_debrief_free(&d);
-    free(f);
-    free(sc);
+    const flare_history *h = &x.d.flights[0].history;
+    CHECK_NEAR(h->t_s[h->n - 1], T_END_S, 1e-9);
+    fx_close(&x);
 }
 
 /* A synthetic optimal landing: the same descent, its pull at ramp_ft. */
