@@ -67,9 +67,10 @@ int flare_debrief_add(flare_debrief *d, const char *label, const telemetry_row *
     flare_flight *f = &d->flights[d->n_flights];
     memset(f, 0, sizeof *f);
     snprintf(f->label, sizeof f->label, "%s", label ? label : "pilot");
+    /* The first gear contact (a stop out of the envelope in flight is a crash without one). */
     const touchdown_result *td = &summary->touchdown;
-    const bool touched =
-        td->verdict != TOUCHDOWN_NONE && !summary->out_of_envelope && summary->failure_time_s >= 0;
+    const bool touched = td->verdict != TOUCHDOWN_NONE && summary->failure_time_s >= 0 &&
+                         td->t_s > summary->failure_time_s;
     const double end_s = touched ? td->t_s - summary->failure_time_s : NAN;
     if (flare_history_from_rows(&f->history, rows, n_rows, end_s, touched, msg, msg_size))
         return -1;
@@ -78,17 +79,15 @@ int flare_debrief_add(flare_debrief *d, const char *label, const telemetry_row *
         return -1;
     }
     /* The session graded the touchdown at the contact step itself: its figures are the
-     * flight's (the history's last sample interpolates the rows). An out-of-envelope stop is
-     * its crash verdict without touchdown figures. */
+     * flight's (the history's last sample interpolates the rows). */
     f->figures.graded = *td;
     if (touched) {
         f->figures.touchdown.u_mps = td->u_mps;
         f->figures.touchdown.w_mps = td->w_mps;
         f->figures.touchdown.pitch_rad = td->pitch_rad;
         f->figures.touchdown.rotor_rad_s = td->omega_rad_s;
-    } else if (summary->message[0] && td->verdict != TOUCHDOWN_NONE) {
-        snprintf(f->figures.graded.reason, sizeof f->figures.graded.reason, "%.*s",
-                 (int)sizeof f->figures.graded.reason - 1, summary->message);
+    } else {
+        f->figures.graded.ellipse = NAN; /* no touchdown figures, the verdict and reason stay */
     }
     flare_words(&f->figures, d->have_optimal ? &d->optimal : NULL, &d->sc->heli, f->words,
                 sizeof f->words);

@@ -13,15 +13,9 @@
 #define FIG_COLS  9
 #define CELL_SIZE 48
 
-static const char *const fig_header[FIG_COLS] = {"",
-                                                 "Collective flare start",
-                                                 "Airspeed, sink there",
-                                                 "Rotor there",
-                                                 "Peak, fastest",
-                                                 "Reserve at TD",
-                                                 "Cyclic flare start",
-                                                 "Rotor energy spent",
-                                                 "Touchdown (TD)"};
+static const char *const fig_header[FIG_COLS] = {
+    "",        "Collective flare", "Speed, sink there",  "Rotor there", "Peak, fastest",
+    "Reserve", "Cyclic flare",     "Rotor energy spent", "Touchdown"};
 
 /* One row of the table for a flight's (or the optimum's) figures. */
 static void fig_row(const char *label, const flare_figures *f, const heli_params *p,
@@ -31,14 +25,14 @@ static void fig_row(const char *label, const flare_figures *f, const heli_params
     const flare_point *c = &f->collective_start;
     snprintf(cells[0], CELL_SIZE, "%s", label);
     if (f->collective_found) {
-        snprintf(cells[1], CELL_SIZE, "%.0f ft, %.1f s before TD", units_ft(c->height_m),
+        snprintf(cells[1], CELL_SIZE, "%.0f ft, %.1f s", units_ft(c->height_m),
                  c->before_touchdown_s);
         snprintf(cells[2], CELL_SIZE, "%.0f kt, %.0f ft/s", units_kt(c->u_mps),
                  c->w_mps / UNITS_MPS_PER_FPS);
         snprintf(cells[3], CELL_SIZE, "%.0f %%", 100.0 * c->rotor_rad_s / om0);
         snprintf(cells[4], CELL_SIZE, "%.1f\u00b0, %.0f\u00b0/s", units_deg(f->collective_peak_rad),
                  units_deg(f->collective_max_rate_rad_s));
-        snprintf(cells[7], CELL_SIZE, "%.0f kJ (%.0f %% of usable)", f->rotor_energy_spent_j / 1e3,
+        snprintf(cells[7], CELL_SIZE, "%.0f kJ, %.0f %%", f->rotor_energy_spent_j / 1e3,
                  100.0 * f->rotor_energy_spent_j / f->rotor_energy_usable_j);
     } else {
         snprintf(cells[1], CELL_SIZE, "none");
@@ -108,11 +102,12 @@ static int flare_figure_make(const flare_debrief *d, const char *path, int width
         snprintf(title, sizeof title, "The flare: %d flights against the optimal landing \u2013 %s",
                  d->n_flights, d->sc->name);
     /* One flight: its words under the table; several: what the table's columns are. */
-    char note[FLARE_WORDS_MAX + 256];
+    char note[FLARE_WORDS_MAX + 512];
     snprintf(note, sizeof note,
-             "%s%sCollective flare: the collective's last sustained rise "
-             "before the touchdown (TD); cyclic flare: the pitch attitude's; usable rotor "
-             "energy: above the %.0f %% touchdown minimum (docs/debrief.md).",
+             "%s%sCollective flare: where the collective starts its last sustained rise, its "
+             "height and time before the touchdown (TD); cyclic flare: the pitch attitude's; "
+             "rotor energy spent: kJ and %% of what was there above the %.0f %% touchdown "
+             "minimum; reserve: collective left at TD (docs/debrief.md).",
              d->n_flights == 1 ? d->flights[0].words : "", d->n_flights == 1 ? "  " : "",
              100.0 * p->touchdown_rotor_min_ratio);
 

@@ -319,6 +319,40 @@ TEST(sparse_telemetry)
     fx_close(&x);
 }
 
+TEST(stopped_before_touchdown)
+{
+    /* A run stopped out of the envelope in flight: a crash verdict with its reason, no
+     * touchdown figures, the flare measured to the last row. */
+    fixture x;
+    fx_open(&x);
+    const double tf = time_at_ft(50.0);
+    const knots coll = {3, {0, tf, tf + 1.5}, {3, 3, 15}};
+    make_flight(x.f, &x.sc->heli, &coll, &level_pitch, 100.0, 0.0, tf);
+    memset(&x.f->sum.touchdown, 0, sizeof x.f->sum.touchdown);
+    x.f->sum.touchdown.verdict = TOUCHDOWN_CRASH;
+    snprintf(x.f->sum.touchdown.reason, sizeof x.f->sum.touchdown.reason,
+             "out of envelope in flight: rotor below 25 %%");
+    x.f->sum.out_of_envelope = true;
+    x.f->n = (int)(12.9 * 100.0); /* the run stopped at 12.9 s, 42 ft up */
+    debrief_one(&x.d, x.sc, x.f);
+    x.have = true;
+    const flare_figures *g = &x.d.flights[0].figures;
+    CHECK(!x.d.flights[0].history.touched_down);
+    CHECK(g->graded.verdict == TOUCHDOWN_CRASH && isnan(g->graded.ellipse));
+    json_t *j = flare_figures_json(g, &x.sc->heli);
+    CHECK_STR(json_string_value(json_object_get(j, "verdict")), "crash");
+    CHECK(strstr(json_string_value(json_object_get(j, "reason")), "out of envelope") != NULL);
+    CHECK(json_is_null(json_object_get(j, "touchdown_ellipse")));
+    CHECK(json_is_null(json_object_get(j, "touchdown_sink_rate_fps")));
+    /* The pull began at 50 ft and had risen for 0.4 s when the run stopped. */
+    CHECK(json_is_true(json_object_get(j, "collective_flare")));
+    CHECK_NEAR(json_number_value(json_object_get(j, "collective_flare_start_height_ft")), 50.0,
+               2.0);
+    json_decref(j);
+    CHECK(strstr(x.d.flights[0].words, "no touchdown (out of envelope") != NULL);
+    fx_close(&x);
+}
+
 /* A synthetic optimal landing: the same descent, its pull at ramp_ft. */
 static void make_trajectory(trajectory *t, double ramp_ft, double hf_m)
 {
@@ -425,8 +459,8 @@ TEST(trajectory_history_and_comparison)
         const size_t nb = fread(buf, 1, sizeof buf - 1, fs);
         buf[nb] = '\0';
         fclose(fs);
-        CHECK(strstr(buf, "Collective flare start") != NULL);
-        CHECK(strstr(buf, "s before TD") != NULL && strstr(buf, "Rotor energy spent") != NULL);
+        CHECK(strstr(buf, "Collective flare") != NULL && strstr(buf, "Rotor energy spent") != NULL);
+        CHECK(strstr(buf, "80 ft, 4.0 s") != NULL || strstr(buf, "81 ft, 4.1 s") != NULL);
     }
     const int W = 960, H = 600;
     uint8_t *bgra = malloc((size_t)W * H * 4);
@@ -461,6 +495,7 @@ int main(void)
     RUN(noise);
     RUN(cyclic_flare);
     RUN(sparse_telemetry);
+    RUN(stopped_before_touchdown);
     RUN(trajectory_history_and_comparison);
     RUN(figure_path);
     cairo_debug_reset_static_data(); /* so that valgrind sees cairo's caches freed */
