@@ -199,6 +199,26 @@ static plot_status write_path(const void *def, const char *path, plot_error *err
     return figures_path_write(def, path, err);
 }
 
+static plot_status write_flare(const void *def, const char *path, plot_error *err)
+{
+    return figures_flare_write(def, path, err);
+}
+
+/* The debrief's flare figure of a landing: its flare starts where make_landing put them. */
+static figures_flare_run flare_run_of(const landing *L, const char *label, double early)
+{
+    const double dt = L->tf / (TH_N - 1);
+    return (figures_flare_run){.label = label,
+                               .count = L->n,
+                               .height_m = L->h,
+                               .collective_rad = L->coll,
+                               .pitch_rad = L->pitch,
+                               .rotor_speed_rad_s = L->omega,
+                               .w_mps = L->w,
+                               .collective_start = lround((L->tf - 2.6 - early) / dt),
+                               .cyclic_start = lround((L->tf - 5.0) / dt)};
+}
+
 static figures_run run_of(const landing *L, const char *label)
 {
     return (figures_run){
@@ -243,6 +263,26 @@ static void demo_landing(demo *d)
     t12.panels = FIGURES_PANEL_HEIGHT | FIGURES_PANEL_W | FIGURES_PANEL_ROTOR |
                  FIGURES_PANEL_COLLECTIVE | FIGURES_PANEL_LOAD | FIGURES_PANEL_AOA;
     emit(d, "fig12_time_optimal", write_time, &t12);
+
+    /* The debrief's flare against height, with its table (made-up figures). */
+    figures_flare_run fr[2] = {flare_run_of(&opt, "optimal (RB-MOD)", 0.0),
+                               flare_run_of(&pilot, "flight-test pilot", 1.6)};
+    static const char *const head[3] = {"", "Collective flare", "Peak"};
+    static const char *const cells[6] = {"optimal (RB-MOD)",  "40 ft, 2.6 s", "14.7\u00b0",
+                                         "flight-test pilot", "94 ft, 4.2 s", "11.2\u00b0"};
+    figures_flare_def fd = figures_flare_def_default();
+    fd.page.title = "The flare from the high-hover point: pilot against optimal";
+    fd.runs = fr;
+    fd.run_count = 2;
+    fd.nominal_rotor_speed_rad_s = 239.0 * UNITS_RADPS_PER_RPM;
+    fd.collective_min_rad = units_rad(1.0);
+    fd.collective_max_rad = units_rad(17.0);
+    fd.rotor_min_ratio = 0.7;
+    fd.table_cols = 3;
+    fd.table_header = head;
+    fd.table_cells = cells;
+    fd.note = "Synthetic data (plot_demo); autorot debrief draws this figure from flights.";
+    emit(d, "debrief_flare", write_flare, &fd);
 
     /* Fig. 13: the locus of the optimal landing, with alpha_R ~ atan(w/u) and the normal
      * descent rate over v_h = 10.16 m/s (MODEL.md 16.1). */
