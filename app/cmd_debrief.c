@@ -232,7 +232,7 @@ static int debrief_fly(debrief_job *j, debrief_run *r)
     d.telemetry_every = app_telemetry_every(100.0, j->sc->physics_step_s);
     d.on_row = flare_rows_keep;
     d.row_ctx = &r->kept;
-    app_pilot_failure_step(&r->ap, &d);
+    app_pilot_session_setup(&r->ap, &d);
     session *s = session_create(&d, j->msg, sizeof j->msg);
     if (!s) {
         fprintf(stderr, "autorot debrief: %s: %s\n", r->label, j->msg);
@@ -276,6 +276,7 @@ static json_t *debrief_json(const debrief_job *j)
         json_object_set_new(f, "pilot_choice", json_string(r->choice));
         json_t *run = json_object();
         run_summary_add(run, &r->summary, r->status);
+        app_pilot_summary_add(&r->ap, run);
         json_object_set_new(f, "run", run);
         json_array_append_new(flights, f);
     }

@@ -1,5 +1,9 @@
 /* run_io.c: see run_io.h. */
+#define _POSIX_C_SOURCE 200809L
 #include "app/run/run_io.h"
+
+#include <errno.h>
+#include <sys/stat.h>
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -50,8 +54,8 @@ void app_optimal_solve_reported(app_optimal *o, const char *cmd, const char *wha
             app_optimal_status_name(o), o->solve_s, o->so.landing.ocp.objective);
 }
 
-pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, app_pilot *ap,
-                       const char *telemetry_path, const char *record_path)
+pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, model_aero aero,
+                       app_pilot *ap, const char *telemetry_path, const char *record_path)
 {
     memset(io, 0, sizeof *io);
     io->cmd = cmd;
@@ -61,7 +65,10 @@ pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, app_
     pilot *flier = &ap->pl;
     if (record_path) {
         io->rec_open = true;
-        if (recording_writer_open(&io->rw, record_path, sc) ||
+        const recording_meta meta = {.aero = aero,
+                                     .failure_source = ap->have_rec ? ap->rec.meta.failure_source
+                                                                    : RECORDING_FAILURE_SCENARIO};
+        if (recording_writer_open(&io->rw, record_path, sc, &meta) ||
             pilot_recorder_create(&io->recorder, &ap->pl, &io->rw, &sc->heli, msg, sizeof msg)) {
             if (io->rw.f.error)
                 report_file(cmd, &io->rw.f);
@@ -115,4 +122,26 @@ int app_telemetry_every(double hz, double physics_step_s)
 {
     const int every = (int)(1.0 / (hz * physics_step_s) + 0.5);
     return every < 1 ? 1 : every;
+}
+
+int app_mkdirs(const char *dir)
+{
+    char p[1024];
+    if (snprintf(p, sizeof p, "%s", dir) >= (int)sizeof p) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    for (char *s = p + 1; *s; s++) {
+        if (*s != '/') continue;
+        *s = '\0';
+        if (mkdir(p, 0777) && errno != EEXIST) return -1;
+        *s = '/';
+    }
+    if (mkdir(p, 0777) && errno != EEXIST) return -1;
+    struct stat st;
+    if (stat(p, &st) || !S_ISDIR(st.st_mode)) {
+        errno = ENOTDIR;
+        return -1;
+    }
+    return 0;
 }
