@@ -24,6 +24,7 @@
 #include "app/run/run_io.h"
 #include "app/run/run_summary.h"
 #include "input/recording.h"
+#include "sim/files/atomic_file.h"
 #include "sim/world/session.h"
 
 static const cli_opt debrief_opts[] = {
@@ -285,6 +286,57 @@ static json_t *debrief_json(const debrief_job *j)
     return o;
 }
 
+/* The figure and the JSON, both or neither: the JSON goes to its temporary file first, then the
+ * figure is written (atomically), then the JSON renamed into place; if that fails, the figure
+ * just written is removed. Without -o the JSON goes to stdout once the figure is in place.
+ * Returns 0 or 1 (printed). */
+static int debrief_outputs(debrief_job *j)
+{
+    json_t *o = debrief_json(j);
+    int rc = 0;
+    atomic_file f;
+    bool json_open = false;
+    char *text = j->json_path
+                     ? json_dumps(o, JSON_INDENT(1) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(12))
+                     : NULL;
+    if (j->json_path) {
+        if (!text || atomic_file_open(&f, j->json_path) ||
+            atomic_file_write(&f, text, strlen(text)) || atomic_file_write(&f, "\n", 1)) {
+            if (text)
+                fprintf(stderr, "autorot debrief: %s\n",
+                        atomic_file_message(&f, j->msg, sizeof j->msg));
+            else
+                fprintf(stderr, "autorot debrief: cannot encode the JSON\n");
+            atomic_file_abort(&f);
+            rc = 1;
+        } else {
+            json_open = true;
+        }
+    }
+    if (!rc && j->plot_path &&
+        flare_debrief_figure_write(&j->fd, j->plot_path, j->msg, sizeof j->msg)) {
+        fprintf(stderr, "autorot debrief: %s\n", j->msg);
+        rc = 1;
+    }
+    if (json_open) {
+        if (rc) {
+            atomic_file_abort(&f);
+        } else if (atomic_file_commit(&f)) {
+            fprintf(stderr, "autorot debrief: %s\n",
+                    atomic_file_message(&f, j->msg, sizeof j->msg));
+            if (j->plot_path) remove(j->plot_path);
+            rc = 1;
+        }
+    }
+    if (!rc && !j->json_path && output_json_stdout(o)) {
+        fprintf(stderr, "autorot debrief: cannot write the JSON to stdout\n");
+        rc = 1;
+    }
+    free(text);
+    json_decref(o);
+    return rc;
+}
+
 /* The solve, the flights, the measurement and the outputs. Returns 0, 1 or 2. */
 static int debrief_run_all(debrief_job *j)
 {
@@ -316,22 +368,7 @@ static int debrief_run_all(debrief_job *j)
             return 1;
         }
     }
-    if (j->plot_path && flare_debrief_figure_write(&j->fd, j->plot_path, j->msg, sizeof j->msg)) {
-        fprintf(stderr, "autorot debrief: %s\n", j->msg);
-        return 1;
-    }
-    json_t *o = debrief_json(j);
-    int rc = 0;
-    if (j->json_path) {
-        if (output_json_file(o, j->json_path, j->msg, sizeof j->msg)) {
-            fprintf(stderr, "autorot debrief: %s\n", j->msg);
-            rc = 1;
-        }
-    } else if (output_json_stdout(o)) {
-        fprintf(stderr, "autorot debrief: cannot write the JSON to stdout\n");
-        rc = 1;
-    }
-    json_decref(o);
+    const int rc = debrief_outputs(j);
     for (int i = 0; i < j->fd.n_flights; i++)
         fprintf(stderr, "autorot debrief: %s: %s\n", j->fd.flights[i].label,
                 j->fd.flights[i].words);
