@@ -17,6 +17,7 @@
 #include <jansson.h>
 #include <stdint.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 #include "app/debrief/flare_debrief.h"
 #include "sim/model/units.h"
@@ -440,10 +441,10 @@ TEST(trajectory_history_and_comparison)
 
     /* The figure: PNG of the size asked, SVG with the table's words in its text layer, and the
      * window's pixels drawn (not blank: lines and text cover more than 1 %). */
-    char png[512], svg[512];
-    const char *bin = getenv("AUTOROT_BINARY_DIR");
-    snprintf(png, sizeof png, "%s/tests/debrief/flare_test.png", bin ? bin : ".");
-    snprintf(svg, sizeof svg, "%s/tests/debrief/flare_test.svg", bin ? bin : ".");
+    char dir[] = "/tmp/autorot_test_flare_XXXXXX", png[512], svg[512];
+    CHECK(mkdtemp(dir) != NULL);
+    snprintf(png, sizeof png, "%s/flare.png", dir);
+    snprintf(svg, sizeof svg, "%s/flare.svg", dir);
     CHECK_MSG(flare_debrief_add(&d, "again", f->rows, f->n, &f->sum, msg, sizeof msg) == 0, "%s",
               msg);
     CHECK_MSG(flare_debrief_figure_write(&d, png, msg, sizeof msg) == 0, "%s", msg);
@@ -470,6 +471,9 @@ TEST(trajectory_history_and_comparison)
         if (bgra[4 * i] < 200 || bgra[4 * i + 1] < 200 || bgra[4 * i + 2] < 200) ink++;
     CHECK_MSG(ink > W * H / 100, "%ld inked pixels of %d", ink, W * H);
     free(bgra);
+    remove(png);
+    remove(svg);
+    rmdir(dir);
     flare_debrief_free(&d);
     trajectory_free(&t);
     free(f);
