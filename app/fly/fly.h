@@ -67,6 +67,7 @@ typedef struct fly_def {
     long max_frames; /* 0: until the trainee quits */
     const char *screenshot_path;
     double slow_frame_s; /* test hook: each frame takes at least this long (0: none) */
+    bool empty_scene;    /* bench_fly's floor: clear and present only, no scene, no HUD */
 } fly_def;
 
 /* What a run measured, for the summary printed on exit. */
@@ -79,6 +80,9 @@ typedef struct fly_result {
     double slowed_s;       /* flight time lost to frames longer than FLY_MAX_FRAME_S */
     double sim_speed_min;  /* the slowest second, flight time over wall time */
     double input_latency_ms_p99; /* script events to the physics step that flew them */
+    double flight_s, flight_wall_s; /* flight time flown, and the wall time it took (unpaused) */
+    /* Frames that showed each notice (what the HUD told the trainee). */
+    long notice_move, notice_pickup, notice_unplugged, notice_paused, notice_slow;
     char device[192];
     char recording[1100];
     bool calibrated;
