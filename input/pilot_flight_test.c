@@ -16,9 +16,10 @@
  *    first: the collective arrests the descent, flying the rate of descent down a line from
  *    its value at the pull to 1.5 ft/s at the ground (0.5 rad per m/s of excess descent),
  *    raised no faster than collective_down to flare_collective in flare_time and never above
- *    it. The default pull height, 35 ft, is the early collective flare the paper found in its
- *    flight test (Figs. 10-11): the optimal solution pulls later, nearer the ground, and keeps
- *    more rotor energy for the cushion.
+ *    it. The default pull height is 35 ft; from the 600 ft hover the shipped scenario has it
+ *    pull at 60 ft, higher and earlier than the optimum (about 45 ft and 2.5 s before the
+ *    touchdown, docs/debrief.md), the early collective flare the paper found in its flight test
+ *    (Figs. 10-11, conclusion 2), which spends the rotor's energy before the cushion.
  * 6. Level-off below 10 ft: the cyclic brings the attitude to 3 deg nose-up for a tail-wheel
  *    first touchdown; the pull goes on.
  * 7. On the ground: collective down over 1 s, attitude level.

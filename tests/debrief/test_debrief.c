@@ -4,17 +4,15 @@
  * - the optimum's own flare: its collective first rises with the cyclic flare near 80-100 ft,
  *   falls back to the lower stop and then pulls; the detector takes that last pull;
  * - the optimal pilot tracks the optimum: its flare starts where the optimum's does;
- * - the paper's conclusion 2 (Okuno et al. 1991, Figs. 10-11): a test pilot whose collective
- *   flare starts higher and earlier than the optimum's lands harder, because the early pull
- *   spends the rotor's energy before the cushion. The flight-test pilot pulling at 60 ft (its
- *   rule, input/pilot_flight_test.c, with the pull height of a test pilot who pulls early)
+ * - the paper's conclusion 2 (Okuno et al. 1991, Figs. 10-11): the test pilot's collective
+ *   flare started higher and earlier than the optimum's and its touchdown was harder, because
+ *   the early pull spends the rotor's energy before the cushion. The shipped flight-test pilot
+ *   of this scenario (its rule, input/pilot_flight_test.c, with the scenario's 60 ft pull)
  *   starts its collective flare higher and earlier than the optimum, lands harder than the
- *   optimum and than the same pilot pulling at the scenario's 35 ft, with less rotor speed
- *   left at the touchdown;
- * - the shipped flight-test pilot (pull at 35 ft, or 1.5 s to the ground): its touchdown is
- *   harder than the optimum's. Its collective flare, measured, starts about 6 ft LOWER than
- *   the optimum's and at the same time before the touchdown (docs/debrief.md, "Conclusion
- *   2"): the test prints the figures and asserts only the harder touchdown for it.
+ *   optimum and than the same pilot pulling at the default 35 ft, with less rotor speed left;
+ * - the same pilot pulling at 35 ft (or 1.5 s to the ground): still harder than the optimum
+ *   (it pulls only to 12 deg). Its collective flare starts about 6 ft lower than the
+ *   optimum's (docs/debrief.md, "Conclusion 2").
  */
 #define _POSIX_C_SOURCE 200809L
 #include "testkit.h"
@@ -95,14 +93,16 @@ TEST(hover_600ft_conclusion_2)
     model_opts mo = {.aero = MODEL_AERO_MODIFIED};
     model_init(&m, &sc->heli, sc->air_density_kg_m3, &mo);
     pilot pl;
-    /* 0: the shipped flight-test pilot; 1: the same pulling at 60 ft; 2: the optimal pilot. */
+    /* 0: the same pilot pulling at the default 35 ft; 1: the shipped flight-test pilot (the
+     * scenario's 60 ft pull); 2: the optimal pilot. */
+    CHECK(units_ft(sc->flight_test.pull_height_m) > 59.0);
+    scenario_flight_test late = sc->flight_test;
+    late.pull_height_m = 35.0 * UNITS_M_PER_FT;
+    CHECK(pilot_flight_test_create(&pl, &late, &m, msg, sizeof msg) == 0);
+    fly_and_add(&d, sc, &pl, "pull at 35 ft");
+    pilot_destroy(&pl);
     CHECK(pilot_flight_test_create(&pl, &sc->flight_test, &m, msg, sizeof msg) == 0);
     fly_and_add(&d, sc, &pl, "flight-test pilot");
-    pilot_destroy(&pl);
-    scenario_flight_test early = sc->flight_test;
-    early.pull_height_m = 60.0 * UNITS_M_PER_FT;
-    CHECK(pilot_flight_test_create(&pl, &early, &m, msg, sizeof msg) == 0);
-    fly_and_add(&d, sc, &pl, "pull at 60 ft");
     pilot_destroy(&pl);
     CHECK(pilot_optimal_create(&pl, &opt.so.landing.traj, opt.so.height_at_failure_m, &sc->heli,
                                msg, sizeof msg) == 0);
@@ -114,7 +114,8 @@ TEST(hover_600ft_conclusion_2)
     const double om0 = sc->heli.rotor_speed_rad_s;
     print_flare("optimal", o, om0);
     for (int i = 0; i < 3; i++) print_flare(d.flights[i].label, &d.flights[i].figures, om0);
-    const flare_figures *ship = &d.flights[0].figures, *ft = &d.flights[1].figures,
+    const flare_figures *ship = &d.flights[0].figures /* the 35 ft pull */,
+                        *ft = &d.flights[1].figures /* the shipped, early pull */,
                         *op = &d.flights[2].figures;
     for (int i = 0; i < 3; i++) CHECK(d.flights[i].figures.collective_found);
 
@@ -132,7 +133,8 @@ TEST(hover_600ft_conclusion_2)
     CHECK(strstr(d.flights[1].words, "higher and") != NULL &&
           strstr(d.flights[1].words, "earlier than the optimum's") != NULL);
 
-    /* The shipped pilot: harder than the optimum (E and sink rate). */
+    /* The later pull: still harder than the optimum (it pulls only to 12 deg), softer than the
+     * early one. */
     CHECK(ship->graded.ellipse > o->graded.ellipse + 0.3);
     CHECK(ship->touchdown.w_mps > o->touchdown.w_mps + 1.0 * UNITS_MPS_PER_FPS);
 
