@@ -43,7 +43,7 @@ typedef struct debrief_run {
     const char *choice; /* the --pilot value, or the scenario's pilot's name */
     char label[FLARE_LABEL_MAX];
     app_pilot ap;
-    flare_rows kept;
+    telemetry_rows kept;
     session_status status;
     session_summary summary;
 } debrief_run;
@@ -231,7 +231,7 @@ static int debrief_fly(debrief_job *j, debrief_run *r)
     d.opts = j->m.opts;
     d.pilot = &r->ap.pl;
     d.telemetry_every = app_telemetry_every(100.0, j->sc->physics_step_s);
-    d.on_row = flare_rows_keep;
+    d.on_row = telemetry_rows_keep;
     d.row_ctx = &r->kept;
     app_pilot_session_setup(&r->ap, &d);
     session *s = session_create(&d, j->msg, sizeof j->msg);
@@ -390,7 +390,7 @@ int cmd_debrief(int argc, char **argv)
     if (j->have_fd) flare_debrief_free(&j->fd);
     for (int i = 0; i < j->n_runs; i++) {
         app_pilot_free(&j->runs[i].ap);
-        flare_rows_free(&j->runs[i].kept);
+        telemetry_rows_free(&j->runs[i].kept);
     }
     if (j->ode) world_system_close();
     app_optimal_free(&j->opt);

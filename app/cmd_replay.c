@@ -365,7 +365,7 @@ static int replay_flare(replay_job *j, const char *label)
         return -1;
     }
     j->have_fd = true;
-    if (flare_debrief_add(&j->fd, label, j->fl.rows, j->fl.n_rows, &j->fl.summary, j->msg,
+    if (flare_debrief_add(&j->fd, label, j->fl.rows.rows, j->fl.rows.n, &j->fl.summary, j->msg,
                           sizeof j->msg) ||
         flare_debrief_figure_write(&j->fd, j->flare_path, j->msg, sizeof j->msg)) {
         fprintf(stderr, "autorot replay: the flare debrief: %s\n", j->msg);
@@ -388,8 +388,8 @@ static int replay_outputs(replay_job *j, double t_start)
     if (a->debrief_path) {
         char label[64];
         snprintf(label, sizeof label, "%s pilot", j->ap.pl.name);
-        const debrief_figure_def dd = {.rows = j->fl.rows,
-                                       .n_rows = j->fl.n_rows,
+        const debrief_figure_def dd = {.rows = j->fl.rows.rows,
+                                       .n_rows = j->fl.rows.n,
                                        .summary = &j->fl.summary,
                                        .sc = j->sc,
                                        .pilot_label = label,

@@ -10,29 +10,6 @@
 #include "app/cli/output.h"
 #include "sim/model/units.h"
 
-void flare_rows_keep(void *ctx, const telemetry_row *row)
-{
-    flare_rows *r = ctx;
-    if (r->oom) return;
-    if (r->n == r->cap) {
-        const int cap = r->cap ? 2 * r->cap : 4096;
-        telemetry_row *nr = realloc(r->rows, (size_t)cap * sizeof *nr);
-        if (!nr) {
-            r->oom = true;
-            return;
-        }
-        r->rows = nr;
-        r->cap = cap;
-    }
-    r->rows[r->n++] = *row;
-}
-
-void flare_rows_free(flare_rows *r)
-{
-    free(r->rows);
-    memset(r, 0, sizeof *r);
-}
-
 int flare_debrief_init(flare_debrief *d, const scenario *sc, const trajectory *optimal,
                        double optimal_height_at_failure_m, char *msg, size_t msg_size)
 {

@@ -14,12 +14,12 @@
  *     flare_debrief_free(&d);
  *
  * rows are a flight's telemetry rows in time order (any rate; those before the failure are
- * skipped); summary is its session summary (the touchdown: the flare is measured up to it, and
- * its graded touchdown is the flight's). The optimal landing is measured once in init. The
- * figure is the collective, the pitch, the rotor speed and the sink rate against height over
- * the last part of the descent, every flight against the optimum, the flare starts marked,
- * with a table of the flare figures (render/plot/figures.h figures_flare_*). Definitions and
- * thresholds: flare.h and docs/debrief.md.
+ * skipped; telemetry_rows_keep keeps them as a session flies); summary is its session summary (the
+ * touchdown: the flare is measured up to it, and its graded touchdown is the flight's). The optimal
+ * landing is measured once in init. The figure is the collective, the pitch, the rotor speed and
+ * the sink rate against height over the last part of the descent, every flight against the optimum,
+ * the flare starts marked, with a table of the flare figures (render/plot/figures.h
+ * figures_flare_*). Definitions and thresholds: flare.h and docs/debrief.md.
  *
  * For the window: after a touchdown, init and add the flight (the rows the window kept and the
  * session's summary), show the flights[0].words under the figure drawn with
@@ -41,18 +41,6 @@
 #include "app/debrief/flare.h"
 #include "sim/files/scenario.h"
 #include "sim/world/session.h"
-
-/* A flight's telemetry rows kept in memory for its debrief: flare_rows_keep is a session's
- * on_row callback (ctx: the flare_rows), as the window or a headless run flies. A row that
- * cannot be kept (out of memory) sets oom and the rest are dropped. */
-typedef struct flare_rows {
-    telemetry_row *rows;
-    int n, cap;
-    bool oom;
-} flare_rows;
-
-void flare_rows_keep(void *ctx, const telemetry_row *row);
-void flare_rows_free(flare_rows *r);
 
 /* At most this many flights in one debrief (with the optimum, the figure's eight lines). */
 #define FLARE_DEBRIEF_FLIGHTS_MAX 7

@@ -8,7 +8,8 @@
  *
  * Keys (the README lists them): F the engine failure (key mode and manual scenarios), P or
  * Pause pause, Esc pause (and quit while paused or in the debrief), Q quit, R fly the scenario
- * again, N the next scenario of the directory, C the camera, G the ghost on or off; a gamepad's
+ * again, N the next scenario of the directory, C the camera, G the ghost on or off, D the
+ * debrief's other page (the time histories, the flare against height); a gamepad's
  * Start pauses, Y flies again, X the next scenario, Back quits. The controls' keys are the
  * mapping's (input/mapping.h).
  */
@@ -28,6 +29,7 @@
 
 #include "app/cli/output.h"
 #include "app/debrief/debrief_figure.h"
+#include "app/debrief/flare_debrief.h"
 #include "app/fly/fly_calibrate.h"
 #include "app/fly/fly_screens.h"
 #include "app/fly/logbook.h"
@@ -62,9 +64,7 @@ typedef struct fly_flight {
     recording_writer rw;
     bool rec_open;
     flight_view *view;
-    telemetry_row *rows;
-    int n_rows, cap_rows;
-    bool rows_oom;
+    telemetry_rows rows; /* for the debrief */
     logbook_entry entry;
     double flushed_wall_s;
     session_status status;
@@ -73,7 +73,10 @@ typedef struct fly_flight {
     double random_failure_s; /* FLY_FAILURE_RANDOM: world time */
     recording_failure_source failure_source;
     bool picture_ready;
-    bool finished; /* its logbook entry is written */
+    bool finished;    /* its logbook entry is written */
+    flare_debrief fd; /* its flare against the optimum's (after the finish) */
+    bool have_fd;
+    int page; /* the debrief's: 0 the time histories, 1 the flare against height */
 } fly_flight;
 
 typedef struct fly_ctx {
@@ -167,23 +170,6 @@ static int record_frame(fly_ctx *c, double frame_ms, double lag_ms)
     return 0;
 }
 
-static void keep_row(void *ctx, const telemetry_row *row)
-{
-    fly_flight *f = ctx;
-    if (f->rows_oom) return;
-    if (f->n_rows == f->cap_rows) {
-        const int cap = f->cap_rows ? 2 * f->cap_rows : 4096;
-        telemetry_row *r = realloc(f->rows, (size_t)cap * sizeof *r);
-        if (!r) {
-            f->rows_oom = true;
-            return;
-        }
-        f->rows = r;
-        f->cap_rows = cap;
-    }
-    f->rows[f->n_rows++] = *row;
-}
-
 /* The *.json scenarios beside the first one, sorted, for "next"; the first is always in. */
 static int list_scenarios(fly_ctx *c, const char *first)
 {
@@ -274,8 +260,8 @@ static json_t *flight_summary(fly_ctx *c)
 
 static debrief_figure_def flight_debrief_def(const fly_ctx *c)
 {
-    return (debrief_figure_def){.rows = c->fl.rows,
-                                .n_rows = c->fl.n_rows,
+    return (debrief_figure_def){.rows = c->fl.rows.rows,
+                                .n_rows = c->fl.rows.n,
                                 .summary = session_get_summary(c->fl.s),
                                 .sc = c->sc,
                                 .pilot_label = "trainee",
@@ -300,11 +286,25 @@ static void flight_finish(fly_ctx *c)
     }
     json_t *o = flight_summary(c);
     const debrief_figure_def dd = flight_debrief_def(c);
-    if (session_get_summary(f->s)->failure_time_s >= 0.0 &&
-        debrief_figure_write(&dd, f->entry.debrief, c->msg, sizeof c->msg) == 0)
+    const bool failed = session_get_summary(f->s)->failure_time_s >= 0.0;
+    if (failed && debrief_figure_write(&dd, f->entry.debrief, c->msg, sizeof c->msg) == 0)
         json_object_set_new(o, "debrief", json_string(f->entry.debrief));
     else
         json_object_set_new(o, "debrief", json_null());
+    /* The flare against the optimum's: numbers and words in the summary, its figure beside. */
+    char flare_png[1200];
+    if (failed && flare_debrief_init(&f->fd, c->sc, c->opt.usable ? &c->opt.so.landing.traj : NULL,
+                                     c->opt.so.height_at_failure_m, c->msg, sizeof c->msg) == 0) {
+        f->have_fd = true;
+        if (flare_debrief_add(&f->fd, "trainee", f->rows.rows, f->rows.n, session_get_summary(f->s),
+                              c->msg, sizeof c->msg) == 0) {
+            json_t *fj = flare_debrief_flight_json(&f->fd, 0);
+            if (fj) json_object_set_new(o, "flare", fj);
+            if (flare_debrief_figure_path(f->entry.debrief, flare_png, sizeof flare_png) == 0 &&
+                flare_debrief_figure_write(&f->fd, flare_png, c->msg, sizeof c->msg) == 0)
+                json_object_set_new(o, "debrief_flare", json_string(flare_png));
+        }
+    }
     if (output_json_file(o, f->entry.summary, c->msg, sizeof c->msg)) {
         fprintf(stderr, "autorot fly: %s\n", c->msg);
         c->rc = 1;
@@ -335,7 +335,8 @@ static void flight_end(fly_ctx *c)
     if (f->have_recorder) pilot_destroy(&f->recorder);
     if (f->have_human) pilot_destroy(&f->human);
     flight_view_destroy(f->view);
-    free(f->rows);
+    telemetry_rows_free(&f->rows);
+    if (f->have_fd) flare_debrief_free(&f->fd);
     memset(f, 0, sizeof *f);
 }
 
@@ -353,8 +354,8 @@ static int flight_start(fly_ctx *c)
     sd.sc = sc;
     sd.opts.aero = d->aero;
     sd.telemetry_every = app_telemetry_every(100.0, sc->physics_step_s);
-    sd.on_row = keep_row;
-    sd.row_ctx = f;
+    sd.on_row = telemetry_rows_keep;
+    sd.row_ctx = &f->rows;
     f->failure_source = RECORDING_FAILURE_SCENARIO;
     if (d->failure == FLY_FAILURE_KEY || sc->failure_kind == SCENARIO_FAILURE_MANUAL)
         f->failure_source = RECORDING_FAILURE_KEY;
@@ -560,6 +561,12 @@ static void loop_keys(fly_ctx *c, const SDL_Event *e, bool *retry, bool *next)
     case SDLK_g:
         c->show_ghost = !c->show_ghost;
         break;
+    case SDLK_d:
+        if (c->state == FLY_DEBRIEF) {
+            c->fl.page = !c->fl.page;
+            c->fl.picture_ready = false;
+        }
+        break;
     case SDLK_f:
         if (c->state == FLY_FLYING && c->fl.failure_source == RECORDING_FAILURE_KEY &&
             session_get_summary(c->fl.s)->failure_time_s < 0.0)
@@ -620,36 +627,90 @@ static int draw_flight(fly_ctx *c)
     return 0;
 }
 
+static int draw_time_figure(const void *ctx, int w, int h, uint8_t *px, int stride, char *msg,
+                            size_t msg_size)
+{
+    return debrief_figure_draw(ctx, w, h, px, stride, msg, msg_size);
+}
+
+static int draw_flare_figure(const void *ctx, int w, int h, uint8_t *px, int stride, char *msg,
+                             size_t msg_size)
+{
+    return flare_debrief_figure_draw(ctx, w, h, px, stride, msg, msg_size);
+}
+
+/* Splits text at spaces into lines of at most width characters (up to max lines). */
+static int wrap_words(const char *text, int width, char lines[][160], int max)
+{
+    int n = 0;
+    const char *p = text;
+    while (*p && n < max) {
+        while (*p == ' ') p++;
+        int len = (int)strlen(p);
+        if (len > width) {
+            len = width;
+            while (len > 0 && p[len] != ' ') len--;
+            if (len == 0) len = width;
+        }
+        snprintf(lines[n++], 160, "%.*s", len, p);
+        p += len;
+    }
+    return n;
+}
+
 static int draw_debrief(fly_ctx *c)
 {
     fly_flight *f = &c->fl;
     if (!f->picture_ready) {
         const session_summary *sum = session_get_summary(f->s);
         const touchdown_result *td = &sum->touchdown;
-        char l0[256], l1[256], l2[256], l3[256];
-        snprintf(l0, sizeof l0, "%s   %s", touchdown_verdict_name(td->verdict), td->reason);
-        if (td->verdict != TOUCHDOWN_NONE)
-            snprintf(l1, sizeof l1,
-                     "touchdown %.1f s after the failure: %.1f ft/s down, %.0f kt, pitch %+.1f "
-                     "deg, rotor %.0f %%, ellipse E = %.2f",
-                     sum->failure_time_s >= 0 ? td->t_s - sum->failure_time_s : NAN,
-                     units_ft(td->w_mps), units_kt(td->u_mps), units_deg(td->pitch_rad),
-                     100.0 * td->omega_rad_s / c->sc->heli.rotor_speed_rad_s, td->ellipse);
-        else
-            snprintf(l1, sizeof l1, "no touchdown: %.200s", sum->message);
-        if (c->opt.usable)
-            snprintf(l2, sizeof l2, "the optimal landing: %.1f ft/s down, %.0f kt, E = %.2f",
-                     units_ft(c->opt.so.landing.ocp.touchdown_w_mps),
-                     units_kt(c->opt.so.landing.ocp.touchdown_u_mps),
-                     c->opt.so.landing.ocp.objective);
-        else
-            snprintf(l2, sizeof l2, "no optimal landing to compare with");
-        snprintf(l3, sizeof l3, "R: fly it again    N: the next scenario (%d of %d)    Q: quit",
+        char l[7][160];
+        int n = 0;
+        snprintf(l[n++], sizeof l[0], "%s   %.140s", touchdown_verdict_name(td->verdict),
+                 td->reason);
+        char keys[160];
+        const bool flare = f->have_fd && f->fd.n_flights == 1;
+        snprintf(keys, sizeof keys,
+                 "%sR: fly it again    N: the next scenario (%d of %d)    Q: quit",
+                 flare ? (f->page ? "D: the time histories    " : "D: the flare    ") : "",
                  c->cur + 1, c->n_scen);
-        const char *lines[] = {l0, l1, l2, l3};
-        const debrief_figure_def dd = flight_debrief_def(c);
         char m[256] = "";
-        (void)fly_screen_debrief(&c->pic, &dd, lines, 4, m, sizeof m);
+        if (f->page == 1 && flare) {
+            /* The flare's first sentence (the collective flare against the optimum's) under the
+             * figure, which has the whole paragraph. */
+            char first[600];
+            snprintf(first, sizeof first, "%.590s", f->fd.flights[0].words);
+            char *stop = strstr(first, ". ");
+            if (stop) stop[1] = '\0';
+            n += wrap_words(first, c->pic.width >= 1200 ? 130 : 90, l + n, 2);
+            snprintf(l[n++], sizeof l[0], "%s", keys);
+            const char *lines[7];
+            for (int i = 0; i < n; i++) lines[i] = l[i];
+            (void)fly_screen_figure(&c->pic, draw_flare_figure, &f->fd, lines, n, m, sizeof m);
+        } else {
+            if (td->verdict != TOUCHDOWN_NONE)
+                snprintf(l[n++], sizeof l[0],
+                         "touchdown %.1f s after the failure: %.1f ft/s down, %.0f kt, pitch "
+                         "%+.1f deg, rotor %.0f %%, ellipse E = %.2f",
+                         sum->failure_time_s >= 0 ? td->t_s - sum->failure_time_s : NAN,
+                         units_ft(td->w_mps), units_kt(td->u_mps), units_deg(td->pitch_rad),
+                         100.0 * td->omega_rad_s / c->sc->heli.rotor_speed_rad_s, td->ellipse);
+            else
+                snprintf(l[n++], sizeof l[0], "no touchdown: %.140s", sum->message);
+            if (c->opt.usable)
+                snprintf(l[n++], sizeof l[0],
+                         "the optimal landing: %.1f ft/s down, %.0f kt, E = %.2f",
+                         units_ft(c->opt.so.landing.ocp.touchdown_w_mps),
+                         units_kt(c->opt.so.landing.ocp.touchdown_u_mps),
+                         c->opt.so.landing.ocp.objective);
+            else
+                snprintf(l[n++], sizeof l[0], "no optimal landing to compare with");
+            snprintf(l[n++], sizeof l[0], "%s", keys);
+            const char *lines[7];
+            for (int i = 0; i < n; i++) lines[i] = l[i];
+            const debrief_figure_def dd = flight_debrief_def(c);
+            (void)fly_screen_figure(&c->pic, draw_time_figure, &dd, lines, n, m, sizeof m);
+        }
         f->picture_ready = true;
     }
     return present_picture(c);

@@ -109,11 +109,12 @@ void fly_screen_calibration(fly_picture *p, const fly_calibration_view *v)
     screen_end(cr, s);
 }
 
-int fly_screen_debrief(fly_picture *p, const debrief_figure_def *d, const char *const *lines, int n,
-                       char *msg, size_t msg_size)
+int fly_screen_figure(fly_picture *p, fly_figure_draw draw, const void *ctx,
+                      const char *const *lines, int n, char *msg, size_t msg_size)
 {
     const double k = scale_of(p);
-    const int band = (int)(30 * k + 30 * k * (n < 6 ? n : 6));
+    if (n > 7) n = 7;
+    const int band = (int)(30 * k + 28 * k * n);
     const int fig_h = p->height - band;
     cairo_surface_t *s = cairo_image_surface_create_for_data(p->px, CAIRO_FORMAT_ARGB32, p->width,
                                                              p->height, p->stride);
@@ -127,8 +128,8 @@ int fly_screen_debrief(fly_picture *p, const debrief_figure_def *d, const char *
         cairo_surface_t *fig = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, fw, fh);
         if (cairo_surface_status(fig) == CAIRO_STATUS_SUCCESS) {
             cairo_surface_flush(fig);
-            rc = debrief_figure_draw(d, fw, fh, cairo_image_surface_get_data(fig),
-                                     cairo_image_surface_get_stride(fig), msg, msg_size);
+            rc = draw(ctx, fw, fh, cairo_image_surface_get_data(fig),
+                      cairo_image_surface_get_stride(fig), msg, msg_size);
             cairo_surface_mark_dirty(fig);
             if (rc == 0) {
                 cairo_save(cr);
@@ -153,14 +154,14 @@ int fly_screen_debrief(fly_picture *p, const debrief_figure_def *d, const char *
     cairo_set_source_rgb(cr, 0.07, 0.09, 0.12);
     cairo_rectangle(cr, 0, fig_h, p->width, band);
     cairo_fill(cr);
-    for (int i = 0; i < n && i < 6; i++) {
+    for (int i = 0; i < n; i++) {
         if (i == 0)
             cairo_set_source_rgb(cr, 1, 1, 1);
         else if (i == n - 1)
             cairo_set_source_rgb(cr, 0.2, 0.8, 1.0);
         else
             cairo_set_source_rgb(cr, 0.85, 0.88, 0.9);
-        text(cr, 30 * k, fig_h + 30 * k * (i + 1), (i == 0 ? 22 : 19) * k, i == 0, -1, lines[i]);
+        text(cr, 30 * k, fig_h + 28 * k * (i + 1), (i == 0 ? 21 : 18) * k, i == 0, -1, lines[i]);
     }
     cairo_destroy(cr);
     cairo_surface_flush(s);

@@ -10,7 +10,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "app/debrief/debrief_figure.h"
+#include <stdbool.h>
 
 typedef struct fly_picture {
     uint8_t *px;
@@ -33,10 +33,15 @@ typedef struct fly_calibration_view {
 } fly_calibration_view;
 void fly_screen_calibration(fly_picture *p, const fly_calibration_view *v);
 
-/* The debrief: the figure over most of the window and a band of text below it (up to 6
+/* Draws a figure at width x height into B, G, R, A pixels (debrief_figure_draw and
+ * flare_debrief_figure_draw have this shape, with their definition as ctx). */
+typedef int (*fly_figure_draw)(const void *ctx, int width, int height, uint8_t *bgra, int stride,
+                               char *msg, size_t msg_size);
+
+/* A debrief page: the figure over most of the window and a band of text below it (up to 7
  * lines: the verdict, the touchdown, the flare, the keys). Returns 0, or -1 with msg (the
  * band is drawn anyway). */
-int fly_screen_debrief(fly_picture *p, const debrief_figure_def *d, const char *const *lines, int n,
-                       char *msg, size_t msg_size);
+int fly_screen_figure(fly_picture *p, fly_figure_draw draw, const void *ctx,
+                      const char *const *lines, int n, char *msg, size_t msg_size);
 
 #endif

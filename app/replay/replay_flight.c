@@ -17,27 +17,13 @@ void replay_def_default(replay_def *d)
 typedef struct replay_ctx {
     const replay_def *d;
     replay_flight *f;
-    int rows_cap;
-    bool oom;
 } replay_ctx;
 
 static void replay_on_row(void *ctx, const telemetry_row *row)
 {
     replay_ctx *c = ctx;
     if (c->d->session.on_row) c->d->session.on_row(c->d->session.row_ctx, row);
-    if (!c->d->keep_rows || c->oom) return;
-    replay_flight *f = c->f;
-    if (f->n_rows == c->rows_cap) {
-        const int cap = c->rows_cap ? 2 * c->rows_cap : 4096;
-        telemetry_row *nr = realloc(f->rows, (size_t)cap * sizeof *nr);
-        if (!nr) {
-            c->oom = true;
-            return;
-        }
-        f->rows = nr;
-        c->rows_cap = cap;
-    }
-    f->rows[f->n_rows++] = *row;
+    if (c->d->keep_rows) telemetry_rows_keep(&c->f->rows, row);
 }
 
 /* The step sample j shows. */
@@ -86,7 +72,7 @@ int replay_fly(const replay_def *d, replay_flight *out, char *msg, size_t msg_si
         }
         if (rc || st == SESSION_DONE) break;
     }
-    if (!rc && c.oom) {
+    if (!rc && out->rows.oom) {
         snprintf(msg, msg_size, "out of memory keeping the telemetry rows");
         rc = -1;
     }
@@ -104,7 +90,7 @@ int replay_fly(const replay_def *d, replay_flight *out, char *msg, size_t msg_si
 void replay_flight_free(replay_flight *f)
 {
     flight_view_destroy(f->view);
-    free(f->rows);
+    telemetry_rows_free(&f->rows);
     memset(f, 0, sizeof *f);
 }
 

@@ -45,8 +45,7 @@ typedef struct replay_flight {
     double ghost_end_s;         /* the ghost's touchdown, s since the failure */
     session_status status;      /* SESSION_DONE, or SESSION_ERROR (summary.message says) */
     session_summary summary;
-    telemetry_row *rows; /* keep_rows: the telemetry rows */
-    int n_rows;
+    telemetry_rows rows; /* keep_rows: the telemetry rows */
 } replay_flight;
 
 /* Flies the run. Returns 0 (the flight may still have ended in SESSION_ERROR: look at status),

@@ -2,6 +2,8 @@
 #include "sim/files/telemetry.h"
 
 #include <errno.h>
+#include <string.h>
+#include <stdlib.h>
 
 static const char *const telemetry_names[] = {
 #define TELEMETRY_NAME(field, name, scale) name,
@@ -80,4 +82,27 @@ int telemetry_file_commit(telemetry_file *t)
 void telemetry_file_abort(telemetry_file *t)
 {
     atomic_file_abort(&t->f);
+}
+
+void telemetry_rows_keep(void *ctx, const telemetry_row *row)
+{
+    telemetry_rows *r = ctx;
+    if (r->oom) return;
+    if (r->n == r->cap) {
+        const int cap = r->cap ? 2 * r->cap : 4096;
+        telemetry_row *nr = realloc(r->rows, (size_t)cap * sizeof *nr);
+        if (!nr) {
+            r->oom = true;
+            return;
+        }
+        r->rows = nr;
+        r->cap = cap;
+    }
+    r->rows[r->n++] = *row;
+}
+
+void telemetry_rows_free(telemetry_rows *r)
+{
+    free(r->rows);
+    memset(r, 0, sizeof *r);
 }

@@ -8,6 +8,7 @@
 #ifndef AUTOROT_TELEMETRY_H
 #define AUTOROT_TELEMETRY_H
 
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 
@@ -69,6 +70,18 @@ uint64_t telemetry_hash_row(uint64_t h, const telemetry_row *r);
 /* A telemetry CSV being written, atomically: open writes the header, telemetry_file_row is a
  * session's on_row callback (ctx: the telemetry_file), commit renames it into place and reports
  * any write error, abort leaves no file. Returns 0 or -1 (the message in f). */
+/* A flight's rows kept in memory (the debriefs read them): telemetry_rows_keep is a session's
+ * on_row callback (ctx: the telemetry_rows). A row that cannot be kept (out of memory) sets oom
+ * and the rest are dropped; the caller reports it. Owns its array (telemetry_rows_free). */
+typedef struct telemetry_rows {
+    telemetry_row *rows;
+    int n, cap;
+    bool oom;
+} telemetry_rows;
+
+void telemetry_rows_keep(void *ctx, const telemetry_row *row);
+void telemetry_rows_free(telemetry_rows *r);
+
 typedef struct telemetry_file {
     atomic_file f;
     int failed; /* a row could not be written */

@@ -33,8 +33,8 @@ static void fly_and_add(flare_debrief *d, const scenario *sc, pilot *pl, const c
     sd.sc = sc;
     sd.pilot = pl;
     sd.telemetry_every = 10;
-    flare_rows k = {0};
-    sd.on_row = flare_rows_keep;
+    telemetry_rows k = {0};
+    sd.on_row = telemetry_rows_keep;
     sd.row_ctx = &k;
     char msg[256];
     session *s = session_create(&sd, msg, sizeof msg);
@@ -46,7 +46,7 @@ static void fly_and_add(flare_debrief *d, const scenario *sc, pilot *pl, const c
         flare_debrief_add(d, label, k.rows, k.n, session_get_summary(s), msg, sizeof msg);
     CHECK_MSG(rc == 0, "%s", msg);
     session_destroy(s);
-    flare_rows_free(&k);
+    telemetry_rows_free(&k);
 }
 
 static void print_flare(const char *label, const flare_figures *f, double om0)

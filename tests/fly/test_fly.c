@@ -236,12 +236,25 @@ TEST(joystick_flies_the_default_scenario_end_to_end)
     }
     char rec[600];
     CHECK(logbook_recording(log, rec, sizeof rec) == 1);
-    /* The logbook holds the summary and the debrief figure beside it. */
+    /* The logbook holds the summary, the debrief figure and the flare figure beside it; the
+     * summary has the flare against the optimum's (the default's optimum pulls near 47 ft). */
     char other[700];
     struct stat st;
     snprintf(other, sizeof other, "%.*s.json", (int)strlen(rec) - 4, rec);
     CHECK(stat(other, &st) == 0);
+    json_error_t je;
+    json_t *lb = json_load_file(other, 0, &je);
+    CHECK_MSG(lb != NULL, "%s: %s", other, je.text);
+    const json_t *flare = json_object_get(lb, "flare");
+    const json_t *opt = json_object_get(flare, "optimal");
+    CHECK(json_is_object(json_object_get(flare, "pilot")) && json_is_object(opt));
+    CHECK_NEAR(json_number_value(json_object_get(opt, "collective_flare_start_height_ft")), 47.0,
+               5.0);
+    CHECK(json_string_value(json_object_get(json_object_get(flare, "difference"), "words")));
+    json_decref(lb);
     snprintf(other, sizeof other, "%.*s.png", (int)strlen(rec) - 4, rec);
+    CHECK(stat(other, &st) == 0 && st.st_size > 10000);
+    snprintf(other, sizeof other, "%.*s-flare.png", (int)strlen(rec) - 4, rec);
     CHECK(stat(other, &st) == 0 && st.st_size > 10000);
     rows rw;
     CHECK(read_rows(rec, &rw) == 0);
