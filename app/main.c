@@ -12,8 +12,11 @@ typedef struct command {
 } command;
 
 static const command commands[] = {
+    {"fly", cmd_fly, "the trainee's cockpit: fly a power failure in a window, beside the ghost"},
     {"sim", cmd_sim, "fly a scenario headless to a graded touchdown, with telemetry"},
     {"replay", cmd_replay, "fly a scenario headless and render it to PNG frames, with the ghost"},
+    {"debrief", cmd_debrief,
+     "each pilot's flare against the optimal landing's, in numbers, words and a figure"},
     {"optimal", cmd_optimal,
      "the optimal landing from a scenario's failure, verified by re-flight"},
     {"hv", cmd_hv, "the height-velocity diagram from the optimal landing"},

@@ -12,24 +12,17 @@
  * solved cold at that point), which tells a disagreement of the two meshes from one of the two
  * problems. Deterministic figures (E*, iterations); the wall time is printed for scale only.
  */
-#define _POSIX_C_SOURCE 200809L
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "sim/base/clock.h"
 #include "sim/model/trim.h"
 #include "sim/model/units.h"
 #include "sim/optimal/hv.h"
 #include "sim/optimal/replan.h"
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 /* The gauge's E* for a level failure at (h, u), or -1 with the status in *st. */
 static double gauge(replan *r, const model *m, double h, double u, double delay_s,
@@ -80,7 +73,7 @@ int main(int argc, char **argv)
         return 2;
     }
     ocp_tune_process_allocator();
-    const double t0 = now_s();
+    const double t0 = clock_monotonic_s();
     heli_params p;
     heli_params_s58(&p);
     hv_def hd;
@@ -147,7 +140,7 @@ int main(int argc, char **argv)
         }
     }
     printf("agreement: inside %d of %d, outside %d of %d (%.0f s in all)\n", agree[0], total[0],
-           agree[1], total[1], now_s() - t0);
+           agree[1], total[1], clock_monotonic_s() - t0);
     replan_destroy(r);
     landing_destroy(l);
     return 0;

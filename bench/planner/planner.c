@@ -15,7 +15,7 @@
  * run it on a quiet machine (wall-clock figures). `bench_planner 60` plans on 60 intervals
  * instead of the ghost's 100 (E* within 1 % of them, each iteration about 40 % cheaper).
  */
-#define _POSIX_C_SOURCE 200809L /* clock_gettime, nanosleep */
+#define _POSIX_C_SOURCE 200809L /* nanosleep */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,21 +23,15 @@
 #include <time.h>
 
 #include "input/pilots.h"
+#include "sim/base/clock.h"
 #include "sim/model/trim.h"
 #include "sim/model/units.h"
 #include "sim/optimal/planner.h"
 #include "sim/world/session.h"
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
 static void sleep_until(double t)
 {
-    const double d = t - now_s();
+    const double d = t - clock_monotonic_s();
     if (d <= 0.0) return;
     const struct timespec ts = {.tv_sec = (time_t)d, .tv_nsec = (long)(fmod(d, 1.0) * 1e9)};
     nanosleep(&ts, NULL);
@@ -113,7 +107,7 @@ static int flight(const scenario *sc, planner *p, bool realtime, figures *f, con
         pilot_destroy(&pl);
         return -1;
     }
-    const double step = 1e-3, frame = 1.0 / 60.0, t0 = now_s();
+    const double step = 1e-3, frame = 1.0 / 60.0, t0 = clock_monotonic_s();
     double next_frame = 0.0;
     long steps = 0;
     uint64_t seen = 0;
@@ -164,7 +158,8 @@ static int flight(const scenario *sc, planner *p, bool realtime, figures *f, con
         sleep_until(t0 + steps * step); /* real time */
     }
     printf("%s: touchdown %s, %ld steps, %.1f s of wall time\n", name,
-           touchdown_verdict_name(session_get_summary(s)->touchdown.verdict), steps, now_s() - t0);
+           touchdown_verdict_name(session_get_summary(s)->touchdown.verdict), steps,
+           clock_monotonic_s() - t0);
     session_destroy(s);
     pilot_destroy(&pl);
     return 0;

@@ -1,0 +1,147 @@
+/* run_io.c: see run_io.h. */
+#define _POSIX_C_SOURCE 200809L
+#include "app/run/run_io.h"
+
+#include <errno.h>
+#include <sys/stat.h>
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "app/cli/cli.h"
+#include "sim/files/atomic_file.h"
+
+/* A file's failure (its path and failing step) as "autorot CMD: ...". */
+static void report_file(const char *cmd, const atomic_file *f)
+{
+    char msg[1024];
+    fprintf(stderr, "autorot %s: %s\n", cmd, atomic_file_message(f, msg, sizeof msg));
+}
+
+int app_load_scenario(const char *cmd, const char *path, scenario **out)
+{
+    *out = NULL;
+    scenario *sc = malloc(sizeof *sc);
+    if (!sc) {
+        fprintf(stderr, "autorot %s: out of memory\n", cmd);
+        return 2;
+    }
+    file_error ferr;
+    if (scenario_load(path, sc, &ferr)) {
+        cli_report(cmd, &ferr);
+        free(sc);
+        return 2;
+    }
+    *out = sc;
+    return 0;
+}
+
+void app_optimal_solve_reported(app_optimal *o, const char *cmd, const char *what,
+                                const char *unusable_note, const scenario *sc, model_aero aero,
+                                bool rate_limits)
+{
+    fprintf(stderr, "autorot %s: solving the optimal landing%s...\n", cmd, what);
+    app_optimal_solve(o, sc, aero, rate_limits);
+    if (!o->usable) {
+        if (unusable_note)
+            fprintf(stderr, "autorot %s: no optimal landing (%s)%s\n", cmd, o->message,
+                    unusable_note);
+        return;
+    }
+    if (o->so.fallback[0]) fprintf(stderr, "autorot %s: %s\n", cmd, o->so.fallback);
+    fprintf(stderr, "autorot %s: optimal landing: %s in %.1f s, E = %.2f\n", cmd,
+            app_optimal_status_name(o), o->solve_s, o->so.landing.ocp.objective);
+}
+
+pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, model_aero aero,
+                       app_pilot *ap, const char *telemetry_path, const char *record_path)
+{
+    memset(io, 0, sizeof *io);
+    io->cmd = cmd;
+    io->telemetry_path = telemetry_path;
+    io->record_path = record_path;
+    char msg[1024];
+    pilot *flier = &ap->pl;
+    if (record_path) {
+        io->rec_open = true;
+        const recording_meta meta = {.aero = aero,
+                                     .failure_source = ap->have_rec ? ap->rec.meta.failure_source
+                                                                    : RECORDING_FAILURE_SCENARIO};
+        if (recording_writer_open(&io->rw, record_path, sc, &meta) ||
+            pilot_recorder_create(&io->recorder, &ap->pl, &io->rw, &sc->heli, msg, sizeof msg)) {
+            if (io->rw.f.error)
+                report_file(cmd, &io->rw.f);
+            else
+                fprintf(stderr, "autorot %s: %s\n", cmd, msg);
+            return NULL;
+        }
+        io->have_recorder = true;
+        flier = &io->recorder;
+    }
+    if (telemetry_path) {
+        io->sink_open = true;
+        if (telemetry_file_open(&io->sink, telemetry_path)) {
+            report_file(cmd, &io->sink.f);
+            return NULL;
+        }
+    }
+    return flier;
+}
+
+int app_run_io_commit(app_run_io *io)
+{
+    int rc = 0;
+    if (io->sink_open) {
+        io->sink_open = false;
+        if (telemetry_file_commit(&io->sink)) {
+            report_file(io->cmd, &io->sink.f);
+            rc = 1;
+        }
+    }
+    if (io->rec_open) {
+        io->rec_open = false;
+        if (recording_writer_commit(&io->rw)) {
+            report_file(io->cmd, &io->rw.f);
+            rc = 1;
+        }
+    }
+    return rc;
+}
+
+void app_run_io_close(app_run_io *io)
+{
+    if (io->sink_open) telemetry_file_abort(&io->sink); /* nothing flown: leave no file */
+    if (io->rec_open) recording_writer_abort(&io->rw);
+    io->sink_open = io->rec_open = false;
+    if (io->have_recorder) pilot_destroy(&io->recorder);
+    io->have_recorder = false;
+}
+
+int app_telemetry_every(double hz, double physics_step_s)
+{
+    const int every = (int)(1.0 / (hz * physics_step_s) + 0.5);
+    return every < 1 ? 1 : every;
+}
+
+int app_mkdirs(const char *dir)
+{
+    char p[1024];
+    if (snprintf(p, sizeof p, "%s", dir) >= (int)sizeof p) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    for (char *s = p + 1; *s; s++) {
+        if (*s != '/') continue;
+        *s = '\0';
+        if (mkdir(p, 0777) && errno != EEXIST) return -1;
+        *s = '/';
+    }
+    if (mkdir(p, 0777) && errno != EEXIST) return -1;
+    struct stat st;
+    if (stat(p, &st) || !S_ISDIR(st.st_mode)) {
+        errno = ENOTDIR;
+        return -1;
+    }
+    return 0;
+}
