@@ -4,12 +4,15 @@ add_library(autorot_optimal STATIC
   collocation.c
   trajectory.c
   ocp.c
+  ocp_rows.c
   landing.c
   scenario_optimal.c
   verify.c
   hv.c
   parallel.c
   psd.c
+  replan.c
+  planner.c
 )
 target_include_directories(autorot_optimal PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

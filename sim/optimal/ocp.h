@@ -32,6 +32,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "sim/model/def_stamp.h"
 #include "sim/model/model.h"
 #include "sim/optimal/trajectory.h"
 
@@ -53,7 +54,11 @@ typedef enum ocp_status {
     OCP_BAD_DEFINITION,     /* a definition outside its range */
 } ocp_status;
 
+/* Fill with ocp_def_default, then change fields (sim/model/def_stamp.h): a zero is not a
+ * default here (method 0 is Hermite-Simpson, smoothing 0 none), and ocp_create refuses a
+ * definition that ocp_def_default did not fill. */
 typedef struct ocp_def {
+    unsigned stamp;       /* set by ocp_def_default (DEF_STAMP); do not set */
     model model;          /* dynamics and aerodynamics; smoothing is switched on */
     ocp_method method;    /* default trapezoidal (see ocp_def_default for why) */
     int intervals;        /* mesh intervals of phase B, default 100 */
@@ -68,19 +73,21 @@ typedef struct ocp_def {
     double prescribed_t_s[OCP_PRESCRIBED_MAX];
     double prescribed_collective_rad[OCP_PRESCRIBED_MAX];
     /* Solver settings. */
-    int max_iterations;       /* default 1000 */
-    double tolerance;         /* IPOPT tol, default 1e-7 */
-    double max_cpu_s;         /* default 60 */
-    int print_level;          /* IPOPT's, default 0 (silent) */
-    char output_file[512];    /* IPOPT's output file, empty: none */
-    bool derivative_test;     /* run IPOPT's first-order derivative test before solving */
-    bool exact_hessian;       /* default true; false: IPOPT's limited-memory approximation */
-    bool wheel_clearance;     /* [C] no wheel touches the ground before the touchdown (the
-                                 gear geometry at the pitch attitude); false: the paper's
-                                 z <= h0 on the c.g. reference */
-    double control_smoothing; /* rho of rho * integral of the scaled control rates squared,
-                                 added to E to keep the controls from chattering (default
-                                 1e-5; 0: none). The reported objective is E alone. */
+    int max_iterations;          /* default 1000 */
+    double tolerance;            /* IPOPT tol, default 1e-7 */
+    double max_cpu_s;            /* default 60 */
+    int print_level;             /* IPOPT's, default 0 (silent) */
+    char output_file[512];       /* IPOPT's output file, empty: none */
+    bool derivative_test;        /* run IPOPT's first-order derivative test before solving */
+    bool exact_hessian;          /* default true; false: IPOPT's limited-memory approximation */
+    bool wheel_clearance;        /* [C] no wheel touches the ground before the touchdown (the
+                                    gear geometry at the pitch attitude); false: the paper's
+                                    z <= h0 on the c.g. reference */
+    double control_smoothing[2]; /* rho_k of sum_k rho_k * integral of the scaled control k's
+                                    rate squared (collective, cyclic), added to E to keep the
+                                    controls from chattering (default 1e-5 each, the paper's
+                                    form; ocp_def_flyable's for a pilot; 0: none). The
+                                    reported objective is E alone. */
     /* [C] The pilot's control rates (collective, cyclic; 0: unlimited, the paper's form). With
      * a rate, the control starts from its value at the end of the delay (ocp_set_start) and
      * moves no faster than this anywhere (Hermite-Simpson: the slope of each interval's control
@@ -102,12 +109,18 @@ typedef struct ocp_def {
 } ocp_def;
 
 /* Defaults: trapezoidal with 100 intervals, durations 0.5 to 120 s, the S-58's limits
- * left zero (the caller sets model, height loss and limits). */
+ * left zero (the caller sets model, height loss and limits); stamps d (def_stamp.h). */
 void ocp_def_default(ocp_def *d);
 
 /* The helicopter's control rate limits (heli_params' collective and cyclic rates) into d, or
  * none (the paper's form) when p is NULL. */
 void ocp_def_rate_limits(ocp_def *d, const heli_params *p);
+
+/* The problem a pilot can fly (the ghost's, Fig. 11's non-optimal path, the live plans): the
+ * rate limits above and the pilot's effort, control_smoothing 3e-4 on the collective and 1e-3
+ * on the cyclic, which keeps the cyclic from weaving on the arcs where the pitch rides a limit
+ * (E about 0.6 % higher; ocp.c has the figures); p NULL: the paper's form (no limits, 1e-5). */
+void ocp_def_flyable(ocp_def *d, const heli_params *p);
 
 typedef struct ocp ocp;
 
@@ -123,7 +136,8 @@ typedef struct ocp_result {
     double max_constraint_violation; /* scaled, at the returned point */
 } ocp_result;
 
-/* Returns NULL with a message if the definition is out of range or memory runs out. */
+/* Returns NULL with a message if the definition is out of range, was not filled by
+ * ocp_def_default, or memory runs out. */
 ocp *ocp_create(const ocp_def *def, char *err, size_t err_size);
 void ocp_destroy(ocp *o);
 
@@ -139,6 +153,27 @@ void ocp_set_height_loss(ocp *o, double h0_m);
 /* The cold-start guess: resampled from a trajectory that starts at t_start (its end is the
  * guessed touchdown). Also clears the warm-start multipliers. Returns 0 or -1. */
 int ocp_set_guess(ocp *o, const trajectory *guess);
+
+/* Moves the last solution's start to t_start_s (later than its own, seconds since the failure):
+ * the remaining flight, every node's variables and every multiplier read at the same time since
+ * the failure on the shorter horizon, so that a re-plan from where the helicopter is now starts
+ * from the plan it was flying (then ocp_set_start the state now, and solve with OCP_REPLAN).
+ * Heights stay heights above the ground. Returns 0, or -1 without a solution, for an earlier
+ * start, or when less than duration_min_s would remain (nothing changes then). */
+int ocp_shift(ocp *o, double t_start_s);
+
+/* For a start outside the limits (a pilot's state past the pitch attitude, rotor speed, blade
+ * angle of attack or load factor limit, or about to pass them): from the next solve on, each
+ * limit the start exceeds is relaxed to the start's excess (an outward pitch rate counted as
+ * arrested, the rotor's decay as going on for half a second, plus a small margin) for 0.5 s and
+ * back to the limit linearly over recovery_s, so that the landing recovers to its limits
+ * instead of being infeasible. 0 (the default): the limits hold everywhere. The problem's
+ * bounds are remade for each solve that needs it (IPOPT copies them when its problem is made);
+ * the solution and multipliers are kept. */
+void ocp_set_recovery(ocp *o, double recovery_s);
+
+/* The next solves' iteration limit (0: the definition's). */
+void ocp_set_max_iterations(ocp *o, int max_iterations);
 
 /* Where a solve starts. Both warm starts take the last solution and all its multipliers (and
  * fall back to cold without one); they differ in the barrier they restart IPOPT with. */

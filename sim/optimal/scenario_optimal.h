@@ -15,16 +15,20 @@
 #include "sim/files/scenario.h"
 #include "sim/optimal/landing.h"
 
+/* Fill with scenario_optimal_def_default, then change fields (sim/model/def_stamp.h). */
 typedef struct scenario_optimal_def {
+    unsigned stamp;       /* set by scenario_optimal_def_default (DEF_STAMP); do not set */
     model_aero aero;      /* default modified */
     model_dyn dyn;        /* default rigid */
     int intervals;        /* default 100 */
     ocp_method method;    /* default trapezoidal (ocp_def_default) */
     int print_level;      /* IPOPT's, default 0 */
     bool wheel_clearance; /* default true: no wheel on the ground before the touchdown */
-    bool rate_limits;     /* default true: the helicopter's control rate limits (a pilot can
-                             fly it), falling back to the paper's unlimited controls when that
-                             problem has no solution; false: unlimited only */
+    bool rate_limits;     /* default true: the helicopter's control rate limits and the pilot's
+                             effort (ocp_def_flyable: a pilot can fly it), falling back to the paper's
+                             unlimited controls when that     problem has no solution; false: unlimited
+                             only
+                           */
     /* Fig. 11: a prescribed collective history (seconds since the failure), the cyclic
      * optimised; n_prescribed = 0: both free (the optimal landing). */
     int n_prescribed;
@@ -32,6 +36,8 @@ typedef struct scenario_optimal_def {
     double prescribed_collective_rad[OCP_PRESCRIBED_MAX];
 } scenario_optimal_def;
 
+/* Modified aerodynamics, rigid body, 100 trapezoidal intervals, wheel clearance and rate
+ * limits; scenario_optimal_solve refuses a definition this did not fill. */
 void scenario_optimal_def_default(scenario_optimal_def *d);
 
 typedef struct scenario_optimal {
@@ -51,5 +57,11 @@ typedef struct scenario_optimal {
 ocp_status scenario_optimal_solve(const scenario *sc, const scenario_optimal_def *def,
                                   scenario_optimal *out, char *msg, size_t msg_size);
 void scenario_optimal_free(scenario_optimal *so);
+
+/* The landing definition scenario_optimal_solve solves for sc (filled by landing_def_default,
+ * then the model, limits and settings of def); rated: with the helicopter's rate limits and the
+ * pilot's effort (ocp_def_flyable), else the paper's unlimited controls. */
+void scenario_optimal_landing_def(const scenario *sc, const scenario_optimal_def *def, bool rated,
+                                  landing_def *ld);
 
 #endif

@@ -6,6 +6,8 @@
 #define _POSIX_C_SOURCE 200809L /* mkdtemp */
 #include "testkit.h"
 
+#include "optimal/optimal_testkit.h"
+
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -33,20 +35,6 @@ static void s58_landing(landing_def *d, int intervals)
     landing_def_default(d);
     s58_model(&d->ocp, NULL);
     d->ocp.intervals = intervals;
-}
-
-/* The scenario at path (allocated: it is large), or NULL after a failed check. */
-static scenario *load(const char *path)
-{
-    scenario *sc = malloc(sizeof *sc);
-    CHECK(sc != NULL);
-    if (!sc) return NULL;
-    file_error e;
-    const int rc = scenario_load(path, sc, &e);
-    CHECK_MSG(rc == 0, "%s: %s", path, e.message);
-    if (rc == 0) return sc;
-    free(sc);
-    return NULL;
 }
 
 /* Runs IPOPT's first- and second-order checker on d at its start; returns whether it found no
@@ -125,6 +113,55 @@ static double control_variation(const trajectory *tr, int k, double *rate_max)
     return tv;
 }
 
+/* How a pilot would have to move control k of tr between t0 and t1 (times since the failure):
+ * the number of times it turns back by more than delta from its last extreme (a reversal a
+ * pilot feels, not the solver's rounding), its travel (total variation) and, in *net, its
+ * change from t0 to t1. Samples as the simulator flies them (trapezoidal: straight segments). */
+static int control_reversals(const trajectory *tr, int k, double t0, double t1, double delta,
+                             double *travel, double *net)
+{
+    int rev = 0, dir = 0, first = -1, last = -1;
+    double ext = 0.0;
+    *travel = 0.0;
+    for (int i = tr->quad_start; i < tr->n; i++) {
+        if (tr->t_s[i] < t0 || tr->t_s[i] > t1) continue;
+        const double v = tr->u[2 * i + k];
+        if (first < 0) {
+            first = last = i;
+            ext = v;
+            continue;
+        }
+        *travel += fabs(v - tr->u[2 * last + k]);
+        last = i;
+        if (dir == 0) {
+            if (fabs(v - ext) > delta) dir = v > ext ? 1 : -1, ext = v;
+        } else if (dir * (v - ext) > 0.0) {
+            ext = v; /* further the same way */
+        } else if (fabs(v - ext) > delta) {
+            rev++;
+            dir = -dir;
+            ext = v;
+        }
+    }
+    *net = first < 0 ? 0.0 : tr->u[2 * last + k] - tr->u[2 * first + k];
+    return rev;
+}
+
+/* The span of the collocated part where the pitch is within tol of its upper limit (the
+ * flare's pitch-limited arc), from its first such sample to its last; false if none. */
+static bool pitch_limited_arc(const trajectory *tr, double pitch_max, double tol, double *t0,
+                              double *t1)
+{
+    bool any = false;
+    for (int i = tr->quad_start; i < tr->n; i++)
+        if (tr->x[i * TRAJ_NX + TRAJ_PITCH] >= pitch_max - tol) {
+            if (!any) *t0 = tr->t_s[i];
+            *t1 = tr->t_s[i];
+            any = true;
+        }
+    return any;
+}
+
 /* The ghost's optimum lim (sc's, with the default definition) respects the helicopter's control
  * rates, starts from the trim controls at the end of the pilot delay, and pays for it in E; the
  * paper's unlimited form instead flicks the cyclic between its stops where the pitch rides its
@@ -151,6 +188,18 @@ static void rate_limited_ghost(scenario *sc, const scenario_optimal *lim)
      * 1e-4 leaves room for the sampled times' rounding only. */
     CHECK(ra[0] <= sc->heli.collective_rate_max_rad_s * (1.0 + 1e-4));
     CHECK(ra[1] <= sc->heli.cyclic_rate_max_rad_s * (1.0 + 1e-4));
+    /* No weaving on the flare's pitch-limited arc (the cyclic is singular there, and without
+     * the pilot's effort of ocp_def_flyable it wove +-4 deg between its rate limits: 31 deg of
+     * travel beyond its net change over 18.2-21.0 s). Its net change is the start of the
+     * final pitch-down; what it travels beyond that is weaving: 8 deg measured, 12 allowed
+     * (a slow +-1.5 deg swell, which a pilot follows; 31 fails). */
+    double a0 = 0.0, a1 = 0.0;
+    CHECK(pitch_limited_arc(a, sc->heli.pitch_max_rad, units_rad(0.5), &a0, &a1));
+    double arc_travel, arc_net;
+    control_reversals(a, MODEL_CYCLIC, a0, a1, units_rad(0.5), &arc_travel, &arc_net);
+    printf("flare's pitch-limited arc %.2f-%.2f s: cyclic travel %.1f deg, net %+.1f deg\n", a0, a1,
+           units_deg(arc_travel), units_deg(arc_net));
+    CHECK(arc_travel - fabs(arc_net) < units_rad(12.0));
     /* Continuous with the delay: the first collocated controls are the trim's. */
     for (int k = 0; k < 2; k++)
         CHECK_NEAR(a->u[2 * a->quad_start + k], lim->landing.trim.c[k], 1e-6);
@@ -178,7 +227,7 @@ static void rate_limited_ghost(scenario *sc, const scenario_optimal *lim)
 
 TEST(default_landing_inside_limits_and_reflown)
 {
-    scenario *sc = load("scenarios/default.json");
+    scenario *sc = tk_scenario("scenarios/default.json");
     if (!sc) return;
     scenario_optimal_def d;
     scenario_optimal_def_default(&d);
@@ -294,6 +343,58 @@ TEST(failures_are_statuses)
     d.ocp.intervals = 1;
     CHECK(landing_create(&d, err, sizeof err) == NULL);
     CHECK(strstr(err, "intervals") != NULL);
+}
+
+TEST(definitions_need_their_defaults)
+{
+    /* sim/model/def_stamp.h: a definition is filled by its default function, never zeroed. A
+     * zeroed ocp_def with every required field set used to build a problem, and a different
+     * one: Hermite-Simpson (method 0), no control smoothing, an exact Hessian throughout,
+     * where ocp_def_default (and the README) give trapezoidal. Now it is refused, by name. */
+    ocp_def z;
+    memset(&z, 0, sizeof z);
+    ocp_def filled;
+    ocp_def_default(&filled);
+    CHECK(filled.method == OCP_TRAPEZOIDAL);
+    s58_model(&z, NULL);
+    s58_model(&filled, NULL);
+    z.height_loss_m = filled.height_loss_m = 100.0;
+    z.intervals = 10;
+    z.duration_min_s = 0.5;
+    z.duration_max_s = 120.0;
+    z.threads = 1;
+    filled.intervals = 10;
+    char err[256] = "";
+    ocp *o = ocp_create(&z, err, sizeof err);
+    CHECK_MSG(o == NULL, "a zeroed ocp_def built a %s problem",
+              o ? ocp_method_name(ocp_get_def(o)->method) : "");
+    CHECK(strstr(err, "ocp_def_default") != NULL);
+    ocp_destroy(o);
+    const ocp_def copy = filled; /* a copy of a filled definition is a filled definition */
+    o = ocp_create(&copy, err, sizeof err);
+    CHECK_MSG(o != NULL, "%s", err);
+    if (o) CHECK(ocp_get_def(o)->method == OCP_TRAPEZOIDAL);
+    ocp_destroy(o);
+    /* The same for the definitions built on it. */
+    landing_def ld;
+    memset(&ld, 0, sizeof ld);
+    ld.ocp = filled;
+    CHECK(landing_create(&ld, err, sizeof err) == NULL);
+    CHECK(strstr(err, "landing_def_default") != NULL);
+    static hv_def hd; /* static: large, and zeroed */
+    static hv_result hr;
+    hd.landing.ocp = filled;
+    CHECK(hv_compute(&hd, &hr) == -1);
+    CHECK(strstr(hr.message, "hv_def_default") != NULL);
+    scenario *sc = tk_scenario("scenarios/default.json");
+    if (!sc) return;
+    scenario_optimal_def sd;
+    memset(&sd, 0, sizeof sd);
+    scenario_optimal so;
+    CHECK(scenario_optimal_solve(sc, &sd, &so, err, sizeof err) == OCP_BAD_DEFINITION);
+    CHECK(strstr(err, "scenario_optimal_def_default") != NULL);
+    scenario_optimal_free(&so);
+    free(sc);
 }
 
 TEST(warm_start_from_a_nearby_state)
@@ -519,18 +620,9 @@ TEST(hv_key_points_and_climb)
 /* The flight-test pilot's collective after the failure, and the touchdown it flies. */
 static void flight_test_run(const scenario *sc, scenario_optimal_def *d, double *ellipse)
 {
-    model m;
-    model_init(&m, &sc->heli, sc->air_density_kg_m3, NULL);
     pilot pl;
-    char msg[256];
-    CHECK(pilot_flight_test_create(&pl, &sc->flight_test, &m, msg, sizeof msg) == 0);
-    session_def sd;
-    session_def_default(&sd);
-    sd.sc = sc;
-    sd.pilot = &pl;
-    sd.settle_s = 0.0;
-    session *s = session_create(&sd, msg, sizeof msg);
-    CHECK(s != NULL);
+    session *s = tk_flight_test_session(sc, &pl, 0.0);
+    if (!s) return;
     int k = 0;
     double next = 0.0;
     while (session_step(s) == SESSION_RUNNING) {
@@ -554,7 +646,7 @@ TEST(early_collective_flare_lands_harder)
      * early collective flare lands harder than the optimal solution from the same point. Here
      * the flight-test pilot's own flight, and the NLP with its collective history prescribed
      * (the cyclic optimised: the paper's non-optimal path), both against the optimum. */
-    scenario *sc = load("scenarios/hover-600ft.json");
+    scenario *sc = tk_scenario("scenarios/hover-600ft.json");
     if (!sc) return;
     scenario_optimal_def opt, non;
     scenario_optimal_def_default(&opt);
@@ -580,6 +672,45 @@ TEST(early_collective_flare_lands_harder)
     free(sc);
 }
 
+TEST(fig11_cyclic_is_flyable)
+{
+    /* `autorot optimal scenarios/hover-600ft.json --nonoptimal flight-test` (the paper's
+     * Fig. 11) as shipped: the flight-test pilot's collective prescribed, the cyclic optimised
+     * within its rate limit. While the pitch rides its -15 deg limit (2 to 10 s after the
+     * failure) the cyclic is singular, and without the pilot's effort (ocp_def_flyable) it
+     * zigzagged between its +-20 deg/s limits: 24 reversals of more than 0.5 deg and 107 deg
+     * of travel (the optimal path: 2 and 6 deg). Now 2 and 8 deg; allowed 4 reversals and
+     * 20 deg, which a pilot can fly and the zigzag fails by a factor of five. */
+    scenario *sc = tk_scenario("scenarios/hover-600ft.json");
+    if (!sc) return;
+    scenario_optimal_def opt, non;
+    scenario_optimal_def_default(&opt);
+    non = opt;
+    double e_pilot;
+    flight_test_run(sc, &non, &e_pilot);
+    scenario_optimal a, b;
+    char msg[256];
+    CHECK_MSG(scenario_optimal_solve(sc, &opt, &a, msg, sizeof msg) == OCP_SUCCESS, "%s", msg);
+    const ocp_status sb = scenario_optimal_solve(sc, &non, &b, msg, sizeof msg);
+    CHECK_MSG(sb == OCP_SUCCESS || sb == OCP_ACCEPTABLE, "%s", msg);
+    double tr[2], net[2];
+    const int rev_opt = control_reversals(&a.landing.traj, MODEL_CYCLIC, 2.0, 10.0, units_rad(0.5),
+                                          &tr[0], &net[0]);
+    const int rev_non = control_reversals(&b.landing.traj, MODEL_CYCLIC, 2.0, 10.0, units_rad(0.5),
+                                          &tr[1], &net[1]);
+    printf("Fig. 11, 2-10 s: optimal E %.4f, cyclic %d reversals, %.1f deg travel; non-optimal E "
+           "%.4f, %d reversals, %.1f deg\n",
+           a.landing.ocp.objective, rev_opt, units_deg(tr[0]), b.landing.ocp.objective, rev_non,
+           units_deg(tr[1]));
+    CHECK(rev_non <= 4 && tr[1] < units_rad(20.0));
+    CHECK(rev_opt <= 4 && tr[0] < units_rad(20.0));
+    /* And the figure still makes the paper's point: the early collective flare lands harder. */
+    CHECK(b.landing.ocp.objective > 1.2 * a.landing.ocp.objective);
+    scenario_optimal_free(&a);
+    scenario_optimal_free(&b);
+    free(sc);
+}
+
 int main(void)
 {
     CHECK(world_system_init() == 0);
@@ -587,6 +718,7 @@ int main(void)
     RUN(default_landing_inside_limits_and_reflown);
     RUN(smooth_and_exact_models);
     RUN(failures_are_statuses);
+    RUN(definitions_need_their_defaults);
     RUN(warm_start_from_a_nearby_state);
     RUN(touchdown_on_the_ground_at_every_height);
     RUN(convexified_and_exact_hessian_land_alike);
@@ -594,6 +726,7 @@ int main(void)
     RUN(hv_key_points_and_climb);
     RUN(hv_point_mass_simple_converges);
     RUN(early_collective_flare_lands_harder);
+    RUN(fig11_cyclic_is_flyable);
     world_system_close();
     return TESTKIT_DONE();
 }
