@@ -13,7 +13,9 @@
 
 // clang-format off
 #define FIELD(sec, name, member, to_si, lo, hi, unit) \
-    {sec, name, #member, offsetof(heli_params, member), false, to_si, lo, hi, unit}
+    {sec, name, #member, offsetof(heli_params, member), false, to_si, lo, hi, unit, false, 0.0}
+#define OPTIONAL(sec, name, member, to_si, lo, hi, unit, def) \
+    {sec, name, #member, offsetof(heli_params, member), false, to_si, lo, hi, unit, true, def}
 // clang-format on
 
 /* The ranges are wide enough for any single-rotor helicopter and stay inside
@@ -25,7 +27,7 @@ static const heli_file_field fields[] = {
     FIELD("rotor", "rotor_radius_m", rotor_radius_m, 1.0, 1.0, 30.0, "m"),
     FIELD("rotor", "blade_chord_m", blade_chord_m, 1.0, 0.05, 2.0, "m"),
     {"rotor", "blade_count", "blade_count", offsetof(heli_params, blade_count), true, 1.0, 2.0, 8.0,
-     ""},
+     "", false, 0.0},
     FIELD("rotor", "rotor_speed_rpm", rotor_speed_rad_s, RPM, 50.0, 1000.0, "rpm"),
     FIELD("rotor", "rotor_inertia_kg_m2", rotor_inertia_kg_m2, 1.0, 1.0, 1.0e6, "kg m^2"),
     FIELD("rotor", "lift_slope_per_rad", lift_slope_per_rad, 1.0, 2.0, 7.0, "1/rad"),
@@ -95,14 +97,64 @@ static const heli_file_field fields[] = {
     FIELD("touchdown", "touchdown_pitch_min_deg", touchdown_pitch_min_rad, DEG, -45.0, 0.0, "deg"),
     FIELD("touchdown", "touchdown_pitch_max_deg", touchdown_pitch_max_rad, DEG, 0.0, 45.0, "deg"),
     FIELD("touchdown", "touchdown_rotor_min_ratio", touchdown_rotor_min_ratio, 1.0, 0.3, 0.99, ""),
+
+    /* Optional: the low-rotor warning and the sound (docs/audio.md). The defaults are the
+     * S-58's (heli_params_s58); test_heli_file checks that they agree. The horn's range is
+     * MIL-STD-1472's for audio warnings (200 to 5000 Hz). */
+    OPTIONAL("warnings", "low_rotor_warning_ratio", low_rotor_warning_ratio, 1.0, 0.5, 0.99, "",
+             0.95),
+    OPTIONAL("warnings", "low_rotor_hysteresis_ratio", low_rotor_hysteresis_ratio, 1.0, 0.0, 0.1,
+             "", 0.02),
+    OPTIONAL("warnings", "low_rotor_horn_hz", sound.horn_hz, 1.0, 200.0, 5000.0, "Hz", 1150.0),
+    OPTIONAL("warnings", "low_rotor_horn_level_dbfs", sound.horn_level_dbfs, 1.0, -60.0, 0.0,
+             "dBFS", -12.0),
+    OPTIONAL("sound", "tail_rotor_gear_ratio", sound.tail_rotor_gear_ratio, 1.0, 1.0, 10.0, "",
+             4.6),
+    {"sound", "tail_rotor_blade_count", "sound.tail_rotor_blade_count",
+     offsetof(heli_params, sound.tail_rotor_blade_count), true, 1.0, 2.0, 8.0, "", true, 4.0},
+    OPTIONAL("sound", "engine_gear_ratio", sound.engine_gear_ratio, 1.0, 1.0, 100.0, "", 11.72),
+    OPTIONAL("sound", "engine_firings_per_rev", sound.engine_firings_per_rev, 1.0, 0.5, 12.0, "",
+             4.5),
+    OPTIONAL("sound", "rotor_level_dbfs", sound.rotor_level_dbfs, 1.0, -60.0, 0.0, "dBFS", -12.0),
+    OPTIONAL("sound", "blade_slap_level_dbfs", sound.blade_slap_level_dbfs, 1.0, -60.0, 0.0, "dBFS",
+             -14.0),
+    OPTIONAL("sound", "tail_rotor_level_dbfs", sound.tail_rotor_level_dbfs, 1.0, -60.0, 0.0, "dBFS",
+             -26.0),
+    OPTIONAL("sound", "engine_level_dbfs", sound.engine_level_dbfs, 1.0, -60.0, 0.0, "dBFS", -14.0),
+    OPTIONAL("sound", "wind_level_dbfs", sound.wind_level_dbfs, 1.0, -60.0, 0.0, "dBFS", -24.0),
+    OPTIONAL("sound", "touchdown_level_dbfs", sound.touchdown_level_dbfs, 1.0, -60.0, 0.0, "dBFS",
+             -6.0),
+    OPTIONAL("sound", "crash_level_dbfs", sound.crash_level_dbfs, 1.0, -60.0, 0.0, "dBFS", -3.0),
 };
 #undef FIELD
+#undef OPTIONAL
 
 #define N_FIELDS (sizeof fields / sizeof fields[0])
 
-static const char *const sections[] = {"mass",   "rotor",  "geometry",     "stabilizer", "fuselage",
-                                       "limits", "engine", "landing_gear", "touchdown"};
+static const char *const sections[] = {"mass",      "rotor",    "geometry", "stabilizer",
+                                       "fuselage",  "limits",   "engine",   "landing_gear",
+                                       "touchdown", "warnings", "sound"};
 #define N_SECTIONS (sizeof sections / sizeof sections[0])
+
+/* A section may be left out when all its fields are optional. */
+static bool section_optional(const char *section)
+{
+    for (size_t i = 0; i < N_FIELDS; i++)
+        if (strcmp(fields[i].section, section) == 0 && !fields[i].optional) return false;
+    return true;
+}
+
+static void set_member(heli_params *p, const heli_file_field *f, double file_value)
+{
+    char *member = (char *)p + f->offset;
+    if (f->integer) {
+        int n = (int)file_value;
+        memcpy(member, &n, sizeof n);
+    } else {
+        double x = file_value * f->to_si;
+        memcpy(member, &x, sizeof x);
+    }
+}
 
 /* Pairs that must be ordered: lower < upper. The later field in the file takes the blame. */
 typedef struct ordered_pair {
@@ -215,8 +267,18 @@ static int parse_doc(const json_doc *d, heli_params *p)
 
     double value[N_FIELDS];
     for (size_t s = 0; s < N_SECTIONS; s++) {
-        const json_t *obj;
-        if (json_doc_get_object(d, d->root, "", sections[s], true, &obj) < 0) return -1;
+        const json_t *obj = NULL;
+        const int found =
+            json_doc_get_object(d, d->root, "", sections[s], !section_optional(sections[s]), &obj);
+        if (found < 0) return -1;
+        if (found == 0) {
+            for (size_t i = 0; i < N_FIELDS; i++)
+                if (strcmp(fields[i].section, sections[s]) == 0) {
+                    value[i] = fields[i].default_value;
+                    set_member(p, &fields[i], value[i]);
+                }
+            continue;
+        }
         const char *names[N_FIELDS + 1];
         size_t nn = 0;
         for (size_t i = 0; i < N_FIELDS; i++)
@@ -227,16 +289,10 @@ static int parse_doc(const json_doc *d, heli_params *p)
             const heli_file_field *f = &fields[i];
             if (strcmp(f->section, sections[s]) != 0) continue;
             json_doc_range r = {f->min, f->max, f->unit, f->integer, NULL};
-            if (json_doc_get_number(d, obj, f->section, f->name, &r, true, &value[i]) < 0)
+            value[i] = f->default_value;
+            if (json_doc_get_number(d, obj, f->section, f->name, &r, !f->optional, &value[i]) < 0)
                 return -1;
-            char *member = (char *)p + f->offset;
-            if (f->integer) {
-                int n = (int)value[i];
-                memcpy(member, &n, sizeof n);
-            } else {
-                double x = value[i] * f->to_si;
-                memcpy(member, &x, sizeof x);
-            }
+            set_member(p, f, value[i]);
         }
     }
     if (check_order(d, value) || check_notes(d)) return -1;

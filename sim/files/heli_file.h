@@ -3,8 +3,10 @@
  * The file groups heli_params into sections ("mass", "rotor", ...) and names every field with
  * its unit: angles in degrees ("blade_twist_deg"), rotor speed in rpm ("rotor_speed_rpm"),
  * everything else SI as in the struct ("rotor_radius_m"). heli_params stays SI with radians.
- * Every field is required, unknown fields are errors, and each value must lie in its documented
- * range; the table below is the one source of those ranges (the tests and docs follow it).
+ * Every field of the model's sections is required; the "warnings" and "sound" sections and each
+ * of their fields may be left out, and then take the documented default (the S-58's, heli.h's
+ * heli_sound_s58). Unknown fields are errors, and each value must lie in its documented range;
+ * the table below is the one source of those ranges and defaults (the tests and docs follow it).
  * Errors fill a file_error (file, line, field, value, range) and return -1; nothing prints.
  * The table is constant data; the functions are thread-safe.
  */
@@ -30,6 +32,8 @@ typedef struct heli_file_field {
     double to_si;     /* member = file value * to_si (1, UNITS_RAD_PER_DEG, UNITS_RADPS_PER_RPM) */
     double min, max;  /* allowed range in the file's unit, inclusive */
     const char *unit; /* the file's unit as messages print it ("m", "deg", "kg m^2"; "" if none) */
+    bool optional;    /* may be left out; then the member is default_value * to_si */
+    double default_value; /* in the file's unit */
 } heli_file_field;
 
 /* Loads and validates a helicopter file. Returns 0 (out filled), or -1 with err filled and out

@@ -88,6 +88,30 @@ void heli_params_s58(heli_params *p)
     p->touchdown_pitch_min_rad = -5.0 * DEG;
     p->touchdown_pitch_max_rad = 12.0 * DEG;
     p->touchdown_rotor_min_ratio = 0.70;
+
+    /* Low-rotor warning and sound (autorot choices and estimates; s58.json's notes give the
+     * basis of each, docs/audio.md the formulas). */
+    p->low_rotor_warning_ratio = 0.95;
+    p->low_rotor_hysteresis_ratio = 0.02;
+    heli_sound_s58(&p->sound);
+}
+
+void heli_sound_s58(heli_sound *s)
+{
+    memset(s, 0, sizeof *s);
+    s->tail_rotor_gear_ratio = 4.6;
+    s->tail_rotor_blade_count = 4;
+    s->engine_gear_ratio = 11.72;
+    s->engine_firings_per_rev = 4.5;
+    s->horn_hz = 1150.0;
+    s->horn_level_dbfs = -12.0;
+    s->rotor_level_dbfs = -12.0;
+    s->blade_slap_level_dbfs = -14.0;
+    s->tail_rotor_level_dbfs = -26.0;
+    s->engine_level_dbfs = -14.0;
+    s->wind_level_dbfs = -24.0;
+    s->touchdown_level_dbfs = -6.0;
+    s->crash_level_dbfs = -3.0;
 }
 
 void heli_derive(const heli_params *p, double rho_kg_m3, heli_derived *d)
@@ -181,6 +205,28 @@ const char *heli_params_check(const heli_params *p)
         return "touchdown_pitch_max_rad";
     if (!(p->touchdown_rotor_min_ratio > 0.0 && p->touchdown_rotor_min_ratio < 1.0))
         return "touchdown_rotor_min_ratio";
+    if (!(p->low_rotor_warning_ratio > 0.0 && p->low_rotor_warning_ratio < 1.0))
+        return "low_rotor_warning_ratio";
+    if (!(p->low_rotor_hysteresis_ratio >= 0.0 && p->low_rotor_hysteresis_ratio <= 0.2))
+        return "low_rotor_hysteresis_ratio";
+    const heli_sound *s = &p->sound;
+    POS(sound.tail_rotor_gear_ratio);
+    if (s->tail_rotor_blade_count < 2 || s->tail_rotor_blade_count > 8)
+        return "sound.tail_rotor_blade_count";
+    POS(sound.engine_gear_ratio);
+    POS(sound.engine_firings_per_rev);
+    POS(sound.horn_hz);
+#define LEVEL(f)                                                                                   \
+    if (!(isfinite(s->f) && s->f <= 0.0)) return "sound." #f
+    LEVEL(horn_level_dbfs);
+    LEVEL(rotor_level_dbfs);
+    LEVEL(blade_slap_level_dbfs);
+    LEVEL(tail_rotor_level_dbfs);
+    LEVEL(engine_level_dbfs);
+    LEVEL(wind_level_dbfs);
+    LEVEL(touchdown_level_dbfs);
+    LEVEL(crash_level_dbfs);
+#undef LEVEL
 #undef POS
 #undef FIN
     return NULL;

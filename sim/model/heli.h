@@ -16,6 +16,25 @@
 /* Standard gravity (MODEL.md: g = 9.80665 m/s^2). */
 #define HELI_G_MPS2 9.80665
 
+/* What the helicopter sounds like (audio/ synthesises it; docs/audio.md has the formulas).
+ * Levels are the peak amplitude of each sound at its reference condition, in dB relative to
+ * full scale (0 dBFS = 1.0 in the synthesis's float output); the synthesis converts them. */
+typedef struct heli_sound {
+    double tail_rotor_gear_ratio;  /* tail rotor turns per main rotor turn */
+    double engine_gear_ratio;      /* engine crankshaft turns per main rotor turn (powered) */
+    double engine_firings_per_rev; /* cylinder firings per crankshaft turn (4-stroke: n/2) */
+    double horn_hz;                /* the low-rotor horn's fundamental */
+    double horn_level_dbfs;
+    double rotor_level_dbfs;      /* blade passage at Omega_0 and T = W */
+    double blade_slap_level_dbfs; /* slap at T = W, wake in the disc, forward flight */
+    double tail_rotor_level_dbfs; /* at Omega_0, full engine torque */
+    double engine_level_dbfs;     /* at full torque */
+    double wind_level_dbfs;       /* at 100 kt */
+    double touchdown_level_dbfs;  /* at a sink rate of touchdown_w_max_mps */
+    double crash_level_dbfs;
+    int tail_rotor_blade_count;
+} heli_sound;
+
 typedef struct heli_params {
     char name[HELI_NAME_MAX];
 
@@ -93,6 +112,13 @@ typedef struct heli_params {
     double touchdown_pitch_min_rad;   /* nose-down limit (nose-over) */
     double touchdown_pitch_max_rad;   /* nose-up limit (tail strike) */
     double touchdown_rotor_min_ratio; /* Omega/Omega_0 below which the rotor cannot cushion */
+
+    /* Low-rotor-RPM warning (sim/model/low_rotor.h), one for the horn and the HUD: on below
+     * low_rotor_warning_ratio of Omega_0, off again at or above that plus the hysteresis. */
+    double low_rotor_warning_ratio;
+    double low_rotor_hysteresis_ratio;
+
+    heli_sound sound;
 } heli_params;
 
 /* Constants that follow from the parameters and the air density (MODEL.md 16.1). */
@@ -110,6 +136,9 @@ typedef struct heli_derived {
 
 /* Fills p with the S-58-class example of MODEL.md (Table 1 and Section 2.2 estimates). */
 void heli_params_s58(heli_params *p);
+
+/* Fills s with the S-58's sound (also the helicopter file's defaults for a file without them). */
+void heli_sound_s58(heli_sound *s);
 
 /* Computes the derived constants for the air density rho_kg_m3. */
 void heli_derive(const heli_params *p, double rho_kg_m3, heli_derived *d);

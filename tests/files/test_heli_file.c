@@ -27,7 +27,13 @@
     X(main_gear_damping_n_s_per_m) X(tail_gear_x_m) X(tail_gear_z_m) X(tail_wheel_radius_m) \
     X(tail_gear_stiffness_n_per_m) X(tail_gear_damping_n_s_per_m) X(wheel_friction_coeff) \
     X(touchdown_u_max_mps) X(touchdown_w_max_mps) X(touchdown_crash_factor) \
-    X(touchdown_pitch_min_rad) X(touchdown_pitch_max_rad) X(touchdown_rotor_min_ratio)
+    X(touchdown_pitch_min_rad) X(touchdown_pitch_max_rad) X(touchdown_rotor_min_ratio) \
+    X(low_rotor_warning_ratio) X(low_rotor_hysteresis_ratio) X(sound.tail_rotor_gear_ratio) \
+    X(sound.engine_gear_ratio) X(sound.engine_firings_per_rev) X(sound.horn_hz) \
+    X(sound.horn_level_dbfs) X(sound.rotor_level_dbfs) X(sound.blade_slap_level_dbfs) \
+    X(sound.tail_rotor_level_dbfs) X(sound.engine_level_dbfs) X(sound.wind_level_dbfs) \
+    X(sound.touchdown_level_dbfs) X(sound.crash_level_dbfs)
+#define HELI_INTS(X) X(blade_count) X(sound.tail_rotor_blade_count)
 // clang-format on
 
 typedef struct member {
@@ -37,8 +43,17 @@ typedef struct member {
 
 #define MEMBER(m) {#m, offsetof(heli_params, m)},
 static const member doubles[] = {HELI_DOUBLES(MEMBER)};
+static const member ints[] = {HELI_INTS(MEMBER)};
 #undef MEMBER
 #define N_DOUBLES (sizeof doubles / sizeof doubles[0])
+#define N_INTS    (sizeof ints / sizeof ints[0])
+
+static int member_int(const heli_params *p, size_t offset)
+{
+    int n;
+    memcpy(&n, (const char *)p + offset, sizeof n);
+    return n;
+}
 
 static double member_value(const heli_params *p, size_t offset)
 {
@@ -115,7 +130,9 @@ FX_TEST(s58_file_equals_heli_params_s58)
     char buf[2048];
     CHECK_MSG(rc == 0, "%s", file_error_format(&e, buf, sizeof buf));
     CHECK_STR(got.name, ref.name);
-    CHECK(got.blade_count == ref.blade_count);
+    for (size_t i = 0; i < N_INTS; i++)
+        CHECK_MSG(member_int(&got, ints[i].offset) == member_int(&ref, ints[i].offset), "%s",
+                  ints[i].name);
     /* The file holds decimal values in degrees and rpm; the conversion and the shortest
      * round-trip decimals of values like 0.305/8.534 agree to the last bit or two, so 1e-12
      * relative is far below any physical meaning and still catches a wrong digit. */
@@ -129,13 +146,13 @@ FX_TEST(s58_file_equals_heli_params_s58)
 
 FX_TEST(table_covers_every_member)
 {
-    /* heli_params = name, 61 doubles and one int (with its padding). If a member is added to
-     * heli.h, this fails until the file format (and this list) carry it. */
-    CHECK_MSG(sizeof(heli_params) == HELI_NAME_MAX + N_DOUBLES * sizeof(double) + sizeof(double),
-              "heli_params has %zu bytes; the file covers %zu", sizeof(heli_params),
-              HELI_NAME_MAX + N_DOUBLES * sizeof(double) + sizeof(double));
-    CHECK(N_DOUBLES == 61);
-    CHECK(heli_file_field_count() == N_DOUBLES + 1);
+    /* heli_params = name, 75 doubles and two ints (each with its padding). If a member is added
+     * to heli.h, this fails until the file format (and this list) carry it. */
+    const size_t covered = HELI_NAME_MAX + N_DOUBLES * sizeof(double) + N_INTS * sizeof(double);
+    CHECK_MSG(sizeof(heli_params) == covered, "heli_params has %zu bytes; the file covers %zu",
+              sizeof(heli_params), covered);
+    CHECK(N_DOUBLES == 75);
+    CHECK(heli_file_field_count() == N_DOUBLES + N_INTS);
     for (size_t i = 0; i < heli_file_field_count(); i++) {
         const heli_file_field *f = heli_file_field_at(i);
         CHECK(f->min < f->max);
@@ -148,10 +165,17 @@ FX_TEST(table_covers_every_member)
             CHECK_MSG(strcmp(f->name, g->name) != 0, "name %s twice", f->name);
             CHECK_MSG(f->offset != g->offset, "%s and %s set the same member", f->name, g->name);
         }
-        bool listed = f->integer && strcmp(f->param, "blade_count") == 0;
+        bool listed = false;
         for (size_t k = 0; k < N_DOUBLES; k++)
-            if (strcmp(doubles[k].name, f->param) == 0 && doubles[k].offset == f->offset)
+            if (!f->integer && strcmp(doubles[k].name, f->param) == 0 &&
+                doubles[k].offset == f->offset)
                 listed = true;
+        for (size_t k = 0; k < N_INTS; k++)
+            if (f->integer && strcmp(ints[k].name, f->param) == 0 && ints[k].offset == f->offset)
+                listed = true;
+        if (f->optional)
+            CHECK_MSG(f->default_value >= f->min && f->default_value <= f->max, "%s default",
+                      f->name);
         CHECK_MSG(listed, "%s -> %s is not a member at its offset", f->name, f->param);
     }
     CHECK(heli_file_field_at(heli_file_field_count()) == NULL);
@@ -204,9 +228,12 @@ FX_TEST(every_field_sets_its_member)
                 CHECK_MSG(fabs(a - v * f->to_si) <= 1e-12 * fabs(v * f->to_si), "%s: %.17g",
                           f->name, a);
             }
-            if (f->integer) {
-                changed += p.blade_count != ref.blade_count;
-                CHECK(p.blade_count == 3);
+            for (size_t k = 0; k < N_INTS; k++) {
+                int a = member_int(&p, ints[k].offset), b = member_int(&ref, ints[k].offset);
+                if (a == b) continue;
+                changed++;
+                CHECK_MSG(strcmp(ints[k].name, f->param) == 0 && a == 3, "%s changed %s to %d",
+                          f->name, ints[k].name, a);
             }
             CHECK_MSG(changed == 1, "%s changed %d members", f->name, changed);
         }
@@ -254,10 +281,21 @@ FX_TEST(every_field_wrong_type_and_missing)
                      "is a string", allowed);
         free(text);
 
-        /* A missing field is reported on the line of its section. */
+        /* A missing field is reported on the line of its section; an optional one takes its
+         * default (the S-58's, so the whole helicopter stays heli_params_s58). */
         snprintf(what, sizeof what, "%s missing", f->name);
         text = tk_drop(fx->s58_text, f->name);
-        expect_error(fx, what, text, field, tk_line_of(text, section_key), "missing", allowed);
+        if (f->optional) {
+            heli_params p, ref;
+            heli_params_s58(&ref);
+            file_error e;
+            char buf[2048];
+            CHECK_MSG(load_text(fx, text, &p, &e) == 0, "%s: %s", what,
+                      file_error_format(&e, buf, sizeof buf));
+            CHECK_MSG(memcmp(&p, &ref, sizeof p) == 0, "%s: not the S-58's default", what);
+        } else {
+            expect_error(fx, what, text, field, tk_line_of(text, section_key), "missing", allowed);
+        }
         free(text);
     }
 }
@@ -303,6 +341,33 @@ FX_TEST(missing_section_and_name)
     longname[99] = '\0';
     text = tk_set(fx->s58_text, "name", longname);
     expect_error(fx, "long name", text, "name", 4, "bytes long", "a string of 1 to 63 bytes");
+    free(text);
+}
+
+FX_TEST(optional_sections_take_the_s58_defaults)
+{
+    /* Without "warnings" and "sound" the file loads to heli_params_s58 exactly: the defaults
+     * are the S-58's. A field of those sections out of range is still an error. */
+    const char *w = strstr(fx->s58_text, "  \"warnings\": {");
+    const char *n = strstr(fx->s58_text, "  \"notes\": {");
+    CHECK(w && n && w < n);
+    char *text =
+        tk_splice(fx->s58_text, (size_t)(w - fx->s58_text), (size_t)(n - fx->s58_text), "");
+    /* Their notes name fields that still exist in the format: they stay valid. */
+    heli_params p, ref;
+    heli_params_s58(&ref);
+    file_error e;
+    char buf[2048];
+    CHECK_MSG(load_text(fx, text, &p, &e) == 0, "%s", file_error_format(&e, buf, sizeof buf));
+    CHECK(memcmp(&p, &ref, sizeof p) == 0);
+    free(text);
+    text = tk_set(fx->s58_text, "low_rotor_horn_hz", "100");
+    expect_error(fx, "horn below range", text, "warnings.low_rotor_horn_hz",
+                 tk_line_of(text, "\"low_rotor_horn_hz\":"), "must be", "200 to 5000 Hz");
+    free(text);
+    text = tk_replace(fx->s58_text, "\"sound\": {", "\"sound\": {\n    \"engine_rpm\": 2800,");
+    expect_error(fx, "unknown sound field", text, "sound.engine_rpm",
+                 tk_line_of(text, "\"engine_rpm\""), "unknown field", NULL);
     free(text);
 }
 
@@ -482,6 +547,7 @@ int main(void)
     FX_RUN(every_field_wrong_type_and_missing, &fx);
     FX_RUN(other_wrong_types, &fx);
     FX_RUN(missing_section_and_name, &fx);
+    FX_RUN(optional_sections_take_the_s58_defaults, &fx);
     FX_RUN(unknown_fields, &fx);
     FX_RUN(duplicate_key, &fx);
     FX_RUN(malformed_json, &fx);
