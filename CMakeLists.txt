@@ -28,9 +28,10 @@ pkg_check_modules(PNG     REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(SDL2    REQUIRED IMPORTED_TARGET sdl2)
 find_library(MATH_LIB m REQUIRED)
 
-# Dependencies point inward: app -> render, input -> sim.
+# Dependencies point inward: app -> render, input, audio -> sim.
 add_subdirectory(sim)
 add_subdirectory(input)
+add_subdirectory(audio)
 add_subdirectory(render)
 add_subdirectory(app)
 

@@ -15,7 +15,7 @@ function(autorot_test name)
     "SDL_VIDEODRIVER=dummy;SDL_AUDIODRIVER=dummy;AUTOROT_SOURCE_DIR=${PROJECT_SOURCE_DIR};AUTOROT_BINARY_DIR=${PROJECT_BINARY_DIR}")
 endfunction()
 
-foreach(area model files world optimal input render plot app replay)
+foreach(area model files world optimal input render plot audio app replay)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,0 +1,138 @@
+/* audio_testkit.h: what the audio tests measure sound with, written for them.
+ *
+ * - tk_tone(): the amplitude of the sinusoid at frequency f in x[0..n) by the Goertzel
+ *   recurrence over the Hann-windowed samples (2 |X(f)| / sum(w), so a sine of amplitude A
+ *   reads A when it lies at f and nothing else is near); tk_peak_hz() scans for the largest
+ *   such amplitude in a band, coarsely and then finely.
+ * - tk_max_step(): the largest sample-to-sample step |x[i] - x[i-1]| in a range (the click
+ *   detector's measure).
+ * - tk_render(): a synth driven by a list of parameter blocks at sample positions.
+ * Helpers abort the test process on a broken setup (out of memory). Everything is the
+ * caller's to free.
+ */
+#ifndef AUTOROT_AUDIO_TESTKIT_H
+#define AUTOROT_AUDIO_TESTKIT_H
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "audio/synth.h"
+
+#define TK_PI 3.14159265358979323846
+
+static inline void *tk_alloc(size_t n)
+{
+    void *p = calloc(1, n ? n : 1);
+    if (!p) {
+        fprintf(stderr, "test setup failed: out of memory\n");
+        exit(2);
+    }
+    return p;
+}
+
+/* Amplitude of the component at f_hz over x[0..n), Hann window. */
+static inline double tk_tone(const float *x, size_t n, double fs, double f_hz)
+{
+    const double w = 2.0 * TK_PI * f_hz / fs, c = 2.0 * cos(w);
+    double s1 = 0.0, s2 = 0.0, sw = 0.0;
+    /* The window by its own recurrence: cos(2 pi i/(n-1)) rotated step by step. */
+    const double dw = 2.0 * TK_PI / (double)(n - 1);
+    const double cr = cos(dw), sr = sin(dw);
+    double wc = 1.0, ws = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        const double win = 0.5 - 0.5 * wc;
+        const double nc = wc * cr - ws * sr;
+        ws = wc * sr + ws * cr;
+        wc = nc;
+        sw += win;
+        const double s0 = win * x[i] + c * s1 - s2;
+        s2 = s1;
+        s1 = s0;
+    }
+    const double re = s1 - s2 * cos(w), im = s2 * sin(w);
+    return 2.0 * sqrt(re * re + im * im) / sw;
+}
+
+/* The frequency of the largest component between lo and hi: a scan in steps of (hi-lo)/60,
+ * then one of a thousandth of that around the best (the scan's resolution: 1/60000 of the
+ * band, far below the 1 % the tests allow). */
+static inline double tk_peak_hz(const float *x, size_t n, double fs, double lo, double hi)
+{
+    double best = lo, amp = -1.0;
+    const double step = (hi - lo) / 60.0;
+    for (int i = 0; i <= 60; i++) {
+        const double f = lo + i * step, a = tk_tone(x, n, fs, f);
+        if (a > amp) amp = a, best = f;
+    }
+    const double c = best;
+    for (int i = -50; i <= 50; i++) {
+        const double f = c + i * step / 50.0, a = tk_tone(x, n, fs, f);
+        if (a > amp) amp = a, best = f;
+    }
+    return best;
+}
+
+static inline double tk_max_step(const float *x, size_t from, size_t to)
+{
+    double m = 0.0;
+    for (size_t i = from > 0 ? from : 1; i < to; i++) {
+        const double d = fabs((double)x[i] - (double)x[i - 1]);
+        if (d > m) m = d;
+    }
+    return m;
+}
+
+static inline double tk_rms(const float *x, size_t from, size_t to)
+{
+    double s = 0.0;
+    for (size_t i = from; i < to; i++) s += (double)x[i] * x[i];
+    return to > from ? sqrt(s / (double)(to - from)) : 0.0;
+}
+
+static inline double tk_peak(const float *x, size_t from, size_t to)
+{
+    double m = 0.0;
+    for (size_t i = from; i < to; i++)
+        if (fabs(x[i]) > m) m = fabs(x[i]);
+    return m;
+}
+
+/* One step of a scripted render: from sample `at` on, the block p. */
+typedef struct tk_step {
+    size_t at;
+    audio_params p;
+} tk_step;
+
+/* Renders n samples of a synth made from d, setting steps[k].p at steps[k].at (ascending,
+ * the first at 0), in blocks of `block` samples (0: each step's whole span at once). */
+static inline float *tk_render(const audio_synth_def *d, const tk_step *steps, size_t nsteps,
+                               size_t n, size_t block)
+{
+    char err[256];
+    audio_synth *s = audio_synth_create(d, err, sizeof err);
+    if (!s) {
+        fprintf(stderr, "test setup failed: %s\n", err);
+        exit(2);
+    }
+    float *out = tk_alloc(n * sizeof *out);
+    size_t pos = 0;
+    for (size_t k = 0; k < nsteps && pos < n; k++) {
+        if (audio_synth_set_params(s, &steps[k].p) != 0) {
+            fprintf(stderr, "test setup failed: step %zu refused\n", k);
+            exit(2);
+        }
+        const size_t end = k + 1 < nsteps && steps[k + 1].at < n ? steps[k + 1].at : n;
+        while (pos < end) {
+            size_t m = end - pos;
+            if (block && m > block) m = block;
+            audio_synth_render(s, out + pos, m);
+            pos += m;
+        }
+    }
+    audio_synth_destroy(s);
+    return out;
+}
+
+#endif

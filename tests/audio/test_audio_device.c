@@ -1,0 +1,227 @@
+/* test_audio_device.c: the live path without a sound card, through SDL's disk audio driver
+ * (SDL_AUDIODRIVER=disk writes what the device would play to SDL_DISKAUDIOFILE, one buffer
+ * every SDL_DISKAUDIODELAY ms): the callback's output is the offline synthesis of the same
+ * parameter block, sample for sample and so by spectrum too; the volume and mute apply; late
+ * callbacks count as underruns; no audio device gives NULL and a message. */
+#include "audio_testkit.h"
+#include "files/files_testkit.h"
+#include "testkit.h"
+
+#include <SDL.h>
+
+#include "audio/device.h"
+#include "sim/model/units.h"
+
+typedef struct fixture {
+    char *dir;
+} fixture;
+
+static audio_params block(const heli_params *h)
+{
+    audio_params p;
+    audio_params_hover(&p, h);
+    p.airspeed_mps = 60.0 * UNITS_MPS_PER_KT;
+    p.inflow_ratio = 0.022;
+    p.advance_ratio = 0.14;
+    p.engine_torque_ratio = 0.65;
+    p.low_rotor = true; /* the horn too, so that every tonal source is compared */
+    return p;
+}
+
+/* Waits (in wall time, at most 60 s on a loaded machine) until the device has played `frames`. */
+static bool wait_frames(audio_device *dev, uint64_t frames)
+{
+    for (int i = 0; i < 30000; i++) {
+        audio_device_stats st;
+        audio_device_stats_get(dev, &st);
+        if (st.frames >= frames) return true;
+        SDL_Delay(2);
+    }
+    return false;
+}
+
+static uint64_t frames_now(audio_device *dev)
+{
+    audio_device_stats st;
+    audio_device_stats_get(dev, &st);
+    return st.frames;
+}
+
+FX_TEST(no_device_gives_null_and_a_message)
+{
+    setenv("SDL_AUDIODRIVER", "no-such-driver", 1);
+    heli_params h;
+    heli_params_s58(&h);
+    audio_device_def dd;
+    audio_device_def_default(&dd);
+    audio_synth_def sd;
+    audio_synth_def_default(&sd, &h);
+    char msg[256] = "";
+    audio_device *dev = audio_device_open(&dd, &sd, msg, sizeof msg);
+    CHECK(dev == NULL);
+    printf("  message: %s\n", msg);
+    CHECK(strstr(msg, "audio") != NULL && strlen(msg) > 20);
+    audio_device_close(NULL); /* harmless */
+    /* A bad definition is refused before SDL is touched. */
+    dd.buffer_frames = 500;
+    CHECK(audio_device_open(&dd, &sd, msg, sizeof msg) == NULL && strstr(msg, "power of two"));
+}
+
+static bool disk_driver_present(void)
+{
+    for (int i = 0; i < SDL_GetNumAudioDrivers(); i++)
+        if (strcmp(SDL_GetAudioDriver(i), "disk") == 0) return true;
+    return false;
+}
+
+static float *read_raw(const char *path, int channels, size_t *frames, bool *same_channels)
+{
+    size_t n = 0;
+    char *raw = tk_read(path, &n);
+    *frames = n / (sizeof(float) * (size_t)channels);
+    float *mono = tk_alloc(*frames * sizeof *mono);
+    *same_channels = true;
+    for (size_t i = 0; i < *frames; i++) {
+        float v[8];
+        memcpy(v, raw + i * sizeof(float) * (size_t)channels, sizeof(float) * (size_t)channels);
+        mono[i] = v[0];
+        for (int c = 1; c < channels; c++)
+            if (memcmp(&v[c], &v[0], sizeof v[0]) != 0) *same_channels = false;
+    }
+    free(raw);
+    return mono;
+}
+
+FX_TEST(disk_driver_plays_the_offline_synthesis)
+{
+    CHECK_MSG(disk_driver_present(), "SDL has no disk audio driver");
+    if (!disk_driver_present()) return;
+    char *raw = tk_path(fx->dir, "out.raw");
+    setenv("SDL_AUDIODRIVER", "disk", 1);
+    setenv("SDL_DISKAUDIOFILE", raw, 1);
+    setenv("SDL_DISKAUDIODELAY", "1", 1); /* a 10.7 ms buffer every 1 ms: 10x real time */
+    heli_params h;
+    heli_params_s58(&h);
+    audio_device_def dd;
+    audio_device_def_default(&dd);
+    audio_synth_def sd;
+    audio_synth_def_default(&sd, &h);
+    char msg[256];
+    audio_device *dev = audio_device_open(&dd, &sd, msg, sizeof msg);
+    CHECK_MSG(dev != NULL, "%s", msg);
+    if (!dev) return;
+    const audio_params p = block(&h);
+    CHECK(audio_device_publish(dev, &p) == 0);
+    audio_params bad = p;
+    bad.rotor_rad_s = NAN;
+    CHECK(audio_device_publish(dev, &bad) == -1);
+    const uint64_t fs = 48000;
+    CHECK(wait_frames(dev, 2 * fs));
+    const uint64_t f1 = frames_now(dev);
+    audio_device_set_volume(dev, 0.5);
+    CHECK(wait_frames(dev, f1 + fs / 2));
+    const uint64_t f2 = frames_now(dev);
+    audio_device_set_muted(dev, true);
+    CHECK(wait_frames(dev, f2 + fs / 2));
+    audio_device_stats st;
+    audio_device_stats_get(dev, &st);
+    audio_device_close(dev);
+    printf("  %llu callbacks, %llu frames, %llu blocks, %llu late; longest callback %.2f ms; "
+           "%d Hz, %d channels, %d frames a buffer\n",
+           (unsigned long long)st.callbacks, (unsigned long long)st.frames,
+           (unsigned long long)st.blocks, (unsigned long long)st.underruns, 1e3 * st.callback_max_s,
+           st.sample_rate_hz, st.channels, st.buffer_frames);
+    CHECK(st.sample_rate_hz == 48000 && st.channels == 2 && st.buffer_frames == 512);
+    /* The counters are read while the device may be in a callback: frames may lead by one. */
+    CHECK(st.blocks == 1 && st.callbacks * 512 <= st.frames &&
+          st.frames <= (st.callbacks + 1) * 512);
+    /* At 1 ms a buffer no callback should be late; a loaded machine may delay a few. */
+    CHECK(st.underruns * 2 <= st.callbacks);
+
+    size_t n;
+    bool same;
+    float *y = read_raw(raw, st.channels, &n, &same);
+    CHECK(same);
+    CHECK(n >= st.frames);
+    /* Silence until the callback took the block, at a buffer's start. */
+    size_t s0 = 0;
+    while (s0 < n && y[s0] == 0.0f) s0++;
+    s0 -= s0 % 512;
+    CHECK(s0 < f1);
+    /* The offline synthesis of the same block from that sample on. */
+    const size_t len = (size_t)(f1 - s0);
+    const tk_step one[1] = {{0, p}};
+    float *ref = tk_render(&sd, one, 1, n - s0, 0);
+    CHECK_MSG(memcmp(y + s0, ref, len * sizeof *y) == 0, "the callback's samples differ");
+    /* By spectrum over 1 s from 0.2 s in: blade passage, tail rotor, firing note, horn. */
+    const double fb = h.blade_count * h.rotor_speed_rad_s / (2 * UNITS_PI);
+    const double lines[4] = {
+        fb, fb * h.sound.tail_rotor_blade_count * h.sound.tail_rotor_gear_ratio / h.blade_count,
+        h.sound.engine_firings_per_rev * h.sound.engine_gear_ratio * h.rotor_speed_rad_s /
+            (2 * UNITS_PI),
+        h.sound.horn_hz};
+    const size_t w0 = s0 + fs / 5, wn = fs;
+    CHECK(w0 + wn <= f1);
+    for (int k = 0; k < 4; k++) {
+        const double a = tk_tone(y + w0, wn, 48000, lines[k]);
+        const double b = tk_tone(ref + (w0 - s0), wn, 48000, lines[k]);
+        printf("  %7.2f Hz: live %.4f, offline %.4f\n", lines[k], a, b);
+        CHECK(a > 1e-3);
+        CHECK_NEAR(20 * log10(a / b), 0.0, 0.01); /* the same samples: the same spectrum */
+    }
+    /* Volume 0.5 from the callback after f1 (at most one buffer later), settled 0.2 s on
+     * (20 ms glide: e^-10): every line at half the offline one, within 0.05 dB. */
+    const size_t v0 = (size_t)f1 + 512 + fs / 5, vn = fs / 4;
+    for (int k = 0; k < 4; k++) {
+        const double a = tk_tone(y + v0, vn, 48000, lines[k]);
+        const double b = tk_tone(ref + (v0 - s0), vn, 48000, lines[k]);
+        CHECK_NEAR(20 * log10(a / b), 20 * log10(0.5), 0.05);
+    }
+    /* Muted: silent 0.3 s after (the glide from 0.5: 0.5 e^-15 = 1.5e-7). */
+    const size_t m0 = (size_t)f2 + 512 + (size_t)(0.3 * fs);
+    CHECK(m0 < n && tk_peak(y, m0, n) < 1e-5);
+    CHECK(tk_peak(y, (size_t)f2 - fs / 10, (size_t)f2) > 0.05); /* not silent before */
+    free(ref);
+    free(y);
+    free(raw);
+}
+
+/* With a buffer of 10.7 ms written every 40 ms, every callback after the first comes late. */
+FX_TEST(late_callbacks_count_as_underruns)
+{
+    if (!disk_driver_present()) return;
+    char *raw = tk_path(fx->dir, "slow.raw");
+    setenv("SDL_AUDIODRIVER", "disk", 1);
+    setenv("SDL_DISKAUDIOFILE", raw, 1);
+    setenv("SDL_DISKAUDIODELAY", "40", 1);
+    heli_params h;
+    heli_params_s58(&h);
+    audio_device_def dd;
+    audio_device_def_default(&dd);
+    audio_synth_def sd;
+    audio_synth_def_default(&sd, &h);
+    char msg[256];
+    audio_device *dev = audio_device_open(&dd, &sd, msg, sizeof msg);
+    CHECK_MSG(dev != NULL, "%s", msg);
+    if (!dev) return;
+    CHECK(wait_frames(dev, 8 * 512));
+    audio_device_stats st;
+    audio_device_stats_get(dev, &st);
+    audio_device_close(dev);
+    printf("  %llu callbacks, %llu late\n", (unsigned long long)st.callbacks,
+           (unsigned long long)st.underruns);
+    CHECK(st.callbacks >= 8 && st.underruns + 2 >= st.callbacks);
+    unlink(raw);
+    free(raw);
+}
+
+int main(void)
+{
+    fixture fx = {tk_tmpdir()};
+    FX_RUN(no_device_gives_null_and_a_message, &fx);
+    FX_RUN(disk_driver_plays_the_offline_synthesis, &fx);
+    FX_RUN(late_callbacks_count_as_underruns, &fx);
+    tk_rmtree(fx.dir);
+    free(fx.dir);
+    return TESTKIT_DONE();
+}
