@@ -1,5 +1,5 @@
 # Benchmarks: programs that print figures (never timed tests).
-foreach(area physics optimal render)
+foreach(area physics optimal render audio)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
