@@ -14,11 +14,14 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "app/cli.h"
+#include <jansson.h>
+
+#include "app/cli/cli.h"
 #include "input/recording.h"
 #include "sim/files/scenario.h"
 #include "sim/optimal/scenario_optimal.h"
 #include "sim/world/pilot.h"
+#include "sim/world/session.h"
 
 /* The optimal landing from the scenario's failure. */
 typedef struct app_optimal {
@@ -58,5 +61,13 @@ int app_pilot_choose(cli *c, const scenario *sc, app_pilot *ap);
 int app_pilot_create(app_pilot *ap, const scenario *sc, const model *m, const app_optimal *o,
                      file_error *ferr, char *msg, size_t msg_size);
 void app_pilot_free(app_pilot *ap);
+
+/* A recorded pilot's keys of a run's summary: "recording_partial" (true when the recording was
+ * cut short and the run flew what it holds). Nothing for the other pilots. */
+void app_pilot_summary_add(const app_pilot *ap, json_t *o);
+
+/* What a recording decides of the session (recording_session_setup): its failure, and the
+ * steps of a partial recording. Nothing for the other pilots. */
+void app_pilot_session_setup(const app_pilot *ap, session_def *d);
 
 #endif

@@ -1,9 +1,11 @@
 /* run_io.c: see run_io.h. */
-#include "app/run_io.h"
+#include "app/run/run_io.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "app/cli/cli.h"
 #include "sim/files/atomic_file.h"
 
 /* A file's failure (its path and failing step) as "autorot CMD: ...". */
@@ -11,6 +13,24 @@ static void report_file(const char *cmd, const atomic_file *f)
 {
     char msg[1024];
     fprintf(stderr, "autorot %s: %s\n", cmd, atomic_file_message(f, msg, sizeof msg));
+}
+
+int app_load_scenario(const char *cmd, const char *path, scenario **out)
+{
+    *out = NULL;
+    scenario *sc = malloc(sizeof *sc);
+    if (!sc) {
+        fprintf(stderr, "autorot %s: out of memory\n", cmd);
+        return 2;
+    }
+    file_error ferr;
+    if (scenario_load(path, sc, &ferr)) {
+        cli_report(cmd, &ferr);
+        free(sc);
+        return 2;
+    }
+    *out = sc;
+    return 0;
 }
 
 void app_optimal_solve_reported(app_optimal *o, const char *cmd, const char *what,
@@ -30,8 +50,8 @@ void app_optimal_solve_reported(app_optimal *o, const char *cmd, const char *wha
             app_optimal_status_name(o), o->solve_s, o->so.landing.ocp.objective);
 }
 
-pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, app_pilot *ap,
-                       const char *telemetry_path, const char *record_path)
+pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, model_aero aero,
+                       app_pilot *ap, const char *telemetry_path, const char *record_path)
 {
     memset(io, 0, sizeof *io);
     io->cmd = cmd;
@@ -41,7 +61,10 @@ pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, app_
     pilot *flier = &ap->pl;
     if (record_path) {
         io->rec_open = true;
-        if (recording_writer_open(&io->rw, record_path, sc) ||
+        const recording_meta meta = {.aero = aero,
+                                     .failure_source = ap->have_rec ? ap->rec.meta.failure_source
+                                                                    : RECORDING_FAILURE_SCENARIO};
+        if (recording_writer_open(&io->rw, record_path, sc, &meta) ||
             pilot_recorder_create(&io->recorder, &ap->pl, &io->rw, &sc->heli, msg, sizeof msg)) {
             if (io->rw.f.error)
                 report_file(cmd, &io->rw.f);
