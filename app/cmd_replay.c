@@ -6,8 +6,9 @@
  * optimal landing is solved when the ghost, the optimal pilot or the debrief needs it; the
  * whole flight is flown (app/replay/replay_flight.h), so that a bad recording or a run that
  * fails is known before the first frame; then the frames are drawn and encoded
- * (app/replay/replay_frames.h); last the telemetry, the debrief and the summary. A replay_job
- * holds what the phases share and frees it in one place.
+ * (app/replay/replay_frames.h); last the telemetry, the soundtrack (--audio,
+ * app/replay/replay_audio.h), the debrief and the summary. A replay_job holds what the phases
+ * share and frees it in one place.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
@@ -21,6 +22,7 @@
 #include "app/cli/output.h"
 #include "app/commands.h"
 #include "app/debrief/debrief_figure.h"
+#include "app/replay/replay_audio.h"
 #include "app/replay/replay_flight.h"
 #include "app/replay/replay_frames.h"
 #include "app/run/app_pilot.h"
@@ -43,6 +45,8 @@ static const cli_opt replay_opts[] = {
     {"no-hud", false, "the 3D scene only"},
     {"hv", true, "H-V diagram FILE.json (autorot hv's output) for the HUD inset"},
     {"debrief", true, "also write the pilot-against-optimal time histories to FILE.png/.svg"},
+    {"audio", true,
+     "also write the soundtrack to FILE.wav (16-bit, 48 kHz, stereo), as long as the frames"},
     {"from", true, "first frame, s since the failure, -3600 to 3600 (default: the start)"},
     {"to", true, "last frame, s since the failure, -3600 to 3600 (default: the end)"},
     {"aero", true, "induced flow and stall: modified (default) or simple"},
@@ -55,7 +59,7 @@ static const char *const replay_cameras[] = {"side", "chase", "cockpit", NULL};
 
 /* What the options ask for. */
 typedef struct replay_args {
-    const char *scenario_path, *dir, *hv_path, *debrief_path, *record_path;
+    const char *scenario_path, *dir, *hv_path, *debrief_path, *record_path, *audio_path;
     int aero, width, height, camera; /* camera -1: the scenario's */
     double fps, hz, from_s, to_s;
     bool want_ghost, rate_limits, hud;
@@ -79,7 +83,8 @@ typedef struct replay_job {
     double fly_s;
     int first, count;
     replay_frames_result frames;
-    bool debrief_ok;
+    replay_audio_result audio;
+    bool debrief_ok, audio_ok;
     char msg[1600];
 } replay_job;
 
@@ -98,13 +103,15 @@ static int replay_parse(replay_job *j, int argc, char **argv)
             c,
             "SCENARIO.json --frames DIR [--pilot P] [--fps 30] [--size 1280x720] "
             "[--camera side|chase|cockpit] [--no-ghost] [--no-hud] [--hv FILE.json] "
-            "[--debrief FILE.png]",
+            "[--debrief FILE.png] [--audio FILE.wav]",
             "Flies a scenario headless at the physics step and renders it at the frame\n"
             "rate (OSMesa, no display needed): DIR/frame_00000.png onwards, with\n"
             "DIR/telemetry.csv and DIR/summary.json. The ghost is the optimal landing at\n"
             "the same time since the failure (solved first, a few seconds); the HUD shows\n"
-            "the telemetry row of the step drawn. Make a video with, e.g.,\n"
-            "  ffmpeg -framerate 30 -i DIR/frame_%05d.png -pix_fmt yuv420p replay.mp4\n"
+            "the telemetry row of the step drawn. --audio writes the soundtrack, exactly\n"
+            "as long as the frames. Make a video with, e.g.,\n"
+            "  ffmpeg -framerate 30 -i DIR/frame_%05d.png -i FILE.wav -c:v libx264 \\\n"
+            "    -pix_fmt yuv420p -c:a aac -shortest replay.mp4\n"
             "example: autorot replay scenarios/default.json --pilot flight-test "
             "--frames out/frames --hv out/hv.json");
         return -1;
@@ -142,6 +149,14 @@ static int replay_parse(replay_job *j, int argc, char **argv)
     a->hv_path = cli_str(c, "hv", NULL);
     a->debrief_path = cli_str(c, "debrief", NULL);
     a->record_path = cli_str(c, "record", NULL);
+    a->audio_path = cli_str(c, "audio", NULL);
+    char why[1200];
+    if (a->audio_path && replay_audio_path_check(a->audio_path, why, sizeof why)) {
+        file_error_set(&c->err, "command line", 0, "--audio", a->audio_path,
+                       "FILE.wav in a directory that exists or can be made", "%s", why);
+        cli_print_error(c);
+        return 2;
+    }
     return 0;
 }
 
@@ -228,7 +243,7 @@ static int replay_run_flight(replay_job *j)
         rd->ghost = &j->opt.so.landing.traj;
         rd->ghost_height_at_failure_m = j->opt.so.height_at_failure_m;
     }
-    rd->keep_rows = a->debrief_path != NULL;
+    rd->keep_rows = a->debrief_path != NULL || a->audio_path != NULL;
     if (world_system_init()) {
         fprintf(stderr, "autorot replay: cannot initialise ODE\n");
         return 1;
@@ -337,6 +352,14 @@ static json_t *replay_summary(const replay_job *j, double wall_s)
     json_object_set_new(o, "debrief",
                         a->debrief_path && j->debrief_ok ? json_string(a->debrief_path)
                                                          : json_null());
+    const bool audio = a->audio_path && j->audio_ok;
+    json_object_set_new(o, "audio", audio ? json_string(a->audio_path) : json_null());
+    if (audio) {
+        json_object_set_new(o, "audio_samples", json_integer((json_int_t)j->audio.samples));
+        json_object_set_new(o, "audio_sample_rate_hz", json_integer(j->audio.sample_rate_hz));
+        json_object_set_new(o, "audio_duration_s", output_real(j->audio.duration_s));
+        json_object_set_new(o, "audio_start_s", output_real(j->audio.start_s));
+    }
     json_object_set_new(o, "wall_time_s", output_real(wall_s));
     return o;
 }
@@ -346,6 +369,18 @@ static int replay_outputs(replay_job *j, double t_start)
 {
     const replay_args *a = &j->a;
     if (app_run_io_commit(&j->io)) return 1;
+    j->audio_ok = true;
+    if (a->audio_path) {
+        const replay_audio_def ad = {.flight = &j->fl,
+                                     .heli = &j->sc->heli,
+                                     .first = j->first,
+                                     .count = j->frames.drawn,
+                                     .path = a->audio_path};
+        if (replay_audio_write(&ad, &j->audio, j->msg, sizeof j->msg)) {
+            fprintf(stderr, "autorot replay: %s\n", j->msg);
+            j->audio_ok = false;
+        }
+    }
     j->debrief_ok = true;
     if (a->debrief_path) {
         char label[64];
@@ -376,7 +411,7 @@ static int replay_outputs(replay_job *j, double t_start)
     fprintf(stderr, "autorot replay: %d frames in %.1f s (%.1f frames/s), %s: %s\n",
             j->frames.drawn, render_s, render_s > 0 ? j->frames.drawn / render_s : 0.0,
             touchdown_verdict_name(j->fl.summary.touchdown.verdict), spath);
-    return (j->fl.status == SESSION_ERROR || !j->debrief_ok) ? 1 : 0;
+    return (j->fl.status == SESSION_ERROR || !j->debrief_ok || !j->audio_ok) ? 1 : 0;
 }
 
 static void replay_job_free(replay_job *j)

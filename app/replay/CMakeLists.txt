@@ -1,6 +1,7 @@
-# autorot_app_replay: the replay's flight sampled into frames, and the headless frame loop.
-add_library(autorot_app_replay STATIC replay_flight.c replay_frames.c)
+# autorot_app_replay: the replay's flight sampled into frames, the headless frame loop and the
+# soundtrack (audio/'s synthesis, no SDL).
+add_library(autorot_app_replay STATIC replay_flight.c replay_frames.c replay_audio.c)
 target_include_directories(autorot_app_replay PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(autorot_app_replay PUBLIC autorot_app_view autorot_render autorot_world
-  autorot_model)
+target_link_libraries(autorot_app_replay PUBLIC autorot_app_view autorot_render autorot_audio
+  autorot_world autorot_model)
 autorot_warnings(autorot_app_replay)

@@ -107,7 +107,7 @@ static const heli_file_field fields[] = {
              "", 0.02),
     OPTIONAL("warnings", "low_rotor_horn_hz", sound.horn_hz, 1.0, 200.0, 5000.0, "Hz", 1150.0),
     OPTIONAL("warnings", "low_rotor_horn_level_dbfs", sound.horn_level_dbfs, 1.0, -60.0, 0.0,
-             "dBFS", -12.0),
+             "dBFS", -18.0),
     OPTIONAL("sound", "tail_rotor_gear_ratio", sound.tail_rotor_gear_ratio, 1.0, 1.0, 10.0, "",
              4.6),
     {"sound", "tail_rotor_blade_count", "sound.tail_rotor_blade_count",

@@ -104,7 +104,7 @@ void heli_sound_s58(heli_sound *s)
     s->engine_gear_ratio = 11.72;
     s->engine_firings_per_rev = 4.5;
     s->horn_hz = 1150.0;
-    s->horn_level_dbfs = -12.0;
+    s->horn_level_dbfs = -18.0;
     s->rotor_level_dbfs = -12.0;
     s->blade_slap_level_dbfs = -14.0;
     s->tail_rotor_level_dbfs = -26.0;

@@ -3,7 +3,8 @@
  * line and field with exit status 2; the replay writes frames of the asked size that are not
  * blank, identical on a second run, with DIR/telemetry.csv and DIR/summary.json; the optimal
  * pilot lands the default scenario and a 500 ft, 60 kt failure inside the limits (one
- * optimizer solve each); bad options exit 2 with the option, value and range. */
+ * optimizer solve each); --audio writes the soundtrack as long as the frames; bad options exit
+ * 2 with the option, value and range. */
 #define _POSIX_C_SOURCE 200809L /* mkdtemp, before any system header */
 #include "testkit.h"
 
@@ -519,9 +520,69 @@ TEST(sim_optimal_pilot_lands)
     check_optimal_pilot_lands("sim scenarios/level-40kt-100ft.json --no-rate-limits");
 }
 
+/* The soundtrack: --audio writes a 16-bit 48 kHz stereo WAV exactly as long as the frames'
+ * flight time (N frames at fps: N / fps s, to one sample period), starting at the first
+ * frame's time, into a directory it makes; the engine's firing note (4.5 x 11.72 x 239 / 60 =
+ * 210 Hz) sounds before the failure and is gone after it. */
+static double wav_tone(const int16_t *x, size_t n, size_t stride, double fs, double f)
+{
+    const double w = 2 * 3.14159265358979 * f / fs, c = 2 * cos(w);
+    double s1 = 0, s2 = 0, sw = 0;
+    for (size_t i = 0; i < n; i++) {
+        const double win = 0.5 - 0.5 * cos(2 * 3.14159265358979 * (double)i / (double)(n - 1));
+        sw += win;
+        const double s0 = win * x[i * stride] / 32767.0 + c * s1 - s2;
+        s2 = s1;
+        s1 = s0;
+    }
+    return 2 * hypot(s1 - s2 * cos(w), s2 * sin(w)) / sw;
+}
+
+static uint32_t le32(const unsigned char *p)
+{
+    return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
+}
+
+TEST(replay_audio_as_long_as_the_frames)
+{
+    char args[1200], dir[300], wav[300];
+    snprintf(dir, sizeof dir, "%s/frames-audio", tmp);
+    snprintf(wav, sizeof wav, "%s/sound/new/replay.wav", tmp);
+    snprintf(args, sizeof args,
+             "replay scenarios/default.json --pilot flight-test --no-ghost --no-hud --frames '%s' "
+             "--size 64x64 --fps 24 --from -1 --to 1.5 --audio '%s'",
+             dir, wav);
+    json_t *j = replay_summary(args, dir);
+    size_t n = 0;
+    unsigned char *b = (unsigned char *)slurp(wav, &n);
+    CHECK(j && b && n > 44);
+    if (j && b && n > 44) {
+        const double frames = num(j, "frames"), fps = num(j, "fps");
+        CHECK(frames == 61 && fps == 24); /* -1 to 1.5 s at 24 frames/s */
+        CHECK(memcmp(b, "RIFF", 4) == 0 && memcmp(b + 8, "WAVEfmt ", 8) == 0);
+        CHECK(b[20] == 1 && b[22] == 2 && le32(b + 24) == 48000 && b[34] == 16);
+        const uint32_t data = le32(b + 40);
+        CHECK(n == 44 + (size_t)data && le32(b + 4) == 36 + data);
+        const double samples = data / 4.0;
+        CHECK_NEAR(samples / 48000.0, frames / fps, 1.0 / 48000.0);
+        CHECK(num(j, "audio_samples") == samples && num(j, "audio_sample_rate_hz") == 48000);
+        CHECK_STR(str(j, "audio"), wav);
+        /* The first frame shows 1 s of flight (the failure at 2 s, the frames from -1 s). */
+        CHECK_NEAR(num(j, "audio_start_s"), 1.0, 1e-9);
+        const int16_t *x = (const int16_t *)(b + 44);
+        const size_t fs = 48000, len = fs / 2;
+        const double before = wav_tone(x, len, 2, 48000, 210.1);             /* 1.0-1.5 s */
+        const double after = wav_tone(x + 2 * 2 * fs, len, 2, 48000, 210.1); /* 3.0-3.5 s */
+        printf("  engine 210 Hz: %.4f before the failure, %.4f after\n", before, after);
+        CHECK(before > 0.01 && before > 5 * after);
+    }
+    free(b);
+    json_decref(j);
+}
+
 TEST(replay_bad_input)
 {
-    char a[700];
+    char a[1200];
     const char *base = "replay scenarios/default.json";
     cli_bad(tmp, "replay", "missing scenario file", NULL);
     cli_bad(tmp, "replay scenarios/default.json", "--frames", "required");
@@ -550,6 +611,18 @@ TEST(replay_bad_input)
     BAD("--telemetry-hz 0", "--telemetry-hz", "1 to 1000 Hz");
     BAD("--hv scenarios/default.json", "default.json:1", "boundary");
     BAD("--no-ghost --from 500", "--from 500 s", "after the failure");
+    /* --audio is checked before anything is flown or written. */
+    char file[300], wavdir[300], opt[400];
+    snprintf(file, sizeof file, "%s/plain-file", tmp);
+    write_file(file, "x", 1);
+    snprintf(wavdir, sizeof wavdir, "%s/dir.wav", tmp);
+    mkdir(wavdir, 0755);
+    BAD("--audio out.mp3", "--audio", "WAV file");
+    BAD("--audio", "--audio", "value");
+    snprintf(opt, sizeof opt, "--audio '%s/sound.wav'", file);
+    BAD(opt, "--audio", "is not a directory");
+    snprintf(opt, sizeof opt, "--audio '%s'", wavdir);
+    BAD(opt, "--audio", "is a directory");
 #undef BAD
     /* Nothing was written for bad options. */
     char p[400];
@@ -561,7 +634,8 @@ TEST(replay_bad_input)
     cli_run(r, tmp, "replay scenarios/default.json --no-ghost --frames /proc/autorot-frames");
     CHECK(r->status == 1 && strstr(r->err, "/proc/autorot-frames") != NULL);
     cli_run(r, tmp, "replay --help");
-    CHECK(r->status == 0 && strstr(r->out, "--frames") && strstr(r->out, "ffmpeg"));
+    CHECK(r->status == 0 && strstr(r->out, "--frames") && strstr(r->out, "ffmpeg") &&
+          strstr(r->out, "--audio"));
     cli_run(r, tmp, "--help");
     CHECK(r->status == 0 && strstr(r->out, "replay") != NULL);
     free(r);
@@ -579,6 +653,7 @@ int main(void)
     RUN(replay_optimal_pilot_and_debrief);
     RUN(replay_ghost_without_rate_limits);
     RUN(sim_optimal_pilot_lands);
+    RUN(replay_audio_as_long_as_the_frames);
     RUN(replay_bad_input);
     char cmd[300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);

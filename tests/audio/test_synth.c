@@ -216,8 +216,8 @@ TEST(horn_exactly_while_the_rotor_is_low)
  *     sound through the change lies between the sound held at either side sample by sample
  *     (the same phases and noise): each step within the larger of those two sounds' steps at
  *     the same sample plus 0.005 (-46 dBFS), the most a gain ramp adds (the horn's 3 ms ramp
- *     moves its gain by 1/144 a sample on a 0.25 peak: 0.0017). This one catches a horn
- *     switched on without its ramp, whose step would be its waveform's value, up to 0.25.
+ *     moves its gain by 1/144 a sample on a 0.125 peak: 0.0009). This one catches a horn
+ *     switched on without its ramp, whose step would be its waveform's value, up to 0.125.
  * Each bound is shown to catch an injected step of twice bound 1 (resp. 0.02 for bound 2). */
 typedef struct click_case {
     const char *name;
