@@ -6,7 +6,8 @@
  *   such amplitude in a band, coarsely and then finely.
  * - tk_max_step(): the largest sample-to-sample step |x[i] - x[i-1]| in a range (the click
  *   detector's measure).
- * - tk_render(): a synth driven by a list of parameter blocks at sample positions.
+ * - tk_render(): a synth driven by a list of parameter blocks at sample positions;
+ *   tk_cruise(): the block of level flight at 60 kt.
  * Helpers abort the test process on a broken setup (out of memory). Everything is the
  * caller's to free.
  */
@@ -97,6 +98,18 @@ static inline double tk_peak(const float *x, size_t from, size_t to)
     for (size_t i = from; i < to; i++)
         if (fabs(x[i]) > m) m = fabs(x[i]);
     return m;
+}
+
+/* Level flight at 60 kt (30.9 m/s), engine running at 65 % torque: the tests' usual block. */
+static inline audio_params tk_cruise(const heli_params *h)
+{
+    audio_params p;
+    audio_params_hover(&p, h);
+    p.airspeed_mps = 30.87;
+    p.inflow_ratio = 0.022;
+    p.advance_ratio = 0.14;
+    p.engine_torque_ratio = 0.65;
+    return p;
 }
 
 /* One step of a scripted render: from sample `at` on, the block p. */

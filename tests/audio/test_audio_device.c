@@ -18,12 +18,7 @@ typedef struct fixture {
 
 static audio_params block(const heli_params *h)
 {
-    audio_params p;
-    audio_params_hover(&p, h);
-    p.airspeed_mps = 60.0 * UNITS_MPS_PER_KT;
-    p.inflow_ratio = 0.022;
-    p.advance_ratio = 0.14;
-    p.engine_torque_ratio = 0.65;
+    audio_params p = tk_cruise(h);
     p.low_rotor = true; /* the horn too, so that every tonal source is compared */
     return p;
 }
@@ -74,6 +69,25 @@ static bool disk_driver_present(void)
     return false;
 }
 
+/* Opens the default device on SDL's disk driver writing fx->dir/name, a buffer every delay_ms;
+ * the synthesis is the S-58's. NULL (a failed check) if it cannot. */
+static audio_device *open_disk(const fixture *fx, const char *name, const char *delay_ms,
+                               heli_params *h, audio_synth_def *sd, char **raw)
+{
+    *raw = tk_path(fx->dir, name);
+    setenv("SDL_AUDIODRIVER", "disk", 1);
+    setenv("SDL_DISKAUDIOFILE", *raw, 1);
+    setenv("SDL_DISKAUDIODELAY", delay_ms, 1);
+    heli_params_s58(h);
+    audio_device_def dd;
+    audio_device_def_default(&dd);
+    audio_synth_def_default(sd, h);
+    char msg[256];
+    audio_device *dev = audio_device_open(&dd, sd, msg, sizeof msg);
+    CHECK_MSG(dev != NULL, "%s", msg);
+    return dev;
+}
+
 static float *read_raw(const char *path, int channels, size_t *frames, bool *same_channels)
 {
     size_t n = 0;
@@ -96,20 +110,15 @@ FX_TEST(disk_driver_plays_the_offline_synthesis)
 {
     CHECK_MSG(disk_driver_present(), "SDL has no disk audio driver");
     if (!disk_driver_present()) return;
-    char *raw = tk_path(fx->dir, "out.raw");
-    setenv("SDL_AUDIODRIVER", "disk", 1);
-    setenv("SDL_DISKAUDIOFILE", raw, 1);
-    setenv("SDL_DISKAUDIODELAY", "1", 1); /* a 10.7 ms buffer every 1 ms: 10x real time */
     heli_params h;
-    heli_params_s58(&h);
-    audio_device_def dd;
-    audio_device_def_default(&dd);
     audio_synth_def sd;
-    audio_synth_def_default(&sd, &h);
-    char msg[256];
-    audio_device *dev = audio_device_open(&dd, &sd, msg, sizeof msg);
-    CHECK_MSG(dev != NULL, "%s", msg);
-    if (!dev) return;
+    char *raw;
+    /* A 10.7 ms buffer every 1 ms: 10x real time. */
+    audio_device *dev = open_disk(fx, "out.raw", "1", &h, &sd, &raw);
+    if (!dev) {
+        free(raw);
+        return;
+    }
     const audio_params p = block(&h);
     CHECK(audio_device_publish(dev, &p) == 0);
     audio_params bad = p;
@@ -190,20 +199,14 @@ FX_TEST(disk_driver_plays_the_offline_synthesis)
 FX_TEST(late_callbacks_count_as_underruns)
 {
     if (!disk_driver_present()) return;
-    char *raw = tk_path(fx->dir, "slow.raw");
-    setenv("SDL_AUDIODRIVER", "disk", 1);
-    setenv("SDL_DISKAUDIOFILE", raw, 1);
-    setenv("SDL_DISKAUDIODELAY", "40", 1);
     heli_params h;
-    heli_params_s58(&h);
-    audio_device_def dd;
-    audio_device_def_default(&dd);
     audio_synth_def sd;
-    audio_synth_def_default(&sd, &h);
-    char msg[256];
-    audio_device *dev = audio_device_open(&dd, &sd, msg, sizeof msg);
-    CHECK_MSG(dev != NULL, "%s", msg);
-    if (!dev) return;
+    char *raw;
+    audio_device *dev = open_disk(fx, "slow.raw", "40", &h, &sd, &raw);
+    if (!dev) {
+        free(raw);
+        return;
+    }
     CHECK(wait_frames(dev, 8 * 512));
     audio_device_stats st;
     audio_device_stats_get(dev, &st);

@@ -25,16 +25,9 @@ static audio_synth_def def_all(const heli_params *h)
     return d;
 }
 
-/* Level flight at 60 kt, engine running: what the tests start from. */
 static audio_params cruise(const heli_params *h)
 {
-    audio_params p;
-    audio_params_hover(&p, h);
-    p.airspeed_mps = 60.0 * UNITS_MPS_PER_KT;
-    p.inflow_ratio = 0.022;
-    p.advance_ratio = 0.14;
-    p.engine_torque_ratio = 0.65;
-    return p;
+    return tk_cruise(h);
 }
 
 static double db(double ratio)

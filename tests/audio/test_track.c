@@ -31,6 +31,19 @@ static telemetry_row *rows_make(const heli_params *h, double t_end, double t_fai
     return r;
 }
 
+/* The S-58, its rows to t_end with the failure at t_fail, and a track definition from start_s
+ * (the caller frees the rows). */
+static telemetry_row *setup(heli_params *h, double t_end, double t_fail, double start_s,
+                            audio_track_def *d)
+{
+    heli_params_s58(h);
+    size_t nr;
+    telemetry_row *rows = rows_make(h, t_end, t_fail, &nr);
+    *d = (audio_track_def){rows, nr, h, NULL, start_s, {0}};
+    audio_synth_def_default(&d->synth, h);
+    return rows;
+}
+
 static audio_track *track_make(const audio_track_def *d)
 {
     char err[256];
@@ -49,11 +62,8 @@ static audio_track *track_make(const audio_track_def *d)
 TEST(samples_at_their_flight_time)
 {
     heli_params h;
-    heli_params_s58(&h);
-    size_t nr;
-    telemetry_row *rows = rows_make(&h, 3.0, 1.0, &nr);
-    audio_track_def d = {rows, nr, &h, NULL, 0.25, {0}};
-    audio_synth_def_default(&d.synth, &h);
+    audio_track_def d;
+    telemetry_row *rows = setup(&h, 3.0, 1.0, 0.25, &d);
     audio_track *t = track_make(&d);
     const size_t n = (size_t)(1.5 * FS);
     float *y = tk_alloc(n * sizeof *y);
@@ -101,16 +111,14 @@ TEST(length_of_frames)
 TEST(touchdown_record_sounds_on_its_sample)
 {
     heli_params h;
-    heli_params_s58(&h);
-    size_t nr;
-    telemetry_row *rows = rows_make(&h, 3.0, 1.0, &nr);
+    audio_track_def d;
+    telemetry_row *rows = setup(&h, 3.0, 1.0, 0.25, &d);
     touchdown_result td;
     memset(&td, 0, sizeof td);
     td.verdict = TOUCHDOWN_HARD;
     td.t_s = 2.0;
     td.w_mps = 3.0;
-    audio_track_def d = {rows, nr, &h, &td, 0.25, {0}};
-    audio_synth_def_default(&d.synth, &h);
+    d.touchdown = &td;
     d.synth.sources = AUDIO_SOURCE_TOUCHDOWN | AUDIO_SOURCE_CRASH;
     audio_track *t = track_make(&d);
     const size_t n = (size_t)(2.5 * FS);
@@ -140,12 +148,9 @@ TEST(touchdown_record_sounds_on_its_sample)
 TEST(block_sizes_do_not_matter)
 {
     heli_params h;
-    heli_params_s58(&h);
-    size_t nr;
-    telemetry_row *rows = rows_make(&h, 2.0, 0.7, &nr);
-    for (size_t i = 0; i < nr; i++) rows[i].rotor_rad_s *= 1.0 - 0.1 * rows[i].time_s;
-    audio_track_def d = {rows, nr, &h, NULL, 0.1, {0}};
-    audio_synth_def_default(&d.synth, &h);
+    audio_track_def d;
+    telemetry_row *rows = setup(&h, 2.0, 0.7, 0.1, &d);
+    for (size_t i = 0; i < d.row_count; i++) rows[i].rotor_rad_s *= 1.0 - 0.1 * rows[i].time_s;
     const size_t n = FS;
     float *a = tk_alloc(n * sizeof *a), *b = tk_alloc(n * sizeof *b);
     audio_track *t = track_make(&d);
@@ -170,11 +175,8 @@ TEST(block_sizes_do_not_matter)
 TEST(bad_rows_are_refused)
 {
     heli_params h;
-    heli_params_s58(&h);
-    size_t nr;
-    telemetry_row *rows = rows_make(&h, 1.0, 0.5, &nr);
-    audio_track_def d = {rows, nr, &h, NULL, 0.0, {0}};
-    audio_synth_def_default(&d.synth, &h);
+    audio_track_def d;
+    telemetry_row *rows = setup(&h, 1.0, 0.5, 0.0, &d);
     char err[256];
     rows[40].time_s = rows[39].time_s;
     CHECK(audio_track_create(&d, err, sizeof err) == NULL && strstr(err, "row 40"));
@@ -182,6 +184,7 @@ TEST(bad_rows_are_refused)
     rows[55].rotor_rad_s = NAN;
     CHECK(audio_track_create(&d, err, sizeof err) == NULL && strstr(err, "row 55"));
     rows[55].rotor_rad_s = h.rotor_speed_rad_s;
+    const size_t nr = d.row_count;
     d.row_count = 0;
     CHECK(audio_track_create(&d, err, sizeof err) == NULL && strstr(err, "no telemetry"));
     d.row_count = nr;
