@@ -2,7 +2,8 @@
  * (SDL_AUDIODRIVER=disk writes what the device would play to SDL_DISKAUDIOFILE, one buffer
  * every SDL_DISKAUDIODELAY ms): the callback's output is the offline synthesis of the same
  * parameter block, sample for sample and so by spectrum too; the volume and mute apply; late
- * callbacks count as underruns; no audio device gives NULL and a message. */
+ * callbacks count as underruns; publishing while it plays is safe; no audio device gives NULL
+ * and a message. */
 #include "audio_testkit.h"
 #include "files/files_testkit.h"
 #include "testkit.h"
@@ -218,12 +219,57 @@ FX_TEST(late_callbacks_count_as_underruns)
     free(raw);
 }
 
+/* The main thread publishing block after block while the callback plays (the triple buffer
+ * under contention): the callback takes some of them, never more than were published, and
+ * its output stays finite and within full scale. (Built with -fsanitize=thread, this test
+ * reports no race.) */
+FX_TEST(publishing_while_playing)
+{
+    if (!disk_driver_present()) return;
+    heli_params h;
+    audio_synth_def sd;
+    char *raw;
+    audio_device *dev = open_disk(fx, "busy.raw", "1", &h, &sd, &raw);
+    if (!dev) {
+        free(raw);
+        return;
+    }
+    audio_params p = block(&h);
+    uint64_t published = 0;
+    int refused = 0;
+    for (int k = 0; k < 200000 && frames_now(dev) < 48000; k++) {
+        p.rotor_rad_s = h.rotor_speed_rad_s * (0.8 + 0.2 * (k % 100) / 100.0);
+        p.low_rotor = (k / 500) % 2;
+        refused += audio_device_publish(dev, &p) != 0;
+        published++;
+        if (k % 64 == 0) SDL_Delay(0);
+    }
+    CHECK(refused == 0);
+    CHECK(wait_frames(dev, 48000));
+    audio_device_set_volume(dev, 0.7);
+    audio_device_stats st;
+    audio_device_stats_get(dev, &st);
+    audio_device_close(dev);
+    printf("  %llu published, %llu taken in %llu callbacks\n", (unsigned long long)published,
+           (unsigned long long)st.blocks, (unsigned long long)st.callbacks);
+    CHECK(st.blocks >= 2 && st.blocks <= published && st.blocks <= st.callbacks);
+    size_t n;
+    bool same;
+    float *y = read_raw(raw, st.channels, &n, &same);
+    bool ok = n > 0;
+    for (size_t i = 0; i < n; i++) ok = ok && isfinite(y[i]) && fabsf(y[i]) <= 1.0f;
+    CHECK(ok && same);
+    free(y);
+    free(raw);
+}
+
 int main(void)
 {
     fixture fx = {tk_tmpdir()};
     FX_RUN(no_device_gives_null_and_a_message, &fx);
     FX_RUN(disk_driver_plays_the_offline_synthesis, &fx);
     FX_RUN(late_callbacks_count_as_underruns, &fx);
+    FX_RUN(publishing_while_playing, &fx);
     tk_rmtree(fx.dir);
     free(fx.dir);
     return TESTKIT_DONE();
