@@ -360,7 +360,7 @@ audio_synth *audio_synth_create(const audio_synth_def *d, char *err, size_t err_
     envelope_init(&s->thump, THUMP_RISE_S, THUMP_DECAY_S, fs);
     envelope_init(&s->crash, CRASH_RISE_S, CRASH_DECAY_S, fs);
     envelope_init(&s->clank, CRASH_RISE_S, CLANK_DECAY_S, fs);
-    s->ph_blade = s->ph_tail = 0.5; /* a pulse is centred at 0.5: start between two */
+    /* Phases start at 0: the pulses are centred at 0.5, so the sound starts between two. */
     return s;
 }
 

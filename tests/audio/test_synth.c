@@ -80,8 +80,8 @@ static float *difference(const float *a, const float *b, size_t n)
     return d;
 }
 
-/* The engine: the firing note at 4.5 x 11.72 x 239 / 60 = 210 Hz and its harmonics stand 20 dB
- * and more above the same mix without the engine before the failure; from 0.2 s after the
+/* The engine: the firing note at 4.5 x 11.72 x 239 / 60 = 210 Hz and its first harmonics stand
+ * 20 dB and more above the same mix without the engine before the failure; from 0.2 s after the
  * failure they read as in the mix without the engine (within 0.1 dB), and the whole of the
  * engine's sound (the mix minus the mix without it) is 60 dB below its level before. */
 TEST(engine_gone_within_0_2_s_of_the_failure)
@@ -100,7 +100,9 @@ TEST(engine_gone_within_0_2_s_of_the_failure)
                       h.rotor_speed_rad_s / (2.0 * UNITS_PI);
     CHECK_NEAR(ff, 210.1, 0.1);
     const size_t w = (size_t)(0.25 * FS), before = tf - w, after = tf + (size_t)(0.2 * FS);
-    for (int k = 1; k <= 4; k++) {
+    /* The firing note and its next two harmonics, the engine's strongest lines (the 4th
+     * already lies near the 53rd blade-passage harmonic and in the rotor's swish band). */
+    for (int k = 1; k <= 3; k++) {
         const double f = k * ff;
         const double a0 = tk_tone(a + before, w, FS, f), b0 = tk_tone(b + before, w, FS, f);
         const double a1 = tk_tone(a + after, w, FS, f), b1 = tk_tone(b + after, w, FS, f);
