@@ -36,8 +36,11 @@
  * Underruns. SDL2's callback API does not report the device running dry, so the shell counts
  * late callbacks: one whose start comes more than 1.5 buffer periods after the previous one's
  * (SDL_GetPerformanceCounter), which means the device played a period without fresh samples
- * from us. The first callback is not judged. A callback slower than a period is also counted
- * in callback_max_s.
+ * from us. The first callback is not judged. callback_max_s is the longest callback (one
+ * longer than a period makes the next one late by itself).
+ *
+ * A new flight (a reset in the window): audio_flight_init again and go on publishing; event
+ * counts that fall back to zero start no sound, the next touchdown sounds again.
  */
 #ifndef AUTOROT_AUDIO_DEVICE_H
 #define AUTOROT_AUDIO_DEVICE_H

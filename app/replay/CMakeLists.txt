@@ -2,6 +2,6 @@
 # soundtrack (audio/'s synthesis, no SDL).
 add_library(autorot_app_replay STATIC replay_flight.c replay_frames.c replay_audio.c)
 target_include_directories(autorot_app_replay PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(autorot_app_replay PUBLIC autorot_app_view autorot_render autorot_audio
-  autorot_world autorot_model)
+target_link_libraries(autorot_app_replay PUBLIC autorot_app_view autorot_app_run autorot_render
+  autorot_audio autorot_world autorot_model)
 autorot_warnings(autorot_app_replay)

@@ -9,7 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "app/replay/replay_frames.h"
+#include "app/run/run_io.h"
 #include "audio/track.h"
 #include "audio/wav.h"
 
@@ -80,7 +80,7 @@ int replay_audio_write(const replay_audio_def *d, replay_audio_result *out, char
     }
     char dir[1024];
     parent_of(d->path, dir, sizeof dir);
-    if (replay_mkdirs(dir)) {
+    if (app_mkdirs(dir)) {
         snprintf(msg, msg_size, "cannot create the directory '%s' for '%s': %s", dir, d->path,
                  strerror(errno));
         return -1;
