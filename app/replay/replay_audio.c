@@ -74,7 +74,7 @@ int replay_audio_write(const replay_audio_def *d, replay_audio_result *out, char
 {
     memset(out, 0, sizeof *out);
     const replay_flight *f = d->flight;
-    if (!f->rows || f->n_rows < 1 || d->count < 1) {
+    if (!f->rows.rows || f->rows.n < 1 || d->count < 1) {
         snprintf(msg, msg_size, "no telemetry rows or frames to sound");
         return -1;
     }
@@ -85,8 +85,8 @@ int replay_audio_write(const replay_audio_def *d, replay_audio_result *out, char
                  strerror(errno));
         return -1;
     }
-    audio_track_def td = {.rows = f->rows,
-                          .row_count = (size_t)f->n_rows,
+    audio_track_def td = {.rows = f->rows.rows,
+                          .row_count = (size_t)f->rows.n,
                           .heli = d->heli,
                           .touchdown = &f->summary.touchdown,
                           .start_s = d->first / f->fps};

@@ -92,7 +92,8 @@ static int read_rows(const char *path, rows *r)
         long step;
         double a, b;
         int k;
-        if (line[0] < '0' || line[0] > '9' || sscanf(line, "%ld,%lf,%lf,%d", &step, &a, &b, &k) != 4)
+        if (line[0] < '0' || line[0] > '9' ||
+            sscanf(line, "%ld,%lf,%lf,%d", &step, &a, &b, &k) != 4)
             continue;
         if (r->n == cap) {
             cap = cap ? 2 * cap : 32768;
@@ -235,12 +236,25 @@ TEST(joystick_flies_the_default_scenario_end_to_end)
     }
     char rec[600];
     CHECK(logbook_recording(log, rec, sizeof rec) == 1);
-    /* The logbook holds the summary and the debrief figure beside it. */
+    /* The logbook holds the summary, the debrief figure and the flare figure beside it; the
+     * summary has the flare against the optimum's (the default's optimum pulls near 47 ft). */
     char other[700];
     struct stat st;
     snprintf(other, sizeof other, "%.*s.json", (int)strlen(rec) - 4, rec);
     CHECK(stat(other, &st) == 0);
+    json_error_t je;
+    json_t *lb = json_load_file(other, 0, &je);
+    CHECK_MSG(lb != NULL, "%s: %s", other, je.text);
+    const json_t *flare = json_object_get(lb, "flare");
+    const json_t *opt = json_object_get(flare, "optimal");
+    CHECK(json_is_object(json_object_get(flare, "pilot")) && json_is_object(opt));
+    CHECK_NEAR(json_number_value(json_object_get(opt, "collective_flare_start_height_ft")), 47.0,
+               5.0);
+    CHECK(json_string_value(json_object_get(json_object_get(flare, "difference"), "words")));
+    json_decref(lb);
     snprintf(other, sizeof other, "%.*s.png", (int)strlen(rec) - 4, rec);
+    CHECK(stat(other, &st) == 0 && st.st_size > 10000);
+    snprintf(other, sizeof other, "%.*s-flare.png", (int)strlen(rec) - 4, rec);
     CHECK(stat(other, &st) == 0 && st.st_size > 10000);
     rows rw;
     CHECK(read_rows(rec, &rw) == 0);
@@ -270,11 +284,11 @@ TEST(window_screenshot_matches_its_golden)
     char log[400], shot[400], args[2000];
     fresh_dir(log, sizeof log, "log-shot");
     snprintf(shot, sizeof shot, "%s/shot.png", tmp);
-    /* 600 frames: 10 s of flight, 8 s into the glide; no ghost (a solver's last digits are
-     * not the window's to test). */
+    /* 270 frames: 4.5 s of flight, the collective lowered after the failure; no ghost (a
+     * solver's last digits are not the window's to test). */
     snprintf(args, sizeof args,
              "fly scenarios/default.json --input 'script:%s' --mapping '%s' --clock steps "
-             "--logbook '%s' --max-frames 600 --size 640x360 --no-ghost --screenshot '%s'",
+             "--logbook '%s' --max-frames 270 --size 640x360 --no-ghost --screenshot '%s'",
              script_ft, mapping_linear, log, shot);
     cli_result *r = malloc(sizeof *r);
     json_t *j = fly_json(args, 0, r);
@@ -282,14 +296,16 @@ TEST(window_screenshot_matches_its_golden)
     free(r);
     const char *src = getenv("AUTOROT_SOURCE_DIR");
     char golden[600];
-    snprintf(golden, sizeof golden, "%s/tests/fly/golden/glide_frame600.png", src ? src : ".");
+    snprintf(golden, sizeof golden, "%s/tests/fly/golden/after_failure_frame270.png",
+             src ? src : ".");
     int w = 0, h = 0, gw = 0, gh = 0;
     uint8_t *a = NULL, *b = NULL;
     char err[512];
     CHECK_MSG(render_png_read(shot, &a, &w, &h, err, sizeof err) == 0, "%s", err);
     if (getenv("AUTOROT_REGEN_GOLDEN") && a) {
-        char cmd[1300];
-        snprintf(cmd, sizeof cmd, "cp '%s' '%s'", shot, golden);
+        char cmd[2200];
+        snprintf(cmd, sizeof cmd, "mkdir -p \"$(dirname '%s')\" && cp '%s' '%s'", golden, shot,
+                 golden);
         CHECK(system(cmd) == 0);
         printf("     regenerated %s\n", golden);
     }
@@ -408,7 +424,7 @@ TEST(inverted_lever)
     if (rw.n > at(2.0)) {
         CHECK_NEAR(rw.coll[at(0.4)], rw.coll[0], 0.0); /* held: not crossed yet */
         CHECK_NEAR(rw.coll[at(2.0)], COLL_MAX, 0.0);   /* full up */
-        CHECK(rw.coll[at(1.2)] > rw.coll[at(1.0)]);     /* rising as the axis falls */
+        CHECK(rw.coll[at(1.2)] > rw.coll[at(1.0)]);    /* rising as the axis falls */
     }
     json_decref(j);
     free_rows(&rw);
@@ -451,6 +467,46 @@ TEST(unplugged_in_flight_and_plugged_back)
         CHECK(num(j, "device_pickups") == 2);
         const json_t *n = json_object_get(j, "notice_frames");
         CHECK(json_integer_value(json_object_get(n, "unplugged")) >= 50); /* 2 s to 3 s */
+    }
+    json_decref(j);
+    free_rows(&rw);
+    free(r);
+}
+
+TEST(gamepad_through_the_game_controller_api)
+{
+    /* A virtual game controller (SDL maps it itself): auto picks it as a gamepad; the default
+     * mapping's right trigger raises the lever at half its travel a second, the left lowers it,
+     * the left stick's y is the cyclic centred on the trim (pulled back, +1, is full aft). */
+    char log[400], script[400], args[2000];
+    fresh_dir(log, sizeof log, "log-pad");
+    snprintf(script, sizeof script, "%s/pad.json", tmp);
+    write_text(script, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                       " \"device\": {\"kind\": \"gamepad\"},\n"
+                       " \"events\": [{\"t_s\": 0.5, \"axis\": \"righttrigger\", \"value\": 1},\n"
+                       "  {\"t_s\": 1.5, \"axis\": \"righttrigger\", \"value\": 0},\n"
+                       "  {\"t_s\": 2.0, \"axis\": \"lefttrigger\", \"value\": 1},\n"
+                       "  {\"t_s\": 2.5, \"axis\": \"lefttrigger\", \"value\": 0},\n"
+                       "  {\"t_s\": 2.6, \"axis\": \"lefty\", \"value\": 1, \"ramp_s\": 0.3}]}\n");
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --input 'script:%s' --clock steps --logbook '%s' "
+             "--max-frames 200 --size 320x180 --no-ghost",
+             script, log);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 0, r);
+    if (j) CHECK(strstr(str(j, "input_device"), "gamepad 0:") != NULL);
+    char rec[600];
+    rows rw = {0};
+    CHECK(logbook_recording(log, rec, sizeof rec) == 1 && read_rows(rec, &rw) == 0);
+    if (rw.n > at(3.2)) {
+        /* Up for 60 frames (within a frame's 17 steps), then down for 30. */
+        const double travel = COLL_MAX - COLL_MIN;
+        CHECK_NEAR(rw.coll[at(1.9)] - rw.coll[0], 0.5 * travel, 0.5 * 0.017 * travel);
+        CHECK_NEAR(rw.coll[at(2.55)] - rw.coll[at(1.9)], -0.25 * travel, 0.5 * 0.017 * travel);
+        /* The stick: held at the trim until it moved (its centre, in the dead zone, is the
+         * trim: picked up at once), then pulled full aft. */
+        CHECK(rw.cyc[at(2.55)] == rw.cyc[0]);
+        CHECK_NEAR(rw.cyc[at(3.1)], CYC_MAX, 0.0);
     }
     json_decref(j);
     free_rows(&rw);
@@ -500,21 +556,20 @@ TEST(calibration_writes_its_file)
     snprintf(script, sizeof script, "%s/cal.json", tmp);
     snprintf(out, sizeof out, "%s/cal-out/input.json", tmp);
     /* A throttle on axis 3 (forward, -1, is up) and a stick on axis 0 (forward, -1). */
-    write_text(script,
-               "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
-               " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": 4},\n"
-               " \"events\": [\n"
-               "  {\"t_s\": 0.2, \"axis\": 3, \"value\": -1},\n"
-               "  {\"t_s\": 0.3, \"axis\": 3, \"value\": 1, \"ramp_s\": 0.4},\n"
-               "  {\"t_s\": 0.8, \"key\": \"Return\"},\n"
-               "  {\"t_s\": 1.0, \"axis\": 0, \"value\": -1, \"ramp_s\": 0.2},\n"
-               "  {\"t_s\": 1.3, \"axis\": 0, \"value\": 1, \"ramp_s\": 0.3},\n"
-               "  {\"t_s\": 1.7, \"axis\": 0, \"value\": 0.01},\n"
-               "  {\"t_s\": 1.9, \"key\": \"Return\"},\n"
-               "  {\"t_s\": 2.1, \"axis\": 3, \"value\": -1},\n"
-               "  {\"t_s\": 2.3, \"key\": \"Return\"},\n"
-               "  {\"t_s\": 2.5, \"axis\": 0, \"value\": -1},\n"
-               "  {\"t_s\": 2.7, \"key\": \"Return\"}]}\n");
+    write_text(script, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                       " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": 4},\n"
+                       " \"events\": [\n"
+                       "  {\"t_s\": 0.2, \"axis\": 3, \"value\": -1},\n"
+                       "  {\"t_s\": 0.3, \"axis\": 3, \"value\": 1, \"ramp_s\": 0.4},\n"
+                       "  {\"t_s\": 0.8, \"key\": \"Return\"},\n"
+                       "  {\"t_s\": 1.0, \"axis\": 0, \"value\": -1, \"ramp_s\": 0.2},\n"
+                       "  {\"t_s\": 1.3, \"axis\": 0, \"value\": 1, \"ramp_s\": 0.3},\n"
+                       "  {\"t_s\": 1.7, \"axis\": 0, \"value\": 0.01},\n"
+                       "  {\"t_s\": 1.9, \"key\": \"Return\"},\n"
+                       "  {\"t_s\": 2.1, \"axis\": 3, \"value\": -1},\n"
+                       "  {\"t_s\": 2.3, \"key\": \"Return\"},\n"
+                       "  {\"t_s\": 2.5, \"axis\": 0, \"value\": -1},\n"
+                       "  {\"t_s\": 2.7, \"key\": \"Return\"}]}\n");
     snprintf(args, sizeof args,
              "fly scenarios/default.json --calibrate --mapping '%s' --input 'script:%s' "
              "--clock steps --logbook '%s' --max-frames 200 --size 640x360 --no-ghost",
@@ -602,7 +657,8 @@ TEST(slow_frames_slow_the_flight_down)
                num(j, "frame_time_max_ms"));
         CHECK_NEAR(num(j, "sim_speed_min"), 0.625, 0.08);
         CHECK_NEAR(num(j, "slowed_s"), 13 * 0.15, 0.4);
-        CHECK(num(j, "frame_time_max_ms") < 800);
+        /* No spiral: the frames stay near 400 ms (the first one also compiles the shaders). */
+        CHECK(num(j, "frame_time_p50_ms") < 600 && num(j, "frame_time_max_ms") < 2000);
         const json_t *n = json_object_get(j, "notice_frames");
         CHECK(json_integer_value(json_object_get(n, "slow_motion")) >= 5);
     }
@@ -712,6 +768,7 @@ int main(void)
     RUN(unknown_until_moved_then_picked_up_and_the_idle_dead_zone);
     RUN(inverted_lever);
     RUN(unplugged_in_flight_and_plugged_back);
+    RUN(gamepad_through_the_game_controller_api);
     RUN(keyboard_fallback);
     RUN(calibration_writes_its_file);
     RUN(real_clock_keeps_wall_time);
