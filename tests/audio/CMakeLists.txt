@@ -7,3 +7,6 @@ target_compile_definitions(test_wav PRIVATE _POSIX_C_SOURCE=200809L)
 autorot_test(test_track SOURCES test_track.c LIBS autorot_audio TIMEOUT 60)
 autorot_test(test_audio_device SOURCES test_audio_device.c LIBS autorot_audio_sdl TIMEOUT 120)
 target_compile_definitions(test_audio_device PRIVATE _POSIX_C_SOURCE=200809L)
+# The callback runs on SDL's audio thread against the triple buffer: the TSan build runs it too.
+set_property(TEST test_audio_device APPEND PROPERTY LABELS threads)
+add_dependencies(autorot_threaded_tests test_audio_device)
