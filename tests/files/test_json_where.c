@@ -96,6 +96,25 @@ TEST(crlf_and_root_array)
     json_where_free(w);
 }
 
+TEST(keys_holding_dots)
+{
+    /* s58.json's notes are keyed "rotor.rotor_radius_m": a lookup tries every split, and when
+     * two values share a path as text the first in the text answers. */
+    const char *text = "{\"notes\": {\"rotor.radius\": \"x\"},\n"
+                       " \"a.b\": 1,\n"
+                       " \"a\": {\"b\": 2, \"c[0]\": [3]}}";
+    json_where *w = build(text);
+    CHECK(json_where_line(w, "notes.rotor.radius") == 1);
+    CHECK(json_where_line(w, "a.b") == 2);
+    CHECK(json_where_line(w, "a") == 3);
+    CHECK(json_where_line(w, "a.c[0]") == 3);
+    CHECK(json_where_line(w, "a.c[0][0]") == 3);
+    CHECK(json_where_line(w, "a.c") == 0);
+    CHECK(json_where_count(w) == 8);
+    CHECK(!json_where_duplicate(w, NULL, NULL, NULL));
+    json_where_free(w);
+}
+
 TEST(duplicates)
 {
     const char *text = "{\"a\": 1,\n \"b\": {\"x\": 1,\n \"x\": 2},\n \"a\": 3}";
@@ -106,6 +125,16 @@ TEST(duplicates)
     CHECK_STR(path, "b.x");
     CHECK(line == 3 && first == 2);
     CHECK(json_where_line(w, "a") == 1); /* the first occurrence keeps its place */
+    json_where_free(w);
+
+    /* A repeated container: its values join the first one's path; new ones get a place. */
+    w = build("{\"o\": {\"x\": 1},\n \"o\": {\"x\": 2,\n \"y\": [4, 5]}}");
+    CHECK(json_where_duplicate(w, &path, &line, &first));
+    CHECK_STR(path, "o");
+    CHECK(line == 2 && first == 1);
+    CHECK(json_where_line(w, "o.x") == 1);
+    CHECK(json_where_line(w, "o.y[1]") == 3);
+    CHECK(json_where_count(w) == 6);
     json_where_free(w);
 }
 
@@ -210,6 +239,114 @@ TEST(large_array)
     free(text);
 }
 
+/* ---- bounded cost whatever the shape ---------------------------------------------------- */
+
+/* A growable text for the generated documents. */
+typedef struct gen {
+    char *s;
+    size_t n, cap;
+} gen;
+
+static void gen_put(gen *g, const char *s, size_t n)
+{
+    if (g->n + n + 1 > g->cap) {
+        g->cap = 2 * (g->n + n + 1);
+        g->s = realloc(g->s, g->cap);
+        if (!g->s) tk_die("out of memory", NULL);
+    }
+    memcpy(g->s + g->n, s, n);
+    g->n += n;
+    g->s[g->n] = '\0';
+}
+
+static void gen_str(gen *g, const char *s)
+{
+    gen_put(g, s, strlen(s));
+}
+
+static void gen_key(gen *g, char c, size_t len)
+{
+    gen_put(g, "\"", 1);
+    for (size_t i = 0; i < len; i++) gen_put(g, &c, 1);
+    gen_put(g, "\": ", 3);
+}
+
+/* The index of text, checked to hold count values, with its peak bytes per byte of text. */
+static double peak_per_byte(const gen *g, size_t count, const char *what)
+{
+    json_where *w = json_where_build(g->s, g->n);
+    CHECK_MSG(w != NULL, "%s: not indexed", what);
+    if (!w) return 0.0;
+    CHECK_MSG(json_where_count(w) == count, "%s: %zu values, expected %zu", what,
+              json_where_count(w), count);
+    const double r = (double)json_where_peak_bytes(w) / (double)g->n;
+    printf("  %s: %zu bytes, %zu values, index peak %zu bytes (%.1f per byte of text)\n", what,
+           g->n, count, json_where_peak_bytes(w), r);
+    json_where_free(w);
+    return r;
+}
+
+TEST(memory_linear_in_the_text_whatever_its_shape)
+{
+    /* The index used to copy every value's whole dotted path: the wide document below (the
+     * issue's reproducer at a tenth of its size: one 4000-byte key over 10^5 numbers) took
+     * 2000 bytes per byte of text, the deep one (1000 objects nested under 100-byte keys) 3800,
+     * and 10^5 nested arrays 15 GB in 3 minutes. Now a value costs one 24-byte node and at most
+     * 16 bytes of hash table (load 1/4 to 1/2), each key is kept once, an open container a
+     * 12-byte stack frame, and arrays grow by doubling (up to twice their size, three times
+     * while a block moves). The bounds are those worst cases over the text's fewest bytes per
+     * value (2 for "0,", 1 for "[" and 1 for "]"); a file of autorot's shape (keys and numbers)
+     * costs a few bytes per byte. The counts are the index's own, the same in every build. */
+    enum { WIDE = 100000, DEEP = 1000, KEY = 100, BRACKETS = 100000 };
+    gen g = {0};
+
+    gen_str(&g, "{");
+    gen_key(&g, 'k', 4000);
+    gen_str(&g, "[");
+    for (int i = 0; i < WIDE; i++) gen_str(&g, i ? ",0" : "0");
+    gen_str(&g, "]}");
+    /* Per 2 bytes of text: 3 x 24 (nodes) + 24 (slots, old and new tables) = 96. */
+    const double wide = peak_per_byte(&g, WIDE + 2, "wide: a 4000-byte key over 10^5 numbers");
+    CHECK_MSG(wide <= 48.0, "wide: %.1f bytes of index per byte of text", wide);
+
+    g.n = 0;
+    for (int i = 0; i < DEEP; i++) {
+        gen_str(&g, "{");
+        gen_key(&g, (char)('a' + i % 26), KEY);
+    }
+    gen_str(&g, "1");
+    for (int i = 0; i < DEEP; i++) gen_str(&g, "}");
+    /* Per 105 bytes of text: the key's 100 bytes (three times while the arena grows), plus
+     * the pending key's buffer and a node: under 4 per byte. */
+    const double deep = peak_per_byte(&g, DEEP + 1, "deep: 1000 objects under 100-byte keys");
+    CHECK_MSG(deep <= 4.0, "deep: %.1f bytes of index per byte of text", deep);
+
+    g.n = 0;
+    for (int i = 0; i < BRACKETS; i++) gen_str(&g, "[");
+    for (int i = 0; i < BRACKETS; i++) gen_str(&g, "]");
+    /* The worst shape, a container per opening byte: per 2 bytes of text 3 x 24 (nodes) + 24
+     * (slots) + 3 x 12 (stack frames) = 132. */
+    const double brackets = peak_per_byte(&g, BRACKETS, "deepest: 10^5 nested arrays");
+    CHECK_MSG(brackets <= 66.0, "deepest: %.1f bytes of index per byte of text", brackets);
+
+    /* A shipped file: a few bytes of index per byte. */
+    char *path = tk_path(tk_source_dir(), "scenarios/helicopters/s58.json");
+    size_t len;
+    char *text = tk_read(path, &len);
+    json_where *w = json_where_build(text, len);
+    CHECK(w != NULL);
+    if (w) {
+        const double r = (double)json_where_peak_bytes(w) / (double)len;
+        printf("  s58.json: %zu bytes, index peak %zu bytes (%.1f per byte)\n", len,
+               json_where_peak_bytes(w), r);
+        CHECK_MSG(r <= 4.0, "s58.json: %.1f bytes of index per byte of text", r);
+    }
+    json_where_free(w);
+    free(text);
+    free(path);
+    free(g.s);
+}
+
 TEST(fnv1a_vectors)
 {
     /* Reference values of FNV-1a 64 (Fowler/Noll/Vo test suite). */
@@ -248,10 +385,12 @@ int main(void)
     RUN(lines_of_nested_values);
     RUN(strings_with_escapes_and_brackets);
     RUN(crlf_and_root_array);
+    RUN(keys_holding_dots);
     RUN(duplicates);
     RUN(agrees_with_jansson_on_shipped_files);
     RUN(survives_malformed_text);
     RUN(large_array);
+    RUN(memory_linear_in_the_text_whatever_its_shape);
     RUN(fnv1a_vectors);
     RUN(error_format);
     return TESTKIT_DONE();
