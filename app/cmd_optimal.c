@@ -10,6 +10,7 @@
 
 #include "app/cli/cli.h"
 #include "app/commands.h"
+#include "app/run/app_pilot.h"
 #include "app/run/run_io.h"
 #include "app/cli/output.h"
 #include "input/pilots.h"
@@ -362,6 +363,12 @@ int cmd_optimal(int argc, char **argv)
     }
     scenario *sc;
     if (app_load_scenario("optimal", c.pos[0], &sc)) return 2;
+    file_error ferr;
+    if (app_pilot_check_failure(NULL, sc, &ferr)) { /* the landing starts from the failure */
+        cli_report("optimal", &ferr);
+        free(sc);
+        return 2;
+    }
     opt_run *runs = calloc(2, sizeof *runs);
     if (!runs) {
         fprintf(stderr, "autorot optimal: out of memory\n");

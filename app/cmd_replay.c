@@ -151,15 +151,19 @@ static int replay_load(replay_job *j)
     replay_args *a = &j->a;
     if (app_load_scenario("replay", a->scenario_path, &j->sc)) return 2;
     if (a->camera < 0) a->camera = (int)j->sc->camera;
+    file_error ferr;
     if (app_pilot_choose(&j->c, j->sc, &j->ap)) {
         cli_print_error(&j->c);
+        return 2;
+    }
+    if (app_pilot_check_failure(&j->ap, j->sc, &ferr)) {
+        cli_report("replay", &ferr);
         return 2;
     }
     /* The H-V file: a missing one is not an error (autorot hv may not have run yet). */
     j->hv_inset = true;
     if (a->hv_path) {
         struct stat st;
-        file_error ferr;
         if (stat(a->hv_path, &st) != 0 && errno == ENOENT) {
             fprintf(stderr,
                     "autorot replay: %s does not exist yet (autorot hv writes it); the H-V "
@@ -175,10 +179,13 @@ static int replay_load(replay_job *j)
     model_init(&j->m, &j->sc->heli, j->sc->air_density_kg_m3, &mo);
     /* Bad recordings are bad input: check them before the solve. */
     if (j->ap.kind == SCENARIO_PILOT_RECORDED) {
-        file_error ferr;
         const int prc = app_pilot_create(&j->ap, j->sc, &j->m, NULL, &ferr, j->msg, sizeof j->msg);
         if (prc == 2) cli_report("replay", &ferr);
         if (prc == 1) fprintf(stderr, "autorot replay: %s\n", j->msg);
+        if (prc == 0 && app_pilot_check_failure(&j->ap, j->sc, &ferr)) {
+            cli_report("replay", &ferr);
+            return 2;
+        }
         return prc;
     }
     return 0;
@@ -234,7 +241,14 @@ static int replay_run_flight(replay_job *j)
     }
     j->ode = true;
     const double t_fly = clock_monotonic_s();
+    file_error start_err;
+    file_error_clear(&start_err);
+    rd->session.bad_input = &start_err;
     if (replay_fly(rd, &j->fl, j->msg, sizeof j->msg)) {
+        if (start_err.message[0]) {
+            cli_report("replay", &start_err);
+            return 2;
+        }
         fprintf(stderr, "autorot replay: %s\n", j->msg);
         return 1;
     }
@@ -373,7 +387,9 @@ static int replay_outputs(replay_job *j, double t_start)
     const double render_s = j->frames.render_s;
     fprintf(stderr, "autorot replay: %d frames in %.1f s (%.1f frames/s), %s: %s\n",
             j->frames.drawn, render_s, render_s > 0 ? j->frames.drawn / render_s : 0.0,
-            touchdown_verdict_name(j->fl.summary.touchdown.verdict), spath);
+            j->fl.status == SESSION_ERROR ? "error"
+                                          : touchdown_verdict_name(j->fl.summary.touchdown.verdict),
+            spath);
     return (j->fl.status == SESSION_ERROR || !j->debrief_ok) ? 1 : 0;
 }
 

@@ -67,6 +67,11 @@ int cmd_sim(int argc, char **argv)
         free(sc);
         return 2;
     }
+    if (app_pilot_check_failure(&ap, sc, &ferr)) {
+        cli_report("sim", &ferr);
+        free(sc);
+        return 2;
+    }
     int rc = 1;
     char msg[1024];
     model m;
@@ -90,6 +95,11 @@ int cmd_sim(int argc, char **argv)
         fprintf(stderr, "autorot sim: %s\n", msg);
         goto done;
     }
+    if (app_pilot_check_failure(&ap, sc, &ferr)) { /* the recording holds no failure step */
+        cli_report("sim", &ferr);
+        rc = 2;
+        goto done;
+    }
     const char *rpath = cli_str(&c, "record", NULL);
     const char *tpath = cli_str(&c, "telemetry", NULL);
     pilot *flier = app_run_io_open(&io, "sim", sc, &ap, tpath, rpath);
@@ -108,9 +118,17 @@ int cmd_sim(int argc, char **argv)
         goto done;
     }
     ode = true;
+    file_error start_err;
+    file_error_clear(&start_err);
+    d.bad_input = &start_err;
     s = session_create(&d, msg, sizeof msg);
     if (!s) {
-        fprintf(stderr, "autorot sim: %s\n", msg);
+        if (start_err.message[0]) {
+            cli_report("sim", &start_err);
+            rc = 2;
+        } else {
+            fprintf(stderr, "autorot sim: %s\n", msg);
+        }
         goto done;
     }
     const session_status st = session_run(s);

@@ -104,6 +104,24 @@ void app_pilot_free(app_pilot *ap)
     ap->have_pl = ap->have_rec = false;
 }
 
+int app_pilot_check_failure(const app_pilot *ap, const scenario *sc, file_error *ferr)
+{
+    if (sc->failure_kind != SCENARIO_FAILURE_MANUAL) return 0;
+    if (ap && ap->kind == SCENARIO_PILOT_RECORDED) {
+        if (!ap->have_rec || ap->rec.failure_step >= 0) return 0;
+        return file_error_set(ferr, ap->recording_path, RECORDING_HEADER_LINES + 1, "failure", "0",
+                              "one row with failure 1 (the step the failure was triggered)",
+                              "the scenario's failure is manual (%s:%d) but the recording holds "
+                              "no failure step: there is nobody to trigger it in a headless run",
+                              sc->path, sc->failure_line);
+    }
+    return file_error_set(ferr, sc->path, sc->failure_line, "failure.manual", "true",
+                          "\"time_s\" or \"below_height_ft\" for a headless run (manual: autorot "
+                          "fly, or --pilot recorded:FILE.csv with its failure step)",
+                          "a manual failure needs someone to trigger it, and a headless run has "
+                          "nobody to press the key");
+}
+
 void app_pilot_failure_step(const app_pilot *ap, session_def *d)
 {
     if (ap->have_rec && ap->rec.failure_step >= 0) {

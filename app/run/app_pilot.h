@@ -60,6 +60,14 @@ int app_pilot_create(app_pilot *ap, const scenario *sc, const model *m, const ap
                      file_error *ferr, char *msg, size_t msg_size);
 void app_pilot_free(app_pilot *ap);
 
+/* A manual failure (failure.manual) needs someone to trigger it: the trainee in `autorot fly`,
+ * or, in a headless run, a recording that holds the step where it was triggered (the recorded
+ * pilot's file supplies it). Refuses a manual-failure scenario for any other headless pilot, or
+ * ap NULL (a command without a pilot: optimal), and a loaded recording without a failure row.
+ * Returns 0, or -1 with ferr (bad input: exit status 2). Call it again once a recording is
+ * loaded (app_pilot_create). */
+int app_pilot_check_failure(const app_pilot *ap, const scenario *sc, file_error *ferr);
+
 /* A recording's manual failure (the step it holds) into the session's definition. */
 void app_pilot_failure_step(const app_pilot *ap, session_def *d);
 

@@ -9,11 +9,15 @@
 void run_summary_add(json_t *o, const session_summary *sum, session_status st)
 {
     const touchdown_result *td = &sum->touchdown;
-    json_object_set_new(o, "status", json_string(st == SESSION_ERROR ? "error" : "done"));
-    json_object_set_new(o, "verdict", json_string(touchdown_verdict_name(td->verdict)));
+    /* A run that failed (the physics, the pilot, a touchdown before the failure) has no
+     * verdict, even when a touchdown was graded before it failed: what it says is suspect. */
+    const bool error = st == SESSION_ERROR;
+    const touchdown_verdict verdict = error ? TOUCHDOWN_NONE : td->verdict;
+    json_object_set_new(o, "status", json_string(error ? "error" : "done"));
+    json_object_set_new(o, "verdict", json_string(touchdown_verdict_name(verdict)));
     json_object_set_new(o, "reason",
-                        json_string(td->verdict != TOUCHDOWN_NONE ? td->reason : sum->message));
-    const bool touched = td->verdict != TOUCHDOWN_NONE && !sum->out_of_envelope;
+                        json_string(verdict != TOUCHDOWN_NONE ? td->reason : sum->message));
+    const bool touched = verdict != TOUCHDOWN_NONE && !sum->out_of_envelope;
     json_object_set_new(o, "touchdown_u_mps", touched ? output_real(td->u_mps) : json_null());
     json_object_set_new(o, "touchdown_w_mps", touched ? output_real(td->w_mps) : json_null());
     json_object_set_new(o, "touchdown_pitch_deg",

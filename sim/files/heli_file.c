@@ -4,6 +4,7 @@
 #include "sim/model/units.h"
 
 #include <assert.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -72,7 +73,7 @@ static const heli_file_field fields[] = {
     FIELD("engine", "governor_kp_n_m_s", governor_kp_n_m_s, 1.0, 0.0, 1.0e8, "N m s/rad"),
     FIELD("engine", "governor_ki_n_m", governor_ki_n_m, 1.0, 0.0, 1.0e8, "N m/rad"),
 
-    FIELD("landing_gear", "main_gear_x_m", main_gear_x_m, 1.0, -5.0, 5.0, "m"),
+    FIELD("landing_gear", "main_gear_x_m", main_gear_x_m, 1.0, 0.0, 5.0, "m"),
     FIELD("landing_gear", "main_gear_z_m", main_gear_z_m, 1.0, 0.1, 5.0, "m"),
     FIELD("landing_gear", "main_gear_track_m", main_gear_track_m, 1.0, 0.0, 10.0, "m"),
     FIELD("landing_gear", "main_wheel_radius_m", main_wheel_radius_m, 1.0, 0.05, 1.5, "m"),
@@ -80,7 +81,7 @@ static const heli_file_field fields[] = {
           1.0e8, "N/m"),
     FIELD("landing_gear", "main_gear_damping_n_s_per_m", main_gear_damping_n_s_per_m, 1.0, 0.0,
           1.0e7, "N s/m"),
-    FIELD("landing_gear", "tail_gear_x_m", tail_gear_x_m, 1.0, -30.0, 5.0, "m"),
+    FIELD("landing_gear", "tail_gear_x_m", tail_gear_x_m, 1.0, -30.0, 0.0, "m"),
     FIELD("landing_gear", "tail_gear_z_m", tail_gear_z_m, 1.0, 0.1, 5.0, "m"),
     FIELD("landing_gear", "tail_wheel_radius_m", tail_wheel_radius_m, 1.0, 0.05, 1.5, "m"),
     FIELD("landing_gear", "tail_gear_stiffness_n_per_m", tail_gear_stiffness_n_per_m, 1.0, 1.0e3,
@@ -174,6 +175,73 @@ static int check_order(const json_doc *d, const double *value)
     return 0;
 }
 
+/* The gear at rest (heli_gear_limits_of): the c.g. between the axles, each tyre sinking less
+ * than its radius under its static share of the file's mass. */
+static int check_gear(const json_doc *d, const heli_params *p)
+{
+    const heli_file_field *tf = heli_file_field_find("landing_gear.tail_gear_x_m");
+    const heli_file_field *mf = heli_file_field_find("landing_gear.main_gear_x_m");
+    assert(tf && mf);
+    char allowed[160];
+    if (!(p->main_gear_x_m > 0.0)) {
+        snprintf(allowed, sizeof allowed, "more than 0 and at most %.10g m", mf->max);
+        return json_doc_error(d, "landing_gear.main_gear_x_m", allowed,
+                              "must be %s: the main wheels must be ahead of the c.g. (the c.g. "
+                              "between the axles), or the helicopter cannot rest on its wheels",
+                              allowed);
+    }
+    heli_gear_limits g;
+    heli_gear_limits_of(p, &g);
+    const double xt = p->tail_gear_x_m, xm = p->main_gear_x_m;
+    if (xt > g.tail_x_min_m && xt < g.tail_x_max_m) return 0;
+    const double w = p->mass_kg * HELI_G_MPS2;
+    if (!(g.tail_x_min_m < g.tail_x_max_m))
+        return json_doc_error(d, "landing_gear.tail_gear_x_m",
+                              "none for this mass and these struts",
+                              "has no position that works (none for this mass and these "
+                              "struts): wherever it is, to carry %.0f N the tail wheel (%.10g N/m, "
+                              "%.10g m) or the mains (%.10g N/m, "
+                              "%.10g m) sink into the ground by more than their radius; stiffen "
+                              "the struts or lower mass.mass_kg",
+                              w, p->tail_gear_stiffness_n_per_m, p->tail_wheel_radius_m,
+                              p->main_gear_stiffness_n_per_m, p->main_wheel_radius_m);
+    const double lo = fmax(g.tail_x_min_m, tf->min);
+    if (lo > tf->min)
+        snprintf(allowed, sizeof allowed, "more than %.6g and less than %.6g m", lo,
+                 g.tail_x_max_m);
+    else
+        snprintf(allowed, sizeof allowed, "at least %.10g and less than %.6g m", lo,
+                 g.tail_x_max_m);
+    if (!(xt < 0.0))
+        return json_doc_error(d, "landing_gear.tail_gear_x_m", allowed,
+                              "must be %s: the tail wheel must be behind the c.g. (negative), "
+                              "the c.g. between the axles; %s",
+                              allowed,
+                              xt == 0.0 ? "at 0 it would carry all the weight, the helicopter "
+                                          "balanced on it"
+                                        : "ahead of it the helicopter would tip back onto its "
+                                          "tail");
+    if (xt >= g.tail_x_max_m) {
+        const double share = xm / (xm - xt);
+        return json_doc_error(d, "landing_gear.tail_gear_x_m", allowed,
+                              "must be %s: the tail wheel would carry %.0f %% of the weight "
+                              "(%.0f N) and sink %.3g m into the ground at %.10g N/m, more than "
+                              "its %.10g m radius (the axle underground): move it further aft or "
+                              "stiffen it",
+                              allowed, 100.0 * share, share * w,
+                              share * w / p->tail_gear_stiffness_n_per_m,
+                              p->tail_gear_stiffness_n_per_m, p->tail_wheel_radius_m);
+    }
+    const double share = -xt / (xm - xt);
+    return json_doc_error(d, "landing_gear.tail_gear_x_m", allowed,
+                          "must be %s: each main wheel would carry %.0f %% of the weight (%.0f N) "
+                          "and sink %.3g m into the ground at %.10g N/m, more than its %.10g m "
+                          "radius (the axle underground)",
+                          allowed, 50.0 * share, 0.5 * share * w,
+                          0.5 * share * w / p->main_gear_stiffness_n_per_m,
+                          p->main_gear_stiffness_n_per_m, p->main_wheel_radius_m);
+}
+
 static int check_notes(const json_doc *d)
 {
     const json_t *notes;
@@ -239,7 +307,7 @@ static int parse_doc(const json_doc *d, heli_params *p)
             }
         }
     }
-    if (check_order(d, value) || check_notes(d)) return -1;
+    if (check_order(d, value) || check_gear(d, p) || check_notes(d)) return -1;
 
     const char *bad = heli_params_check(p);
     if (bad)

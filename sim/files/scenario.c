@@ -6,6 +6,7 @@
 #include "sim/model/atmos.h"
 #include "sim/model/units.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -194,10 +195,23 @@ static int load_initial(const json_doc *d, scenario *s, double *height_ft)
         get_num(d, in, "initial", "speed_kt", 0.0, 150.0, "kt", true, &speed_kt) < 0 ||
         get_num(d, in, "initial", "flight_path_deg", -30.0, 30.0, "deg", false, &gamma_deg) < 0)
         return -1;
+    /* The run starts in powered flight: at 0 the wheels are on the ground, and the first gear
+     * contact (the touchdown) would come before the failure. */
+    if (!(*height_ft > 0.0))
+        return json_doc_error(d, "initial.height_ft", "more than 0 and at most 10000 ft",
+                              "must be more than 0 and at most 10000 ft: the run starts in "
+                              "powered flight, and at 0 ft the wheels are on the ground");
     s->initial_height_m = *height_ft * UNITS_M_PER_FT;
     s->initial_speed_mps = speed_kt * UNITS_MPS_PER_KT;
     s->initial_flight_path_rad = units_rad(gamma_deg);
+    s->initial_height_line = json_doc_line(d, "initial.height_ft");
     return 0;
+}
+
+/* Rate of climb of the powered trim (negative: descending), m/s. */
+static double trim_climb_mps(const scenario *s)
+{
+    return s->initial_speed_mps * tan(s->initial_flight_path_rad);
 }
 
 static int load_failure(const json_doc *d, scenario *s, double height_ft)
@@ -210,21 +224,65 @@ static int load_failure(const json_doc *d, scenario *s, double height_ft)
     if (json_object_size(f) != 1)
         return json_doc_error(d, "failure", one, "gives %zu triggers; it must give %s",
                               json_object_size(f), one);
+    const double climb = trim_climb_mps(s);
+    char allowed[160];
     if (json_object_get(f, "time_s")) {
         s->failure_kind = SCENARIO_FAILURE_AT_TIME;
+        s->failure_line = json_doc_line(d, "failure.time_s");
         json_doc_range r = {0.0, s->time_limit_s, "s", false, "within the run's time_limit_s"};
-        return json_doc_get_number(d, f, "failure", "time_s", &r, true, &s->failure_time_s) < 0 ? -1
-                                                                                                : 0;
+        if (json_doc_get_number(d, f, "failure", "time_s", &r, true, &s->failure_time_s) < 0)
+            return -1;
+        /* The powered trim flies a straight path: descending, it reaches the ground at t_g, and
+         * a failure after that would come after the touchdown. */
+        if (climb < 0.0) {
+            const double t_ground = s->initial_height_m / -climb;
+            const double t_max = floor(t_ground * 1000.0) / 1000.0 - 0.001; /* strictly before */
+            if (!(s->failure_time_s <= t_max)) {
+                snprintf(allowed, sizeof allowed, "0 to %.3f s", t_max > 0.0 ? t_max : 0.0);
+                return json_doc_error(d, "failure.time_s", allowed,
+                                      "must be %s: the powered trim descends at %.4g ft/s from "
+                                      "%.10g ft and reaches the ground at %.3f s, before the "
+                                      "failure",
+                                      allowed, -climb / UNITS_M_PER_FT, height_ft, t_ground);
+            }
+        }
+        return 0;
     }
     if (json_object_get(f, "below_height_ft")) {
         s->failure_kind = SCENARIO_FAILURE_BELOW_HEIGHT;
+        s->failure_line = json_doc_line(d, "failure.below_height_ft");
         json_doc_range r = {0.0, height_ft, "ft", false, "at most the initial height"};
         double h_ft;
         if (json_doc_get_number(d, f, "failure", "below_height_ft", &r, true, &h_ft) < 0) return -1;
         s->failure_height_m = h_ft * UNITS_M_PER_FT;
+        snprintf(allowed, sizeof allowed, "more than 0 and at most %.10g ft (the initial height)",
+                 height_ft);
+        if (!(h_ft > 0.0))
+            return json_doc_error(d, "failure.below_height_ft", allowed,
+                                  "must be %s: at 0 ft the wheels touch the ground, so the "
+                                  "touchdown would come first",
+                                  allowed);
+        /* Only a descending trim reaches a lower height, within the time limit. */
+        if (!(climb < 0.0))
+            return json_doc_error(d, "failure.below_height_ft",
+                                  "a descending initial.flight_path_deg",
+                                  "needs a descending initial.flight_path_deg: the powered trim "
+                                  "at %.10g deg never descends, so the engine would never fail "
+                                  "(or give failure.time_s)",
+                                  units_deg(s->initial_flight_path_rad));
+        const double t_fail = (s->initial_height_m - s->failure_height_m) / -climb;
+        if (t_fail > s->time_limit_s) {
+            snprintf(allowed, sizeof allowed, "%.4g to %.10g ft (reached within time_limit_s)",
+                     (s->initial_height_m + climb * s->time_limit_s) / UNITS_M_PER_FT, height_ft);
+            return json_doc_error(d, "failure.below_height_ft", allowed,
+                                  "must be %s: the powered trim reaches it after %.4g s, beyond "
+                                  "the %.10g s time limit",
+                                  allowed, t_fail, s->time_limit_s);
+        }
         return 0;
     }
     bool manual = false;
+    s->failure_line = json_doc_line(d, "failure.manual");
     if (json_doc_get_bool(d, f, "failure", "manual", true, &manual) < 0) return -1;
     if (!manual)
         return json_doc_error(d, "failure.manual", "true",
@@ -455,6 +513,20 @@ static int load_doc(const json_doc *d, const char *path, scenario *out, uint64_t
 
     s->air_density_kg_m3 = atmos_density_kg_m3(s->density_altitude_m);
     s->heli.mass_kg = s->gross_weight_kg;
+    /* The gear carries the file's mass (heli_file.c checks it); a heavier gross weight may sink
+     * a wheel past its radius (heli_gear_limits_of). */
+    heli_gear_limits g;
+    heli_gear_limits_of(&s->heli, &g);
+    if (!(s->gross_weight_kg * HELI_G_MPS2 < g.weight_max_n)) {
+        char allowed[128];
+        const double kg_max = g.weight_max_n / HELI_G_MPS2;
+        snprintf(allowed, sizeof allowed, "%.10g to less than %.6g kg (the landing gear)",
+                 0.5 * heli.mass_kg, kg_max);
+        return json_doc_error(d, "environment.gross_weight_kg", allowed,
+                              "must be %s: at this weight a wheel of %s sinks into the ground "
+                              "by more than its radius at rest",
+                              allowed, heli_path);
+    }
     const char *bad = heli_params_check(&s->heli);
     if (bad)
         return file_error_set(d->err, d->file, 0, bad, NULL, NULL,

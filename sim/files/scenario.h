@@ -92,6 +92,12 @@ typedef struct scenario {
     scenario_flight_test flight_test;
     double time_limit_s;   /* the run stops here even without touchdown */
     double physics_step_s; /* fixed step, 1 ms by default */
+
+    /* Lines in the scenario file (0 when not from a file), for checks made after loading:
+     * a start with the wheels on the ground at the trim attitude (session.h), a manual
+     * failure in a headless run (the app). */
+    int initial_height_line; /* initial.height_ft */
+    int failure_line;        /* the failure's trigger */
 } scenario;
 
 /* Loads and validates a scenario file and the helicopter file it names (resolved relative to

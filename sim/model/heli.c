@@ -169,11 +169,16 @@ const char *heli_params_check(const heli_params *p)
     POS(main_gear_stiffness_n_per_m);
     if (!(p->main_gear_damping_n_s_per_m >= 0.0)) return "main_gear_damping_n_s_per_m";
     if (!(p->tail_gear_x_m < p->main_gear_x_m)) return "tail_gear_x_m";
+    if (!(p->main_gear_x_m > 0.0)) return "main_gear_x_m";
     POS(tail_gear_z_m);
     POS(tail_wheel_radius_m);
     POS(tail_gear_stiffness_n_per_m);
     if (!(p->tail_gear_damping_n_s_per_m >= 0.0)) return "tail_gear_damping_n_s_per_m";
     if (!(p->wheel_friction_coeff >= 0.0)) return "wheel_friction_coeff";
+    heli_gear_limits g;
+    heli_gear_limits_of(p, &g);
+    if (!(p->tail_gear_x_m > g.tail_x_min_m && p->tail_gear_x_m < g.tail_x_max_m))
+        return "tail_gear_x_m";
     POS(touchdown_u_max_mps);
     POS(touchdown_w_max_mps);
     if (!(p->touchdown_crash_factor > 1.0)) return "touchdown_crash_factor";
@@ -184,6 +189,26 @@ const char *heli_params_check(const heli_params *p)
 #undef POS
 #undef FIN
     return NULL;
+}
+
+void heli_gear_limits_of(const heli_params *p, heli_gear_limits *out)
+{
+    const double w = p->mass_kg * HELI_G_MPS2, xm = p->main_gear_x_m, xt = p->tail_gear_x_m;
+    /* Loads at which each sphere sinks to its radius: r k for the tail, 2 r k for the mains. */
+    const double tail_cap = p->tail_wheel_radius_m * p->tail_gear_stiffness_n_per_m;
+    const double main_cap = 2.0 * p->main_wheel_radius_m * p->main_gear_stiffness_n_per_m;
+    out->tail_x_min_m = -HUGE_VAL;
+    out->tail_x_max_m = 0.0;
+    out->weight_max_n = HUGE_VAL;
+    if (!(xm > 0.0)) {
+        out->tail_x_min_m = out->tail_x_max_m = out->weight_max_n = 0.0;
+        return;
+    }
+    /* Tail share x_m / (x_m - x_t) < a and main share -x_t / (x_m - x_t) < b. */
+    const double a = tail_cap / w, b = main_cap / w;
+    if (a < 1.0) out->tail_x_max_m = xm * (1.0 - 1.0 / a);
+    if (b < 1.0) out->tail_x_min_m = -b * xm / (1.0 - b);
+    if (xt < 0.0) out->weight_max_n = fmin(tail_cap * (xm - xt) / xm, main_cap * (xm - xt) / -xt);
 }
 
 double heli_collective_position(const heli_params *p, double collective_rad)

@@ -123,6 +123,23 @@ double heli_cyclic_position(const heli_params *p, double cyclic_rad);
 double heli_collective_rad(const heli_params *p, double lever_position);
 double heli_cyclic_rad(const heli_params *p, double stick_position);
 
+/* The landing gear at rest, what the ODE world's contacts can carry (sim/world/world.h): the
+ * c.g. must lie between the axles (main ahead, tail behind), and each wheel's contact sphere,
+ * whose depth in the ground is the strut's compression, must sink less than its radius under
+ * its static share of the weight: the tail wheel carries W x_main / (x_main - x_tail), each of
+ * the two mains half of W (-x_tail) / (x_main - x_tail). Past the radius the axle would be
+ * underground; with the c.g. at the tail wheel (tail_gear_x_m 0) it carries all the weight,
+ * sinks 0.71 m on the S-58's 0.2 m tyre, and the helicopter teeters on it (ODE's LCP solver
+ * then failed in the roll-out). The S-58's tail wheel carries 15 % and sinks 0.11 m. */
+typedef struct heli_gear_limits {
+    double tail_x_min_m, tail_x_max_m; /* tail_gear_x_m strictly between (-HUGE_VAL: none) */
+    double weight_max_n;               /* the largest weight the gear carries so (HUGE_VAL) */
+} heli_gear_limits;
+
+/* The limits for p's gear at p->mass_kg (weight_max_n for its geometry, any mass); the
+ * tail limits need main_gear_x_m > 0 (else both are 0: no tail position works). */
+void heli_gear_limits_of(const heli_params *p, heli_gear_limits *out);
+
 /* Returns the name of the first parameter outside its physical range, or NULL if all are
  * acceptable. Used as a last guard by every entry point (files validate with ranges first). */
 const char *heli_params_check(const heli_params *p);

@@ -56,6 +56,31 @@ session *session_create(const session_def *def, char *err, size_t err_size)
         return NULL;
     }
     const trim_result *tr = &s->sum.trim;
+    /* The start is in the air: the lowest wheel clear of the ground at the trim attitude (the
+     * height is the wheels' at zero pitch; a nose-up hover trim lowers the tail wheel). */
+    bool tail;
+    const double pitch = tr->x[MODEL_PITCH];
+    const double clear = world_wheel_clearance_m(&s->m.p, sc->initial_height_m, pitch, &tail);
+    if (!(clear > 0.0)) {
+        char value[32], allowed[96];
+        const double need_ft = (sc->initial_height_m - clear) / UNITS_M_PER_FT;
+        snprintf(value, sizeof value, "%.10g", sc->initial_height_m / UNITS_M_PER_FT);
+        snprintf(allowed, sizeof allowed, "more than %.3g and at most 10000 ft", need_ft);
+        snprintf(err, err_size,
+                 "%s: initial.height_ft = %s: at the trim attitude (pitch %.1f deg) the %s wheel "
+                 "starts %.2g ft into the ground; the start must be %s",
+                 sc->path, value, units_deg(pitch), tail ? "tail" : "main", -clear / UNITS_M_PER_FT,
+                 allowed);
+        if (def->bad_input)
+            file_error_set(def->bad_input, sc->path, sc->initial_height_line, "initial.height_ft",
+                           value, allowed,
+                           "at the trim attitude (pitch %.1f deg) the %s wheel starts %.2g ft into "
+                           "the ground: must be %s",
+                           units_deg(pitch), tail ? "tail" : "main", -clear / UNITS_M_PER_FT,
+                           allowed);
+        free(s);
+        return NULL;
+    }
     world_def wd;
     world_def_default(&wd);
     wd.model = s->m;
@@ -235,6 +260,18 @@ session_status session_step(session *s)
         s->sum.steps == 1 ? TELEMETRY_HASH_INIT : s->sum.telemetry_hash, &s->row);
     session_track(s, sn);
 
+    if (!s->touched && (sn->main_contact || sn->tail_contact) && !sn->engine_failed) {
+        /* Not a power-failure landing: nothing to grade. */
+        char due[48] = "";
+        if (sc->failure_kind == SCENARIO_FAILURE_AT_TIME)
+            snprintf(due, sizeof due, " (due at %.3f s)", sc->failure_time_s);
+        snprintf(s->sum.message, sizeof s->sum.message,
+                 "the %s wheel touched the ground at t = %.3f s, before the power failure%s: no "
+                 "autorotation to grade",
+                 sn->main_contact ? "main" : "tail", sn->t_s, due);
+        s->done = true;
+        return SESSION_ERROR;
+    }
     if (!s->touched && (sn->main_contact || sn->tail_contact)) {
         s->touched = true;
         s->touchdown_t = sn->t_s;

@@ -6,6 +6,8 @@
  * the first gear contact and grades it, keeps flying for a settling time after it, and hands
  * each telemetry row to a callback. Interactive and headless runs both drive it through
  * session_step, so the same scenario and pilot inputs give the same telemetry bit for bit.
+ * A gear contact before the power failure is no power-failure landing: the run stops there
+ * with SESSION_ERROR and no verdict (verdict NONE, the message says when).
  * The session owns its world; the scenario and the pilot stay the caller's.
  */
 #ifndef AUTOROT_SESSION_H
@@ -36,6 +38,10 @@ typedef struct session_def {
      * many steps), exactly as session_trigger_failure() called before that session_step. */
     bool failure_at_step_set;
     long failure_at_step;
+    /* Optional: when the scenario itself cannot be flown from its start (the wheels on the
+     * ground at the trim attitude), session_create fills this with the scenario file, line,
+     * field, value and the range that can (bad input: exit status 2) besides its message. */
+    file_error *bad_input;
 } session_def;
 
 void session_def_default(session_def *def);
@@ -62,7 +68,8 @@ typedef struct session_summary {
     uint64_t telemetry_hash; /* over every step's row, recorded or not */
 } session_summary;
 
-/* Returns NULL with a message if the scenario cannot be trimmed or flown. */
+/* Returns NULL with a message if the scenario cannot be trimmed or flown (and def->bad_input
+ * filled when that is the scenario's fault, see above). */
 session *session_create(const session_def *def, char *err, size_t err_size);
 void session_destroy(session *s);
 

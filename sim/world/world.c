@@ -88,6 +88,24 @@ double world_gear_height_m(const heli_params *p)
                 p->tail_gear_z_m + p->tail_wheel_radius_m);
 }
 
+/* A wheel's bottom below the c.g. (a positive depth) at pitch: the axle at x forward and z below
+ * in the body, turned nose up by pitch as world_write_body turns the body. */
+static double wheel_depth_m(double x_fwd, double z_down, double radius, double pitch_rad)
+{
+    return z_down * cos(pitch_rad) - x_fwd * sin(pitch_rad) + radius;
+}
+
+double world_wheel_clearance_m(const heli_params *p, double height_m, double pitch_rad, bool *tail)
+{
+    const double cg = height_m + world_gear_height_m(p);
+    const double main =
+        cg - wheel_depth_m(p->main_gear_x_m, p->main_gear_z_m, p->main_wheel_radius_m, pitch_rad);
+    const double aft =
+        cg - wheel_depth_m(p->tail_gear_x_m, p->tail_gear_z_m, p->tail_wheel_radius_m, pitch_rad);
+    if (tail) *tail = aft < main;
+    return fmin(main, aft);
+}
+
 /* ---- The one conversion between ODE's frame and the paper's state. ---- */
 
 static void world_write_body(world *w, const model_state *s, double cg_y)

@@ -86,4 +86,9 @@ const char *world_message(const world *w);
 /* The wheels' unloaded height below the c.g. at zero pitch. */
 double world_gear_height_m(const heli_params *p);
 
+/* The lowest wheel's clearance above the ground, m (negative: below it), with the wheels at
+ * height_m (world_snapshot.height_m) and the fuselage at pitch_rad; *tail (may be NULL) tells
+ * whether that wheel is the tail wheel. */
+double world_wheel_clearance_m(const heli_params *p, double height_m, double pitch_rad, bool *tail);
+
 #endif

@@ -7,3 +7,10 @@ autorot_test(test_replay_cli SOURCES test_replay_cli.c LIBS autorot_render PkgCo
   TIMEOUT 300)
 set_property(TEST test_replay_cli APPEND PROPERTY ENVIRONMENT "AUTOROT_BIN=$<TARGET_FILE:autorot>")
 add_dependencies(test_replay_cli autorot)
+
+# Issue 15's bad inputs and honest outputs through the executable (no optimizer solve).
+autorot_test(test_reliability_cli SOURCES test_reliability_cli.c LIBS autorot_files
+  PkgConfig::JANSSON TIMEOUT 300)
+set_property(TEST test_reliability_cli APPEND PROPERTY ENVIRONMENT
+  "AUTOROT_BIN=$<TARGET_FILE:autorot>")
+add_dependencies(test_reliability_cli autorot)

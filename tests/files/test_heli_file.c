@@ -184,6 +184,9 @@ FX_TEST(every_field_sets_its_member)
     for (size_t i = 0; i < heli_file_field_count(); i++) {
         const heli_file_field *f = heli_file_field_at(i);
         double v = f->integer ? 3.0 : f->min + 0.37 * (f->max - f->min);
+        /* The S-58's gear carries up to 10931 kg at rest (its tail wheel sinks to its radius
+         * beyond, heli_gear_limits_of), less than 37 % of the way to 50000 kg. */
+        if (!strcmp(f->name, "mass_kg")) v = 7000.0;
         char value[64];
         snprintf(value, sizeof value, "%.17g", v);
         char *text = tk_set(fx->s58_text, f->name, value);
@@ -414,10 +417,12 @@ FX_TEST(ordered_pairs)
                  tk_line_of(t2, "\"cyclic_max_deg\""), NULL, "more than 0 and at most 30 deg");
     free(t2);
     free(text);
-    text = tk_set(fx->s58_text, "tail_gear_x_m", "2");
-    expect_error(fx, "tail gear ahead of main", text, "landing_gear.tail_gear_x_m",
-                 tk_line_of(text, "\"tail_gear_x_m\""), "below landing_gear.main_gear_x_m",
-                 "at least -30 and less than 1.3 m");
+    text = tk_set(fx->s58_text, "tail_gear_x_m", "0");
+    t2 = tk_set(text, "main_gear_x_m", "0");
+    expect_error(fx, "tail gear at the main", t2, "landing_gear.tail_gear_x_m",
+                 tk_line_of(t2, "\"tail_gear_x_m\""), "below landing_gear.main_gear_x_m",
+                 "at least -30 and less than 0 m");
+    free(t2);
     free(text);
     text = tk_set(fx->s58_text, "hinge_offset_ratio", "0.12");
     t2 = tk_set(text, "blade_cg_ratio", "0.11");
@@ -431,6 +436,58 @@ FX_TEST(ordered_pairs)
                  tk_line_of(t2, "\"touchdown_pitch_max_deg\""), NULL,
                  "more than 0 and at most 45 deg");
     free(t2);
+    free(text);
+}
+
+FX_TEST(landing_gear_at_rest)
+{
+    /* The c.g. between the axles, and each wheel sinking less than its radius under its static
+     * share of the weight (heli_gear_limits_of). tail_gear_x_m 0 used to pass and ODE's LCP
+     * solver failed in the roll-out 25.9 s into the default run, after a "safe" verdict. The
+     * S-58's tail wheel (0.2 m, 81000 N/m) takes 16200 N: the tail share x_main / (x_main -
+     * x_tail) of 57859 N must stay under 0.28, so x_tail < 1.3 (1 - 57859 / 16200) = -3.343 m. */
+    const char *range = "at least -30 and less than -3.34303 m";
+    char *text = tk_set(fx->s58_text, "tail_gear_x_m", "0");
+    expect_error(fx, "tail wheel under the c.g.", text, "landing_gear.tail_gear_x_m",
+                 tk_line_of(text, "\"tail_gear_x_m\""), "all the weight", range);
+    free(text);
+    text = tk_set(fx->s58_text, "tail_gear_x_m", "1");
+    expect_error(fx, "tail wheel ahead of the c.g.", text, "landing_gear.tail_gear_x_m",
+                 tk_line_of(text, "\"tail_gear_x_m\""), "must be", "-30 to 0 m");
+    free(text);
+    text = tk_set(fx->s58_text, "tail_gear_x_m", "-3.3");
+    expect_error(fx, "tail wheel sinks", text, "landing_gear.tail_gear_x_m",
+                 tk_line_of(text, "\"tail_gear_x_m\""), "sink 0.202 m", range);
+    free(text);
+    text = tk_set(fx->s58_text, "main_gear_x_m", "-0.5");
+    expect_error(fx, "main wheels behind the c.g.", text, "landing_gear.main_gear_x_m",
+                 tk_line_of(text, "\"main_gear_x_m\""), "must be", "0 to 5 m");
+    free(text);
+    text = tk_set(fx->s58_text, "main_gear_x_m", "0");
+    expect_error(fx, "main wheels under the c.g.", text, "landing_gear.main_gear_x_m",
+                 tk_line_of(text, "\"main_gear_x_m\""), "ahead of the c.g.",
+                 "more than 0 and at most 5 m");
+    free(text);
+    /* Mains of 20000 N/m (16000 N for both at their 0.4 m) need the tail wheel within 0.5 m
+     * of the c.g.; the tail wheel needs it 3.34 m aft: nowhere works. */
+    text = tk_set(fx->s58_text, "main_gear_stiffness_n_per_m", "20000");
+    expect_error(fx, "main wheels too soft", text, "landing_gear.tail_gear_x_m",
+                 tk_line_of(text, "\"tail_gear_x_m\""), "no position that works",
+                 "none for this mass and these struts");
+    free(text);
+    /* Mains of 60000 N/m (48000 N for both) carry the weight with the tail wheel more than
+     * 1.3 x 0.8295 / 0.1705 = 6.33 m aft: -7.3 m puts 42.5 % on each, 0.41 m deep. */
+    text = tk_set(fx->s58_text, "main_gear_stiffness_n_per_m", "60000");
+    expect_error(fx, "main wheels sink", text, "landing_gear.tail_gear_x_m",
+                 tk_line_of(text, "\"tail_gear_x_m\""), "each main wheel",
+                 "more than -6.32909 and less than -3.34303 m");
+    free(text);
+    /* Just inside the limit it loads. */
+    text = tk_set(fx->s58_text, "tail_gear_x_m", "-3.35");
+    heli_params p;
+    file_error e;
+    tk_write(fx->bad_path, text);
+    CHECK_MSG(heli_file_load(fx->bad_path, &p, &e) == 0, "%s", e.message);
     free(text);
 }
 
@@ -487,6 +544,7 @@ int main(void)
     FX_RUN(malformed_json, &fx);
     FX_RUN(format_and_version, &fx);
     FX_RUN(ordered_pairs, &fx);
+    FX_RUN(landing_gear_at_rest, &fx);
     FX_RUN(missing_file_and_memory, &fx);
     FX_RUN(docs_list_every_field_and_range, &fx);
 

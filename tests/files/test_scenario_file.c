@@ -262,11 +262,16 @@ FX_TEST(environment_and_failure_kinds)
     free(t2);
     free(text);
 
-    text = tk_replace(base, "\"time_s\": 2.0", "\"below_height_ft\": 300");
+    /* A failure height needs a descending trim to reach it. */
+    t2 = tk_replace(base, "\"time_s\": 2.0", "\"below_height_ft\": 300");
+    text = tk_set(t2, "flight_path_deg", "-5");
     CHECK_MSG(load_text(fx, text, s, &e) == 0, "%s", file_error_format(&e, buf, sizeof buf));
     CHECK(s->failure_kind == SCENARIO_FAILURE_BELOW_HEIGHT);
     CHECK(s->failure_height_m == 300.0 * UNITS_M_PER_FT);
+    CHECK(s->failure_line == key_line(text, "below_height_ft"));
+    CHECK(s->initial_height_line == key_line(text, "height_ft"));
     free(text);
+    free(t2);
     text = tk_replace(base, "\"time_s\": 2.0", "\"manual\": true");
     CHECK_MSG(load_text(fx, text, s, &e) == 0, "%s", file_error_format(&e, buf, sizeof buf));
     CHECK(s->failure_kind == SCENARIO_FAILURE_MANUAL);
@@ -453,6 +458,78 @@ FX_TEST(ranges)
                  key_line(t2, "pitch_max_deg"), "nose-down", "more than 0 and at most 45 deg");
     free(t2);
     free(text);
+}
+
+FX_TEST(touchdown_before_the_failure)
+{
+    /* Whatever would put the wheels on the ground before the engine fails is refused: a start
+     * on the ground (the touchdown came 2 s before the failure, time_s -1.999 and a verdict), a
+     * failure after the descending trim has reached the ground, a failure height of 0 or one
+     * the trim never descends to (it never failed: 120 s, verdict none). */
+    char *text = tk_set(base, "height_ft", "0");
+    expect_error(fx, "start on the ground", text, NULL, "initial.height_ft",
+                 key_line(text, "height_ft"), "wheels are on the ground",
+                 "more than 0 and at most 10000 ft");
+    free(text);
+    /* 70 kt at -10 deg descends 20.83 ft/s: from 400 ft the ground is 19.201 s away. */
+    char *t2 = tk_set(base, "flight_path_deg", "-10");
+    text = tk_set(t2, "time_s", "20");
+    expect_error(fx, "failure after the ground", text, NULL, "failure.time_s",
+                 key_line(text, "time_s"), "reaches the ground at 19.201 s", "0 to 19.199 s");
+    free(text);
+    text = tk_set(t2, "time_s", "19");
+    scenario *s = malloc(sizeof *s);
+    file_error e;
+    char buf[2048];
+    CHECK_MSG(load_text(fx, text, s, &e) == 0, "%s", file_error_format(&e, buf, sizeof buf));
+    free(text);
+    text = tk_replace(t2, "\"time_s\": 2.0", "\"below_height_ft\": 0");
+    expect_error(fx, "failure height 0", text, NULL, "failure.below_height_ft",
+                 key_line(text, "below_height_ft"), "touchdown would come first",
+                 "more than 0 and at most 400 ft (the initial height)");
+    free(text);
+    free(t2);
+    text = tk_replace(base, "\"time_s\": 2.0", "\"below_height_ft\": 300");
+    expect_error(fx, "failure height never reached", text, NULL, "failure.below_height_ft",
+                 key_line(text, "below_height_ft"), "never descends",
+                 "a descending initial.flight_path_deg");
+    free(text);
+    /* -1 deg at 70 kt: 2.062 ft/s, 150 ft in 72.7 s, 123.7 ft in the base's 60 s limit. */
+    t2 = tk_set(base, "flight_path_deg", "-1");
+    text = tk_replace(t2, "\"time_s\": 2.0", "\"below_height_ft\": 250");
+    expect_error(fx, "failure height after the time limit", text, NULL, "failure.below_height_ft",
+                 key_line(text, "below_height_ft"), "beyond the 60 s time limit",
+                 "276.3 to 400 ft (reached within time_limit_s)");
+    free(text);
+    free(t2);
+    free(s);
+}
+
+FX_TEST(gross_weight_for_the_gear)
+{
+    /* A stiff-enough gear for the file's mass may sink past its radius at a heavier gross
+     * weight: the tail wheel carries x_main / (x_main - x_tail) = 1.3 / 8.6 of it, and the
+     * S-58's 0.2 m at 81000 N/m would take 10931 kg; at 50000 N/m it takes 6745.81 kg. */
+    char *heli = tk_set(fx->heli_text, "tail_gear_stiffness_n_per_m", "50000");
+    char *soft = tk_path(fx->dir, "helicopters/soft.json");
+    tk_write(soft, heli);
+    char *t2 = tk_set(base, "helicopter", "\"helicopters/soft.json\"");
+    char *text = tk_set(t2, "gross_weight_kg", "7000");
+    /* 0.2 x 50000 / (1.3 / 8.6) = 66154 N: 6745.81 kg. */
+    expect_error(fx, "gross weight for a soft tail wheel", text, NULL,
+                 "environment.gross_weight_kg", key_line(text, "gross_weight_kg"),
+                 "sinks into the ground", "2950 to less than 6745.81 kg (the landing gear)");
+    free(text);
+    text = tk_set(t2, "gross_weight_kg", "6700");
+    scenario *s = malloc(sizeof *s);
+    file_error e;
+    char buf[2048];
+    CHECK_MSG(load_text(fx, text, s, &e) == 0, "%s", file_error_format(&e, buf, sizeof buf));
+    free(s);
+    free(text);
+    free(t2);
+    free(soft);
+    free(heli);
 }
 
 FX_TEST(schedule_errors)
@@ -759,6 +836,8 @@ int main(void)
     FX_RUN(shipped_scenarios_load, &fx);
     FX_RUN(names, &fx);
     FX_RUN(ranges, &fx);
+    FX_RUN(touchdown_before_the_failure, &fx);
+    FX_RUN(gross_weight_for_the_gear, &fx);
     FX_RUN(schedule_errors, &fx);
     FX_RUN(helicopter_reference, &fx);
     FX_RUN(structure_errors, &fx);

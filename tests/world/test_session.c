@@ -143,6 +143,70 @@ TEST(hold_pilot_hover_30ft_crashes)
     CHECK(sum.touchdown.w_mps > 5.0);
 }
 
+/* A pilot that lowers the collective fully at once, failure or not. */
+static int lowest_collective(void *self, const pilot_obs *obs, double *collective_rad,
+                             double *cyclic_rad)
+{
+    (void)self;
+    *collective_rad = obs->heli->collective_min_rad;
+    *cyclic_rad = obs->trim_cyclic_rad;
+    return 0;
+}
+
+TEST(no_touchdown_before_the_failure)
+{
+    /* A start with a wheel in the ground at the trim attitude: hovering trims 1.09 deg nose up,
+     * which lowers the tail wheel 7.3 m aft by 0.139 m (0.46 ft), so 0.3 ft is in the ground. */
+    scenario sc;
+    scen_make(&sc, 0.3, 0, 0);
+    sc.initial_height_line = 8;
+    pilot pl;
+    char msg[256];
+    CHECK(pilot_hold_create(&pl, msg, sizeof msg) == 0);
+    session_def d;
+    session_def_default(&d);
+    d.sc = &sc;
+    d.pilot = &pl;
+    file_error bad;
+    file_error_clear(&bad);
+    d.bad_input = &bad;
+    session *s = session_create(&d, msg, sizeof msg);
+    CHECK(s == NULL);
+    session_destroy(s);
+    CHECK_MSG(strstr(msg, "tail wheel") != NULL, "%s", msg);
+    CHECK_STR(bad.field, "initial.height_ft");
+    CHECK(bad.line == 8);
+    CHECK_MSG(strstr(bad.allowed, "more than 0.45") == bad.allowed, "%s", bad.allowed);
+    /* 0.6 ft clears it. */
+    sc.initial_height_m = 0.6 * UNITS_M_PER_FT;
+    s = session_create(&d, msg, sizeof msg);
+    CHECK_MSG(s != NULL, "%s", msg);
+    session_destroy(s);
+    pilot_destroy(&pl);
+
+    /* A pilot that descends before the failure (a recording can): the gear contact is no
+     * power-failure landing, and the run stops without a verdict (it used to be graded, with
+     * a negative time since the failure). */
+    scen_make(&sc, 20, 0, 0);
+    sc.failure_time_s = 30.0;
+    pl = (pilot){.name = "down", .controls = lowest_collective};
+    d.sc = &sc;
+    d.pilot = &pl;
+    s = session_create(&d, msg, sizeof msg);
+    CHECK_MSG(s != NULL, "%s", msg);
+    if (s) {
+        CHECK(session_run(s) == SESSION_ERROR);
+        const session_summary *sum = session_get_summary(s);
+        CHECK(sum->touchdown.verdict == TOUCHDOWN_NONE);
+        CHECK(sum->failure_time_s < 0.0);
+        CHECK_MSG(strstr(sum->message, "before the power failure (due at 30.000 s)") != NULL, "%s",
+                  sum->message);
+        /* From 20 ft at the lowest collective the ground is 1 to 5 s away. */
+        CHECK(sum->end_time_s > 1.0 && sum->end_time_s < 5.0);
+    }
+    session_destroy(s);
+}
+
 TEST(determinism)
 {
     /* The same scenario and pilot give bit-identical telemetry, however often the rows are
@@ -204,6 +268,7 @@ int main(void)
     CHECK(world_system_init() == 0);
     RUN(flight_test_pilot_default_failure);
     RUN(hold_pilot_hover_30ft_crashes);
+    RUN(no_touchdown_before_the_failure);
     RUN(determinism);
     RUN(touchdown_grades);
     world_system_close();

@@ -1,0 +1,343 @@
+/* test_reliability_cli.c: issue 15's bad inputs through the real command line, each refused
+ * with exit status 2 and a message naming the file or option, the value and the range that
+ * works, before any work is done; and summaries that name only what is there. The reproducers
+ * of ../shared/reliability/ are generated here (a scenario with a 4000-byte key over 10^6
+ * numbers, a start at 0 ft, a tail wheel under the c.g., a manual failure headless) in a
+ * temporary directory holding helicopters/s58.json. */
+#define _POSIX_C_SOURCE 200809L /* mkdtemp, before any system header */
+#include "testkit.h"
+
+#include "cli_run.h"
+
+#include <jansson.h>
+#include <math.h>
+#include <stdbool.h>
+#include <sys/stat.h>
+
+#include "sim/files/hash.h"
+
+static char tmp[256];
+
+/* ---- files ------------------------------------------------------------------------------- */
+
+static char *slurp(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    const long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *b = malloc((size_t)n + 1);
+    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
+        free(b);
+        b = NULL;
+    }
+    fclose(f);
+    if (b) b[n] = '\0';
+    if (len) *len = (size_t)n;
+    return b;
+}
+
+static void spit(const char *path, const char *text, size_t n)
+{
+    FILE *f = fopen(path, "wb");
+    CHECK_MSG(f != NULL, "cannot write %s", path);
+    if (!f) return;
+    CHECK(fwrite(text, 1, n, f) == n);
+    fclose(f);
+}
+
+/* tmp/name */
+static const char *at(char *buf, size_t size, const char *name)
+{
+    snprintf(buf, size, "%s/%s", tmp, name);
+    return buf;
+}
+
+static bool exists(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0;
+}
+
+/* text with the first occurrence of old replaced by rep (a new string). */
+static char *replace(const char *text, const char *old, const char *rep)
+{
+    const char *p = strstr(text, old);
+    if (!p) {
+        fprintf(stderr, "no '%s' to replace\n", old);
+        exit(1);
+    }
+    const size_t n = strlen(text), o = strlen(old), r = strlen(rep);
+    char *out = malloc(n - o + r + 1);
+    memcpy(out, text, (size_t)(p - text));
+    memcpy(out + (p - text), rep, r);
+    memcpy(out + (p - text) + r, p + o, n - (size_t)(p - text) - o + 1);
+    return out;
+}
+
+/* The default scenario with the given edits (pairs of old, new; NULL-terminated), written to
+ * tmp/name (its helicopter is tmp/helicopters/s58.json). */
+static void scenario_file(const char *name, const char *const *edits)
+{
+    char path[600];
+    char *src = slurp("scenarios/default.json", NULL);
+    CHECK(src != NULL);
+    if (!src) return;
+    for (int i = 0; edits && edits[i]; i += 2) {
+        char *t = replace(src, edits[i], edits[i + 1]);
+        free(src);
+        src = t;
+    }
+    spit(at(path, sizeof path, name), src, strlen(src));
+    free(src);
+}
+
+static json_t *run_json(const char *args, int status, char *err, size_t err_size)
+{
+    cli_result *r = malloc(sizeof *r);
+    cli_run(r, tmp, args);
+    CHECK_MSG(r->status == status, "autorot %s: exit %d, stderr: %s", args, r->status, r->err);
+    if (err) snprintf(err, err_size, "%s", r->err);
+    json_error_t je;
+    json_t *j = json_loads(r->out, 0, &je);
+    CHECK_MSG(j != NULL, "autorot %s: stdout is not JSON (%s): %.200s", args, je.text, r->out);
+    free(r);
+    return j;
+}
+
+static const char *str(const json_t *j, const char *key)
+{
+    const char *s = json_string_value(json_object_get(j, key));
+    return s ? s : "";
+}
+
+/* ---- item 1: the position index ------------------------------------------------------------ */
+
+TEST(json_index_bounded)
+{
+    /* The reproducer: one 4000-byte key over 10^6 numbers, 2 MB. It took 2.8 GB and 25 s in
+     * the position index; now it is indexed in about a second and refused (it has no
+     * format_version). The memory bound itself is tests/files/test_json_where.c's. */
+    enum { KEY = 4000, N = 1000000 };
+    const size_t cap = 64 + KEY + 2 * (size_t)N;
+    char *t = malloc(cap);
+    size_t n = (size_t)snprintf(t, cap, "{\"format\":\"autorot-scenario\",\"");
+    memset(t + n, 'k', KEY);
+    n += KEY;
+    n += (size_t)snprintf(t + n, cap - n, "\":[");
+    for (int i = 0; i < N; i++) {
+        if (i) t[n++] = ',';
+        t[n++] = '0';
+    }
+    n += (size_t)snprintf(t + n, cap - n, "]}");
+    char path[600], args[4096];
+    spit(at(path, sizeof path, "wide.json"), t, n);
+    free(t);
+    snprintf(args, sizeof args, "sim '%s'", path);
+    cli_bad(tmp, args, "wide.json:1: field 'format_version'", "must be 1");
+}
+
+/* ---- item 2: what cannot be flown ---------------------------------------------------------- */
+
+TEST(start_on_the_ground)
+{
+    /* The touchdown came 2 s before the failure: time_s -1.999 and a verdict ("safe" at 0 kt
+     * although the engine never failed). */
+    static const char *const h0_70[] = {"\"height_ft\": 400", "\"height_ft\": 0", NULL};
+    static const char *const h0_0[] = {"\"height_ft\": 400, \"speed_kt\": 70",
+                                       "\"height_ft\": 0, \"speed_kt\": 0", NULL};
+    scenario_file("h0.json", h0_70);
+    scenario_file("h0s0.json", h0_0);
+    char path[600], args[4096];
+    snprintf(args, sizeof args, "sim '%s'", at(path, sizeof path, "h0.json"));
+    cli_bad(tmp, args, "h0.json:8: field 'initial.height_ft' = 0",
+            "more than 0 and at most 10000 ft");
+    snprintf(args, sizeof args, "sim '%s' --pilot hold", at(path, sizeof path, "h0s0.json"));
+    cli_bad(tmp, args, "h0s0.json:8: field 'initial.height_ft' = 0", "wheels are on the ground");
+    /* A wheel in the ground at the trim attitude: the hover trims 1.1 deg nose up. */
+    static const char *const low[] = {"\"height_ft\": 400, \"speed_kt\": 70",
+                                      "\"height_ft\": 0.3, \"speed_kt\": 0", NULL};
+    scenario_file("low.json", low);
+    snprintf(args, sizeof args, "sim '%s' --pilot hold", at(path, sizeof path, "low.json"));
+    cli_bad(tmp, args, "low.json:8: field 'initial.height_ft' = 0.3", "tail wheel");
+    snprintf(args, sizeof args, "replay '%s' --pilot hold --no-ghost --frames '%s/lowf'",
+             at(path, sizeof path, "low.json"), tmp);
+    cli_bad(tmp, args, "low.json:8: field 'initial.height_ft' = 0.3", "tail wheel");
+}
+
+TEST(tail_wheel_under_the_cg)
+{
+    /* tail_gear_x_m 0 passed, and ODE's contact solver failed 25.9 s into the run, after the
+     * touchdown had been graded "safe" (status error beside verdict safe). */
+    char path[600], args[4096];
+    char *heli = slurp("scenarios/helicopters/s58.json", NULL);
+    CHECK(heli != NULL);
+    if (!heli) return;
+    char *bad = replace(heli, "\"tail_gear_x_m\": -7.3", "\"tail_gear_x_m\": 0");
+    spit(at(path, sizeof path, "helicopters/s58-tail_gear_x_m-0.json"), bad, strlen(bad));
+    free(bad);
+    free(heli);
+    static const char *const ed[] = {"helicopters/s58.json", "helicopters/s58-tail_gear_x_m-0.json",
+                                     NULL};
+    scenario_file("tail0.json", ed);
+    snprintf(args, sizeof args, "sim '%s'", at(path, sizeof path, "tail0.json"));
+    cli_bad(tmp, args, "s58-tail_gear_x_m-0.json:70: field 'landing_gear.tail_gear_x_m' = 0",
+            "at least -30 and less than -3.34303 m");
+}
+
+/* Rewrites a recording's scenario hash to that of scenario (and its helicopter file). */
+static void retarget_recording(const char *rec, const char *scenario, const char *heli)
+{
+    size_t ns = 0, nh = 0, nr = 0;
+    char *s = slurp(scenario, &ns), *h = slurp(heli, &nh), *r = slurp(rec, &nr);
+    CHECK(s && h && r);
+    if (s && h && r) {
+        const uint64_t hash = hash_fnv1a(hash_fnv1a(HASH_FNV1A_INIT, s, ns), h, nh);
+        char *line = strstr(r, "# scenario_hash ");
+        CHECK(line != NULL);
+        if (line) {
+            char hex[17];
+            snprintf(hex, sizeof hex, "%016llx", (unsigned long long)hash);
+            memcpy(line + strlen("# scenario_hash "), hex, 16);
+            spit(rec, r, nr);
+        }
+    }
+    free(s);
+    free(h);
+    free(r);
+}
+
+TEST(manual_failure_headless)
+{
+    /* It never fired: a 120 s run, verdict "none", exit 0. */
+    static const char *const manual[] = {"\"time_s\": 2.0", "\"manual\": true", NULL};
+    scenario_file("manual.json", manual);
+    char path[600], args[4096], rec[600], out[600];
+    at(path, sizeof path, "manual.json");
+    const char *where = "manual.json:9: field 'failure.manual' = true";
+    snprintf(args, sizeof args, "sim '%s'", path);
+    cli_bad(tmp, args, where, "nobody to press the key");
+    snprintf(args, sizeof args, "sim '%s' --pilot optimal", path);
+    cli_bad(tmp, args, where, "\"time_s\" or \"below_height_ft\"");
+    snprintf(args, sizeof args, "replay '%s' --frames '%s'", path, at(out, sizeof out, "mf"));
+    cli_bad(tmp, args, where, "nobody to press the key");
+    CHECK(!exists(out));
+    snprintf(args, sizeof args, "optimal '%s' -o '%s'", path, at(out, sizeof out, "mo.json"));
+    cli_bad(tmp, args, where, "nobody to press the key");
+    CHECK(!exists(out));
+
+    /* A recording of the same flight with its failure step supplies it (as one of `autorot
+     * fly` would): the failure happens at the recorded step, 2.0 s. */
+    scenario_file("timed.json", NULL);
+    snprintf(args, sizeof args, "sim '%s' --pilot flight-test --record '%s'",
+             at(out, sizeof out, "timed.json"), at(rec, sizeof rec, "manual-rec.csv"));
+    json_t *j = run_json(args, 0, NULL, 0);
+    json_decref(j);
+    char heli[600];
+    retarget_recording(rec, path, at(heli, sizeof heli, "helicopters/s58.json"));
+    snprintf(args, sizeof args, "sim '%s' --pilot 'recorded:%s'", path, rec);
+    j = run_json(args, 0, NULL, 0);
+    if (j) {
+        CHECK_STR(str(j, "verdict"), "safe");
+        CHECK_NEAR(json_number_value(json_object_get(j, "failure_time_s")), 2.0, 1e-9);
+    }
+    json_decref(j);
+    /* Without its failure row it is refused, naming the recording. */
+    size_t n = 0;
+    char *r = slurp(rec, &n);
+    if (r) {
+        char *row = strstr(r, ",1\n");
+        CHECK(row != NULL);
+        if (row) row[1] = '0';
+        spit(rec, r, n);
+        free(r);
+    }
+    snprintf(args, sizeof args, "sim '%s' --pilot 'recorded:%s'", path, rec);
+    cli_bad(tmp, args, "manual-rec.csv:6: field 'failure' = 0", "no failure step");
+}
+
+TEST(error_has_no_verdict)
+{
+    /* A pilot that descends before the failure: the recording of a hold at 30 ft whose
+     * collective is lowered to 2.05 deg from the first step, while the failure is due at 10 s.
+     * The contact used to be graded; now the run fails with no verdict. */
+    static const char *const hover[] = {"\"height_ft\": 400, \"speed_kt\": 70",
+                                        "\"height_ft\": 30, \"speed_kt\": 0", "\"time_s\": 2.0",
+                                        "\"time_s\": 10.0", NULL};
+    scenario_file("hover.json", hover);
+    char path[600], rec[600], args[4096];
+    at(path, sizeof path, "hover.json");
+    snprintf(args, sizeof args, "sim '%s' --pilot hold --record '%s'", path,
+             at(rec, sizeof rec, "down.csv"));
+    json_t *j = run_json(args, 0, NULL, 0);
+    json_decref(j);
+    size_t n = 0;
+    char *r = slurp(rec, &n);
+    CHECK(r != NULL);
+    if (!r) return;
+    /* Every row: step,0.0357792,cyclic,failure (2.05 deg, inside the 2 to 18 deg rigging). */
+    char *out = malloc(n + 64);
+    size_t k = 0;
+    int line = 0;
+    for (const char *p = r; *p;) {
+        const char *e = strchr(p, '\n');
+        const size_t len = e ? (size_t)(e - p + 1) : strlen(p);
+        line++;
+        const char *c1 = memchr(p, ',', len);
+        if (line > 5 && c1) {
+            const char *c2 = memchr(c1 + 1, ',', len - (size_t)(c1 + 1 - p));
+            memcpy(out + k, p, (size_t)(c1 - p + 1));
+            k += (size_t)(c1 - p + 1);
+            memcpy(out + k, "0.0357792", 9);
+            k += 9;
+            memcpy(out + k, c2, len - (size_t)(c2 - p));
+            k += len - (size_t)(c2 - p);
+        } else {
+            memcpy(out + k, p, len);
+            k += len;
+        }
+        p += len;
+    }
+    spit(rec, out, k);
+    free(out);
+    free(r);
+    char err[8192];
+    snprintf(args, sizeof args, "sim '%s' --pilot 'recorded:%s'", path, rec);
+    j = run_json(args, 1, err, sizeof err);
+    if (j) {
+        CHECK_STR(str(j, "status"), "error");
+        CHECK_STR(str(j, "verdict"), "none");
+        CHECK(json_is_null(json_object_get(j, "time_s")));
+        CHECK(json_is_null(json_object_get(j, "touchdown_w_mps")));
+        CHECK_MSG(strstr(str(j, "reason"), "before the power failure") != NULL, "%s",
+                  str(j, "reason"));
+    }
+    json_decref(j);
+}
+
+int main(void)
+{
+    snprintf(tmp, sizeof tmp, "/tmp/autorot-reliability-XXXXXX");
+    if (!mkdtemp(tmp)) return 1;
+    const char *src = getenv("AUTOROT_SOURCE_DIR");
+    if (src && chdir(src) != 0) return 1;
+    char dir[600], path[600];
+    if (mkdir(at(dir, sizeof dir, "helicopters"), 0777) != 0) return 1;
+    size_t n = 0;
+    char *heli = slurp("scenarios/helicopters/s58.json", &n);
+    if (!heli) return 1;
+    spit(at(path, sizeof path, "helicopters/s58.json"), heli, n);
+    free(heli);
+
+    RUN(json_index_bounded);
+    RUN(start_on_the_ground);
+    RUN(tail_wheel_under_the_cg);
+    RUN(manual_failure_headless);
+    RUN(error_has_no_verdict);
+
+    char cmd[600];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);
+    if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", tmp);
+    return TESTKIT_DONE();
+}
