@@ -14,7 +14,13 @@
 
 _Static_assert(sizeof(dReal) == sizeof(double), "autorot needs ODE built for double precision");
 
-enum { WHEEL_MAIN_L = 0, WHEEL_MAIN_R, WHEEL_TAIL, WHEEL_COUNT };
+/* The two main wheels are one contact on the centre line with twice a wheel's stiffness and
+ * damping: the Plane2D joint holds the roll, so they always carry the same load, and two ODE
+ * contacts with rows identical but for that roll made its LCP solver fail in crash roll-outs
+ * now and then ("LCP internal error, s <= 0"). One sphere with 2k and 2c is the same strut
+ * pair (ERP h 2k / (h 2k + 2c) unchanged, CFM halved) and the same friction (mu times the
+ * total load). */
+enum { WHEEL_MAIN = 0, WHEEL_TAIL, WHEEL_COUNT };
 
 struct world {
     model m;
@@ -192,11 +198,8 @@ world *world_create(const world_def *def, char *err, size_t err_size)
     w->plane = dJointCreatePlane2D(w->ode, 0);
     dJointAttach(w->plane, w->body, 0);
 
-    const double half = 0.5 * p->main_gear_track_m;
-    world_wheel(w, WHEEL_MAIN_L, p->main_gear_x_m, p->main_gear_z_m, -half, p->main_wheel_radius_m,
-                p->main_gear_stiffness_n_per_m, p->main_gear_damping_n_s_per_m);
-    world_wheel(w, WHEEL_MAIN_R, p->main_gear_x_m, p->main_gear_z_m, half, p->main_wheel_radius_m,
-                p->main_gear_stiffness_n_per_m, p->main_gear_damping_n_s_per_m);
+    world_wheel(w, WHEEL_MAIN, p->main_gear_x_m, p->main_gear_z_m, 0.0, p->main_wheel_radius_m,
+                2.0 * p->main_gear_stiffness_n_per_m, 2.0 * p->main_gear_damping_n_s_per_m);
     world_wheel(w, WHEEL_TAIL, p->tail_gear_x_m, p->tail_gear_z_m, 0.0, p->tail_wheel_radius_m,
                 p->tail_gear_stiffness_n_per_m, p->tail_gear_damping_n_s_per_m);
 

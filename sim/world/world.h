@@ -5,7 +5,8 @@
  * model (sim/model) are computed from the state at the start of the step and applied as
  * custom forces at the c.g.; ODE integrates the body, and the rotor speed is integrated
  * alongside with the same step. The ground is a plane; the wheels are sphere geoms whose
- * contact stiffness and damping come from the gear parameters through ERP and CFM. This file
+ * contact stiffness and damping come from the gear parameters through ERP and CFM (the two
+ * main wheels, which the plane keeps level, as one sphere on the centre line). This file
  * and world.c are the only place that converts between ODE's frame and the paper's state.
  *
  * Heights: height_m is the height of the wheels above the ground at zero pitch (the c.g.

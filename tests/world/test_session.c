@@ -207,6 +207,25 @@ TEST(no_touchdown_before_the_failure)
     session_destroy(s);
 }
 
+TEST(crash_rollouts_finish)
+{
+    /* Hard crashes roll on all three wheels at 37 m/s; with the two main wheels as two ODE
+     * contacts (identical rows but for the roll the Plane2D joint holds) ODE's LCP solver
+     * failed now and then ("LCP internal error, s <= 0"): with the tail wheel 3.5 m aft, 20.9 s
+     * into the hold pilot's fall from 400 ft and 70 kt, and in 5 of 160 runs of the shipped
+     * scenarios across tail positions. The run must end DONE with its crash graded. */
+    static const double tails[] = {-7.3, -5.0, -4.0, -3.5};
+    for (size_t i = 0; i < sizeof tails / sizeof tails[0]; i++) {
+        scenario sc;
+        scen_make(&sc, 400, 70, 0);
+        sc.heli.tail_gear_x_m = tails[i];
+        session_summary sum;
+        const session_status st = fly(&sc, "hold", 0, NULL, &sum);
+        CHECK_MSG(st == SESSION_DONE, "tail wheel at %g m: %s", tails[i], sum.message);
+        CHECK(sum.touchdown.verdict == TOUCHDOWN_CRASH);
+    }
+}
+
 TEST(determinism)
 {
     /* The same scenario and pilot give bit-identical telemetry, however often the rows are
@@ -225,7 +244,10 @@ TEST(determinism)
     printf("telemetry hash %016llx over %ld steps\n", (unsigned long long)a.telemetry_hash,
            a.steps);
     /* Same in the RelWithDebInfo and the ASan+UBSan builds (-ffp-contract=off, no fast-math). */
-    CHECK_MSG(a.telemetry_hash == 0xa7c320405b6d8c0dULL, "hash %016llx moved",
+    /* Moved from a7c320405b6d8c0d when the two main wheels became one contact (world.c): the
+     * same physics, other rounding from the touchdown on (the verdict and figures are the
+     * same to the printed digits). */
+    CHECK_MSG(a.telemetry_hash == 0x86dc8b023aad1c01ULL, "hash %016llx moved",
               (unsigned long long)a.telemetry_hash);
     free(tr.rows);
 }
@@ -269,6 +291,7 @@ int main(void)
     RUN(flight_test_pilot_default_failure);
     RUN(hold_pilot_hover_30ft_crashes);
     RUN(no_touchdown_before_the_failure);
+    RUN(crash_rollouts_finish);
     RUN(determinism);
     RUN(touchdown_grades);
     world_system_close();
