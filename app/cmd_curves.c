@@ -2,9 +2,11 @@
  * the paper's Fig. 4 (induced-velocity ratio against descent ratio at a rotor angle of attack)
  * and Fig. 6 (torque coefficient at constant thrust in vertical descent). */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "app/cli/cli.h"
+#include "app/cli/cli_files.h"
 #include "app/commands.h"
 #include "sim/files/atomic_file.h"
 #include "sim/files/heli_file.h"
@@ -79,9 +81,21 @@ int cmd_curves(int argc, char **argv)
         cli_print_error(&c);
         return 2;
     }
+    const char *hpath = cli_str(&c, "helicopter", NULL);
+    const char *out = cli_str(&c, "output", NULL);
+    cli_files *files = calloc(1, sizeof *files);
+    const int frc = !files || (hpath && cli_files_input(&c, files, "--helicopter", hpath)) ||
+                    (out && cli_files_output(&c, files, "--output", out, NULL));
+    free(files);
+    if (frc) {
+        if (c.err.message[0])
+            cli_print_error(&c);
+        else
+            fprintf(stderr, "autorot curves: out of memory\n");
+        return 2;
+    }
     heli_params heli;
     heli_params_s58(&heli);
-    const char *hpath = cli_str(&c, "helicopter", NULL);
     file_error ferr;
     if (hpath && heli_file_load(hpath, &heli, &ferr)) {
         cli_report("curves", &ferr);
@@ -91,7 +105,6 @@ int cmd_curves(int argc, char **argv)
     model m;
     model_init(&m, &heli, 1.225, &mo);
 
-    const char *out = cli_str(&c, "output", NULL);
     atomic_file af;
     FILE *f = stdout;
     char msg[512];

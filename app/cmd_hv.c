@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "app/cli/cli.h"
+#include "app/cli/cli_files.h"
 #include "app/commands.h"
 #include "app/cli/output.h"
 #include "render/plot/figures.h"
@@ -231,6 +232,19 @@ int cmd_hv(int argc, char **argv)
         cli_print_error(&c);
         return 2;
     }
+    const char *plot = cli_str(&c, "plot", NULL);
+    cli_files *files = calloc(1, sizeof *files);
+    const int frc = !files || cli_files_input(&c, files, "the helicopter file", c.pos[0]) ||
+                    cli_files_output(&c, files, "--output", out, NULL) ||
+                    (plot && cli_files_output(&c, files, "--plot", plot, cli_image_exts));
+    free(files);
+    if (frc) {
+        if (c.err.message[0])
+            cli_print_error(&c);
+        else
+            fprintf(stderr, "autorot hv: out of memory\n");
+        return 2;
+    }
     const bool compare = cli_has(&c, "compare-models"), family = cli_has(&c, "family");
     if (compare && family) {
         file_error_set(&c.err, "command line", 0, "--family", NULL,
@@ -335,7 +349,6 @@ int cmd_hv(int argc, char **argv)
             rc = 1;
         }
         json_decref(j);
-        const char *plot = cli_str(&c, "plot", NULL);
         if (rc == 0 && plot) {
             const char *title = compare  ? "Effect of the dynamic and aerodynamic models (Fig. 7)"
                                 : family ? "Effect of the flight-path angle at the failure (Fig. 8)"

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "app/cli/cli.h"
+#include "app/cli/cli_files.h"
 #include "app/commands.h"
 #include "app/run/app_pilot.h"
 #include "app/run/run_io.h"
@@ -369,6 +370,26 @@ int cmd_optimal(int argc, char **argv)
         free(sc);
         return 2;
     }
+    /* Every file it writes, before the solve. */
+    cli_files *files = calloc(1, sizeof *files);
+    const char *csv = cli_str(&c, "csv", NULL), *plot = cli_str(&c, "plot", NULL);
+    const char *locus = cli_str(&c, "locus", NULL), *path = cli_str(&c, "path", NULL);
+    const int frc = !files || cli_files_input(&c, files, "the scenario file", sc->path) ||
+                    cli_files_input(&c, files, "its helicopter file", sc->heli_path) ||
+                    cli_files_output(&c, files, "--output", out, NULL) ||
+                    (csv && cli_files_output(&c, files, "--csv", csv, NULL)) ||
+                    (plot && cli_files_output(&c, files, "--plot", plot, cli_image_exts)) ||
+                    (locus && cli_files_output(&c, files, "--locus", locus, cli_image_exts)) ||
+                    (path && cli_files_output(&c, files, "--path", path, cli_image_exts));
+    free(files);
+    if (frc) {
+        if (c.err.message[0])
+            cli_print_error(&c);
+        else
+            fprintf(stderr, "autorot optimal: out of memory\n");
+        free(sc);
+        return 2;
+    }
     opt_run *runs = calloc(2, sizeof *runs);
     if (!runs) {
         fprintf(stderr, "autorot optimal: out of memory\n");
@@ -443,7 +464,6 @@ int cmd_optimal(int argc, char **argv)
         fprintf(stderr, "autorot optimal: %s\n", msg);
         goto done;
     }
-    const char *csv = cli_str(&c, "csv", NULL);
     if (csv && optimal_csv(&runs[0], csv, msg, sizeof msg)) {
         fprintf(stderr, "autorot optimal: %s\n", msg);
         goto done;

@@ -18,6 +18,7 @@
 #include <sys/stat.h>
 
 #include "app/cli/cli.h"
+#include "app/cli/cli_files.h"
 #include "app/cli/output.h"
 #include "app/commands.h"
 #include "app/debrief/debrief_figure.h"
@@ -57,7 +58,8 @@ static const char *const replay_cameras[] = {"side", "chase", "cockpit", NULL};
 typedef struct replay_args {
     const char *scenario_path, *dir, *hv_path, *debrief_path, *record_path;
     int aero, width, height, camera; /* camera -1: the scenario's */
-    double fps, hz, from_s, to_s;
+    double fps, from_s, to_s;
+    int telemetry_every; /* physics steps per telemetry row (--telemetry-hz) */
     bool want_ghost, rate_limits, hud;
 } replay_args;
 
@@ -65,6 +67,7 @@ typedef struct replay_args {
 typedef struct replay_job {
     replay_args a;
     cli c;
+    cli_files files;
     scenario *sc;
     app_pilot ap;
     model m;
@@ -120,7 +123,6 @@ static int replay_parse(replay_job *j, int argc, char **argv)
     }
     if (cli_choice(c, "aero", model_aero_names(), 0, &a->aero) ||
         cli_number(c, "fps", 1, 120, "frames/s", 30, &a->fps) ||
-        cli_number(c, "telemetry-hz", 1, 1000, "Hz", 100, &a->hz) ||
         cli_number(c, "from", -3600, 3600, "s", -INFINITY, &a->from_s) ||
         cli_number(c, "to", -3600, 3600, "s", INFINITY, &a->to_s) ||
         cli_size(c, "size", 64, 4096, 1280, 720, &a->width, &a->height) ||
@@ -158,6 +160,39 @@ static int replay_load(replay_job *j)
     }
     if (app_pilot_check_failure(&j->ap, j->sc, &ferr)) {
         cli_report("replay", &ferr);
+        return 2;
+    }
+    /* A --from/--to window outside the run (known from a timed failure and the time limit;
+     * the flight's own end is checked after it is flown). */
+    if (j->sc->failure_kind == SCENARIO_FAILURE_AT_TIME) {
+        const double first = -j->sc->failure_time_s,
+                     last = j->sc->time_limit_s - j->sc->failure_time_s;
+        char allowed[96];
+        snprintf(allowed, sizeof allowed, "%g to %g s (the run's span after the failure)", first,
+                 last);
+        const bool from_bad = a->from_s > last, to_bad = a->to_s < first;
+        if (from_bad || to_bad) {
+            file_error_set(&j->c.err, "command line", 0, from_bad ? "--from" : "--to",
+                           cli_str(&j->c, from_bad ? "from" : "to", ""), allowed,
+                           "is outside the run, which spans %s", allowed);
+            cli_print_error(&j->c);
+            return 2;
+        }
+    }
+    /* Every file it reads and writes, before the solve and the flight. */
+    static const char *const dir_files[] = {"telemetry.csv", "summary.json", NULL};
+    cli_files *files = &j->files;
+    cli *c = &j->c;
+    if (app_telemetry_rate(c, j->sc->physics_step_s, &a->telemetry_every) ||
+        cli_files_input(c, files, "the scenario file", j->sc->path) ||
+        cli_files_input(c, files, "its helicopter file", j->sc->heli_path) ||
+        (a->hv_path && cli_files_input(c, files, "--hv", a->hv_path)) ||
+        (j->ap.recording_path && cli_files_input(c, files, "--pilot", j->ap.recording_path)) ||
+        cli_files_frames_dir(c, files, "--frames", a->dir, dir_files, "frame_", ".png") ||
+        (a->record_path && cli_files_output(c, files, "--record", a->record_path, NULL)) ||
+        (a->debrief_path &&
+         cli_files_output(c, files, "--debrief", a->debrief_path, cli_image_exts))) {
+        cli_print_error(c);
         return 2;
     }
     /* The H-V file: a missing one is not an error (autorot hv may not have run yet). */
@@ -225,7 +260,7 @@ static int replay_run_flight(replay_job *j)
     rd->session.sc = j->sc;
     rd->session.opts = j->m.opts;
     rd->session.pilot = flier;
-    rd->session.telemetry_every = app_telemetry_every(a->hz, j->sc->physics_step_s);
+    rd->session.telemetry_every = a->telemetry_every;
     rd->session.on_row = telemetry_file_row;
     rd->session.row_ctx = &j->io.sink;
     app_pilot_failure_step(&j->ap, &rd->session);

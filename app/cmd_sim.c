@@ -8,6 +8,7 @@
 
 #include "app/run/app_pilot.h"
 #include "app/cli/cli.h"
+#include "app/cli/cli_files.h"
 #include "app/commands.h"
 #include "app/cli/output.h"
 #include "app/run/run_io.h"
@@ -52,9 +53,7 @@ int cmd_sim(int argc, char **argv)
         return 0;
     }
     int aero;
-    double hz;
-    if (cli_choice(&c, "aero", model_aero_names(), 0, &aero) ||
-        cli_number(&c, "telemetry-hz", 1, 1000, "Hz", 100, &hz)) {
+    if (cli_choice(&c, "aero", model_aero_names(), 0, &aero)) {
         cli_print_error(&c);
         return 2;
     }
@@ -62,7 +61,16 @@ int cmd_sim(int argc, char **argv)
     if (app_load_scenario("sim", c.pos[0], &sc)) return 2;
     file_error ferr;
     app_pilot ap;
-    if (app_pilot_choose(&c, sc, &ap)) {
+    const char *rpath = cli_str(&c, "record", NULL);
+    const char *tpath = cli_str(&c, "telemetry", NULL);
+    int every;
+    cli_files files = {0};
+    if (app_pilot_choose(&c, sc, &ap) || app_telemetry_rate(&c, sc->physics_step_s, &every) ||
+        cli_files_input(&c, &files, "the scenario file", sc->path) ||
+        cli_files_input(&c, &files, "its helicopter file", sc->heli_path) ||
+        (ap.recording_path && cli_files_input(&c, &files, "--pilot", ap.recording_path)) ||
+        (tpath && cli_files_output(&c, &files, "--telemetry", tpath, NULL)) ||
+        (rpath && cli_files_output(&c, &files, "--record", rpath, NULL))) {
         cli_print_error(&c);
         free(sc);
         return 2;
@@ -100,8 +108,6 @@ int cmd_sim(int argc, char **argv)
         rc = 2;
         goto done;
     }
-    const char *rpath = cli_str(&c, "record", NULL);
-    const char *tpath = cli_str(&c, "telemetry", NULL);
     pilot *flier = app_run_io_open(&io, "sim", sc, &ap, tpath, rpath);
     if (!flier) goto done;
     session_def d;
@@ -109,7 +115,7 @@ int cmd_sim(int argc, char **argv)
     d.sc = sc;
     d.opts = mo;
     d.pilot = flier;
-    d.telemetry_every = app_telemetry_every(hz, sc->physics_step_s);
+    d.telemetry_every = every;
     d.on_row = tpath ? telemetry_file_row : NULL;
     d.row_ctx = &io.sink;
     app_pilot_failure_step(&ap, &d);

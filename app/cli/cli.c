@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -106,6 +107,28 @@ const char *cli_str(const cli *c, const char *name, const char *def)
     return (k >= 0 && c->present[k] && c->value[k]) ? c->value[k] : def;
 }
 
+/* A plain decimal number: an optional sign, digits with an optional decimal point (a digit on
+ * at least one side), an optional exponent. Not strtod's other forms: hexadecimal ("0x1e" read
+ * as 30 frames/s), "inf", "nan", leading blanks. */
+static bool cli_is_decimal(const char *s)
+{
+    if (*s == '+' || *s == '-') s++;
+    int digits = 0;
+    while (*s >= '0' && *s <= '9') s++, digits++;
+    if (*s == '.') {
+        s++;
+        while (*s >= '0' && *s <= '9') s++, digits++;
+    }
+    if (!digits) return false;
+    if (*s == 'e' || *s == 'E') {
+        s++;
+        if (*s == '+' || *s == '-') s++;
+        if (!(*s >= '0' && *s <= '9')) return false;
+        while (*s >= '0' && *s <= '9') s++;
+    }
+    return *s == '\0';
+}
+
 int cli_number(cli *c, const char *name, double lo, double hi, const char *unit, double def,
                double *out)
 {
@@ -119,10 +142,10 @@ int cli_number(cli *c, const char *name, double lo, double hi, const char *unit,
     snprintf(allowed, sizeof allowed, "%g to %g %s", lo, hi, unit);
     errno = 0;
     char *end;
-    const double x = strtod(v, &end);
-    if (end == v || *end || errno == ERANGE || !isfinite(x))
+    const double x = cli_is_decimal(v) ? strtod(v, &end) : NAN;
+    if (!cli_is_decimal(v) || end == v || *end || errno == ERANGE || !isfinite(x))
         return file_error_set(&c->err, "command line", 0, field, v, allowed,
-                              "must be a number from %s", allowed);
+                              "must be a decimal number from %s", allowed);
     if (x < lo || x > hi)
         return file_error_set(&c->err, "command line", 0, field, v, allowed,
                               "must be a number from %s", allowed);
@@ -184,6 +207,14 @@ int cli_size(cli *c, const char *name, int lo, int hi, int def_w, int def_h, int
              def_h);
     char *end;
     errno = 0;
+    /* Digits only on both sides (strtol would take blanks and signs). */
+    const char *x = strpbrk(v, "xX");
+    bool digits = x && x > v && x[1];
+    for (const char *p = v; digits && *p; p++)
+        if (p != x && !(*p >= '0' && *p <= '9')) digits = false;
+    if (!digits)
+        return file_error_set(&c->err, "command line", 0, field, v, allowed,
+                              "must be WIDTHxHEIGHT");
     const long a = strtol(v, &end, 10);
     if (end == v || (*end != 'x' && *end != 'X') || errno)
         return file_error_set(&c->err, "command line", 0, field, v, allowed,

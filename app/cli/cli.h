@@ -41,7 +41,8 @@ int cli_parse(cli *c, const char *command, const cli_opt *opts, int n_opts, int 
 bool cli_has(const cli *c, const char *name);
 const char *cli_str(const cli *c, const char *name, const char *def);
 
-/* A number in [lo, hi] (unit names the allowed range in messages); def when absent. */
+/* A plain decimal number (digits, an optional point and exponent: no hexadecimal, inf or nan)
+ * in [lo, hi] (unit names the allowed range in messages); def when absent. */
 int cli_number(cli *c, const char *name, double lo, double hi, const char *unit, double def,
                double *out);
 

@@ -1,6 +1,7 @@
 /* run_io.c: see run_io.h. */
 #include "app/run/run_io.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -115,4 +116,43 @@ int app_telemetry_every(double hz, double physics_step_s)
 {
     const int every = (int)(1.0 / (hz * physics_step_s) + 0.5);
     return every < 1 ? 1 : every;
+}
+
+int app_telemetry_rate(cli *c, double physics_step_s, int *every)
+{
+    double hz;
+    if (cli_number(c, "telemetry-hz", 1, 1000, "Hz", 100, &hz)) return -1;
+    const double step_hz = 1.0 / physics_step_s, steps = step_hz / hz;
+    const double n = floor(steps + 0.5);
+    if (n >= 1.0 && fabs(n / steps - 1.0) <= 1e-9) {
+        *every = (int)n;
+        return 0;
+    }
+    /* The two nearest rates the step gives (a row every lo or hi steps). */
+    const double lo = fmax(1.0, floor(steps)), hi = lo + 1.0;
+    if (!cli_has(c, "telemetry-hz")) {
+        *every = app_telemetry_every(hz, physics_step_s);
+        fprintf(stderr,
+                "autorot %s: telemetry at %.6g Hz, a row every %d physics steps of %g s (the "
+                "step does not give 100 Hz)\n",
+                c->command, step_hz / *every, *every, physics_step_s);
+        return 0;
+    }
+    char allowed[192];
+    snprintf(allowed, sizeof allowed,
+             "%.6g Hz divided by a whole number (the scenario's %g s physics step): %.6g, "
+             "%.6g, %.6g, ...",
+             step_hz, physics_step_s, step_hz, step_hz / 2.0, step_hz / 3.0);
+    if (steps < 1.0)
+        return file_error_set(&c->err, "command line", 0, "--telemetry-hz",
+                              cli_str(c, "telemetry-hz", ""), allowed,
+                              "the scenario's %g s physics step gives at most %.6g rows per "
+                              "second, one per step (allowed: %s)",
+                              physics_step_s, step_hz, allowed);
+    return file_error_set(&c->err, "command line", 0, "--telemetry-hz",
+                          cli_str(c, "telemetry-hz", ""), allowed,
+                          "is not a whole number of the scenario's %g s physics steps: the "
+                          "nearest rates are %.6g Hz (a row every %.0f steps) and %.6g Hz (every "
+                          "%.0f)",
+                          physics_step_s, step_hz / lo, lo, step_hz / hi, hi);
 }

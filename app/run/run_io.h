@@ -50,4 +50,12 @@ void app_run_io_close(app_run_io *io);
 /* Telemetry rows every so many physics steps for hz rows per second (at least 1). */
 int app_telemetry_every(double hz, double physics_step_s);
 
+/* --telemetry-hz (1 to 1000, default 100) for the scenario's physics step, as rows every
+ * *every steps. A rate must be one the step gives exactly, the step rate divided by a whole
+ * number (a 10 ms step gives 100, 50, 33.33 ... Hz: 1000 Hz used to give 100 Hz silently);
+ * another is refused with the nearest rates that work. Without the option, 100 Hz, or the
+ * nearest rate the step gives, stated on stderr as "autorot CMD: ...". Returns 0, or -1 with
+ * c->err (bad input). */
+int app_telemetry_rate(cli *c, double physics_step_s, int *every);
+
 #endif

@@ -120,12 +120,9 @@ TEST(sim_bad_input)
     fclose(f);
     snprintf(args, sizeof args, "sim '%s'", path);
     cli_bad(tmp, args, "bad.json:6", "initial.height_ft");
-    /* An unwritable telemetry path: exit 1, no file, nothing half-written. */
-    cli_result *r = malloc(sizeof *r);
-    cli_run(r, tmp, "sim scenarios/default.json --telemetry /nonexistent-dir/t.csv");
-    CHECK(r->status == 1);
-    CHECK(strstr(r->err, "/nonexistent-dir/t.csv") != NULL);
-    free(r);
+    /* An unwritable telemetry path is bad input, found before the flight: nothing written. */
+    cli_bad(tmp, "sim scenarios/default.json --telemetry /nonexistent-dir/t.csv",
+            "/nonexistent-dir/t.csv", "does not exist");
 }
 
 TEST(trim_contract)

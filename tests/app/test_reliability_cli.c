@@ -54,6 +54,12 @@ static const char *at(char *buf, size_t size, const char *name)
     return buf;
 }
 
+/* A hard link (POSIX link(2)). */
+static int link_file(const char *from, const char *to)
+{
+    return link(from, to);
+}
+
 static bool exists(const char *path)
 {
     struct stat st;
@@ -316,6 +322,148 @@ TEST(error_has_no_verdict)
     json_decref(j);
 }
 
+/* ---- item 4: every option checked before any work ---------------------------------------- */
+
+/* Bad input: exit 2, the needles in stderr, nothing solved, flown or written (out, if given,
+ * does not appear). */
+static int bad_count;
+static void bad_before_work(const char *args, const char *needle1, const char *needle2,
+                            const char *out)
+{
+    cli_bad(tmp, args, needle1, needle2);
+    bad_count++;
+    cli_result *r = malloc(sizeof *r);
+    cli_run(r, tmp, args);
+    CHECK_MSG(strstr(r->err, "solving") == NULL && strstr(r->err, " frames (") == NULL &&
+                  strstr(r->err, " frames in ") == NULL,
+              "autorot %s worked before refusing: %s", args, r->err);
+    free(r);
+    if (out) CHECK_MSG(!exists(out), "autorot %s wrote %s", args, out);
+}
+
+TEST(options_checked_before_work)
+{
+    char a[4096], f[600], g[600], d[600], sc10[600];
+    const char *S = "scenarios/default.json";
+    at(d, sizeof d, "frames");
+    /* The frames directory: empty, a file, inside a file. They used to fail after the ghost's
+     * solve (exit 1). */
+    snprintf(a, sizeof a, "replay %s --frames ''", S);
+    bad_before_work(a, "'--frames'", "is empty", NULL);
+    spit(at(f, sizeof f, "plain-file"), "x", 1);
+    snprintf(a, sizeof a, "replay %s --frames '%s'", S, f);
+    bad_before_work(a, "'--frames'", "is a file, not a directory", NULL);
+    snprintf(a, sizeof a, "replay %s --frames '%s/sub'", S, f);
+    bad_before_work(a, "'--frames'", "cannot be created", NULL);
+    /* Output files by extension, after every frame or the solve before. */
+    snprintf(a, sizeof a, "replay %s --frames '%s' --debrief '%s'", S, d, at(f, sizeof f, "x.txt"));
+    bad_before_work(a, "'--debrief'", ".png or .svg", f);
+    CHECK(!exists(d));
+    static const char *const plots[] = {"plot", "locus", "path"};
+    for (int i = 0; i < 3; i++) {
+        snprintf(a, sizeof a, "optimal %s -o '%s' --%s '%s'", S, at(g, sizeof g, "o.json"),
+                 plots[i], at(f, sizeof f, "x.txt"));
+        char opt[32];
+        snprintf(opt, sizeof opt, "'--%s'", plots[i]);
+        bad_before_work(a, opt, ".png or .svg", g);
+    }
+    snprintf(a, sizeof a, "hv scenarios/helicopters/s58.json -o '%s' --plot '%s'",
+             at(g, sizeof g, "hv.json"), at(f, sizeof f, "hv.jpeg"));
+    bad_before_work(a, "'--plot'", ".png or .svg", g);
+    /* Outputs in a directory that does not exist, or that are directories. */
+    snprintf(a, sizeof a, "optimal %s -o '%s/no/such/dir/o.json'", S, tmp);
+    bad_before_work(a, "'--output'", "does not exist", NULL);
+    snprintf(a, sizeof a, "optimal %s -o '%s' --csv '%s/no/t.csv'", S, at(g, sizeof g, "o.json"),
+             tmp);
+    bad_before_work(a, "'--csv'", "does not exist", g);
+    snprintf(a, sizeof a, "sim %s --telemetry '%s'", S, tmp);
+    bad_before_work(a, "'--telemetry'", "is a directory", NULL);
+    snprintf(a, sizeof a, "sim %s --record ''", S);
+    bad_before_work(a, "'--record'", "is empty", NULL);
+    snprintf(a, sizeof a, "curves inflow --rotor-aoa-deg 45 -o '%s/no/c.csv'", tmp);
+    bad_before_work(a, "'--output'", "does not exist", NULL);
+    /* Numbers are plain decimals: 0x1e was 30 frames/s. */
+    static const char *const numbers[] = {"0x1e", "inf", "nan", " 30", "30 ",
+                                          "1e",   "+",   ".",   "3,0", "0x1p4"};
+    for (size_t i = 0; i < sizeof numbers / sizeof numbers[0]; i++) {
+        snprintf(a, sizeof a, "replay %s --frames '%s' --fps '%s'", S, d, numbers[i]);
+        bad_before_work(a, "'--fps'", "decimal number from 1 to 120", d);
+    }
+    snprintf(a, sizeof a, "replay %s --frames '%s' --size ' 64x64'", S, d);
+    bad_before_work(a, "'--size'", "WIDTHxHEIGHT", d);
+    snprintf(a, sizeof a, "replay %s --frames '%s' --size 0x40x0x40", S, d);
+    bad_before_work(a, "'--size'", "WIDTHxHEIGHT", d);
+    /* Telemetry rates the step cannot give: 1000 Hz from a 10 ms step was 100 Hz. */
+    static const char *const step10[] = {"\"physics_step_s\": 0.001", "\"physics_step_s\": 0.01",
+                                         NULL};
+    scenario_file("step10.json", step10);
+    at(sc10, sizeof sc10, "step10.json");
+    snprintf(a, sizeof a, "sim '%s' --telemetry-hz 1000 --telemetry '%s'", sc10,
+             at(f, sizeof f, "t.csv"));
+    bad_before_work(a, "'--telemetry-hz' = 1000", "at most 100 rows per second", f);
+    snprintf(a, sizeof a, "sim %s --telemetry-hz 30", S);
+    bad_before_work(a, "'--telemetry-hz' = 30", "30.303 Hz (a row every 33 steps)", NULL);
+    snprintf(a, sizeof a, "replay '%s' --frames '%s' --telemetry-hz 60", sc10, d);
+    bad_before_work(a, "'--telemetry-hz' = 60", "100 Hz divided by a whole number", d);
+    /* A rate the step gives is taken: 50 Hz from 10 ms. */
+    snprintf(a, sizeof a, "sim '%s' --telemetry-hz 50 --telemetry '%s'", sc10, f);
+    json_t *j = run_json(a, 0, NULL, 0);
+    json_decref(j);
+    size_t n = 0;
+    char *t = slurp(f, &n);
+    if (t) {
+        /* The first step's row, then every second step's. */
+        CHECK_MSG(strstr(t, "\n0.02,") != NULL && strstr(t, "\n0.03,") == NULL &&
+                      strstr(t, "\n0.04,") != NULL,
+                  "not 50 Hz: %.300s", t);
+    }
+    free(t);
+    /* An output naming an input or another output, through other spellings and links. */
+    char heli[600];
+    at(heli, sizeof heli, "helicopters/s58.json");
+    at(g, sizeof g, "timed.json");
+    scenario_file("timed.json", NULL);
+    snprintf(a, sizeof a, "sim '%s' --telemetry '%s'", g, g);
+    bad_before_work(a, "'--telemetry'", "the scenario file", NULL);
+    snprintf(a, sizeof a, "sim '%s' --telemetry '%s/helicopters/../helicopters/s58.json'", g, tmp);
+    bad_before_work(a, "'--telemetry'", "its helicopter file", NULL);
+    char link[600];
+    at(link, sizeof link, "link-to-scenario.json");
+    CHECK(symlink(g, link) == 0);
+    snprintf(a, sizeof a, "sim '%s' --record '%s'", g, link);
+    bad_before_work(a, "'--record'", "the scenario file", NULL);
+    at(link, sizeof link, "hard-link-to-heli.json");
+    CHECK(link_file(heli, link) == 0);
+    snprintf(a, sizeof a, "sim '%s' --record '%s'", g, link);
+    bad_before_work(a, "'--record'", "its helicopter file", NULL);
+    snprintf(a, sizeof a, "sim '%s' --telemetry '%s/same.csv' --record '%s/./same.csv'", g, tmp,
+             tmp);
+    bad_before_work(a, "'--record'", "two outputs cannot share a file", NULL);
+    CHECK(!exists(at(f, sizeof f, "same.csv")));
+    snprintf(a, sizeof a, "optimal '%s' -o '%s/o2.json' --plot '%s/../%s/o2.json'", g, tmp, tmp,
+             strrchr(tmp, '/') + 1);
+    bad_before_work(a, "'--plot'", ".png or .svg", NULL);
+    snprintf(a, sizeof a, "optimal '%s' -o '%s/o3.png' --plot '%s/o3.png'", g, tmp, tmp);
+    bad_before_work(a, "'--plot'", "two outputs cannot share a file", NULL);
+    snprintf(a, sizeof a, "replay '%s' --frames '%s' --record '%s/telemetry.csv'", g, d, d);
+    bad_before_work(a, "'--record'", "two outputs cannot share a file", d);
+    snprintf(a, sizeof a, "replay '%s' --frames '%s' --debrief '%s/frame_00003.png'", g, d, d);
+    bad_before_work(a, "'--debrief'", "one of the frames", d);
+    snprintf(a, sizeof a, "replay '%s' --frames '%s' --pilot 'recorded:%s/summary.json'", g, d, d);
+    bad_before_work(a, "'--frames'", "an output would overwrite an input", d);
+    snprintf(a, sizeof a, "replay '%s' --frames '%s' --from 200", g, d);
+    bad_before_work(a, "'--from' = 200", "-2 to 118 s", d);
+    snprintf(a, sizeof a, "curves torque --thrust-coefficient 0.005 --helicopter '%s' -o '%s'",
+             heli, heli);
+    bad_before_work(a, "'--output'", "an output would overwrite an input", NULL);
+    /* And the inputs are intact. */
+    size_t hn = 0;
+    char *h = slurp(heli, &hn), *orig = slurp("scenarios/helicopters/s58.json", NULL);
+    CHECK(h && orig && strcmp(h, orig) == 0);
+    free(h);
+    free(orig);
+}
+
 int main(void)
 {
     snprintf(tmp, sizeof tmp, "/tmp/autorot-reliability-XXXXXX");
@@ -335,6 +483,8 @@ int main(void)
     RUN(tail_wheel_under_the_cg);
     RUN(manual_failure_headless);
     RUN(error_has_no_verdict);
+    RUN(options_checked_before_work);
+    printf("%d bad command lines refused before any work\n", bad_count);
 
     char cmd[600];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);

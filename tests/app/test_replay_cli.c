@@ -498,7 +498,8 @@ TEST(replay_bad_input)
     BAD("--wind 10", "--wind", "--frames");
     BAD("--telemetry-hz 0", "--telemetry-hz", "1 to 1000 Hz");
     BAD("--hv scenarios/default.json", "default.json:1", "boundary");
-    BAD("--no-ghost --from 500", "--from 500 s", "after the failure");
+    BAD("--no-ghost --from 500", "'--from' = 500", "the run's span after the failure");
+    BAD("--no-ghost --from 117", "--from 117 s", "after the failure"); /* after the flight */
 #undef BAD
     /* Nothing was written for bad options. */
     char p[400];
