@@ -152,15 +152,17 @@ int cmd_sim(int argc, char **argv)
     json_object_set_new(o, "pilot", json_string(ap.pl.name));
     json_object_set_new(o, "aero", json_string(model_aero_name(m.opts.aero)));
     run_summary_add(o, sum, st);
-    if (tpath) json_object_set_new(o, "telemetry", json_string(tpath));
-    if (rpath) json_object_set_new(o, "recording", json_string(rpath));
+    rc = st == SESSION_ERROR ? 1 : 0;
+    /* Files first: the summary names only those in place (null for one that failed). */
+    if (app_run_io_commit(&io)) rc = 1;
+    if (tpath)
+        json_object_set_new(o, "telemetry", io.telemetry_written ? json_string(tpath) : json_null());
+    if (rpath)
+        json_object_set_new(o, "recording", io.record_written ? json_string(rpath) : json_null());
     if (opt.attempted) {
         json_object_set_new(o, "optimal_status", json_string(app_optimal_status_name(&opt)));
         json_object_set_new(o, "optimal_solve_s", output_real(opt.solve_s));
     }
-    rc = st == SESSION_ERROR ? 1 : 0;
-    /* Files first: the summary names them, so it is printed only once they are in place. */
-    if (app_run_io_commit(&io)) rc = 1;
     output_json_stdout(o);
     json_decref(o);
 done:

@@ -1,4 +1,5 @@
 /* main.c: the autorot executable, one program with subcommands. */
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -33,6 +34,10 @@ static void usage(FILE *f)
 int main(int argc, char **argv)
 {
     ocp_tune_process_allocator(); /* the solver's speed only; without it everything still works */
+    /* A write beyond the file-size limit (ulimit -f) fails with EFBIG and is reported as any
+     * write error (sim/files/atomic_file.h), instead of SIGXFSZ killing the process with no
+     * word and its temporaries left behind. */
+    signal(SIGXFSZ, SIG_IGN);
     if (argc < 2) {
         usage(stderr);
         return 2;

@@ -39,7 +39,14 @@ typedef struct png_err_ctx {
 static void on_png_error(png_structp png, png_const_charp msg)
 {
     png_err_ctx *e = png_get_error_ptr(png);
-    snprintf(e->msg, sizeof e->msg, "%s", msg);
+    /* libpng says "Write Error" when fwrite falls short; errno (this thread's) says why. */
+    if (strcmp(msg, "Write Error") == 0 && errno) {
+        char reason[128] = "";
+        if (strerror_r(errno, reason, sizeof reason) != 0) snprintf(reason, sizeof reason, "?");
+        snprintf(e->msg, sizeof e->msg, "%s: %s", msg, reason);
+    } else {
+        snprintf(e->msg, sizeof e->msg, "%s", msg);
+    }
     png_longjmp(png, 1);
 }
 

@@ -91,6 +91,8 @@ int app_run_io_commit(app_run_io *io)
         if (telemetry_file_commit(&io->sink)) {
             report_file(io->cmd, &io->sink.f);
             rc = 1;
+        } else {
+            io->telemetry_written = true;
         }
     }
     if (io->rec_open) {
@@ -98,6 +100,8 @@ int app_run_io_commit(app_run_io *io)
         if (recording_writer_commit(&io->rw)) {
             report_file(io->cmd, &io->rw.f);
             rc = 1;
+        } else {
+            io->record_written = true;
         }
     }
     return rc;

@@ -33,6 +33,7 @@ typedef struct app_run_io {
     recording_writer rw;
     pilot recorder;
     bool sink_open, rec_open, have_recorder;
+    bool telemetry_written, record_written; /* committed: only these may be named */
 } app_run_io;
 
 /* Opens the recording around ap's pilot (record_path) and the telemetry file (telemetry_path);
@@ -41,7 +42,8 @@ typedef struct app_run_io {
 pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, app_pilot *ap,
                        const char *telemetry_path, const char *record_path);
 
-/* Renames both files into place. Returns 0, or 1 after printing why. */
+/* Renames both files into place (each that fails is removed, and its *_written stays false).
+ * Returns 0, or 1 after printing why. */
 int app_run_io_commit(app_run_io *io);
 
 /* Removes what was not committed and frees the recorder. */

@@ -4,7 +4,11 @@
 #include "testkit.h"
 
 #include <errno.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "sim/files/atomic_file.h"
 
@@ -137,6 +141,91 @@ FX_TEST(errors_are_returned)
     free(path);
 }
 
+FX_TEST(the_failed_write_s_own_errno)
+{
+    /* A file-size limit in a child (SIGXFSZ ignored, as app/main.c does): the write beyond it
+     * fails with EFBIG inside an fprintf, long before the commit, which used to report EIO
+     * ("Input/output error") for every failure. */
+    char *path = tk_path(fx->dir, "big.csv");
+    fflush(NULL);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        signal(SIGXFSZ, SIG_IGN);
+        const struct rlimit lim = {64 * 1024, 64 * 1024};
+        if (setrlimit(RLIMIT_FSIZE, &lim) != 0) _exit(10);
+        atomic_file f;
+        if (atomic_file_open(&f, path) != 0) _exit(11);
+        for (int i = 0; i < 20000; i++) fprintf(f.fp, "%d,0.123456789,0.987654321\n", i);
+        if (atomic_file_commit(&f) != -1) _exit(12);
+        if (f.error != EFBIG) _exit(13);
+        if (strcmp(f.step, "write") != 0) _exit(14);
+        char msg[2048];
+        if (!strstr(atomic_file_message(&f, msg, sizeof msg), "File too large")) _exit(15);
+        _exit(0);
+    }
+    int st = 0;
+    CHECK(pid > 0 && waitpid(pid, &st, 0) == pid);
+    CHECK_MSG(WIFEXITED(st) && WEXITSTATUS(st) == 0, "child: %s %d",
+              WIFEXITED(st) ? "exit" : "signal", WIFEXITED(st) ? WEXITSTATUS(st) : WTERMSIG(st));
+    /* Nothing left: neither the target nor the temporary. */
+    CHECK(tk_count_entries(fx->dir) == 0);
+    free(path);
+}
+
+/* Creates an empty file dir/name. */
+static void touch(const char *dir, const char *name)
+{
+    char *p = tk_path(dir, name);
+    tk_write(p, "");
+    free(p);
+}
+
+FX_TEST(stale_temporaries_of_dead_processes)
+{
+    /* A killed run leaves .NAME.PID-XXXXXXXX.tmp behind; the next open of NAME removes those of
+     * processes that are gone, never a live one's (here the test's parent, and pid 1). */
+    fflush(NULL);
+    const pid_t child = fork();
+    if (child == 0) _exit(0);
+    CHECK(child > 0 && waitpid(child, NULL, 0) == child);
+    char name[160];
+    snprintf(name, sizeof name, ".out.csv.%ld-0000beef.tmp", (long)child);
+    touch(fx->dir, name);
+    snprintf(name, sizeof name, ".out.csv.%ld-0000beef.tmp", (long)getppid());
+    touch(fx->dir, name);
+    touch(fx->dir, ".out.csv.1-0000beef.tmp");
+    snprintf(name, sizeof name, ".other.csv.%ld-0000beef.tmp", (long)child);
+    touch(fx->dir, name);
+    touch(fx->dir, ".out.csv.notapid-0000beef.tmp");
+    CHECK(tk_count_entries(fx->dir) == 5);
+    char *path = tk_path(fx->dir, "out.csv");
+    atomic_file f;
+    CHECK(atomic_file_open(&f, path) == 0);
+    /* The dead one went, the live ones, another target's and a stranger stay; and ours. */
+    CHECK(tk_count_entries(fx->dir) == 5);
+    snprintf(name, sizeof name, "%s/.out.csv.%ld-0000beef.tmp", fx->dir, (long)child);
+    struct stat sb;
+    CHECK(stat(name, &sb) != 0);
+    CHECK(atomic_file_commit(&f) == 0);
+    /* By prefix: every frame's temporaries of a dead process. */
+    snprintf(name, sizeof name, ".frame_00001.png.%ld-00000001.tmp", (long)child);
+    touch(fx->dir, name);
+    snprintf(name, sizeof name, ".frame_00002.png.%ld-00000002.tmp", (long)child);
+    touch(fx->dir, name);
+    CHECK(atomic_file_remove_stale(fx->dir, "frame_", true) == 2);
+    CHECK(atomic_file_remove_stale(fx->dir, "other.csv", false) == 1);
+    CHECK(atomic_file_remove_stale(fx->dir, "out.csv", false) == 0);
+    unlink(path);
+    free(path);
+    snprintf(name, sizeof name, "%s/.out.csv.%ld-0000beef.tmp", fx->dir, (long)getppid());
+    unlink(name);
+    snprintf(name, sizeof name, "%s/.out.csv.1-0000beef.tmp", fx->dir);
+    unlink(name);
+    snprintf(name, sizeof name, "%s/.out.csv.notapid-0000beef.tmp", fx->dir);
+    unlink(name);
+    CHECK(tk_count_entries(fx->dir) == 0);
+}
+
 FX_TEST(write_all)
 {
     char *path = tk_path(fx->dir, "all.json");
@@ -157,6 +246,8 @@ int main(void)
     FX_RUN(abort_leaves_target_alone, &fx);
     FX_RUN(two_at_once_get_distinct_temporaries, &fx);
     FX_RUN(errors_are_returned, &fx);
+    FX_RUN(the_failed_write_s_own_errno, &fx);
+    FX_RUN(stale_temporaries_of_dead_processes, &fx);
     FX_RUN(write_all, &fx);
     tk_rmtree(fx.dir);
     free(fx.dir);
