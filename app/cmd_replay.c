@@ -23,6 +23,7 @@
 #include "app/commands.h"
 #include "app/debrief/debrief_figure.h"
 #include "app/replay/replay_flight.h"
+#include "app/replay/replay_dir.h"
 #include "app/replay/replay_frames.h"
 #include "app/run/app_pilot.h"
 #include "app/run/run_io.h"
@@ -68,6 +69,7 @@ typedef struct replay_job {
     replay_args a;
     cli c;
     cli_files files;
+    replay_dir rdir; /* the frames directory, taken before any work */
     scenario *sc;
     app_pilot ap;
     model m;
@@ -210,6 +212,22 @@ static int replay_load(replay_job *j)
             return 2;
         }
     }
+    /* The frames directory: ours alone from here, cleared of an earlier replay and marked
+     * incomplete until the summary is written. */
+    char what[1400];
+    snprintf(what, sizeof what, "%s, pilot %s, %dx%d at %g frames/s", j->sc->path,
+             j->ap.kind == SCENARIO_PILOT_RECORDED ? j->ap.recording_path
+                                                   : scenario_pilot_name(j->ap.kind),
+             a->width, a->height, a->fps);
+    const int drc = replay_dir_take(&j->rdir, a->dir, what, j->msg, sizeof j->msg);
+    if (drc) {
+        if (drc == 1)
+            fprintf(stderr, "autorot replay: command line: field '--frames' = %s: %s\n", a->dir,
+                    j->msg);
+        else
+            fprintf(stderr, "autorot replay: %s\n", j->msg);
+        return drc == 1 ? 2 : 1;
+    }
     model_opts mo = {.aero = (model_aero)a->aero};
     model_init(&j->m, &j->sc->heli, j->sc->air_density_kg_m3, &mo);
     /* Bad recordings are bad input: check them before the solve. */
@@ -245,11 +263,6 @@ static int replay_solve_and_pilot(replay_job *j)
 static int replay_run_flight(replay_job *j)
 {
     const replay_args *a = &j->a;
-    if (replay_mkdirs(a->dir)) {
-        fprintf(stderr, "autorot replay: cannot create the frames directory '%s': %s\n", a->dir,
-                strerror(errno));
-        return 1;
-    }
     char tpath[1100];
     snprintf(tpath, sizeof tpath, "%s/telemetry.csv", a->dir);
     pilot *flier = app_run_io_open(&j->io, "replay", j->sc, &j->ap, tpath, a->record_path);
@@ -376,7 +389,7 @@ static json_t *replay_summary(const replay_job *j, double wall_s)
         json_object_set_new(o, "ghost_rate_limited",
                             json_boolean(opt->usable && opt->so.rate_limited));
     }
-    json_object_set_new(o, "hv", a->hv_path ? json_string(a->hv_path) : json_null());
+    json_object_set_new(o, "hv", a->hv_path && j->hv_inset ? json_string(a->hv_path) : json_null());
     json_object_set_new(o, "hv_inset", json_boolean(a->hud && j->hv_inset));
     json_object_set_new(o, "hv_boundary_points", json_integer(j->hv_n));
     json_object_set_new(o, "telemetry", json_string("telemetry.csv"));
@@ -415,7 +428,7 @@ static int replay_outputs(replay_job *j, double t_start)
     snprintf(spath, sizeof spath, "%s/summary.json", a->dir);
     const int wrc = output_json_file(o, spath, j->msg, sizeof j->msg);
     json_decref(o);
-    if (wrc) {
+    if (wrc || replay_dir_finish(&j->rdir, j->msg, sizeof j->msg)) {
         fprintf(stderr, "autorot replay: %s\n", j->msg);
         return 1;
     }
@@ -431,6 +444,7 @@ static int replay_outputs(replay_job *j, double t_start)
 static void replay_job_free(replay_job *j)
 {
     app_run_io_close(&j->io);
+    replay_dir_release(&j->rdir);
     replay_flight_free(&j->fl);
     if (j->ode) world_system_close();
     app_pilot_free(&j->ap);
@@ -448,6 +462,7 @@ int cmd_replay(int argc, char **argv)
         fprintf(stderr, "autorot replay: out of memory\n");
         return 1;
     }
+    replay_dir_init(&j->rdir);
     int rc = replay_parse(j, argc, argv);
     if (rc < 0)
         rc = 0; /* --help */

@@ -1,5 +1,6 @@
-# autorot_app_replay: the replay's flight sampled into frames, and the headless frame loop.
-add_library(autorot_app_replay STATIC replay_flight.c replay_frames.c)
+# autorot_app_replay: the replay's flight sampled into frames, the headless frame loop, and the
+# frames directory (one replay, or marked incomplete; locked against a second).
+add_library(autorot_app_replay STATIC replay_flight.c replay_frames.c replay_dir.c)
 target_include_directories(autorot_app_replay PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(autorot_app_replay PUBLIC autorot_app_view autorot_render autorot_world
   autorot_model)

@@ -3,7 +3,8 @@
  * The frames are the flight's samples first .. first + count - 1 (replay_frame_range), drawn by
  * an OSMesa render context (render/render.h) and encoded on the frame writer's threads
  * (render/frame_writer.h); frames of an earlier, longer replay in DIR (frame_NNNNN.png beyond
- * the new last one) are removed afterwards, so that DIR holds one replay. Progress goes to
+ * the new last one) are removed afterwards (the replay clears DIR before it starts too:
+ * replay_dir.h). Progress goes to
  * stderr, the one exception to "nothing prints" in app/'s rooms, since it is the command's
  * own: a bar when stderr is a terminal, else a line every 5 s. Errors: -1 with msg.
  */

@@ -14,3 +14,10 @@ autorot_test(test_reliability_cli SOURCES test_reliability_cli.c LIBS autorot_fi
 set_property(TEST test_reliability_cli APPEND PROPERTY ENVIRONMENT
   "AUTOROT_BIN=$<TARGET_FILE:autorot>")
 add_dependencies(test_reliability_cli autorot)
+
+# Fault injection on the write paths through the executable: a file-size limit (full disk),
+# kill -9 in a replay, two replays into one directory, a killed sim's temporary (about 20 s).
+autorot_test(test_write_faults SOURCES test_write_faults.c LIBS PkgConfig::JANSSON TIMEOUT 300)
+set_property(TEST test_write_faults APPEND PROPERTY ENVIRONMENT
+  "AUTOROT_BIN=$<TARGET_FILE:autorot>")
+add_dependencies(test_write_faults autorot)
