@@ -174,8 +174,9 @@ static uint32_t table_find(const json_where *w, uint32_t parent, const char *key
 
 static uint64_t node_hash(const json_where *w, const node *nd)
 {
-    return child_hash(nd->parent, nd->key_len == KEY_INDEX ? NULL : w->keys + nd->key, nd->key_len,
-                      nd->key);
+    /* Only a member's key is in the arena (which is NULL until the first key). */
+    const bool member = nd->key_len != KEY_INDEX && nd->key_len != KEY_ROOT && w->keys;
+    return child_hash(nd->parent, member ? w->keys + nd->key : NULL, nd->key_len, nd->key);
 }
 
 static void table_put(json_where *w, uint32_t e)
@@ -228,7 +229,7 @@ static void component(const json_where *w, const node *nd, char tmp[16], const c
         return;
     }
     if (nd->parent != NONE && w->nodes[nd->parent].key_len != KEY_ROOT) tmp[(*tmp_len)++] = '.';
-    *key = w->keys + nd->key;
+    *key = nd->key_len ? w->keys + nd->key : "";
     *key_len = nd->key_len;
 }
 
