@@ -14,10 +14,21 @@ option(AUTOROT_WERROR   "Treat warnings as errors (CI)" OFF)
 option(AUTOROT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AUTOROT_TESTS    "Build the tests" ON)
 option(AUTOROT_BENCH    "Build the benchmarks" ON)
+option(AUTOROT_FUZZ     "Build only the parsers of outside input and their libFuzzer targets (clang; tests/fuzz)" OFF)
 
 include(cmake/autorot.cmake)
 
 find_package(PkgConfig REQUIRED)
+
+# The fuzz build is its own tree: the parsers' sources only, compiled by clang with libFuzzer,
+# ASan and UBSan (tests/fuzz/CMakeLists.txt), without the physics and its GCC-only flags.
+if(AUTOROT_FUZZ)
+  pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
+  find_library(MATH_LIB m REQUIRED)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 pkg_check_modules(ODE     REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 pkg_check_modules(IPOPT   REQUIRED IMPORTED_TARGET ipopt)

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 static void system_reason(int errnum, char *out, size_t size)
 {
@@ -25,6 +26,15 @@ int json_doc_read_file(const char *path, char **text, size_t *len, file_error *e
     if (!fp) {
         system_reason(errno, reason, sizeof reason);
         return file_error_set(err, path, 0, NULL, NULL, NULL, "cannot open: %s", reason);
+    }
+    /* A file or a pipe: not a device (/dev/zero, a terminal would be read or waited on) nor a
+     * directory. */
+    struct stat st;
+    if (fstat(fileno(fp), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) {
+        fclose(fp);
+        return file_error_set(err, path, 0, NULL, NULL, NULL, "cannot read: %s",
+                              S_ISDIR(st.st_mode) ? "it is a directory"
+                                                  : "it is not a regular file");
     }
     size_t cap = 4096, n = 0;
     char *buf = malloc(cap);

@@ -142,6 +142,9 @@ TEST(json_index_bounded)
     free(t);
     snprintf(args, sizeof args, "sim '%s'", path);
     cli_bad(tmp, args, "wide.json:1: field 'format_version'", "must be 1");
+    /* Devices are not read (a fuzzed helicopter path could name /dev/zero or a terminal). */
+    cli_bad(tmp, "sim /dev/zero", "/dev/zero: cannot read", "not a regular file");
+    cli_bad(tmp, "sim scenarios", "scenarios: cannot read", "a directory");
 }
 
 /* ---- item 2: what cannot be flown ---------------------------------------------------------- */
