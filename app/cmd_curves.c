@@ -83,15 +83,11 @@ int cmd_curves(int argc, char **argv)
     }
     const char *hpath = cli_str(&c, "helicopter", NULL);
     const char *out = cli_str(&c, "output", NULL);
-    cli_files *files = calloc(1, sizeof *files);
-    const int frc = !files || (hpath && cli_files_input(&c, files, "--helicopter", hpath)) ||
-                    (out && cli_files_output(&c, files, "--output", out, NULL));
-    free(files);
+    cli_files files = {0};
+    const int frc = (hpath && cli_files_input(&c, &files, "--helicopter", hpath)) ||
+                    (out && cli_files_output(&c, &files, "--output", out, NULL));
     if (frc) {
-        if (c.err.message[0])
-            cli_print_error(&c);
-        else
-            fprintf(stderr, "autorot curves: out of memory\n");
+        cli_print_error(&c);
         return 2;
     }
     heli_params heli;

@@ -233,16 +233,12 @@ int cmd_hv(int argc, char **argv)
         return 2;
     }
     const char *plot = cli_str(&c, "plot", NULL);
-    cli_files *files = calloc(1, sizeof *files);
-    const int frc = !files || cli_files_input(&c, files, "the helicopter file", c.pos[0]) ||
-                    cli_files_output(&c, files, "--output", out, NULL) ||
-                    (plot && cli_files_output(&c, files, "--plot", plot, cli_image_exts));
-    free(files);
+    cli_files files = {0};
+    const int frc = cli_files_input(&c, &files, "the helicopter file", c.pos[0]) ||
+                    cli_files_output(&c, &files, "--output", out, NULL) ||
+                    (plot && cli_files_output(&c, &files, "--plot", plot, cli_image_exts));
     if (frc) {
-        if (c.err.message[0])
-            cli_print_error(&c);
-        else
-            fprintf(stderr, "autorot hv: out of memory\n");
+        cli_print_error(&c);
         return 2;
     }
     const bool compare = cli_has(&c, "compare-models"), family = cli_has(&c, "family");

@@ -371,22 +371,18 @@ int cmd_optimal(int argc, char **argv)
         return 2;
     }
     /* Every file it writes, before the solve. */
-    cli_files *files = calloc(1, sizeof *files);
+    cli_files files = {0};
     const char *csv = cli_str(&c, "csv", NULL), *plot = cli_str(&c, "plot", NULL);
     const char *locus = cli_str(&c, "locus", NULL), *path = cli_str(&c, "path", NULL);
-    const int frc = !files || cli_files_input(&c, files, "the scenario file", sc->path) ||
-                    cli_files_input(&c, files, "its helicopter file", sc->heli_path) ||
-                    cli_files_output(&c, files, "--output", out, NULL) ||
-                    (csv && cli_files_output(&c, files, "--csv", csv, NULL)) ||
-                    (plot && cli_files_output(&c, files, "--plot", plot, cli_image_exts)) ||
-                    (locus && cli_files_output(&c, files, "--locus", locus, cli_image_exts)) ||
-                    (path && cli_files_output(&c, files, "--path", path, cli_image_exts));
-    free(files);
+    const int frc = cli_files_input(&c, &files, "the scenario file", sc->path) ||
+                    cli_files_input(&c, &files, "its helicopter file", sc->heli_path) ||
+                    cli_files_output(&c, &files, "--output", out, NULL) ||
+                    (csv && cli_files_output(&c, &files, "--csv", csv, NULL)) ||
+                    (plot && cli_files_output(&c, &files, "--plot", plot, cli_image_exts)) ||
+                    (locus && cli_files_output(&c, &files, "--locus", locus, cli_image_exts)) ||
+                    (path && cli_files_output(&c, &files, "--path", path, cli_image_exts));
     if (frc) {
-        if (c.err.message[0])
-            cli_print_error(&c);
-        else
-            fprintf(stderr, "autorot optimal: out of memory\n");
+        cli_print_error(&c);
         free(sc);
         return 2;
     }

@@ -109,6 +109,21 @@ static int add(cli *c, cli_files *fs, const cli_file *f)
     return 0;
 }
 
+/* Whether dir is a directory this process may create files in; else why, after lead. */
+static bool writable_dir(const char *dir, const char *lead, char *why, size_t size)
+{
+    struct stat st;
+    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
+        snprintf(why, size, "%s'%s' is not a directory", lead, dir);
+        return false;
+    }
+    if (access(dir, W_OK | X_OK) != 0) {
+        snprintf(why, size, "%scannot write in '%s': %s", lead, dir, strerror(errno));
+        return false;
+    }
+    return true;
+}
+
 /* A new entry's option and path. */
 static cli_file entry(const char *option, const char *path, bool output)
 {
@@ -175,14 +190,7 @@ int cli_files_output(cli *c, cli_files *fs, const char *option, const char *path
             return fail(c, option, path, allowed, "is too long a path");
         return add(c, fs, &f);
     }
-    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
-        snprintf(why, sizeof why, "'%s' is not a directory", dir);
-        return fail(c, option, path, allowed, why);
-    }
-    if (access(dir, W_OK | X_OK) != 0) {
-        snprintf(why, sizeof why, "cannot write in '%s': %s", dir, strerror(errno));
-        return fail(c, option, path, allowed, why);
-    }
+    if (!writable_dir(dir, "", why, sizeof why)) return fail(c, option, path, allowed, why);
     return add(c, fs, &f);
 }
 
@@ -217,14 +225,8 @@ int cli_files_frames_dir(cli *c, cli_files *fs, const char *option, const char *
             *slash = '\0';
             if (stat(p, &st) == 0) break;
         }
-        if (stat(p, &st) != 0 || !S_ISDIR(st.st_mode)) {
-            snprintf(why, sizeof why, "cannot be created: '%s' is not a directory", p);
+        if (!writable_dir(p, "cannot be created: ", why, sizeof why))
             return fail(c, option, dir, allowed, why);
-        }
-        if (access(p, W_OK | X_OK) != 0) {
-            snprintf(why, sizeof why, "cannot be created in '%s': %s", p, strerror(errno));
-            return fail(c, option, dir, allowed, why);
-        }
     }
     /* Its canonical form, as far as it exists, for the names inside it. */
     cli_file d = entry(option, dir, true);

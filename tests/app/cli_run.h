@@ -13,13 +13,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <jansson.h>
+
 typedef struct cli_result {
     int status; /* exit status, or -1 if it did not exit */
     char out[1 << 16];
     char err[1 << 13];
 } cli_result;
 
-static char *cli_slurp(const char *path, char *buf, size_t size)
+static inline char *cli_slurp(const char *path, char *buf, size_t size)
 {
     FILE *f = fopen(path, "rb");
     buf[0] = '\0';
@@ -30,8 +32,28 @@ static char *cli_slurp(const char *path, char *buf, size_t size)
     return buf;
 }
 
+/* A whole file in a new NUL-terminated buffer (free it), its length in *len if not NULL; NULL
+ * if it cannot be read. */
+static inline char *cli_read_file(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    const long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *b = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
+        free(b);
+        b = NULL;
+    }
+    fclose(f);
+    if (b) b[n] = '\0';
+    if (b && len) *len = (size_t)n;
+    return b;
+}
+
 /* Runs "autorot ARGS" from the source directory (so scenario paths are the README's). */
-static int cli_run(cli_result *r, const char *tmpdir, const char *args)
+static inline int cli_run(cli_result *r, const char *tmpdir, const char *args)
 {
     const char *bin = getenv("AUTOROT_BIN");
     const char *src = getenv("AUTOROT_SOURCE_DIR");
@@ -50,7 +72,8 @@ static int cli_run(cli_result *r, const char *tmpdir, const char *args)
 
 /* Expects exit status 2, every needle in stderr and nothing on stdout (the bad-input contract:
  * a message naming the option or file and the allowed range, no half result). */
-static void cli_bad(const char *tmpdir, const char *args, const char *needle1, const char *needle2)
+static inline void cli_bad(const char *tmpdir, const char *args, const char *needle1,
+                           const char *needle2)
 {
     cli_result *r = malloc(sizeof *r);
     cli_run(r, tmpdir, args);
@@ -62,6 +85,22 @@ static void cli_bad(const char *tmpdir, const char *args, const char *needle1, c
                   r->err);
     CHECK_MSG(r->out[0] == '\0', "autorot %s printed to stdout on bad input", args);
     free(r);
+}
+
+/* Runs "autorot ARGS", expects exit status, and parses its stdout as JSON (NULL after a failed
+ * check; the caller frees it); its stderr into err_out if not NULL. */
+static inline json_t *cli_run_json(const char *tmpdir, const char *args, int status, char *err_out,
+                                   size_t err_size)
+{
+    cli_result *r = malloc(sizeof *r);
+    cli_run(r, tmpdir, args);
+    CHECK_MSG(r->status == status, "autorot %s: exit %d, stderr: %s", args, r->status, r->err);
+    if (err_out) snprintf(err_out, err_size, "%s", r->err);
+    json_error_t je;
+    json_t *j = json_loads(r->out, 0, &je);
+    CHECK_MSG(j != NULL, "autorot %s: stdout is not JSON (%s): %.200s", args, je.text, r->out);
+    free(r);
+    return j;
 }
 
 #endif

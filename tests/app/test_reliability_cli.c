@@ -20,24 +20,6 @@ static char tmp[256];
 
 /* ---- files ------------------------------------------------------------------------------- */
 
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    const long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
-        free(b);
-        b = NULL;
-    }
-    fclose(f);
-    if (b) b[n] = '\0';
-    if (len) *len = (size_t)n;
-    return b;
-}
-
 static void spit(const char *path, const char *text, size_t n)
 {
     FILE *f = fopen(path, "wb");
@@ -87,7 +69,7 @@ static char *replace(const char *text, const char *old, const char *rep)
 static void scenario_file(const char *name, const char *const *edits)
 {
     char path[600];
-    char *src = slurp("scenarios/default.json", NULL);
+    char *src = cli_read_file("scenarios/default.json", NULL);
     CHECK(src != NULL);
     if (!src) return;
     for (int i = 0; edits && edits[i]; i += 2) {
@@ -101,15 +83,7 @@ static void scenario_file(const char *name, const char *const *edits)
 
 static json_t *run_json(const char *args, int status, char *err, size_t err_size)
 {
-    cli_result *r = malloc(sizeof *r);
-    cli_run(r, tmp, args);
-    CHECK_MSG(r->status == status, "autorot %s: exit %d, stderr: %s", args, r->status, r->err);
-    if (err) snprintf(err, err_size, "%s", r->err);
-    json_error_t je;
-    json_t *j = json_loads(r->out, 0, &je);
-    CHECK_MSG(j != NULL, "autorot %s: stdout is not JSON (%s): %.200s", args, je.text, r->out);
-    free(r);
-    return j;
+    return cli_run_json(tmp, args, status, err, err_size);
 }
 
 static const char *str(const json_t *j, const char *key)
@@ -180,7 +154,7 @@ TEST(tail_wheel_under_the_cg)
     /* tail_gear_x_m 0 passed, and ODE's contact solver failed 25.9 s into the run, after the
      * touchdown had been graded "safe" (status error beside verdict safe). */
     char path[600], args[4096];
-    char *heli = slurp("scenarios/helicopters/s58.json", NULL);
+    char *heli = cli_read_file("scenarios/helicopters/s58.json", NULL);
     CHECK(heli != NULL);
     if (!heli) return;
     char *bad = replace(heli, "\"tail_gear_x_m\": -7.3", "\"tail_gear_x_m\": 0");
@@ -199,7 +173,8 @@ TEST(tail_wheel_under_the_cg)
 static void retarget_recording(const char *rec, const char *scenario, const char *heli)
 {
     size_t ns = 0, nh = 0, nr = 0;
-    char *s = slurp(scenario, &ns), *h = slurp(heli, &nh), *r = slurp(rec, &nr);
+    char *s = cli_read_file(scenario, &ns), *h = cli_read_file(heli, &nh),
+         *r = cli_read_file(rec, &nr);
     CHECK(s && h && r);
     if (s && h && r) {
         const uint64_t hash = hash_fnv1a(hash_fnv1a(HASH_FNV1A_INIT, s, ns), h, nh);
@@ -254,7 +229,7 @@ TEST(manual_failure_headless)
     json_decref(j);
     /* Without its failure row it is refused, naming the recording. */
     size_t n = 0;
-    char *r = slurp(rec, &n);
+    char *r = cli_read_file(rec, &n);
     if (r) {
         char *row = strstr(r, ",1\n");
         CHECK(row != NULL);
@@ -282,7 +257,7 @@ TEST(error_has_no_verdict)
     json_t *j = run_json(args, 0, NULL, 0);
     json_decref(j);
     size_t n = 0;
-    char *r = slurp(rec, &n);
+    char *r = cli_read_file(rec, &n);
     CHECK(r != NULL);
     if (!r) return;
     /* Every row: step,0.0357792,cyclic,failure (2.05 deg, inside the 2 to 18 deg rigging). */
@@ -413,7 +388,7 @@ TEST(options_checked_before_work)
     json_t *j = run_json(a, 0, NULL, 0);
     json_decref(j);
     size_t n = 0;
-    char *t = slurp(f, &n);
+    char *t = cli_read_file(f, &n);
     if (t) {
         /* The first step's row, then every second step's. */
         CHECK_MSG(strstr(t, "\n0.02,") != NULL && strstr(t, "\n0.03,") == NULL &&
@@ -461,7 +436,8 @@ TEST(options_checked_before_work)
     bad_before_work(a, "'--output'", "an output would overwrite an input", NULL);
     /* And the inputs are intact. */
     size_t hn = 0;
-    char *h = slurp(heli, &hn), *orig = slurp("scenarios/helicopters/s58.json", NULL);
+    char *h = cli_read_file(heli, &hn),
+         *orig = cli_read_file("scenarios/helicopters/s58.json", NULL);
     CHECK(h && orig && strcmp(h, orig) == 0);
     free(h);
     free(orig);
@@ -476,7 +452,7 @@ int main(void)
     char dir[600], path[600];
     if (mkdir(at(dir, sizeof dir, "helicopters"), 0777) != 0) return 1;
     size_t n = 0;
-    char *heli = slurp("scenarios/helicopters/s58.json", &n);
+    char *heli = cli_read_file("scenarios/helicopters/s58.json", &n);
     if (!heli) return 1;
     spit(at(path, sizeof path, "helicopters/s58.json"), heli, n);
     free(heli);

@@ -17,17 +17,9 @@
 
 static char tmp[256];
 
-static json_t *run_json(const char *args, int status, char *err_out, size_t err_size)
+static json_t *run_json(const char *args, int status, char *err, size_t err_size)
 {
-    cli_result *r = malloc(sizeof *r);
-    cli_run(r, tmp, args);
-    CHECK_MSG(r->status == status, "autorot %s: exit %d, stderr: %s", args, r->status, r->err);
-    if (err_out) snprintf(err_out, err_size, "%s", r->err);
-    json_error_t je;
-    json_t *j = json_loads(r->out, 0, &je);
-    CHECK_MSG(j != NULL, "autorot %s: stdout is not JSON (%s): %.200s", args, je.text, r->out);
-    free(r);
-    return j;
+    return cli_run_json(tmp, args, status, err, err_size);
 }
 
 static const char *str(const json_t *j, const char *key)
@@ -42,25 +34,6 @@ static double num(const json_t *j, const char *key)
     const json_t *v = json_object_get(j, key);
     CHECK_MSG(json_is_number(v), "key %s missing or not a number", key);
     return json_is_number(v) ? json_number_value(v) : NAN;
-}
-
-/* Reads a whole file; NULL if it cannot. */
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    const long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
-        free(b);
-        b = NULL;
-    }
-    fclose(f);
-    if (b) b[n] = '\0';
-    if (len) *len = (size_t)n;
-    return b;
 }
 
 /* Writes text to tmp/name and returns the path (static buffer per call site). */
@@ -108,13 +81,13 @@ TEST(record_and_replay_bit_for_bit)
         CHECK(num(rep, "steps") == num(rec, "steps"));
     }
     size_t n1 = 0, n2 = 0;
-    char *a = slurp(t1, &n1), *b = slurp(t2, &n2);
+    char *a = cli_read_file(t1, &n1), *b = cli_read_file(t2, &n2);
     CHECK(a && b && n1 == n2 && n1 > 100000 && memcmp(a, b, n1) == 0);
     free(a);
     free(b);
     /* The file: the header, one row per step from 0, the failure marked once at 2.0 s. */
     size_t n = 0;
-    char *r = slurp(rec_path, &n);
+    char *r = cli_read_file(rec_path, &n);
     CHECK(r != NULL);
     if (r) {
         static const char head[] = "# autorot-recording format_version 1\n# scenario_hash ";
@@ -141,7 +114,7 @@ TEST(record_and_replay_bit_for_bit)
 static void mutate(const char *out, int line, const char *repl)
 {
     size_t n = 0;
-    char *r = slurp(rec_path, &n);
+    char *r = cli_read_file(rec_path, &n);
     CHECK(r != NULL);
     if (!r) return;
     FILE *f = fopen(out, "wb");
@@ -320,7 +293,7 @@ TEST(replay_contract)
     }
     snprintf(p, sizeof p, "%s/telemetry.csv", dir1);
     size_t n = 0;
-    char *t = slurp(p, &n);
+    char *t = cli_read_file(p, &n);
     CHECK(t && t[0] == '#' && n > 100000);
     free(t);
 }
@@ -344,7 +317,7 @@ TEST(replay_identical_frames_on_a_second_run)
         snprintf(a, sizeof a, "%s/frame_%05d.png", dir1, k);
         snprintf(b, sizeof b, "%s/frame_%05d.png", dir2, k);
         size_t na = 0, nb = 0;
-        char *x = slurp(a, &na), *y = slurp(b, &nb);
+        char *x = cli_read_file(a, &na), *y = cli_read_file(b, &nb);
         CHECK_MSG(x && y && na == nb && memcmp(x, y, na) == 0, "frame %d differs", k);
         free(x);
         free(y);

@@ -11,6 +11,8 @@
 #define _POSIX_C_SOURCE 200809L /* mkdtemp, before any system header */
 #include "testkit.h"
 
+#include "cli_run.h"
+
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -81,23 +83,6 @@ static int run(const char *name, long fsize_limit, const char *const *args)
     return finish(&p);
 }
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    const long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
-        free(b);
-        b = NULL;
-    }
-    fclose(f);
-    if (b) b[n] = '\0';
-    return b;
-}
-
 static bool exists(const char *path)
 {
     struct stat st;
@@ -114,7 +99,7 @@ static const char *in(char *buf, size_t size, const char *dir, const char *name)
 /* Whether err (a file) holds needle. */
 static bool said(const proc *p, const char *needle)
 {
-    char *e = slurp(p->err);
+    char *e = cli_read_file(p->err, NULL);
     const bool yes = e && strstr(e, needle);
     if (!yes) fprintf(stderr, "  stderr lacks '%s': %s\n", needle, e ? e : "(none)");
     free(e);
@@ -167,6 +152,18 @@ static bool png_size(const char *path, int *w, int *h)
     if (!ok) return false;
     *w = (b[16] << 24) | (b[17] << 16) | (b[18] << 8) | b[19];
     *h = (b[20] << 24) | (b[21] << 16) | (b[22] << 8) | b[23];
+    return true;
+}
+
+/* Whether every frame in dir is w pixels wide (none of another run's). */
+static bool all_frames_wide(const char *dir, int w)
+{
+    for (int k = 0; k < count_frames(dir); k++) {
+        char p[700];
+        int fw = 0, fh = 0;
+        snprintf(p, sizeof p, "%s/frame_%05d.png", dir, k);
+        if (!png_size(p, &fw, &fh) || fw != w) return false;
+    }
     return true;
 }
 
@@ -248,7 +245,7 @@ TEST(sim_full_disk)
     CHECK_MSG(rc == 1, "exit %d", rc);
     CHECK(said(&p, "cannot write") && said(&p, "t.csv': File too large (write)"));
     CHECK(said(&p, "r.csv': File too large (write)"));
-    char *out = slurp(p.out);
+    char *out = cli_read_file(p.out, NULL);
     json_t *j = out ? json_loads(out, 0, NULL) : NULL;
     CHECK_MSG(j != NULL, "no summary: %s", out ? out : "");
     if (j) {
@@ -279,15 +276,11 @@ TEST(replay_full_disk)
     CHECK_MSG(rc == 1, "exit %d", rc);
     CHECK(said(&q, "File too large"));
     CHECK(!exists(in(p, sizeof p, dir, "summary.json")));
-    char *marker = slurp(in(p, sizeof p, dir, "INCOMPLETE"));
+    char *marker = cli_read_file(in(p, sizeof p, dir, "INCOMPLETE"), NULL);
     CHECK_MSG(marker && strstr(marker, "pilot hold, 640x360"), "marker: %s", marker ? marker : "");
     free(marker);
     /* None of the earlier replay's frames is left to pass for this one. */
-    for (int k = 0; k < count_frames(dir); k++) {
-        int w = 0, h = 0;
-        snprintf(p, sizeof p, "%s/frame_%05d.png", dir, k);
-        CHECK(png_size(p, &w, &h) && w == 640);
-    }
+    CHECK(all_frames_wide(dir, 640));
     CHECK(run("full3", 0, small) == 0);
     check_finished(dir, 64, 64, "flight-test");
 }
@@ -315,17 +308,13 @@ TEST(replay_killed)
     const int rc = finish(&q);
     CHECK_MSG(rc == 128 + SIGKILL, "exit %d", rc);
     CHECK(!exists(in(p, sizeof p, dir, "summary.json")));
-    char *marker = slurp(marker_path);
+    char *marker = cli_read_file(marker_path, NULL);
     char pid[32];
     snprintf(pid, sizeof pid, "pid %ld,", (long)q.pid);
     CHECK_MSG(marker && strstr(marker, pid) && strstr(marker, "320x240"), "marker: %s",
               marker ? marker : "");
     free(marker);
-    for (int k = 0; k < count_frames(dir); k++) {
-        int w = 0, h = 0;
-        snprintf(p, sizeof p, "%s/frame_%05d.png", dir, k);
-        CHECK(png_size(p, &w, &h) && w == 320);
-    }
+    CHECK(all_frames_wide(dir, 320));
     CHECK(run("kill3", 0, small) == 0);
     check_finished(dir, 64, 64, "flight-test");
 }
