@@ -108,7 +108,7 @@ int cmd_sim(int argc, char **argv)
         rc = 2;
         goto done;
     }
-    pilot *flier = app_run_io_open(&io, "sim", sc, &ap, tpath, rpath);
+    pilot *flier = app_run_io_open(&io, "sim", sc, (model_aero)aero, &ap, tpath, rpath);
     if (!flier) goto done;
     session_def d;
     session_def_default(&d);
@@ -118,7 +118,7 @@ int cmd_sim(int argc, char **argv)
     d.telemetry_every = every;
     d.on_row = tpath ? telemetry_file_row : NULL;
     d.row_ctx = &io.sink;
-    app_pilot_failure_step(&ap, &d);
+    app_pilot_session_setup(&ap, &d);
     if (world_system_init()) {
         fprintf(stderr, "autorot sim: cannot initialise ODE\n");
         goto done;
@@ -152,11 +152,13 @@ int cmd_sim(int argc, char **argv)
     json_object_set_new(o, "pilot", json_string(ap.pl.name));
     json_object_set_new(o, "aero", json_string(model_aero_name(m.opts.aero)));
     run_summary_add(o, sum, st);
+    app_pilot_summary_add(&ap, o);
     rc = st == SESSION_ERROR ? 1 : 0;
     /* Files first: the summary names only those in place (null for one that failed). */
     if (app_run_io_commit(&io)) rc = 1;
     if (tpath)
-        json_object_set_new(o, "telemetry", io.telemetry_written ? json_string(tpath) : json_null());
+        json_object_set_new(o, "telemetry",
+                            io.telemetry_written ? json_string(tpath) : json_null());
     if (rpath)
         json_object_set_new(o, "recording", io.record_written ? json_string(rpath) : json_null());
     if (opt.attempted) {

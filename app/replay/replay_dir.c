@@ -11,7 +11,8 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "app/replay/replay_frames.h"
+#include "app/run/run_io.h"
+#include "sim/files/atomic_file.h"
 #include "sim/files/atomic_file.h"
 
 void replay_dir_init(replay_dir *d)
@@ -26,22 +27,19 @@ static void path_in(const replay_dir *d, const char *name, char *out, size_t siz
     if (n < 0 || (size_t)n >= size) out[0] = '\0'; /* too long: names nothing */
 }
 
-/* Whether name is frame_NNNNN.png or libpng's temporary of one (frame_NNNNN.png.tmp-XXXXXX,
- * render/png_io.c). */
+/* Whether name is frame_NNNNN.png. */
 static bool is_frame_file(const char *name)
 {
     if (strncmp(name, "frame_", 6) != 0) return false;
     const char *p = name + 6;
     int digits = 0;
     while (*p >= '0' && *p <= '9') p++, digits++;
-    if (digits < 5 || strncmp(p, ".png", 4) != 0) return false;
-    p += 4;
-    return *p == '\0' || strncmp(p, ".tmp-", 5) == 0;
+    return digits >= 5 && strcmp(p, ".png") == 0;
 }
 
 /* Removes what an earlier replay left: the summary first (it would describe frames that are
- * about to go), the telemetry, the frames and their temporaries. The lock is ours, so no other
- * replay writes here: every frame temporary is stale; other temporaries only of dead pids. */
+ * about to go), the telemetry, the frames, and the temporaries of its files (atomic_file's, of
+ * processes that are gone). */
 static int clear(replay_dir *d, char *msg, size_t msg_size)
 {
     static const char *const files[] = {"summary.json", "telemetry.csv", NULL};
@@ -99,7 +97,7 @@ int replay_dir_take(replay_dir *d, const char *dir, const char *what, char *msg,
         snprintf(msg, msg_size, "the frames directory's name is too long");
         return -1;
     }
-    if (replay_mkdirs(dir)) {
+    if (app_mkdirs(dir)) {
         snprintf(msg, msg_size, "cannot create the frames directory '%s': %s", dir,
                  strerror(errno));
         return -1;

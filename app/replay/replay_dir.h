@@ -3,7 +3,7 @@
  * Before any work the replay takes the directory: an exclusive flock on the directory itself
  * (released by the kernel however the process ends, so a kill -9 leaves no stale lock), then
  * it removes what an earlier replay left (summary.json first, then telemetry.csv, every
- * frame_NNNNN.png and the temporaries of unfinished frames and files), and writes
+ * frame_NNNNN.png and the temporaries of unfinished files of dead processes), and writes
  * DIR/INCOMPLETE naming this run (pid, start time, command). It removes INCOMPLETE only after
  * summary.json is in place, so a directory with summary.json and no INCOMPLETE holds exactly
  * one finished replay; one with INCOMPLETE holds the frames of a replay that was killed or

@@ -87,7 +87,7 @@ int app_pilot_create(app_pilot *ap, const scenario *sc, const model *m, const ap
                                   &sc->heli, msg, msg_size);
         break;
     case SCENARIO_PILOT_RECORDED:
-        if (recording_load(ap->recording_path, sc, &ap->rec, ferr)) return 2;
+        if (recording_load(ap->recording_path, sc, m->opts.aero, &ap->rec, ferr)) return 2;
         ap->have_rec = true;
         rc = pilot_recorded_create(&ap->pl, &ap->rec, msg, msg_size);
         break;
@@ -108,8 +108,8 @@ int app_pilot_check_failure(const app_pilot *ap, const scenario *sc, file_error 
 {
     if (sc->failure_kind != SCENARIO_FAILURE_MANUAL) return 0;
     if (ap && ap->kind == SCENARIO_PILOT_RECORDED) {
-        if (!ap->have_rec || ap->rec.failure_step >= 0) return 0;
-        return file_error_set(ferr, ap->recording_path, RECORDING_HEADER_LINES + 1, "failure", "0",
+        if (!ap->have_rec || ap->rec.failure_step >= 0 || ap->rec.partial) return 0;
+        return file_error_set(ferr, ap->recording_path, ap->rec.header_lines + 1, "failure", "0",
                               "one row with failure 1 (the step the failure was triggered)",
                               "the scenario's failure is manual (%s:%d) but the recording holds "
                               "no failure step: there is nobody to trigger it in a headless run",
@@ -122,10 +122,12 @@ int app_pilot_check_failure(const app_pilot *ap, const scenario *sc, file_error 
                           "nobody to press the key");
 }
 
-void app_pilot_failure_step(const app_pilot *ap, session_def *d)
+void app_pilot_session_setup(const app_pilot *ap, session_def *d)
 {
-    if (ap->have_rec && ap->rec.failure_step >= 0) {
-        d->failure_at_step_set = true;
-        d->failure_at_step = ap->rec.failure_step;
-    }
+    if (ap->have_rec) recording_session_setup(&ap->rec, d);
+}
+
+void app_pilot_summary_add(const app_pilot *ap, json_t *o)
+{
+    if (ap->have_rec) json_object_set_new(o, "recording_partial", json_boolean(ap->rec.partial));
 }

@@ -14,6 +14,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include <jansson.h>
+
 #include "app/cli/cli.h"
 #include "input/recording.h"
 #include "sim/files/scenario.h"
@@ -63,12 +65,18 @@ void app_pilot_free(app_pilot *ap);
 /* A manual failure (failure.manual) needs someone to trigger it: the trainee in `autorot fly`,
  * or, in a headless run, a recording that holds the step where it was triggered (the recorded
  * pilot's file supplies it). Refuses a manual-failure scenario for any other headless pilot, or
- * ap NULL (a command without a pilot: optimal), and a loaded recording without a failure row.
+ * ap NULL (a command without a pilot: optimal), and a loaded complete recording without a
+ * failure row (a partial one is flown to where it ends).
  * Returns 0, or -1 with ferr (bad input: exit status 2). Call it again once a recording is
  * loaded (app_pilot_create). */
 int app_pilot_check_failure(const app_pilot *ap, const scenario *sc, file_error *ferr);
 
-/* A recording's manual failure (the step it holds) into the session's definition. */
-void app_pilot_failure_step(const app_pilot *ap, session_def *d);
+/* A recorded pilot's keys of a run's summary: "recording_partial" (true when the recording was
+ * cut short and the run flew what it holds). Nothing for the other pilots. */
+void app_pilot_summary_add(const app_pilot *ap, json_t *o);
+
+/* What a recording decides of the session (recording_session_setup): its failure, and the
+ * steps of a partial recording. Nothing for the other pilots. */
+void app_pilot_session_setup(const app_pilot *ap, session_def *d);
 
 #endif

@@ -1,7 +1,11 @@
 /* run_io.c: see run_io.h. */
+#define _POSIX_C_SOURCE 200809L
 #include "app/run/run_io.h"
 
+#include <errno.h>
 #include <math.h>
+#include <sys/stat.h>
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -51,8 +55,8 @@ void app_optimal_solve_reported(app_optimal *o, const char *cmd, const char *wha
             app_optimal_status_name(o), o->solve_s, o->so.landing.ocp.objective);
 }
 
-pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, app_pilot *ap,
-                       const char *telemetry_path, const char *record_path)
+pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, model_aero aero,
+                       app_pilot *ap, const char *telemetry_path, const char *record_path)
 {
     memset(io, 0, sizeof *io);
     io->cmd = cmd;
@@ -62,7 +66,10 @@ pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, app_
     pilot *flier = &ap->pl;
     if (record_path) {
         io->rec_open = true;
-        if (recording_writer_open(&io->rw, record_path, sc) ||
+        const recording_meta meta = {.aero = aero,
+                                     .failure_source = ap->have_rec ? ap->rec.meta.failure_source
+                                                                    : RECORDING_FAILURE_SCENARIO};
+        if (recording_writer_open(&io->rw, record_path, sc, &meta) ||
             pilot_recorder_create(&io->recorder, &ap->pl, &io->rw, &sc->heli, msg, sizeof msg)) {
             if (io->rw.f.error)
                 report_file(cmd, &io->rw.f);
@@ -159,4 +166,26 @@ int app_telemetry_rate(cli *c, double physics_step_s, int *every)
                           "nearest rates are %.6g Hz (a row every %.0f steps) and %.6g Hz (every "
                           "%.0f)",
                           physics_step_s, step_hz / lo, lo, step_hz / hi, hi);
+}
+
+int app_mkdirs(const char *dir)
+{
+    char p[1024];
+    if (snprintf(p, sizeof p, "%s", dir) >= (int)sizeof p) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    for (char *s = p + 1; *s; s++) {
+        if (*s != '/') continue;
+        *s = '\0';
+        if (mkdir(p, 0777) && errno != EEXIST) return -1;
+        *s = '/';
+    }
+    if (mkdir(p, 0777) && errno != EEXIST) return -1;
+    struct stat st;
+    if (stat(p, &st) || !S_ISDIR(st.st_mode)) {
+        errno = ENOTDIR;
+        return -1;
+    }
+    return 0;
 }

@@ -36,11 +36,12 @@ typedef struct app_run_io {
     bool telemetry_written, record_written; /* committed: only these may be named */
 } app_run_io;
 
-/* Opens the recording around ap's pilot (record_path) and the telemetry file (telemetry_path);
- * either may be NULL. Returns the pilot to fly (the recorder or ap's own), or NULL after
- * printing why. */
-pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, app_pilot *ap,
-                       const char *telemetry_path, const char *record_path);
+/* Opens the recording around ap's pilot (record_path; its header names the run's aerodynamics
+ * and, for a recording flown again, its failure source) and the telemetry file
+ * (telemetry_path); either may be NULL. Returns the pilot to fly (the recorder or ap's own), or
+ * NULL after printing why. */
+pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, model_aero aero,
+                       app_pilot *ap, const char *telemetry_path, const char *record_path);
 
 /* Renames both files into place (each that fails is removed, and its *_written stays false).
  * Returns 0, or 1 after printing why. */
@@ -48,6 +49,9 @@ int app_run_io_commit(app_run_io *io);
 
 /* Removes what was not committed and frees the recorder. */
 void app_run_io_close(app_run_io *io);
+
+/* mkdir -p. Returns 0 or -1 (errno). */
+int app_mkdirs(const char *dir);
 
 /* Telemetry rows every so many physics steps for hz rows per second (at least 1). */
 int app_telemetry_every(double hz, double physics_step_s);

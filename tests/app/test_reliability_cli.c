@@ -169,7 +169,8 @@ TEST(tail_wheel_under_the_cg)
             "at least -30 and less than -3.34303 m");
 }
 
-/* Rewrites a recording's scenario hash to that of scenario (and its helicopter file). */
+/* Rewrites a recording's scenario hash to that of scenario (and its helicopter file), and says
+ * the window's failure key failed the engine (what a recording of a manual failure holds). */
 static void retarget_recording(const char *rec, const char *scenario, const char *heli)
 {
     size_t ns = 0, nh = 0, nr = 0;
@@ -184,7 +185,15 @@ static void retarget_recording(const char *rec, const char *scenario, const char
             char hex[17];
             snprintf(hex, sizeof hex, "%016llx", (unsigned long long)hash);
             memcpy(line + strlen("# scenario_hash "), hex, 16);
-            spit(rec, r, nr);
+            char *src = strstr(r, "# failure_source scenario\n");
+            CHECK(src != NULL);
+            if (src) { /* "scenario" -> "key" */
+                char *t = replace(r, "# failure_source scenario\n", "# failure_source key\n");
+                spit(rec, t, strlen(t));
+                free(t);
+            } else {
+                spit(rec, r, nr);
+            }
         }
     }
     free(s);
@@ -238,7 +247,7 @@ TEST(manual_failure_headless)
         free(r);
     }
     snprintf(args, sizeof args, "sim '%s' --pilot 'recorded:%s'", path, rec);
-    cli_bad(tmp, args, "manual-rec.csv:6: field 'failure' = 0", "no failure step");
+    cli_bad(tmp, args, "manual-rec.csv:8: field 'failure' = 0", "no failure step");
 }
 
 TEST(error_has_no_verdict)
@@ -263,13 +272,11 @@ TEST(error_has_no_verdict)
     /* Every row: step,0.0357792,cyclic,failure (2.05 deg, inside the 2 to 18 deg rigging). */
     char *out = malloc(n + 64);
     size_t k = 0;
-    int line = 0;
     for (const char *p = r; *p;) {
         const char *e = strchr(p, '\n');
         const size_t len = e ? (size_t)(e - p + 1) : strlen(p);
-        line++;
         const char *c1 = memchr(p, ',', len);
-        if (line > 5 && c1) {
+        if (p[0] >= '0' && p[0] <= '9' && c1) { /* a row, not the header */
             const char *c2 = memchr(c1 + 1, ',', len - (size_t)(c1 + 1 - p));
             memcpy(out + k, p, (size_t)(c1 - p + 1));
             k += (size_t)(c1 - p + 1);

@@ -27,6 +27,7 @@ set(AUTOROT_FUZZ_PARSER_SOURCES
   ${src}/sim/files/atomic_file.c
   ${src}/sim/model/heli.c
   ${src}/sim/model/atmos.c
+  ${src}/sim/model/model.c
   ${src}/input/recording.c
   ${src}/app/view/hv_inset.c
 )

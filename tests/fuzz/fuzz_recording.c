@@ -31,7 +31,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     recording r;
     file_error e;
     file_error_clear(&e);
-    if (recording_load(env.input, sc, &r, &e) == 0) {
+    if (recording_load(env.input, sc, MODEL_AERO_MODIFIED, &r, &e) == 0) {
         const heli_params *h = &sc->heli;
         int failures = 0;
         FUZZ_ASSERT(r.n >= 1, "%ld rows", r.n);
