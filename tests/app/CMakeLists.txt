@@ -21,3 +21,10 @@ autorot_test(test_write_faults SOURCES test_write_faults.c LIBS PkgConfig::JANSS
 set_property(TEST test_write_faults APPEND PROPERTY ENVIRONMENT
   "AUTOROT_BIN=$<TARGET_FILE:autorot>")
 add_dependencies(test_write_faults autorot)
+
+# autorot debrief through the executable: a recording and two pilots against one optimal
+# landing (one solve, about 0.5 s), and bad input exiting 2 before any solve.
+autorot_test(test_debrief_cli SOURCES test_debrief_cli.c LIBS PkgConfig::JANSSON
+  PkgConfig::CAIRO TIMEOUT 300)
+set_property(TEST test_debrief_cli APPEND PROPERTY ENVIRONMENT "AUTOROT_BIN=$<TARGET_FILE:autorot>")
+add_dependencies(test_debrief_cli autorot)
