@@ -24,6 +24,7 @@ find_package(PkgConfig REQUIRED)
 # ASan and UBSan (tests/fuzz/CMakeLists.txt), without the physics and its GCC-only flags.
 if(AUTOROT_FUZZ)
   pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
+  pkg_check_modules(SDL2    REQUIRED IMPORTED_TARGET sdl2) # key and axis names of input/
   find_library(MATH_LIB m REQUIRED)
   enable_testing()
   add_subdirectory(tests/fuzz)

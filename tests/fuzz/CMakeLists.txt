@@ -29,12 +29,14 @@ set(AUTOROT_FUZZ_PARSER_SOURCES
   ${src}/sim/model/atmos.c
   ${src}/sim/model/model.c
   ${src}/input/recording.c
+  ${src}/input/mapping.c
+  ${src}/input/script.c
   ${src}/app/view/hv_inset.c
 )
 add_library(autorot_fuzz_parsers STATIC ${AUTOROT_FUZZ_PARSER_SOURCES})
 target_include_directories(autorot_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(autorot_fuzz_parsers PRIVATE ${fuzz_compile})
-target_link_libraries(autorot_fuzz_parsers PUBLIC PkgConfig::JANSSON ${MATH_LIB})
+target_link_libraries(autorot_fuzz_parsers PUBLIC PkgConfig::JANSSON PkgConfig::SDL2 ${MATH_LIB})
 autorot_warnings(autorot_fuzz_parsers)
 
 # autorot_fuzz(NAME): tests/fuzz/NAME.c against the parsers, seeded from corpus/NAME.
@@ -57,4 +59,6 @@ autorot_fuzz(fuzz_scenario_file)
 autorot_fuzz(fuzz_recording)
 autorot_fuzz(fuzz_hv_inset)
 autorot_fuzz(fuzz_json_where)
-# The cockpit's mapping file (input/, autorot fly) goes here when it lands: README.md.
+autorot_fuzz(fuzz_input_mapping)
+autorot_fuzz(fuzz_input_script)
+# A new parser of outside input: README.md, "Adding a target".
