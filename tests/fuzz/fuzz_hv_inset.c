@@ -9,13 +9,7 @@
 
 static fuzz_env env; /* the fuzz process's one state (libFuzzer gives no context) */
 
-int LLVMFuzzerInitialize(int *argc, char ***argv)
-{
-    (void)argc;
-    (void)argv;
-    fuzz_env_init(&env, "json");
-    return 0;
-}
+FUZZ_PATH_TARGET(env, "json", NULL)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
@@ -31,8 +25,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                             pts[i].speed_mps >= 0.0 && pts[i].height_m >= 0.0,
                         "point %d", i);
     } else {
-        FUZZ_ASSERT(strcmp(e.file, env.input) == 0 && e.message[0], "file '%s', message '%s'",
-                    e.file, e.message);
+        FUZZ_REFUSED(&e, env.input);
     }
     free(pts);
     return 0;

@@ -25,13 +25,7 @@ static void check_axis(const input_axis_map *a, const char *what)
                     what, a->rate_travel_per_s);
 }
 
-int LLVMFuzzerInitialize(int *argc, char ***argv)
-{
-    (void)argc;
-    (void)argv;
-    fuzz_env_init(&env, "json");
-    return 0;
-}
+FUZZ_PATH_TARGET(env, "json", NULL)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
@@ -40,8 +34,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     file_error e;
     file_error_clear(&e);
     if (input_mapping_load(env.input, &m, &e) != 0) {
-        FUZZ_ASSERT(strcmp(e.file, env.input) == 0 && e.message[0], "file '%s', message '%s'",
-                    e.file, e.message);
+        FUZZ_REFUSED(&e, env.input);
         return 0;
     }
     check_axis(&m.joystick.collective, "joystick collective");

@@ -10,13 +10,7 @@
 
 static fuzz_env env; /* the fuzz process's one state (libFuzzer gives no context) */
 
-int LLVMFuzzerInitialize(int *argc, char ***argv)
-{
-    (void)argc;
-    (void)argv;
-    fuzz_env_init(&env, "json");
-    return 0;
-}
+FUZZ_PATH_TARGET(env, "json", NULL)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
@@ -25,8 +19,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     file_error e;
     file_error_clear(&e);
     if (input_script_load(env.input, &s, &e) != 0) {
-        FUZZ_ASSERT(strcmp(e.file, env.input) == 0 && e.message[0], "file '%s', message '%s'",
-                    e.file, e.message);
+        FUZZ_REFUSED(&e, env.input);
         return 0;
     }
     for (int i = 0; i < s.n; i++) {

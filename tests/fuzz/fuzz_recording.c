@@ -12,18 +12,16 @@
 static fuzz_env env; /* the fuzz process's one state (libFuzzer gives no context) */
 static scenario *sc;
 
-int LLVMFuzzerInitialize(int *argc, char ***argv)
+static void setup(void)
 {
-    (void)argc;
-    (void)argv;
-    fuzz_env_init(&env, "csv");
     sc = malloc(sizeof *sc);
     if (!sc) fuzz_die("out of memory", NULL);
     file_error e;
     if (scenario_load(AUTOROT_SOURCE_DIR "/scenarios/default.json", sc, &e))
         fuzz_die("cannot load the default scenario:", e.message);
-    return 0;
 }
+
+FUZZ_PATH_TARGET(env, "csv", setup)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
@@ -49,8 +47,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         FUZZ_ASSERT((failures == 1) == (r.failure_step >= 0), "failure step %ld", r.failure_step);
         recording_free(&r);
     } else {
-        FUZZ_ASSERT(strcmp(e.file, env.input) == 0 && e.message[0], "file '%s', message '%s'",
-                    e.file, e.message);
+        FUZZ_REFUSED(&e, env.input);
     }
     return 0;
 }

@@ -10,18 +10,16 @@
 static fuzz_env env; /* the fuzz process's one state (libFuzzer gives no context) */
 static scenario *sc;
 
-int LLVMFuzzerInitialize(int *argc, char ***argv)
+static void setup(void)
 {
-    (void)argc;
-    (void)argv;
-    fuzz_env_init(&env, "json");
     char heli[400];
     snprintf(heli, sizeof heli, "%s/helicopters/s58.json", env.dir);
     fuzz_copy_source("scenarios/helicopters/s58.json", heli);
     sc = malloc(sizeof *sc);
     if (!sc) fuzz_die("out of memory", NULL);
-    return 0;
 }
+
+FUZZ_PATH_TARGET(env, "json", setup)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

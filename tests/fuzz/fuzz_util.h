@@ -90,6 +90,24 @@ static inline char *fuzz_text(const uint8_t *data, size_t size)
     return t;
 }
 
+/* A refusal must name the file it refused (path) and say why. */
+#define FUZZ_REFUSED(e, path)                                                                      \
+    FUZZ_ASSERT(strcmp((e)->file, (path)) == 0 && (e)->message[0], "file '%s', message '%s'",      \
+                (e)->file, (e)->message)
+
+/* LLVMFuzzerInitialize for a target whose parser reads a path: the private directory, the
+ * input named input.EXT in it, then setup() (NULL: nothing more). */
+#define FUZZ_PATH_TARGET(env, ext, setup)                                                          \
+    int LLVMFuzzerInitialize(int *argc, char ***argv)                                              \
+    {                                                                                              \
+        (void)argc;                                                                                \
+        (void)argv;                                                                                \
+        fuzz_env_init(&(env), (ext));                                                              \
+        void (*setup_fn)(void) = (setup);                                                          \
+        if (setup_fn) setup_fn();                                                                  \
+        return 0;                                                                                  \
+    }
+
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
