@@ -9,7 +9,9 @@
 #include <string.h>
 
 #include "app/cli/cli.h"
+#include "app/cli/cli_files.h"
 #include "app/commands.h"
+#include "app/run/app_pilot.h"
 #include "app/run/run_io.h"
 #include "app/cli/output.h"
 #include "input/pilots.h"
@@ -362,6 +364,28 @@ int cmd_optimal(int argc, char **argv)
     }
     scenario *sc;
     if (app_load_scenario("optimal", c.pos[0], &sc)) return 2;
+    file_error ferr;
+    if (app_pilot_check_failure(NULL, sc, &ferr)) { /* the landing starts from the failure */
+        cli_report("optimal", &ferr);
+        free(sc);
+        return 2;
+    }
+    /* Every file it writes, before the solve. */
+    cli_files files = {0};
+    const char *csv = cli_str(&c, "csv", NULL), *plot = cli_str(&c, "plot", NULL);
+    const char *locus = cli_str(&c, "locus", NULL), *path = cli_str(&c, "path", NULL);
+    const int frc = cli_files_input(&c, &files, "the scenario file", sc->path) ||
+                    cli_files_input(&c, &files, "its helicopter file", sc->heli_path) ||
+                    cli_files_output(&c, &files, "--output", out, NULL) ||
+                    (csv && cli_files_output(&c, &files, "--csv", csv, NULL)) ||
+                    (plot && cli_files_output(&c, &files, "--plot", plot, cli_image_exts)) ||
+                    (locus && cli_files_output(&c, &files, "--locus", locus, cli_image_exts)) ||
+                    (path && cli_files_output(&c, &files, "--path", path, cli_image_exts));
+    if (frc) {
+        cli_print_error(&c);
+        free(sc);
+        return 2;
+    }
     opt_run *runs = calloc(2, sizeof *runs);
     if (!runs) {
         fprintf(stderr, "autorot optimal: out of memory\n");
@@ -436,7 +460,6 @@ int cmd_optimal(int argc, char **argv)
         fprintf(stderr, "autorot optimal: %s\n", msg);
         goto done;
     }
-    const char *csv = cli_str(&c, "csv", NULL);
     if (csv && optimal_csv(&runs[0], csv, msg, sizeof msg)) {
         fprintf(stderr, "autorot optimal: %s\n", msg);
         goto done;

@@ -19,12 +19,14 @@
 #include <sys/stat.h>
 
 #include "app/cli/cli.h"
+#include "app/cli/cli_files.h"
 #include "app/cli/output.h"
 #include "app/commands.h"
 #include "app/debrief/debrief_figure.h"
 #include "app/debrief/flare_debrief.h"
 #include "app/replay/replay_audio.h"
 #include "app/replay/replay_flight.h"
+#include "app/replay/replay_dir.h"
 #include "app/replay/replay_frames.h"
 #include "app/run/app_pilot.h"
 #include "app/run/run_io.h"
@@ -64,7 +66,8 @@ static const char *const replay_cameras[] = {"side", "chase", "cockpit", NULL};
 typedef struct replay_args {
     const char *scenario_path, *dir, *hv_path, *debrief_path, *record_path, *audio_path;
     int aero, width, height, camera; /* camera -1: the scenario's */
-    double fps, hz, from_s, to_s;
+    double fps, from_s, to_s;
+    int telemetry_every; /* physics steps per telemetry row (--telemetry-hz) */
     bool want_ghost, rate_limits, hud;
 } replay_args;
 
@@ -72,6 +75,8 @@ typedef struct replay_args {
 typedef struct replay_job {
     replay_args a;
     cli c;
+    cli_files files;
+    replay_dir rdir; /* the frames directory, taken before any work */
     scenario *sc;
     app_pilot ap;
     model m;
@@ -133,7 +138,6 @@ static int replay_parse(replay_job *j, int argc, char **argv)
     }
     if (cli_choice(c, "aero", model_aero_names(), 0, &a->aero) ||
         cli_number(c, "fps", 1, 120, "frames/s", 30, &a->fps) ||
-        cli_number(c, "telemetry-hz", 1, 1000, "Hz", 100, &a->hz) ||
         cli_number(c, "from", -3600, 3600, "s", -INFINITY, &a->from_s) ||
         cli_number(c, "to", -3600, 3600, "s", INFINITY, &a->to_s) ||
         cli_size(c, "size", 64, 4096, 1280, 720, &a->width, &a->height) ||
@@ -172,15 +176,64 @@ static int replay_load(replay_job *j)
     replay_args *a = &j->a;
     if (app_load_scenario("replay", a->scenario_path, &j->sc)) return 2;
     if (a->camera < 0) a->camera = (int)j->sc->camera;
+    file_error ferr;
     if (app_pilot_choose(&j->c, j->sc, &j->ap)) {
         cli_print_error(&j->c);
         return 2;
+    }
+    if (app_pilot_check_failure(&j->ap, j->sc, &ferr)) {
+        cli_report("replay", &ferr);
+        return 2;
+    }
+    /* A --from/--to window outside the run (known from a timed failure and the time limit;
+     * the flight's own end is checked after it is flown). */
+    if (j->sc->failure_kind == SCENARIO_FAILURE_AT_TIME) {
+        const double first = -j->sc->failure_time_s,
+                     last = j->sc->time_limit_s - j->sc->failure_time_s;
+        char allowed[96];
+        snprintf(allowed, sizeof allowed, "%g to %g s (the run's span after the failure)", first,
+                 last);
+        const bool from_bad = a->from_s > last, to_bad = a->to_s < first;
+        if (from_bad || to_bad) {
+            file_error_set(&j->c.err, "command line", 0, from_bad ? "--from" : "--to",
+                           cli_str(&j->c, from_bad ? "from" : "to", ""), allowed,
+                           "is outside the run, which spans %s", allowed);
+            cli_print_error(&j->c);
+            return 2;
+        }
+    }
+    /* Every file it reads and writes, before the solve and the flight. */
+    static const char *const dir_files[] = {"telemetry.csv", "summary.json", NULL};
+    cli_files *files = &j->files;
+    cli *c = &j->c;
+    if (app_telemetry_rate(c, j->sc->physics_step_s, &a->telemetry_every) ||
+        cli_files_input(c, files, "the scenario file", j->sc->path) ||
+        cli_files_input(c, files, "its helicopter file", j->sc->heli_path) ||
+        (a->hv_path && cli_files_input(c, files, "--hv", a->hv_path)) ||
+        (j->ap.recording_path && cli_files_input(c, files, "--pilot", j->ap.recording_path)) ||
+        cli_files_frames_dir(c, files, "--frames", a->dir, dir_files, "frame_", ".png") ||
+        (a->record_path && cli_files_output(c, files, "--record", a->record_path, NULL)) ||
+        (a->debrief_path &&
+         cli_files_output(c, files, "--debrief", a->debrief_path, cli_image_exts))) {
+        cli_print_error(c);
+        return 2;
+    }
+    /* Beside the debrief figure, its flare figure (FILE-flare.png). */
+    if (a->debrief_path) {
+        char flare[1100];
+        if (flare_debrief_figure_path(a->debrief_path, flare, sizeof flare) ||
+            cli_files_output(c, files, "--debrief (its -flare figure)", flare, cli_image_exts)) {
+            if (!c->err.message[0])
+                file_error_set(&c->err, "command line", 0, "--debrief", a->debrief_path, NULL,
+                               "too long a name for its -flare figure");
+            cli_print_error(c);
+            return 2;
+        }
     }
     /* The H-V file: a missing one is not an error (autorot hv may not have run yet). */
     j->hv_inset = true;
     if (a->hv_path) {
         struct stat st;
-        file_error ferr;
         if (stat(a->hv_path, &st) != 0 && errno == ENOENT) {
             fprintf(stderr,
                     "autorot replay: %s does not exist yet (autorot hv writes it); the H-V "
@@ -192,14 +245,33 @@ static int replay_load(replay_job *j)
             return 2;
         }
     }
+    /* The frames directory: ours alone from here, cleared of an earlier replay and marked
+     * incomplete until the summary is written. */
+    char what[1400];
+    snprintf(what, sizeof what, "%s, pilot %s, %dx%d at %g frames/s", j->sc->path,
+             j->ap.kind == SCENARIO_PILOT_RECORDED ? j->ap.recording_path
+                                                   : scenario_pilot_name(j->ap.kind),
+             a->width, a->height, a->fps);
+    const int drc = replay_dir_take(&j->rdir, a->dir, what, j->msg, sizeof j->msg);
+    if (drc) {
+        if (drc == 1)
+            fprintf(stderr, "autorot replay: command line: field '--frames' = %s: %s\n", a->dir,
+                    j->msg);
+        else
+            fprintf(stderr, "autorot replay: %s\n", j->msg);
+        return drc == 1 ? 2 : 1;
+    }
     model_opts mo = {.aero = (model_aero)a->aero};
     model_init(&j->m, &j->sc->heli, j->sc->air_density_kg_m3, &mo);
     /* Bad recordings are bad input: check them before the solve. */
     if (j->ap.kind == SCENARIO_PILOT_RECORDED) {
-        file_error ferr;
         const int prc = app_pilot_create(&j->ap, j->sc, &j->m, NULL, &ferr, j->msg, sizeof j->msg);
         if (prc == 2) cli_report("replay", &ferr);
         if (prc == 1) fprintf(stderr, "autorot replay: %s\n", j->msg);
+        if (prc == 0 && app_pilot_check_failure(&j->ap, j->sc, &ferr)) {
+            cli_report("replay", &ferr);
+            return 2;
+        }
         return prc;
     }
     return 0;
@@ -224,11 +296,6 @@ static int replay_solve_and_pilot(replay_job *j)
 static int replay_run_flight(replay_job *j)
 {
     const replay_args *a = &j->a;
-    if (app_mkdirs(a->dir)) {
-        fprintf(stderr, "autorot replay: cannot create the frames directory '%s': %s\n", a->dir,
-                strerror(errno));
-        return 1;
-    }
     char tpath[1100];
     snprintf(tpath, sizeof tpath, "%s/telemetry.csv", a->dir);
     pilot *flier = app_run_io_open(&j->io, "replay", j->sc, (model_aero)a->aero, &j->ap, tpath,
@@ -240,7 +307,7 @@ static int replay_run_flight(replay_job *j)
     rd->session.sc = j->sc;
     rd->session.opts = j->m.opts;
     rd->session.pilot = flier;
-    rd->session.telemetry_every = app_telemetry_every(a->hz, j->sc->physics_step_s);
+    rd->session.telemetry_every = a->telemetry_every;
     rd->session.on_row = telemetry_file_row;
     rd->session.row_ctx = &j->io.sink;
     app_pilot_session_setup(&j->ap, &rd->session);
@@ -256,7 +323,14 @@ static int replay_run_flight(replay_job *j)
     }
     j->ode = true;
     const double t_fly = clock_monotonic_s();
+    file_error start_err;
+    file_error_clear(&start_err);
+    rd->session.bad_input = &start_err;
     if (replay_fly(rd, &j->fl, j->msg, sizeof j->msg)) {
+        if (start_err.message[0]) {
+            cli_report("replay", &start_err);
+            return 2;
+        }
         fprintf(stderr, "autorot replay: %s\n", j->msg);
         return 1;
     }
@@ -350,7 +424,7 @@ static json_t *replay_summary(const replay_job *j, double wall_s)
         json_object_set_new(o, "ghost_rate_limited",
                             json_boolean(opt->usable && opt->so.rate_limited));
     }
-    json_object_set_new(o, "hv", a->hv_path ? json_string(a->hv_path) : json_null());
+    json_object_set_new(o, "hv", a->hv_path && j->hv_inset ? json_string(a->hv_path) : json_null());
     json_object_set_new(o, "hv_inset", json_boolean(a->hud && j->hv_inset));
     json_object_set_new(o, "hv_boundary_points", json_integer(j->hv_n));
     json_object_set_new(o, "telemetry", json_string("telemetry.csv"));
@@ -442,20 +516,23 @@ static int replay_outputs(replay_job *j, double t_start)
     snprintf(spath, sizeof spath, "%s/summary.json", a->dir);
     const int wrc = output_json_file(o, spath, j->msg, sizeof j->msg);
     json_decref(o);
-    if (wrc) {
+    if (wrc || replay_dir_finish(&j->rdir, j->msg, sizeof j->msg)) {
         fprintf(stderr, "autorot replay: %s\n", j->msg);
         return 1;
     }
     const double render_s = j->frames.render_s;
     fprintf(stderr, "autorot replay: %d frames in %.1f s (%.1f frames/s), %s: %s\n",
             j->frames.drawn, render_s, render_s > 0 ? j->frames.drawn / render_s : 0.0,
-            touchdown_verdict_name(j->fl.summary.touchdown.verdict), spath);
+            j->fl.status == SESSION_ERROR ? "error"
+                                          : touchdown_verdict_name(j->fl.summary.touchdown.verdict),
+            spath);
     return (j->fl.status == SESSION_ERROR || !j->debrief_ok || !j->audio_ok) ? 1 : 0;
 }
 
 static void replay_job_free(replay_job *j)
 {
     app_run_io_close(&j->io);
+    replay_dir_release(&j->rdir);
     replay_flight_free(&j->fl);
     if (j->ode) world_system_close();
     app_pilot_free(&j->ap);
@@ -474,6 +551,7 @@ int cmd_replay(int argc, char **argv)
         fprintf(stderr, "autorot replay: out of memory\n");
         return 1;
     }
+    replay_dir_init(&j->rdir);
     int rc = replay_parse(j, argc, argv);
     if (rc < 0)
         rc = 0; /* --help */

@@ -8,6 +8,20 @@ autorot_test(test_replay_cli SOURCES test_replay_cli.c LIBS autorot_render PkgCo
 set_property(TEST test_replay_cli APPEND PROPERTY ENVIRONMENT "AUTOROT_BIN=$<TARGET_FILE:autorot>")
 add_dependencies(test_replay_cli autorot)
 
+# Issue 15's bad inputs and honest outputs through the executable (no optimizer solve).
+autorot_test(test_reliability_cli SOURCES test_reliability_cli.c LIBS autorot_files
+  PkgConfig::JANSSON TIMEOUT 300)
+set_property(TEST test_reliability_cli APPEND PROPERTY ENVIRONMENT
+  "AUTOROT_BIN=$<TARGET_FILE:autorot>")
+add_dependencies(test_reliability_cli autorot)
+
+# Fault injection on the write paths through the executable: a file-size limit (full disk),
+# kill -9 in a replay, two replays into one directory, a killed sim's temporary (about 20 s).
+autorot_test(test_write_faults SOURCES test_write_faults.c LIBS PkgConfig::JANSSON TIMEOUT 300)
+set_property(TEST test_write_faults APPEND PROPERTY ENVIRONMENT
+  "AUTOROT_BIN=$<TARGET_FILE:autorot>")
+add_dependencies(test_write_faults autorot)
+
 # autorot debrief through the executable: a recording and two pilots against one optimal
 # landing (one solve, about 0.5 s), and bad input exiting 2 before any solve.
 autorot_test(test_debrief_cli SOURCES test_debrief_cli.c LIBS PkgConfig::JANSSON

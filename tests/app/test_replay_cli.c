@@ -18,17 +18,9 @@
 
 static char tmp[256];
 
-static json_t *run_json(const char *args, int status, char *err_out, size_t err_size)
+static json_t *run_json(const char *args, int status, char *err, size_t err_size)
 {
-    cli_result *r = malloc(sizeof *r);
-    cli_run(r, tmp, args);
-    CHECK_MSG(r->status == status, "autorot %s: exit %d, stderr: %s", args, r->status, r->err);
-    if (err_out) snprintf(err_out, err_size, "%s", r->err);
-    json_error_t je;
-    json_t *j = json_loads(r->out, 0, &je);
-    CHECK_MSG(j != NULL, "autorot %s: stdout is not JSON (%s): %.200s", args, je.text, r->out);
-    free(r);
-    return j;
+    return cli_run_json(tmp, args, status, err, err_size);
 }
 
 static const char *str(const json_t *j, const char *key)
@@ -43,25 +35,6 @@ static double num(const json_t *j, const char *key)
     const json_t *v = json_object_get(j, key);
     CHECK_MSG(json_is_number(v), "key %s missing or not a number", key);
     return json_is_number(v) ? json_number_value(v) : NAN;
-}
-
-/* Reads a whole file; NULL if it cannot. */
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    const long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
-        free(b);
-        b = NULL;
-    }
-    fclose(f);
-    if (b) b[n] = '\0';
-    if (len) *len = (size_t)n;
-    return b;
 }
 
 /* Writes text to tmp/name and returns the path (static buffer per call site). */
@@ -109,13 +82,13 @@ TEST(record_and_replay_bit_for_bit)
         CHECK(num(rep, "steps") == num(rec, "steps"));
     }
     size_t n1 = 0, n2 = 0;
-    char *a = slurp(t1, &n1), *b = slurp(t2, &n2);
+    char *a = cli_read_file(t1, &n1), *b = cli_read_file(t2, &n2);
     CHECK(a && b && n1 == n2 && n1 > 100000 && memcmp(a, b, n1) == 0);
     free(a);
     free(b);
     /* The file: the header, one row per step from 0, the failure marked once at 2.0 s. */
     size_t n = 0;
-    char *r = slurp(rec_path, &n);
+    char *r = cli_read_file(rec_path, &n);
     CHECK(r != NULL);
     if (r) {
         static const char head[] = "# autorot-recording format_version 2\n# scenario_hash ";
@@ -146,7 +119,7 @@ TEST(record_and_replay_bit_for_bit)
 static void mutate(const char *out, int line, const char *repl)
 {
     size_t n = 0;
-    char *r = slurp(rec_path, &n);
+    char *r = cli_read_file(rec_path, &n);
     CHECK(r != NULL);
     if (!r) return;
     FILE *f = fopen(out, "wb");
@@ -217,7 +190,7 @@ TEST(bad_recordings)
         char path[400];
         snprintf(path, sizeof path, "%s/cut.csv", tmp);
         mutate(path, 3008, NULL); /* 3000 rows, no end line: a partial recording */
-        char *cut = slurp(path, NULL);
+        char *cut = cli_read_file(path, NULL);
         CHECK(cut != NULL);
         const char *tails[][3] = {
             {"endn.csv", "# end 5 steps\n", "the end line counts 5 steps"},
@@ -372,7 +345,7 @@ TEST(replay_contract)
     }
     snprintf(p, sizeof p, "%s/telemetry.csv", dir1);
     size_t n = 0;
-    char *t = slurp(p, &n);
+    char *t = cli_read_file(p, &n);
     CHECK(t && t[0] == '#' && n > 100000);
     free(t);
 }
@@ -396,7 +369,7 @@ TEST(replay_identical_frames_on_a_second_run)
         snprintf(a, sizeof a, "%s/frame_%05d.png", dir1, k);
         snprintf(b, sizeof b, "%s/frame_%05d.png", dir2, k);
         size_t na = 0, nb = 0;
-        char *x = slurp(a, &na), *y = slurp(b, &nb);
+        char *x = cli_read_file(a, &na), *y = cli_read_file(b, &nb);
         CHECK_MSG(x && y && na == nb && memcmp(x, y, na) == 0, "frame %d differs", k);
         free(x);
         free(y);
@@ -572,7 +545,7 @@ TEST(replay_audio_as_long_as_the_frames)
              dir, wav);
     json_t *j = replay_summary(args, dir);
     size_t n = 0;
-    unsigned char *b = (unsigned char *)slurp(wav, &n);
+    unsigned char *b = (unsigned char *)cli_read_file(wav, &n);
     CHECK(j && b && n > 44);
     if (j && b && n > 44) {
         const double frames = num(j, "frames"), fps = num(j, "fps");
@@ -628,7 +601,8 @@ TEST(replay_bad_input)
     BAD("--wind 10", "--wind", "--frames");
     BAD("--telemetry-hz 0", "--telemetry-hz", "1 to 1000 Hz");
     BAD("--hv scenarios/default.json", "default.json:1", "boundary");
-    BAD("--no-ghost --from 500", "--from 500 s", "after the failure");
+    BAD("--no-ghost --from 500", "'--from' = 500", "the run's span after the failure");
+    BAD("--no-ghost --from 117", "--from 117 s", "after the failure"); /* after the flight */
     /* --audio is checked before anything is flown or written. */
     char file[300], wavdir[300], opt[400];
     snprintf(file, sizeof file, "%s/plain-file", tmp);
