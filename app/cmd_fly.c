@@ -49,6 +49,9 @@ static const cli_opt fly_opts[] = {
     {"max-frames", true, "exit after N frames, 1 to 10^9 (default: when the trainee quits)"},
     {"screenshot", true, "write the last frame to FILE.png on exit"},
     {"aero", true, "induced flow and stall: modified (default) or simple"},
+    {"mute", false, "start with the sound off (M turns it on)"},
+    {"volume", true,
+     "the sound's volume in percent, 0 to 100 (default 100; '-' and '=' change it)"},
 };
 
 /* --input: the choice and its index, or the script's path. */
@@ -197,6 +200,26 @@ static int load_mapping(cli *c, input_mapping *m, char *out_path, size_t out_siz
     return 0;
 }
 
+/* The sound's figures (app/fly/fly_audio.h): device null when the window flew silently. */
+static json_t *audio_summary(const fly_audio_stats *a)
+{
+    json_t *o = json_object();
+    json_object_set_new(o, "device", a->have_device ? json_string(a->driver) : json_null());
+    if (!a->have_device)
+        json_object_set_new(o, "no_device", json_string(a->no_device[0] ? a->no_device : "none"));
+    json_object_set_new(o, "muted", json_boolean(a->muted));
+    json_object_set_new(o, "volume", output_real(a->volume));
+    json_object_set_new(o, "callbacks", json_integer((json_int_t)a->callbacks));
+    json_object_set_new(o, "underruns", json_integer((json_int_t)a->underruns));
+    json_object_set_new(o, "callback_max_ms", output_real(1e3 * a->callback_max_s));
+    json_object_set_new(o, "frames", json_integer((json_int_t)a->frames));
+    json_object_set_new(o, "sample_rate_hz", json_integer(a->sample_rate_hz));
+    json_object_set_new(o, "buffer_frames", json_integer(a->buffer_frames));
+    json_object_set_new(o, "failure_frame",
+                        a->failure_frame >= 0 ? json_integer(a->failure_frame) : json_null());
+    return o;
+}
+
 static json_t *fly_summary(const fly_result *r, const char *logbook)
 {
     json_t *o = r->last_flight ? json_deep_copy(r->last_flight) : json_object();
@@ -218,8 +241,10 @@ static json_t *fly_summary(const fly_result *r, const char *logbook)
     json_object_set_new(n, "unplugged", json_integer(r->notice_unplugged));
     json_object_set_new(n, "paused", json_integer(r->notice_paused));
     json_object_set_new(n, "slow_motion", json_integer(r->notice_slow));
+    json_object_set_new(n, "sound", json_integer(r->notice_sound));
     json_object_set_new(o, "notice_frames", n);
     json_object_set_new(o, "input_device", json_string(r->device));
+    json_object_set_new(o, "audio", audio_summary(&r->audio));
     json_object_set_new(o, "recording", r->recording[0] ? json_string(r->recording) : json_null());
     json_object_set_new(o, "logbook", json_string(logbook));
     if (r->calibrated) json_object_set_new(o, "calibration", json_string(r->calibration_path));
@@ -243,9 +268,10 @@ int cmd_fly(int argc, char **argv)
             "to a graded touchdown and an on-screen debrief. Every flight goes into the\n"
             "logbook (recording, summary, debrief figure). Default scenario:\n"
             "scenarios/default.json. Keys: F fail the engine (--failure key), P pause,\n"
-            "R fly again, N next scenario, C camera, G ghost, Q quit; the controls' keys\n"
-            "(PageUp/PageDown or W/S collective, arrows cyclic, Home centre) are the\n"
-            "mapping's. Without a display it says so: `autorot replay` renders headless.\n"
+            "R fly again, N next scenario, C camera, G ghost, M sound, - and = volume,\n"
+            "Q quit; the controls' keys (PageUp/PageDown or W/S collective, arrows cyclic,\n"
+            "Home centre) are the mapping's. Without a display it says so: `autorot\n"
+            "replay` renders headless. The sound plays through SDL audio (none: silence).\n"
             "example: autorot fly scenarios/default.json --input joystick");
         return 0;
     }
@@ -253,7 +279,7 @@ int cmd_fly(int argc, char **argv)
     memset(&d, 0, sizeof d);
     d.scenario_path = c.n_pos ? c.pos[0] : "scenarios/default.json";
     int aero, camera = -1, clock_kind;
-    double max_frames, seed = NAN;
+    double max_frames, seed = NAN, volume;
     const char *script_path = NULL;
     static const char *const cameras[] = {"side", "chase", "cockpit", NULL};
     static const char *const clocks[] = {"real", "steps", NULL};
@@ -262,6 +288,7 @@ int cmd_fly(int argc, char **argv)
         (cli_has(&c, "camera") && cli_choice(&c, "camera", cameras, 0, &camera)) ||
         cli_choice(&c, "clock", clocks, 0, &clock_kind) ||
         cli_number(&c, "max-frames", 1, 1e9, "frames", 0, &max_frames) ||
+        cli_number(&c, "volume", 0, 100, "%", 100, &volume) ||
         (cli_has(&c, "seed") && cli_number(&c, "seed", 0, 9007199254740992.0, "", 0, &seed)) ||
         parse_input(&c, &d.input, &d.input_index, &script_path) ||
         parse_failure(&c, &d.failure, &d.failure_min_s, &d.failure_max_s)) {
@@ -284,6 +311,8 @@ int cmd_fly(int argc, char **argv)
     d.hud = !cli_has(&c, "no-hud");
     d.rate_limits = !cli_has(&c, "no-rate-limits");
     d.fullscreen = cli_has(&c, "fullscreen");
+    d.mute = cli_has(&c, "mute");
+    d.volume = volume / 100.0;
     d.calibrate = cli_has(&c, "calibrate");
     d.hv_path = cli_str(&c, "hv", NULL);
     d.record_path = cli_str(&c, "record", NULL);

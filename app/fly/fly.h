@@ -9,6 +9,10 @@
  * replay. Pausing stops the accumulator; nothing else can change what the physics computes, so
  * the window's flight and its recording flown headless give the same telemetry hash.
  *
+ * The sound (app/fly/fly_audio.h) follows the flight each frame through SDL audio on its own
+ * thread; it only reads the session's state, so it changes neither the physics nor a pixel
+ * (bar its notices).
+ *
  * Every flight is recorded into the logbook (FLIGHT.csv streamed and flushed at least every
  * FLY_FLUSH_S of wall time, FLIGHT.json its summary and FLIGHT.png its debrief figure at the
  * end). The run's figures come back in fly_result for the summary printed on exit. Units SI
@@ -22,6 +26,7 @@
 
 #include <jansson.h>
 
+#include "app/fly/fly_audio.h"
 #include "input/devices.h"
 #include "input/mapping.h"
 #include "input/script.h"
@@ -68,6 +73,8 @@ typedef struct fly_def {
     const char *screenshot_path;
     double slow_frame_s; /* test hook: each frame takes at least this long (0: none) */
     bool empty_scene;    /* bench_fly's floor: clear and present only, no scene, no HUD */
+    bool mute;           /* --mute: start with the sound off (M turns it on) */
+    double volume;       /* --volume: the sound's volume, 0 to 1 */
 } fly_def;
 
 /* What a run measured, for the summary printed on exit. */
@@ -82,7 +89,8 @@ typedef struct fly_result {
     double input_latency_ms_p99;    /* script events to the physics step that flew them */
     double flight_s, flight_wall_s; /* flight time flown, and the wall time it took (unpaused) */
     /* Frames that showed each notice (what the HUD told the trainee). */
-    long notice_move, notice_pickup, notice_unplugged, notice_paused, notice_slow;
+    long notice_move, notice_pickup, notice_unplugged, notice_paused, notice_slow, notice_sound;
+    fly_audio_stats audio; /* the sound's device and figures */
     char device[192];
     char recording[1100];
     bool calibrated;

@@ -9,7 +9,8 @@
  * Keys (the README lists them): F the engine failure (key mode and manual scenarios), P or
  * Pause pause, Esc pause (and quit while paused or in the debrief), Q quit, R fly the scenario
  * again, N the next scenario of the directory, C the camera, G the ghost on or off, D the
- * debrief's other page (the time histories, the flare against height); a gamepad's
+ * debrief's other page (the time histories, the flare against height), M the sound on or off,
+ * '-' and '=' its volume (app/fly/fly_audio.h); a gamepad's
  * Start pauses, Y flies again, X the next scenario, Back quits. The controls' keys are the
  * mapping's (input/mapping.h).
  */
@@ -30,6 +31,7 @@
 #include "app/cli/output.h"
 #include "app/debrief/debrief_figure.h"
 #include "app/debrief/flare_debrief.h"
+#include "app/fly/fly_audio.h"
 #include "app/fly/fly_calibrate.h"
 #include "app/fly/fly_screens.h"
 #include "app/fly/logbook.h"
@@ -101,6 +103,7 @@ typedef struct fly_ctx {
     bool hv_inset;
     fly_flight fl;
     fly_calibration cal;
+    fly_audio audio; /* the sound (fly_audio.h) */
     /* The clock. */
     double clock_s; /* the window's: frames / 60 (steps) or wall time since the start */
     double start_wall_s, last_wall_s, acc_s;
@@ -330,6 +333,7 @@ static void flight_end(fly_ctx *c)
 {
     fly_flight *f = &c->fl;
     if (!f->active) return;
+    fly_audio_set_active(&c->audio, false);
     flight_finish(c);
     session_destroy(f->s);
     if (f->have_recorder) pilot_destroy(&f->recorder);
@@ -395,6 +399,7 @@ static int flight_start(fly_ctx *c)
     f->view = flight_view_create(&vd, c->msg, sizeof c->msg);
     if (!f->view) goto fail;
     f->active = true;
+    fly_audio_flight_start(&c->audio, &sc->heli, c->clock_s);
     /* The solve and the screens before are not flight time. */
     f->flushed_wall_s = c->last_wall_s = clock_monotonic_s();
     c->speed_wall_s = c->speed_flight_s = 0.0;
@@ -490,6 +495,11 @@ static void flight_notices(fly_ctx *c, render_hud *h)
         notice(h, RENDER_NOTICE_CAUTION, "SLOW MOTION: %.2fx (this computer is behind)", c->speed);
         r->notice_slow++;
     }
+    char sound[RENDER_NOTICE_LEN];
+    if (fly_audio_notice(&c->audio, c->clock_s, sound, sizeof sound)) {
+        notice(h, RENDER_NOTICE_INFO, "%s", sound);
+        r->notice_sound++;
+    }
     const session_summary *sum = session_get_summary(c->fl.s);
     if (sum->failure_time_s < 0.0) {
         if (c->fl.failure_source == RECORDING_FAILURE_KEY)
@@ -573,6 +583,7 @@ static void loop_keys(fly_ctx *c, const SDL_Event *e, bool *retry, bool *next)
             session_trigger_failure(c->fl.s); /* at the start of the next step */
         break;
     default:
+        (void)fly_audio_key(&c->audio, (int32_t)k, c->clock_s); /* M, -, = */
         break;
     }
 }
@@ -830,6 +841,9 @@ static int frame(fly_ctx *c)
             rc = draw_debrief(c);
         }
     }
+    /* The sound: the newest state while a flight runs on screen, else silence. */
+    fly_audio_update(&c->audio, c->fl.active ? c->fl.s : NULL,
+                     (c->state == FLY_FLYING || c->state == FLY_LANDED) && !c->paused);
     if (c->d->slow_frame_s > 0.0) {
         const double until = t0 + c->d->slow_frame_s;
         for (double now = clock_monotonic_s(); now < until; now = clock_monotonic_s())
@@ -954,6 +968,7 @@ int fly_run(const fly_def *d, fly_result *out)
         }
     }
     if (open_window(c)) goto done;
+    fly_audio_init(&c->audio, d->mute, d->volume, &c->sc->heli);
     const input_devices_def dd = {
         .mapping = &c->mapping, .choice = d->input, .index = d->input_index};
     c->dev = input_devices_create(&dd, &c->ic, c->msg, sizeof c->msg);
@@ -1002,6 +1017,8 @@ int fly_run(const fly_def *d, fly_result *out)
     flight_end(c);
     rc = c->rc;
 done:
+    fly_audio_close(&c->audio);
+    fly_audio_stats_get(&c->audio, &out->audio);
     summarize(c);
     input_script_player_destroy(c->script);
     input_devices_destroy(c->dev);

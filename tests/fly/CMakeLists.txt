@@ -5,7 +5,7 @@ find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_executable(test_fly test_fly.c)
   target_link_libraries(test_fly PRIVATE autorot_testkit autorot_pilots autorot_render
-    PkgConfig::JANSSON)
+    autorot_audio PkgConfig::JANSSON)
   autorot_warnings(test_fly)
   add_dependencies(test_fly autorot)
   add_test(NAME test_fly

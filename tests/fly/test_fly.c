@@ -10,6 +10,8 @@
  *    inversion, unplug and replug in flight, the keyboard fallback, calibration writing its file;
  *  - --clock real keeping physics time with wall time, and slow frames slowing the flight down
  *    (and the HUD saying so) instead of spiralling;
+ *  - the sound under SDL's disk audio driver: the blade passage, and no engine note after the
+ *    failure; --mute silent; the volume keys; no audio device flying silently, said once;
  *  - a window killed with SIGKILL leaving a partial recording that replays what it holds;
  *  - no display and bad input.
  * AUTOROT_REGEN_GOLDEN=1 rewrites the golden screenshot (look at it before committing). */
@@ -26,6 +28,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "../audio/audio_testkit.h"
 #include "input/mapping.h"
 #include "render/png_io.h"
 
@@ -127,7 +130,7 @@ static long at(double t_s)
 static void fresh_dir(char *out, size_t size, const char *name)
 {
     snprintf(out, size, "%s/%s", tmp, name);
-    char cmd[700];
+    char cmd[900];
     snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", out, out);
     CHECK(system(cmd) == 0);
 }
@@ -165,6 +168,44 @@ static int logbook_recording(const char *dir, char *out, size_t size)
     }
     if (d) closedir(d);
     return n;
+}
+
+/* Channel 0 of the raw 32-bit float frames SDL's disk driver wrote (NULL if unreadable); *same:
+ * every frame's channels were equal (the window plays one mono sound in every channel). */
+static float *read_disk_audio(const char *path, int channels, size_t *frames, bool *same)
+{
+    size_t n = 0;
+    char *raw = cli_read_file(path, &n);
+    *frames = 0;
+    *same = true;
+    if (!raw || channels < 1 || channels > 8) {
+        free(raw);
+        return NULL;
+    }
+    *frames = n / (sizeof(float) * (size_t)channels);
+    float *mono = tk_alloc(*frames * sizeof *mono + 1);
+    for (size_t i = 0; i < *frames; i++) {
+        float v[8];
+        memcpy(v, raw + i * sizeof(float) * (size_t)channels, sizeof(float) * (size_t)channels);
+        mono[i] = v[0];
+        for (int c = 1; c < channels; c++) *same &= memcmp(&v[c], &v[0], sizeof v[0]) == 0;
+    }
+    free(raw);
+    return mono;
+}
+
+static int occurrences(const char *hay, const char *needle)
+{
+    int n = 0;
+    for (const char *p = strstr(hay, needle); p; p = strstr(p + 1, needle)) n++;
+    return n;
+}
+
+static const json_t *audio_of(const json_t *j)
+{
+    const json_t *a = json_object_get(j, "audio");
+    CHECK_MSG(json_is_object(a), "the summary has no audio object");
+    return a;
 }
 
 /* ---- End to end ---------------------------------------------------------------------------- */
@@ -233,6 +274,10 @@ TEST(joystick_flies_the_default_scenario_end_to_end)
         CHECK(num(j, "flights") == 1 && num(j, "frames") == 1900);
         CHECK(num(j, "device_pickups") == 2);
         CHECK(json_is_true(json_object_get(j, "ghost")));
+        /* SDL's dummy audio driver (CMakeLists.txt) plays to nothing: no sound device. */
+        const json_t *a = audio_of(j);
+        CHECK(json_is_null(json_object_get(a, "device")));
+        CHECK(strstr(str(a, "no_device"), "dummy") != NULL);
     }
     char rec[600];
     CHECK(logbook_recording(log, rec, sizeof rec) == 1);
@@ -288,7 +333,7 @@ TEST(window_screenshot_matches_its_golden)
      * solver's last digits are not the window's to test). */
     snprintf(args, sizeof args,
              "fly scenarios/default.json --input 'script:%s' --mapping '%s' --clock steps "
-             "--logbook '%s' --max-frames 270 --size 640x360 --no-ghost --screenshot '%s'",
+             "--logbook '%s' --max-frames 270 --size 640x360 --no-ghost --mute --screenshot '%s'",
              script_ft, mapping_linear, log, shot);
     cli_result *r = malloc(sizeof *r);
     json_t *j = fly_json(args, 0, r);
@@ -549,6 +594,176 @@ TEST(keyboard_fallback)
     free(r);
 }
 
+/* ---- The sound ----------------------------------------------------------------------------- */
+
+/* The window's sound through SDL's disk driver (SDL_DISKAUDIOFILE gets what a sound card would
+ * play, a buffer per buffer period of wall time): the flight-test pilot's controls on the
+ * virtual stick, the real clock, 5 s of flight with the failure at 2 s. The summary's
+ * failure_frame says where in the file the failure's first block was handed over (it sounds
+ * from there within one 512-frame buffer), so the windows below are the flight's before and
+ * after the failure whatever the machine's load did to the wall clock. */
+TEST(live_sound_under_the_disk_driver)
+{
+    char log[400], raw[400], args[2000];
+    fresh_dir(log, sizeof log, "log-sound");
+    snprintf(raw, sizeof raw, "%s/live.raw", tmp);
+    setenv("SDL_AUDIODRIVER", "disk", 1);
+    setenv("SDL_DISKAUDIOFILE", raw, 1);
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --input 'script:%s' --mapping '%s' --clock real "
+             "--logbook '%s' --max-frames 300 --size 320x180 --no-ghost",
+             script_ft, mapping_linear, log);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 0, r);
+    setenv("SDL_AUDIODRIVER", "dummy", 1); /* the other tests' (CMakeLists.txt) */
+    unsetenv("SDL_DISKAUDIOFILE");
+    CHECK(occurrences(r->err, "no sound") == 0);
+    const json_t *a = j ? audio_of(j) : NULL;
+    if (!a) {
+        json_decref(j);
+        free(r);
+        return;
+    }
+    CHECK_STR(str(a, "device"), "disk");
+    CHECK(json_is_false(json_object_get(a, "muted")) && num(a, "volume") == 1.0);
+    const double fs = num(a, "sample_rate_hz"), buf = num(a, "buffer_frames");
+    const double callbacks = num(a, "callbacks"), frames = num(a, "frames");
+    CHECK(fs == 48000 && buf == 512);
+    /* Every callback fills one buffer; a late one (an underrun) is one of them. */
+    CHECK(callbacks > 0 && frames == callbacks * buf && num(a, "underruns") <= callbacks);
+    printf("     %.0f callbacks, %.0f late; longest %.3f ms (a buffer is %.1f ms)\n", callbacks,
+           num(a, "underruns"), num(a, "callback_max_ms"), 1e3 * buf / fs);
+    size_t n = 0;
+    bool same = false;
+    float *x = read_disk_audio(raw, 2, &n, &same);
+    CHECK(x != NULL && same);
+    /* The file holds what the callbacks wrote, give or take a buffer at either end (SDL's
+     * thread writes silence while the device is paused between its opening and its start, and
+     * the close may cut off the last write). */
+    CHECK_MSG(fabs((double)n - frames) <= 2 * buf, "file %zu frames, callbacks %.0f", n, frames);
+    const double ff = num(a, "failure_frame");
+    const double before0 = ff - 1.0 * fs, before1 = ff - 0.1 * fs;
+    const double after0 = ff + 0.2 * fs + buf, after1 = ff + 1.7 * fs;
+    CHECK_MSG(before0 > 0.2 * fs && after1 <= (double)n,
+              "failure at frame %.0f of %zu: the windows do not fit", ff, n);
+    if (x && before0 > 0.2 * fs && after1 <= (double)n) {
+        const float *b = x + (size_t)before0, *f = x + (size_t)after0;
+        const size_t nb = (size_t)(before1 - before0), na = (size_t)(after1 - after0);
+        /* The S-58's blade passage: 4 blades at 239 rpm, 15.93 Hz, within 1 % (issue 13) before
+         * the failure, where the governor holds the rotor at 100 %. */
+        const double fb = 4.0 * 239.0 / 60.0;
+        const double pb = tk_peak_hz(b, nb, fs, 0.7 * fb, 1.3 * fb);
+        const double ab = tk_tone(b, nb, fs, pb);
+        /* After it the rotor turns slower (the flight-test pilot keeps it at 88-100 %): the
+         * passage is the strongest line of the band, below its powered frequency. */
+        const double pa = tk_peak_hz(f, na, fs, 0.7 * fb, 1.3 * fb);
+        const double aa = tk_tone(f, na, fs, pa);
+        /* The R-1820's firing note, 4.5 firings a turn of a crankshaft geared 11.72 to the
+         * rotor: 210 Hz at 100 % (13.2 blade passages). After the failure neither at 210 Hz
+         * nor where a running engine would be at the rotor's speed then: 20 dB below it before
+         * (what is left is the rotor's 13th and 14th harmonics and the noise, 1e-3 here, 1/30
+         * of the engine's line). */
+        const double fe = 4.5 * 11.72 * 239.0 / 60.0;
+        const double eb = tk_tone(b, nb, fs, fe), ea = tk_tone(f, na, fs, fe);
+        const double en = tk_tone(f, na, fs, fe * pa / fb);
+        printf("     blade passage %.2f Hz (%.4f) before, %.2f Hz (%.4f) after; engine %.2e "
+               "before, %.2e (%.2e at the rotor's speed) after\n",
+               pb, ab, pa, aa, eb, ea, en);
+        CHECK_NEAR(pb, fb, 0.01 * fb);
+        CHECK(pa > 0.8 * fb && pa < 0.995 * fb && aa > 0.3 * ab);
+        CHECK(ea < eb / 10.0 && en < eb / 10.0);
+    }
+    free(x);
+    json_decref(j);
+    free(r);
+}
+
+/* --mute: the device plays silence, every sample zero (the synthesis's volume starts at 0 and
+ * stays there); '-' and '=' step the volume by 10 % and say so on the HUD for 2 s, also while
+ * muted. */
+TEST(mute_is_silence_and_the_volume_keys)
+{
+    char log[400], raw[400], script[400], args[2000];
+    fresh_dir(log, sizeof log, "log-mute");
+    snprintf(raw, sizeof raw, "%s/mute.raw", tmp);
+    snprintf(script, sizeof script, "%s/volume.json", tmp);
+    write_text(script, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                       " \"device\": {\"kind\": \"none\"},\n"
+                       " \"events\": [{\"t_s\": 0.5, \"key\": \"-\"}, {\"t_s\": 0.6, \"key\": "
+                       "\"-\"},\n  {\"t_s\": 0.7, \"key\": \"-\"}, {\"t_s\": 0.8, \"key\": "
+                       "\"=\"}]}\n");
+    setenv("SDL_AUDIODRIVER", "disk", 1);
+    setenv("SDL_DISKAUDIOFILE", raw, 1);
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --input 'script:%s' --clock steps --logbook '%s' "
+             "--max-frames 150 --size 320x180 --no-ghost --mute",
+             script, log);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 0, r);
+    setenv("SDL_AUDIODRIVER", "dummy", 1);
+    unsetenv("SDL_DISKAUDIOFILE");
+    const json_t *a = j ? audio_of(j) : NULL;
+    if (a) {
+        CHECK_STR(str(a, "device"), "disk");
+        CHECK(json_is_true(json_object_get(a, "muted")));
+        CHECK_NEAR(num(a, "volume"), 0.8, 1e-12); /* three steps down, one up */
+        /* The key notice from frame 30 (0.5 s) to 2 s after the last key (frame 48): 120
+         * frames of the 150. */
+        const json_t *nf = json_object_get(j, "notice_frames");
+        CHECK(json_integer_value(json_object_get(nf, "sound")) == 120);
+        CHECK(num(a, "callbacks") > 0);
+    }
+    size_t n = 0;
+    bool same = false;
+    float *x = read_disk_audio(raw, 2, &n, &same);
+    CHECK(x != NULL && n > 0);
+    if (x) CHECK(tk_peak(x, 0, n) == 0.0);
+    free(x);
+    json_decref(j);
+    free(r);
+}
+
+/* No audio device (a driver SDL does not have; the other tests run on SDL's dummy driver, which
+ * plays to nothing and counts as none): the window flies, says so once on stderr over two
+ * flights (R flies again), and the HUD says so over the first flight's first 5 s only, while
+ * the sound is wanted: M (the sound off) ends it and shows its own notice for 2 s. */
+TEST(no_audio_device_flies_silently_and_says_so_once)
+{
+    char log[400], script[400], args[2000];
+    fresh_dir(log, sizeof log, "log-nosound");
+    snprintf(script, sizeof script, "%s/nosound.json", tmp);
+    write_text(script, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                       " \"device\": {\"kind\": \"none\"},\n"
+                       " \"events\": [{\"t_s\": 1.0, \"key\": \"R\"}, {\"t_s\": 5.5, \"key\": "
+                       "\"M\"}]}\n");
+    setenv("SDL_AUDIODRIVER", "no-such-driver", 1);
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --input 'script:%s' --clock steps --logbook '%s' "
+             "--max-frames 420 --size 320x180 --no-ghost",
+             script, log);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 0, r);
+    setenv("SDL_AUDIODRIVER", "dummy", 1);
+    CHECK_MSG(occurrences(r->err, "no sound") == 1, "stderr: %s", r->err);
+    if (j) {
+        CHECK(num(j, "flights") == 2);
+        const json_t *a = audio_of(j);
+        CHECK(json_is_null(json_object_get(a, "device")));
+        CHECK(strstr(str(a, "no_device"), "audio") != NULL);
+        CHECK(json_is_true(json_object_get(a, "muted")));
+        CHECK(num(a, "callbacks") == 0);
+        /* The first flight's 5 s from frame 0 (R at frame 60 starts the second; the notice
+         * keeps the first flight's clock): frames 0 to 299, the key's from frame 330 to 449,
+         * cut at 420. Frame 0 draws nothing (no step yet) and the frame of R shows the old
+         * flight's verdictless screen, so 299 to 300 and 90. */
+        const json_t *nf = json_object_get(j, "notice_frames");
+        const json_int_t ns = json_integer_value(json_object_get(nf, "sound"));
+        CHECK_MSG(ns >= 298 + 90 && ns <= 300 + 90, "%lld frames", (long long)ns);
+    }
+    json_decref(j);
+    free(r);
+}
+
 TEST(calibration_writes_its_file)
 {
     char log[400], script[400], out[400], args[2000];
@@ -770,6 +985,9 @@ int main(void)
     RUN(unplugged_in_flight_and_plugged_back);
     RUN(gamepad_through_the_game_controller_api);
     RUN(keyboard_fallback);
+    RUN(live_sound_under_the_disk_driver);
+    RUN(mute_is_silence_and_the_volume_keys);
+    RUN(no_audio_device_flies_silently_and_says_so_once);
     RUN(calibration_writes_its_file);
     RUN(real_clock_keeps_wall_time);
     RUN(slow_frames_slow_the_flight_down);
