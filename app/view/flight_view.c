@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sim/model/low_rotor.h"
 #include "sim/model/units.h"
 #include "sim/model/vortex_ring.h"
 
@@ -22,6 +23,7 @@ struct flight_view {
     double x_fail_m;
     double azimuth_rad;
     double last_t_s;
+    low_rotor_warning low_rotor; /* the HUD's, the horn's function (sim/model/low_rotor.h) */
 };
 
 flight_view *flight_view_create(const flight_view_def *d, char *msg, size_t msg_size)
@@ -32,6 +34,7 @@ flight_view *flight_view_create(const flight_view_def *d, char *msg, size_t msg_
         return NULL;
     }
     v->def = *d;
+    low_rotor_warning_init(&v->low_rotor);
     v->gear_h_m = world_gear_height_m(&d->sc->heli);
     model_opts mo = d->opts;
     mo.dyn = MODEL_DYN_RIGID;
@@ -54,6 +57,7 @@ void flight_view_reset(flight_view *v)
     v->n = 0;
     v->failed_seen = false;
     v->x_fail_m = v->azimuth_rad = v->last_t_s = 0.0;
+    low_rotor_warning_init(&v->low_rotor);
 }
 
 int flight_view_count(const flight_view *v)
@@ -212,7 +216,7 @@ int flight_view_capture(flight_view *v, const session *s)
     snprintf(smp->verdict_reason, sizeof smp->verdict_reason, "%.*s", RENDER_REASON_MAX - 1,
              sum->touchdown.reason);
     smp->low_rotor_rpm =
-        !smp->on_ground && smp->row.rotor_rad_s / p->rotor_speed_rad_s < p->rotor_speed_min_ratio;
+        low_rotor_warning_update(&v->low_rotor, p, smp->row.rotor_rad_s, !smp->on_ground);
     smp->vortex_ring = !smp->on_ground && vortex_ring_contains(sn->eval.mu_hat, sn->eval.nu_hat);
     view_ghost(v, smp);
     v->trail[v->n] = (render_point){pose->x_m, pose->height_m};

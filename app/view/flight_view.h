@@ -12,9 +12,12 @@
  * to the frame. The replay captures one sample per frame time of a whole flight before drawing;
  * the window captures one per frame as it flies and draws the newest.
  *
- * Warnings: LOW ROTOR RPM below the helicopter's rotor_speed_min_ratio, VORTEX RING STATE inside
- * sim/model/vortex_ring.h's region at the step's rotor state; both only in flight (before the
- * first gear contact).
+ * Warnings: LOW ROTOR RPM is sim/model/low_rotor.h's warning (on below the helicopter's
+ * low_rotor_warning_ratio of Omega_0, off again at that plus low_rotor_hysteresis_ratio),
+ * evaluated at each sample in order, the function the low-rotor horn (audio/flight.h) uses on
+ * the same rows: the window feeds both the same row each frame, so HUD and horn switch together;
+ * VORTEX RING STATE inside sim/model/vortex_ring.h's region at the step's rotor state; both only
+ * in flight (before the first gear contact).
  *
  * Units SI and radians. The view owns its samples and trails; the scenario and the ghost
  * trajectory of the definition must outlive it (they are pointed to, not copied). Nothing

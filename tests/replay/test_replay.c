@@ -1,6 +1,6 @@
-/* test_replay: the replay's flight and frames in-process (app/replay/replay_flight.h): golden images of
- * a fixed frame of the default scenario with and without the ghost, the HUD's values drawn
- * from the very telemetry rows of the steps shown, identical frames from a second flight, the
+/* test_replay: the replay's flight and frames in-process (app/replay/replay_flight.h): golden
+ * images of a fixed frame of the default scenario with and without the ghost, the HUD's values
+ * drawn from the very telemetry rows of the steps shown, identical frames from a second flight, the
  * ghost's placement, the warnings and the vortex-ring region shared with the plot module.
  *
  * The golden frame: scenarios/default.json, the flight-test pilot, side camera, 640x360, the
@@ -20,6 +20,7 @@
 #include <sys/stat.h>
 
 #include "app/replay/replay_flight.h"
+#include "audio/flight.h"
 #include "input/pilots.h"
 #include "render/plot/figures.h"
 #include "render/png_io.h"
@@ -329,12 +330,35 @@ TEST(hud_values_are_the_telemetry)
                    -1.0 + 2.0 * (r->cyclic_rad - p->cyclic_min_rad) /
                               (p->cyclic_max_rad - p->cyclic_min_rad),
                    1e-12);
-        /* The warning is the rotor speed of that row against the helicopter's limit. */
-        CHECK(f.hud.low_rotor_rpm ==
-              (!s->on_ground && r->rotor_rad_s / p->rotor_speed_rad_s < p->rotor_speed_min_ratio));
         checked++;
     }
     CHECK(checked > 15);
+    /* LOW ROTOR RPM is the low-rotor horn's warning (sim/model/low_rotor.h): audio_flight_update
+     * fed the frames' rows in order, with the flight's touchdown record, sets the horn
+     * (audio_params.low_rotor) at exactly the frames whose HUD shows it. The flight-test pilot's
+     * flight has it on after the failure and in the final pull and off in powered flight, so the
+     * comparison can fail either way; some of its frames lie above the optimizer's 75 % limit
+     * (the warning is 95 %, off again at 97 %), which the HUD used to show instead. */
+    audio_flight af;
+    audio_flight_init(&af);
+    int on = 0, off = 0, disagree = 0, above_limit = 0;
+    for (int k = 0; k < fl.n; k++) {
+        const telemetry_row *r = &fl.samples[k].row;
+        audio_params ap;
+        audio_flight_update(&af, r, p, &fl.summary.touchdown, &ap);
+        render_frame f;
+        const flight_view_opts v = {.ghost = true};
+        replay_frame(&fl, k, &v, &f);
+        disagree += f.hud.low_rotor_rpm != ap.low_rotor;
+        on += ap.low_rotor;
+        off += !ap.low_rotor;
+        above_limit +=
+            ap.low_rotor && r->rotor_rad_s / p->rotor_speed_rad_s >= p->rotor_speed_min_ratio;
+    }
+    printf("     LOW ROTOR RPM and the horn: %d frames on, %d off, %d disagree\n", on, off,
+           disagree);
+    CHECK(disagree == 0);
+    CHECK(on > 30 && off > 30 && above_limit > 0);
     /* The verdict appears with the touchdown and stays. */
     const flight_sample *last = &fl.samples[fl.n - 1];
     CHECK(last->on_ground && last->verdict == RENDER_VERDICT_SAFE);
