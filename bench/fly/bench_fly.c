@@ -3,7 +3,9 @@
  * (a frame's work: events, physics, drawing and presenting; not the wait for the next frame)
  * p50 and p99, the physics lag behind the wall clock at p99, the time from a device event to
  * the physics step that flies it, and beside each the ratio to the floor measured in the same
- * run: the same loop drawing an empty frame (clear and present only). Budgets on the
+ * run: the same loop drawing an empty frame (clear and present only); the sound's callbacks, late
+ * callbacks (underruns) and longest callback (SDL_AUDIODRIVER=disk SDL_DISKAUDIOFILE=/dev/null
+ * plays it without a sound card). Budgets on the
  * development machine (DESIGN.md): frame p99 <= 33 ms with llvmpipe, lag p99 <= 5 ms, an event
  * flown by the next physics step after the frame that read it.
  *
@@ -161,7 +163,8 @@ int main(int argc, char **argv)
                  .mapping = &map,
                  .logbook_dir = dir,
                  .clock = FLY_CLOCK_REAL,
-                 .failure = FLY_FAILURE_SCENARIO};
+                 .failure = FLY_FAILURE_SCENARIO,
+                 .volume = 1.0};
     fly_result floor_r, scene_r;
     /* The floor first (a third of the frames: its spread is small). */
     int rc = run(&d, true, frames / 3 > 60 ? frames / 3 : 60, &floor_r);
@@ -193,6 +196,15 @@ int main(int argc, char **argv)
            floor_r.input_latency_ms_p99);
     printf("  slowed %.3f s, slowest second %.2fx real time, %s\n", scene_r.slowed_s,
            scene_r.sim_speed_min, scene_r.device);
+    const fly_audio_stats *a = &scene_r.audio;
+    if (a->have_device)
+        printf("  sound (%s): %llu callbacks, %llu late (%.2f %%), longest callback %.3f ms "
+               "(a buffer is %.1f ms)\n",
+               a->driver, (unsigned long long)a->callbacks, (unsigned long long)a->underruns,
+               a->callbacks ? 100.0 * (double)a->underruns / (double)a->callbacks : 0.0,
+               1e3 * a->callback_max_s, 1e3 * a->buffer_frames / fmax(a->sample_rate_hz, 1));
+    else
+        printf("  sound: none (%s)\n", a->no_device);
     fly_result_free(&floor_r);
     fly_result_free(&scene_r);
     input_script_free(&script);
