@@ -598,10 +598,13 @@ TEST(keyboard_fallback)
 
 /* The window's sound through SDL's disk driver (SDL_DISKAUDIOFILE gets what a sound card would
  * play, a buffer per buffer period of wall time): the flight-test pilot's controls on the
- * virtual stick, the real clock, 5 s of flight with the failure at 2 s. The summary's
- * failure_frame says where in the file the failure's first block was handed over (it sounds
- * from there within one 512-frame buffer), so the windows below are the flight's before and
- * after the failure whatever the machine's load did to the wall clock. */
+ * virtual stick, 5 s of flight with the failure at 2 s. The clock is --clock steps with every
+ * frame made to last at least 1/60 s (the slow-frame hook), so that the flight is the golden's,
+ * its controls on time whatever the machine's load, and never faster than the wall clock the
+ * device plays by (on the real clock a loaded machine ran the script ahead of a slowed flight,
+ * and the flight was another one). The summary's failure_frame says where in the file the
+ * failure's first block was handed over (it sounds from there within one 512-frame buffer), so
+ * the windows below are the flight's before and after the failure. */
 TEST(live_sound_under_the_disk_driver)
 {
     char log[400], raw[400], args[2000];
@@ -609,14 +612,16 @@ TEST(live_sound_under_the_disk_driver)
     snprintf(raw, sizeof raw, "%s/live.raw", tmp);
     setenv("SDL_AUDIODRIVER", "disk", 1);
     setenv("SDL_DISKAUDIOFILE", raw, 1);
+    setenv("AUTOROT_FLY_TEST_SLOW_FRAME_MS", "16.667", 1);
     snprintf(args, sizeof args,
-             "fly scenarios/default.json --input 'script:%s' --mapping '%s' --clock real "
+             "fly scenarios/default.json --input 'script:%s' --mapping '%s' --clock steps "
              "--logbook '%s' --max-frames 300 --size 320x180 --no-ghost",
              script_ft, mapping_linear, log);
     cli_result *r = malloc(sizeof *r);
     json_t *j = fly_json(args, 0, r);
     setenv("SDL_AUDIODRIVER", "dummy", 1); /* the other tests' (CMakeLists.txt) */
     unsetenv("SDL_DISKAUDIOFILE");
+    unsetenv("AUTOROT_FLY_TEST_SLOW_FRAME_MS");
     CHECK(occurrences(r->err, "no sound") == 0);
     const json_t *a = j ? audio_of(j) : NULL;
     if (!a) {
@@ -968,6 +973,7 @@ TEST(no_display_and_bad_input)
     cli_bad(tmp, "fly --clock fast", "--clock", "steps");
     cli_bad(tmp, "fly --size 100x100", "--size", "160 to 7680");
     cli_bad(tmp, "fly --max-frames 0", "--max-frames", "1 to");
+    cli_bad(tmp, "fly --volume 150", "--volume", "0 to 100");
     cli_bad(tmp, "fly --screenshot shot.jpg", "--screenshot", ".png");
     cli_bad(tmp, "fly --input script:/nonexistent.json", "/nonexistent.json", "cannot open");
     cli_bad(tmp, "fly scenarios/nonexistent.json", "nonexistent.json", "cannot open");
