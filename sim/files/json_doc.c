@@ -2,6 +2,7 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include "sim/files/json_doc.h"
+#include "sim/files/json_where.h"
 
 #include <errno.h>
 #include <math.h>

@@ -1,10 +1,12 @@
 /* json_doc.h: one JSON file in memory for the loaders, and getters that check what they get.
  *
- * Internal to sim/files (heli_file.c, scenario.c). A json_doc holds jansson's tree (parsed
- * with JSON_REJECT_DUPLICATES) and the json_where position index of the same bytes. Every
- * getter checks presence, type and range, and on failure fills the doc's file_error with the
- * file, the line (json_where), the dotted field path, the value as written and the allowed range,
- * then returns -1. Numbers are in the file's units; the loaders convert with units.h.
+ * Public: the file layer's loaders (heli_file.c, scenario.c) and every other room's parser of
+ * an outside JSON file (input/'s mapping and input script, app/view's H-V file) read through it,
+ * so that each bad value is reported the same way. A json_doc holds jansson's tree (parsed with
+ * JSON_REJECT_DUPLICATES) and the position index of the same bytes (json_where.h, private to
+ * sim/files). Every getter checks presence, type and range, and on failure fills the doc's
+ * file_error with the file, the line, the dotted field path, the value as written and the
+ * allowed range, then returns -1. Numbers are in the file's units; the loaders convert with units.h.
  * The doc owns root and where; it borrows file, text and err, which must outlive it.
  */
 #ifndef AUTOROT_JSON_DOC_H
@@ -16,7 +18,8 @@
 #include <jansson.h>
 
 #include "sim/files/file_error.h"
-#include "sim/files/json_where.h"
+
+typedef struct json_where json_where; /* sim/files/json_where.h, private */
 
 /* Files larger than this are refused (ours are a few kB). */
 #define JSON_DOC_SIZE_MAX ((size_t)16 << 20)
