@@ -22,24 +22,26 @@ static const cli_opt curves_opts[] = {
     {"output", true, "write the CSV to FILE instead of stdout (also -o)"},
 };
 
-int cmd_curves(int argc, char **argv)
-{
-    cli c;
-    if (cli_parse(&c, "curves", curves_opts, (int)(sizeof curves_opts / sizeof curves_opts[0]),
-                  argc, argv, 1, 1, "curve: inflow or torque")) {
-        cli_print_error(&c);
-        return 2;
-    }
-    if (c.help) {
-        cli_print_help(
-            &c, "inflow --rotor-aoa-deg A | torque --thrust-coefficient CT [options]",
-            "The model's curves as CSV, descent ratio nu/vbar from 0 to 3:\n"
+static const cli_command curves_command = {
+    .name = "curves",
+    .opts = curves_opts,
+    .n_opts = (int)(sizeof curves_opts / sizeof curves_opts[0]),
+    .min_pos = 1,
+    .max_pos = 1,
+    .pos_names = "curve: inflow or torque",
+    .usage = "inflow --rotor-aoa-deg A | torque --thrust-coefficient CT [options]",
+    .what = "The model's curves as CSV, descent ratio nu/vbar from 0 to 3:\n"
             "  inflow: descent_ratio,induced_ratio (v/vbar), the paper's Fig. 4\n"
             "  torque: descent_ratio,torque_coefficient in vertical descent at constant\n"
             "          C_T with the collective solved to hold it, the paper's Fig. 6\n"
-            "example: autorot curves inflow --rotor-aoa-deg 90 --aero simple");
-        return 0;
-    }
+            "example: autorot curves inflow --rotor-aoa-deg 90 --aero simple",
+};
+
+int cmd_curves(int argc, char **argv)
+{
+    cli c;
+    int status;
+    if (cli_start(&c, &curves_command, argc, argv, &status)) return status;
     const int inflow = !strcmp(c.pos[0], "inflow"), torque = !strcmp(c.pos[0], "torque");
     if (!inflow && !torque) {
         file_error_set(&c.err, "command line", 0, "curve", c.pos[0], "inflow, torque",

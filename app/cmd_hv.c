@@ -184,177 +184,204 @@ static int hv_plot(const char *path, const hv_case *cases, int n, const char *ti
     return 0;
 }
 
-int cmd_hv(int argc, char **argv)
+/* What the options ask for. */
+typedef struct hv_args {
+    heli_params heli; /* with the --gross-weight-kg */
+    int aero, dyn;
+    ocp_method method;
+    double gamma_rad, gross_weight_kg, density_altitude_ft;
+    int intervals, points, processes;
+    const char *out, *plot;
+    bool compare, family, wheel_clearance, rate_limits;
+} hv_args;
+
+/* The helicopter file and the options, every file checked before any solve. Returns 0, or 2
+ * after printing why. */
+static int hv_read_args(cli *c, hv_args *a)
 {
-    cli c;
-    if (cli_parse(&c, "hv", hv_opts, (int)(sizeof hv_opts / sizeof hv_opts[0]), argc, argv, 1, 1,
-                  "helicopter file")) {
-        cli_print_error(&c);
-        return 2;
-    }
-    if (c.help) {
-        cli_print_help(
-            &c, "HELI.json -o FILE.json [--plot FILE.png] [options]",
-            "The height-velocity diagram: the smallest safe hover height above the\n"
-            "unsafe region (high hover), the largest below it (low hover), the knee and\n"
-            "the boundary between, from the optimal landing (MODEL.md 15).\n"
-            "example: autorot hv scenarios/helicopters/s58.json -o out/hv.json "
-            "--plot out/hv.png");
-        return 0;
-    }
-    heli_params heli;
     file_error ferr;
-    if (heli_file_load(c.pos[0], &heli, &ferr)) {
+    if (heli_file_load(c->pos[0], &a->heli, &ferr)) {
         cli_report("hv", &ferr);
         return 2;
     }
-    static const char *const methods[] = {"hermite-simpson", "trapezoidal", NULL}; /* ocp_method */
-    int aero, dyn, method;
-    double gamma_deg, gw, da_ft, intervals, points, procs;
-    if (cli_choice(&c, "aero", model_aero_names(), 0, &aero) ||
-        cli_choice(&c, "model", model_dyn_names(), 0, &dyn) ||
-        cli_choice(&c, "method", methods, OCP_HERMITE_SIMPSON, &method) ||
-        cli_number(&c, "flight-path-deg", -10, 10, "deg", 0, &gamma_deg) ||
-        cli_number(&c, "gross-weight-kg", 0.5 * heli.mass_kg, 1.3 * heli.mass_kg, "kg",
-                   heli.mass_kg, &gw) ||
-        cli_number(&c, "density-altitude-ft", -1000, 10000, "ft", 0, &da_ft) ||
-        cli_number(&c, "intervals", 10, 200, "intervals", 30, &intervals) ||
-        cli_number(&c, "points", 12, 40, "heights", 12, &points) ||
-        cli_number(&c, "processes", 1, 2, "processes", 2, &procs)) {
-        cli_print_error(&c);
-        return 2;
-    }
-    const ocp_method colloc = (ocp_method)method;
-    const char *out = cli_str(&c, "output", NULL);
-    if (!out) {
-        file_error_set(&c.err, "command line", 0, "--output", NULL, "a file name",
-                       "the diagram file is required (-o FILE.json)");
-        cli_print_error(&c);
-        return 2;
-    }
-    const char *plot = cli_str(&c, "plot", NULL);
+    int method;
+    long long intervals, points, procs;
+    double gamma_deg;
+    if (cli_choice(c, "aero", model_aero_names(), 0, &a->aero) ||
+        cli_choice(c, "model", model_dyn_names(), 0, &a->dyn) ||
+        cli_choice(c, "method", ocp_method_names(), OCP_HERMITE_SIMPSON, &method) ||
+        cli_number(c, "flight-path-deg", -10, 10, "deg", 0, &gamma_deg) ||
+        cli_number(c, "gross-weight-kg", 0.5 * a->heli.mass_kg, 1.3 * a->heli.mass_kg, "kg",
+                   a->heli.mass_kg, &a->gross_weight_kg) ||
+        cli_number(c, "density-altitude-ft", -1000, 10000, "ft", 0, &a->density_altitude_ft) ||
+        cli_whole(c, "intervals", 10, 200, "intervals", 30, &intervals) ||
+        cli_whole(c, "points", 12, 40, "heights", 12, &points) ||
+        cli_whole(c, "processes", 1, 2, "processes", 2, &procs) ||
+        !(a->out = cli_required(c, "output", "the diagram file is required (-o FILE.json)")))
+        goto bad;
+    a->method = (ocp_method)method;
+    a->gamma_rad = units_rad(gamma_deg);
+    a->intervals = (int)intervals, a->points = (int)points, a->processes = (int)procs;
+    a->plot = cli_str(c, "plot", NULL);
+    a->compare = cli_has(c, "compare-models"), a->family = cli_has(c, "family");
+    a->wheel_clearance = cli_has(c, "wheel-clearance");
+    a->rate_limits = cli_has(c, "rate-limits");
     cli_files files = {0};
-    const int frc = cli_files_input(&c, &files, "the helicopter file", c.pos[0]) ||
-                    cli_files_output(&c, &files, "--output", out, NULL) ||
-                    (plot && cli_files_output(&c, &files, "--plot", plot, cli_image_exts));
-    if (frc) {
-        cli_print_error(&c);
-        return 2;
-    }
-    const bool compare = cli_has(&c, "compare-models"), family = cli_has(&c, "family");
-    if (compare && family) {
-        file_error_set(&c.err, "command line", 0, "--family", NULL,
+    if (cli_files_input(c, &files, "the helicopter file", c->pos[0]) ||
+        cli_files_output(c, &files, "--output", a->out, NULL) ||
+        (a->plot && cli_files_output(c, &files, "--plot", a->plot, cli_image_exts)))
+        goto bad;
+    if (a->compare && a->family) {
+        file_error_set(&c->err, "command line", 0, "--family", NULL,
                        "one of --compare-models, --family",
                        "--compare-models and --family are separate figures: choose one");
-        cli_print_error(&c);
-        return 2;
+        goto bad;
     }
-    heli.mass_kg = gw;
-    const double rho = atmos_density_kg_m3(da_ft * UNITS_M_PER_FT);
+    a->heli.mass_kg = a->gross_weight_kg;
+    return 0;
+bad:
+    cli_print_error(c);
+    return 2;
+}
 
-    hv_case cases[4];
+/* The diagrams asked for: the options' model first, then the other three model combinations
+ * (--compare-models, Fig. 7) or flight-path angles -5 and +5 deg (--family, Fig. 8). */
+static int hv_cases(const hv_args *a, hv_case cases[4])
+{
     int n = 0;
-    const double g0 = units_rad(gamma_deg);
-    cases[n++] = (hv_case){.dyn = (model_dyn)dyn, .aero = (model_aero)aero, .gamma_rad = g0};
-    if (compare)
+    const model_dyn dyn = (model_dyn)a->dyn;
+    const model_aero aero = (model_aero)a->aero;
+    cases[n++] = (hv_case){.dyn = dyn, .aero = aero, .gamma_rad = a->gamma_rad};
+    if (a->compare)
         for (int dd = 0; dd < 2; dd++)
             for (int aa = 0; aa < 2; aa++)
-                if (!(dd == dyn && aa == aero))
-                    cases[n++] =
-                        (hv_case){.dyn = (model_dyn)dd, .aero = (model_aero)aa, .gamma_rad = g0};
-    if (family) {
-        cases[n++] =
-            (hv_case){.dyn = (model_dyn)dyn, .aero = (model_aero)aero, .gamma_rad = units_rad(-5)};
-        cases[n++] =
-            (hv_case){.dyn = (model_dyn)dyn, .aero = (model_aero)aero, .gamma_rad = units_rad(5)};
+                if (!(dd == a->dyn && aa == a->aero))
+                    cases[n++] = (hv_case){
+                        .dyn = (model_dyn)dd, .aero = (model_aero)aa, .gamma_rad = a->gamma_rad};
+    if (a->family) {
+        cases[n++] = (hv_case){.dyn = dyn, .aero = aero, .gamma_rad = units_rad(-5)};
+        cases[n++] = (hv_case){.dyn = dyn, .aero = aero, .gamma_rad = units_rad(5)};
     }
-    int rc = 0;
-    const int verbose = 1;
     for (int i = 0; i < n; i++) {
         hv_case *k = &cases[i];
-        if (family || !compare)
-            snprintf(k->label, sizeof k->label, "%s%s, gamma = %+.0f deg",
-                     k->dyn == MODEL_DYN_RIGID ? "RB-" : "PM-",
-                     k->aero == MODEL_AERO_MODIFIED ? "MOD" : "SIM", units_deg(k->gamma_rad));
+        const char *dn = k->dyn == MODEL_DYN_RIGID ? "RB-" : "PM-";
+        const char *an = k->aero == MODEL_AERO_MODIFIED ? "MOD" : "SIM";
+        if (a->family || !a->compare)
+            snprintf(k->label, sizeof k->label, "%s%s, gamma = %+.0f deg", dn, an,
+                     units_deg(k->gamma_rad));
         else
-            snprintf(k->label, sizeof k->label, "%s%s", k->dyn == MODEL_DYN_RIGID ? "RB-" : "PM-",
-                     k->aero == MODEL_AERO_MODIFIED ? "MOD" : "SIM");
-        k->res = calloc(1, sizeof *k->res);
-        if (!k->res) {
-            fprintf(stderr, "autorot hv: out of memory\n");
-            rc = 1;
-            break;
-        }
-        hv_def *d = calloc(1, sizeof *d);
-        if (!d) {
-            rc = 1;
-            break;
-        }
-        hv_def_default(d);
-        model_opts mo = {.dyn = k->dyn, .aero = k->aero};
-        model_init(&d->landing.ocp.model, &heli, rho, &mo);
-        d->landing.ocp.u_limit_mps = heli.touchdown_u_max_mps;
-        d->landing.ocp.w_limit_mps = heli.touchdown_w_max_mps;
-        d->landing.ocp.intervals = (int)intervals;
-        d->landing.ocp.method = colloc;
-        d->landing.ocp.wheel_clearance = cli_has(&c, "wheel-clearance");
-        ocp_def_rate_limits(&d->landing.ocp, cli_has(&c, "rate-limits") ? &heli : NULL);
-        d->landing.flight_path_rad = k->gamma_rad;
-        d->boundary_points = (int)points;
-        d->processes = (int)procs;
-        hv_progress_ctx pc = {.label = k->label, .verbose = verbose};
-        d->progress = hv_progress_print;
-        d->progress_ctx = &pc;
-        fprintf(stderr, "autorot hv: %s ...\n", k->label);
-        k->rc = hv_compute(d, k->res);
+            snprintf(k->label, sizeof k->label, "%s%s", dn, an);
+    }
+    return n;
+}
+
+/* One diagram, reported on stderr. Returns 0, or 1 when it could not be computed. */
+static int hv_solve_case(const hv_args *a, hv_case *k)
+{
+    k->res = calloc(1, sizeof *k->res);
+    hv_def *d = calloc(1, sizeof *d);
+    if (!k->res || !d) {
         free(d);
-        const hv_result *r = k->res;
-        if (r->ok)
-            fprintf(
-                stderr,
+        fprintf(stderr, "autorot hv: out of memory\n");
+        return k->rc = 1;
+    }
+    hv_def_default(d);
+    const double rho = atmos_density_kg_m3(a->density_altitude_ft * UNITS_M_PER_FT);
+    const model_opts mo = {.dyn = k->dyn, .aero = k->aero};
+    model_init(&d->landing.ocp.model, &a->heli, rho, &mo);
+    d->landing.ocp.u_limit_mps = a->heli.touchdown_u_max_mps;
+    d->landing.ocp.w_limit_mps = a->heli.touchdown_w_max_mps;
+    d->landing.ocp.intervals = a->intervals;
+    d->landing.ocp.method = a->method;
+    d->landing.ocp.wheel_clearance = a->wheel_clearance;
+    ocp_def_rate_limits(&d->landing.ocp, a->rate_limits ? &a->heli : NULL);
+    d->landing.flight_path_rad = k->gamma_rad;
+    d->boundary_points = a->points;
+    d->processes = a->processes;
+    hv_progress_ctx pc = {.label = k->label, .verbose = 1};
+    d->progress = hv_progress_print;
+    d->progress_ctx = &pc;
+    fprintf(stderr, "autorot hv: %s ...\n", k->label);
+    k->rc = hv_compute(d, k->res);
+    free(d);
+    const hv_result *r = k->res;
+    if (r->ok)
+        fprintf(stderr,
                 "autorot hv: %s: low hover %.0f ft, high hover %.0f ft, knee %.1f kt at %.0f ft "
                 "(%d solves, %.1f s)\n",
                 k->label, units_ft(r->low_hover_m), units_ft(r->high_hover_m),
                 units_kt(r->knee_speed_mps), units_ft(r->knee_height_m), r->n_solves,
                 r->wall_time_s);
-        else
-            fprintf(stderr, "autorot hv: %s: %s\n", k->label, r->message);
-        if (i == 0 && k->rc) rc = 1;
+    else
+        fprintf(stderr, "autorot hv: %s: %s\n", k->label, r->message);
+    return k->rc ? 1 : 0;
+}
+
+/* The diagram file (the first case, the others under "curves") and the plot. Returns 0 or 1. */
+static int hv_write(const hv_args *a, const hv_case *cases, int n)
+{
+    json_t *j = hv_case_json(&cases[0]);
+    json_object_set_new(j, "helicopter", json_string(a->heli.name));
+    json_object_set_new(j, "gross_weight_kg", output_real(a->gross_weight_kg));
+    json_object_set_new(j, "density_altitude_ft", output_real(a->density_altitude_ft));
+    json_object_set_new(j, "intervals", json_integer(a->intervals));
+    json_object_set_new(j, "method", json_string(ocp_method_name(a->method)));
+    json_object_set_new(j, "wheel_clearance", json_boolean(a->wheel_clearance));
+    json_object_set_new(j, "rate_limits", json_boolean(a->rate_limits));
+    if (n > 1) {
+        json_t *arr = json_array();
+        for (int i = 1; i < n; i++) json_array_append_new(arr, hv_case_json(&cases[i]));
+        json_object_set_new(j, "curves", arr);
     }
-    if (rc == 0) {
-        const hv_case *k0 = &cases[0];
-        json_t *j = hv_case_json(k0);
-        json_object_set_new(j, "helicopter", json_string(heli.name));
-        json_object_set_new(j, "gross_weight_kg", output_real(gw));
-        json_object_set_new(j, "density_altitude_ft", output_real(da_ft));
-        json_object_set_new(j, "intervals", json_integer((int)intervals));
-        json_object_set_new(j, "method", json_string(ocp_method_name(colloc)));
-        json_object_set_new(j, "wheel_clearance", json_boolean(cli_has(&c, "wheel-clearance")));
-        json_object_set_new(j, "rate_limits", json_boolean(cli_has(&c, "rate-limits")));
-        if (n > 1) {
-            json_t *a = json_array();
-            for (int i = 1; i < n; i++) json_array_append_new(a, hv_case_json(&cases[i]));
-            json_object_set_new(j, "curves", a);
-        }
-        double wall = 0.0;
-        for (int i = 0; i < n; i++) wall += cases[i].res->wall_time_s;
-        json_object_set_new(j, "total_wall_time_s", output_real(wall));
-        char msg[512];
-        if (output_json_file(j, out, msg, sizeof msg)) {
-            fprintf(stderr, "autorot hv: %s\n", msg);
-            rc = 1;
-        }
-        json_decref(j);
-        if (rc == 0 && plot) {
-            const char *title = compare  ? "Effect of the dynamic and aerodynamic models (Fig. 7)"
-                                : family ? "Effect of the flight-path angle at the failure (Fig. 8)"
-                                         : "Height-velocity diagram of the S-58 (RB-MOD)";
-            if (hv_plot(plot, cases, n, title, msg, sizeof msg)) {
-                fprintf(stderr, "autorot hv: %s\n", msg);
-                rc = 1;
-            }
-        }
+    double wall = 0.0;
+    for (int i = 0; i < n; i++) wall += cases[i].res->wall_time_s;
+    json_object_set_new(j, "total_wall_time_s", output_real(wall));
+    char msg[512];
+    const int wrc = output_json_file(j, a->out, msg, sizeof msg);
+    json_decref(j);
+    if (wrc) {
+        fprintf(stderr, "autorot hv: %s\n", msg);
+        return 1;
     }
+    if (!a->plot) return 0;
+    const char *title = a->compare  ? "Effect of the dynamic and aerodynamic models (Fig. 7)"
+                        : a->family ? "Effect of the flight-path angle at the failure (Fig. 8)"
+                                    : "Height-velocity diagram of the S-58 (RB-MOD)";
+    if (hv_plot(a->plot, cases, n, title, msg, sizeof msg)) {
+        fprintf(stderr, "autorot hv: %s\n", msg);
+        return 1;
+    }
+    return 0;
+}
+
+static const cli_command hv_command = {
+    .name = "hv",
+    .opts = hv_opts,
+    .n_opts = (int)(sizeof hv_opts / sizeof hv_opts[0]),
+    .min_pos = 1,
+    .max_pos = 1,
+    .pos_names = "helicopter file",
+    .usage = "HELI.json -o FILE.json [--plot FILE.png] [options]",
+    .what = "The height-velocity diagram: the smallest safe hover height above the\n"
+            "unsafe region (high hover), the largest below it (low hover), the knee and\n"
+            "the boundary between, from the optimal landing (MODEL.md 15).\n"
+            "example: autorot hv scenarios/helicopters/s58.json -o out/hv.json "
+            "--plot out/hv.png",
+};
+
+int cmd_hv(int argc, char **argv)
+{
+    cli c;
+    int status;
+    if (cli_start(&c, &hv_command, argc, argv, &status)) return status;
+    hv_args a;
+    if (hv_read_args(&c, &a)) return 2;
+    hv_case cases[4];
+    const int n = hv_cases(&a, cases);
+    int rc = 0;
+    for (int i = 0; i < n && rc == 0; i++)
+        if (hv_solve_case(&a, &cases[i]) && (i == 0 || !cases[i].res)) rc = 1;
+    if (rc == 0) rc = hv_write(&a, cases, n);
     for (int i = 0; i < n; i++) free(cases[i].res);
     return rc;
 }

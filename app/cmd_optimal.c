@@ -320,92 +320,77 @@ static int optimal_figures(const cli *c, const scenario *sc, const opt_run *runs
     return rc;
 }
 
-int cmd_optimal(int argc, char **argv)
+/* What the options ask for. */
+typedef struct optimal_args {
+    scenario *sc; /* owned */
+    scenario_optimal_def def;
+    int nonoptimal; /* -1: none; 0: the flight-test pilot's collective */
+    const char *out, *csv;
+} optimal_args;
+
+/* The options and the scenario, every file checked before the solve. Returns 0, or 2 after
+ * printing why (a->sc NULL then). */
+static int optimal_read_args(cli *c, optimal_args *a)
 {
-    cli c;
-    if (cli_parse(&c, "optimal", optimal_opts, (int)(sizeof optimal_opts / sizeof optimal_opts[0]),
-                  argc, argv, 1, 1, "scenario file")) {
-        cli_print_error(&c);
-        return 2;
-    }
-    if (c.help) {
-        cli_print_help(&c, "SCENARIO.json -o FILE.json [--csv FILE.csv] [options]",
-                       "The optimal landing from the scenario's power failure (least touchdown\n"
-                       "ellipse, Eqs. 19-21), by direct collocation and IPOPT, flown again open\n"
-                       "loop through an RK4 integration and the ODE world.\n"
-                       "example: autorot optimal scenarios/default.json -o out/optimal.json "
-                       "--plot out/optimal.png");
-        return 0;
-    }
     static const char *const nonopt[] = {"flight-test", NULL};
-    static const char *const methods[] = {"hermite-simpson", "trapezoidal", NULL}; /* ocp_method */
-    int aero, dyn, nono = -1, method;
-    double intervals;
-    if (cli_choice(&c, "aero", model_aero_names(), 0, &aero) ||
-        cli_choice(&c, "model", model_dyn_names(), 0, &dyn) ||
-        cli_choice(&c, "method", methods, OCP_TRAPEZOIDAL, &method) ||
-        cli_number(&c, "intervals", 10, 400, "intervals", 100, &intervals) ||
-        (cli_has(&c, "nonoptimal") && cli_choice(&c, "nonoptimal", nonopt, 0, &nono))) {
-        cli_print_error(&c);
+    int aero, dyn, method;
+    long long intervals;
+    a->sc = NULL;
+    a->nonoptimal = -1;
+    if (cli_choice(c, "aero", model_aero_names(), 0, &aero) ||
+        cli_choice(c, "model", model_dyn_names(), 0, &dyn) ||
+        cli_choice(c, "method", ocp_method_names(), OCP_TRAPEZOIDAL, &method) ||
+        cli_whole(c, "intervals", 10, 400, "intervals", 100, &intervals) ||
+        (cli_has(c, "nonoptimal") && cli_choice(c, "nonoptimal", nonopt, 0, &a->nonoptimal)) ||
+        !(a->out = cli_required(c, "output", "the solution file is required (-o FILE.json)"))) {
+        cli_print_error(c);
         return 2;
     }
-    const char *out = cli_str(&c, "output", NULL);
-    if (!out) {
-        file_error_set(&c.err, "command line", 0, "--output", NULL, "a file name",
-                       "the solution file is required (-o FILE.json)");
-        cli_print_error(&c);
-        return 2;
-    }
-    if (intervals != floor(intervals)) {
-        file_error_set(&c.err, "command line", 0, "--intervals", cli_str(&c, "intervals", ""),
-                       "a whole number from 10 to 400", "must be a whole number from 10 to 400");
-        cli_print_error(&c);
-        return 2;
-    }
-    scenario *sc;
-    if (app_load_scenario("optimal", c.pos[0], &sc)) return 2;
+    if (app_load_scenario("optimal", c->pos[0], &a->sc)) return 2;
     file_error ferr;
-    if (app_pilot_check_failure(NULL, sc, &ferr)) { /* the landing starts from the failure */
+    if (app_pilot_check_failure(NULL, a->sc, &ferr)) { /* the landing starts from the failure */
         cli_report("optimal", &ferr);
-        free(sc);
-        return 2;
+        goto bad;
     }
-    /* Every file it writes, before the solve. */
+    a->csv = cli_str(c, "csv", NULL);
+    const char *plot = cli_str(c, "plot", NULL), *locus = cli_str(c, "locus", NULL),
+               *path = cli_str(c, "path", NULL);
     cli_files files = {0};
-    const char *csv = cli_str(&c, "csv", NULL), *plot = cli_str(&c, "plot", NULL);
-    const char *locus = cli_str(&c, "locus", NULL), *path = cli_str(&c, "path", NULL);
-    const int frc = cli_files_input(&c, &files, "the scenario file", sc->path) ||
-                    cli_files_input(&c, &files, "its helicopter file", sc->heli_path) ||
-                    cli_files_output(&c, &files, "--output", out, NULL) ||
-                    (csv && cli_files_output(&c, &files, "--csv", csv, NULL)) ||
-                    (plot && cli_files_output(&c, &files, "--plot", plot, cli_image_exts)) ||
-                    (locus && cli_files_output(&c, &files, "--locus", locus, cli_image_exts)) ||
-                    (path && cli_files_output(&c, &files, "--path", path, cli_image_exts));
-    if (frc) {
-        cli_print_error(&c);
-        free(sc);
-        return 2;
+    if (cli_files_input(c, &files, "the scenario file", a->sc->path) ||
+        cli_files_input(c, &files, "its helicopter file", a->sc->heli_path) ||
+        cli_files_output(c, &files, "--output", a->out, NULL) ||
+        (a->csv && cli_files_output(c, &files, "--csv", a->csv, NULL)) ||
+        (plot && cli_files_output(c, &files, "--plot", plot, cli_image_exts)) ||
+        (locus && cli_files_output(c, &files, "--locus", locus, cli_image_exts)) ||
+        (path && cli_files_output(c, &files, "--path", path, cli_image_exts))) {
+        cli_print_error(c);
+        goto bad;
     }
-    opt_run *runs = calloc(2, sizeof *runs);
-    if (!runs) {
-        fprintf(stderr, "autorot optimal: out of memory\n");
-        free(sc);
-        return 1;
-    }
-    scenario_optimal_def *d = calloc(1, sizeof *d);
-    int rc = 1, n_runs = 1;
-    char msg[512];
-    if (!d) goto done;
+    scenario_optimal_def *d = &a->def;
     scenario_optimal_def_default(d);
     d->aero = (model_aero)aero;
     d->dyn = (model_dyn)dyn;
     d->intervals = (int)intervals;
     d->method = (ocp_method)method;
-    d->wheel_clearance = !cli_has(&c, "no-wheel-clearance");
-    d->rate_limits = !cli_has(&c, "no-rate-limits");
+    d->wheel_clearance = !cli_has(c, "no-wheel-clearance");
+    d->rate_limits = !cli_has(c, "no-rate-limits");
+    return 0;
+bad:
+    free(a->sc);
+    a->sc = NULL;
+    return 2;
+}
+
+/* The optimal landing and, with --nonoptimal, the flight-test collective's, each flown again
+ * (verify_landing). Returns how many runs were made (1 or 2), or -1 after printing why none
+ * can be used. */
+static int optimal_solve_runs(const optimal_args *a, opt_run runs[2])
+{
+    const scenario *sc = a->sc;
+    const scenario_optimal_def *d = &a->def;
     if (world_system_init()) {
         fprintf(stderr, "autorot optimal: cannot initialise ODE\n");
-        goto done;
+        return -1;
     }
     fprintf(stderr, "autorot optimal: solving the optimal landing (%d intervals)...\n",
             d->intervals);
@@ -413,15 +398,17 @@ int cmd_optimal(int argc, char **argv)
     runs[0].status =
         scenario_optimal_solve(sc, d, &runs[0].so, runs[0].message, sizeof runs[0].message);
     if (runs[0].so.fallback[0]) fprintf(stderr, "autorot optimal: %s\n", runs[0].so.fallback);
-    if (nono == 0) {
+    int n_runs = 1;
+    if (a->nonoptimal == 0) {
         n_runs = 2;
         runs[1].label = "flight-test collective, cyclic optimised";
-        scenario_optimal_def *dn = calloc(1, sizeof *dn);
+        char msg[512];
+        scenario_optimal_def *dn = malloc(sizeof *dn);
         if (!dn || (*dn = *d, optimal_flight_test_collective(sc, dn, msg, sizeof msg))) {
             fprintf(stderr, "autorot optimal: %s\n", dn ? msg : "out of memory");
             free(dn);
             world_system_close();
-            goto done;
+            return -1;
         }
         fprintf(stderr, "autorot optimal: solving with the flight-test pilot's collective...\n");
         runs[1].status =
@@ -434,7 +421,7 @@ int cmd_optimal(int argc, char **argv)
         if (!ok) fprintf(stderr, "autorot optimal: %s: %s\n", r->label, r->message);
         if (ok && r->so.landing.traj.n > 1) {
             model m;
-            model_opts mo = {.aero = d->aero, .dyn = d->dyn};
+            const model_opts mo = {.aero = d->aero, .dyn = d->dyn};
             model_init(&m, &sc->heli, sc->air_density_kg_m3, &mo);
             r->verified = verify_landing(&m, &r->so.landing.trim, r->so.height_at_failure_m,
                                          &r->so.landing.traj, sc->heli.touchdown_u_max_mps,
@@ -442,8 +429,16 @@ int cmd_optimal(int argc, char **argv)
         }
     }
     world_system_close();
-    json_t *j = optimal_run_json(&runs[0], sc);
-    json_object_set_new(j, "scenario", json_string(sc->path));
+    return n_runs;
+}
+
+/* The solution file, the CSV and the figures, then the one-line result. Returns the exit
+ * status: 0 for a usable solution written, 1 otherwise. */
+static int optimal_write(const cli *c, const optimal_args *a, const opt_run *runs, int n_runs)
+{
+    const scenario_optimal_def *d = &a->def;
+    json_t *j = optimal_run_json(&runs[0], a->sc);
+    json_object_set_new(j, "scenario", json_string(a->sc->path));
     json_object_set_new(j, "problem", json_string("least touchdown ellipse (Eqs. 19-21)"));
     json_object_set_new(j, "model", json_string(model_dyn_name(d->dyn)));
     json_object_set_new(j, "aero", json_string(model_aero_name(d->aero)));
@@ -453,20 +448,14 @@ int cmd_optimal(int argc, char **argv)
     json_object_set_new(j, "rate_limits", json_boolean(runs[0].so.rate_limited));
     if (runs[0].so.fallback[0])
         json_object_set_new(j, "rate_limits_fallback", json_string(runs[0].so.fallback));
-    if (n_runs > 1) json_object_set_new(j, "nonoptimal", optimal_run_json(&runs[1], sc));
-    const int wrc = output_json_file(j, out, msg, sizeof msg);
+    if (n_runs > 1) json_object_set_new(j, "nonoptimal", optimal_run_json(&runs[1], a->sc));
+    char msg[512];
+    const int wrc = output_json_file(j, a->out, msg, sizeof msg);
     json_decref(j);
-    if (wrc) {
+    if (wrc || (a->csv && optimal_csv(&runs[0], a->csv, msg, sizeof msg)) ||
+        optimal_figures(c, a->sc, runs, n_runs, msg, sizeof msg)) {
         fprintf(stderr, "autorot optimal: %s\n", msg);
-        goto done;
-    }
-    if (csv && optimal_csv(&runs[0], csv, msg, sizeof msg)) {
-        fprintf(stderr, "autorot optimal: %s\n", msg);
-        goto done;
-    }
-    if (optimal_figures(&c, sc, runs, n_runs, msg, sizeof msg)) {
-        fprintf(stderr, "autorot optimal: %s\n", msg);
-        goto done;
+        return 1;
     }
     const ocp_result *o = &runs[0].so.landing.ocp;
     fprintf(stderr,
@@ -475,11 +464,42 @@ int cmd_optimal(int argc, char **argv)
             ocp_status_name(runs[0].status), o->objective, units_kt(o->touchdown_u_mps),
             o->touchdown_w_mps / UNITS_MPS_PER_FPS, o->touchdown_time_s, o->iterations,
             o->solve_time_s);
-    rc = (runs[0].status == OCP_SUCCESS || runs[0].status == OCP_ACCEPTABLE) ? 0 : 1;
-done:
-    for (int i = 0; i < 2; i++) scenario_optimal_free(&runs[i].so);
+    return (runs[0].status == OCP_SUCCESS || runs[0].status == OCP_ACCEPTABLE) ? 0 : 1;
+}
+
+static const cli_command optimal_command = {
+    .name = "optimal",
+    .opts = optimal_opts,
+    .n_opts = (int)(sizeof optimal_opts / sizeof optimal_opts[0]),
+    .min_pos = 1,
+    .max_pos = 1,
+    .pos_names = "scenario file",
+    .usage = "SCENARIO.json -o FILE.json [--csv FILE.csv] [options]",
+    .what = "The optimal landing from the scenario's power failure (least touchdown\n"
+            "ellipse, Eqs. 19-21), by direct collocation and IPOPT, flown again open\n"
+            "loop through an RK4 integration and the ODE world.\n"
+            "example: autorot optimal scenarios/default.json -o out/optimal.json "
+            "--plot out/optimal.png",
+};
+
+int cmd_optimal(int argc, char **argv)
+{
+    cli c;
+    int status;
+    if (cli_start(&c, &optimal_command, argc, argv, &status)) return status;
+    optimal_args *a = calloc(1, sizeof *a);
+    opt_run *runs = calloc(2, sizeof *runs);
+    int rc = 1;
+    if (!a || !runs) {
+        fprintf(stderr, "autorot optimal: out of memory\n");
+    } else if ((rc = optimal_read_args(&c, a)) == 0) {
+        const int n_runs = optimal_solve_runs(a, runs);
+        rc = n_runs < 0 ? 1 : optimal_write(&c, a, runs, n_runs);
+    }
+    if (runs)
+        for (int i = 0; i < 2; i++) scenario_optimal_free(&runs[i].so);
     free(runs);
-    free(d);
-    free(sc);
+    if (a) free(a->sc);
+    free(a);
     return rc;
 }

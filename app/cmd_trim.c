@@ -24,23 +24,25 @@ static const cli_opt trim_opts[] = {
     {"json", false, "print JSON instead of a table"},
 };
 
+static const cli_command trim_command = {
+    .name = "trim",
+    .opts = trim_opts,
+    .n_opts = (int)(sizeof trim_opts / sizeof trim_opts[0]),
+    .min_pos = 1,
+    .max_pos = 1,
+    .pos_names = "helicopter file",
+    .usage = "HELI.json --speed-kt V [options]",
+    .what = "Steady flight of the helicopter (MODEL.md 14): powered trim at a speed and\n"
+            "flight-path angle (collective, cyclic, attitude, power required against\n"
+            "power available), or steady autorotation (collective, rate of descent).\n"
+            "example: autorot trim scenarios/helicopters/s58.json --speed-kt 60 --json",
+};
+
 int cmd_trim(int argc, char **argv)
 {
     cli c;
-    const int n = (int)(sizeof trim_opts / sizeof trim_opts[0]);
-    if (cli_parse(&c, "trim", trim_opts, n, argc, argv, 1, 1, "helicopter file")) {
-        cli_print_error(&c);
-        return 2;
-    }
-    if (c.help) {
-        cli_print_help(
-            &c, "HELI.json --speed-kt V [options]",
-            "Steady flight of the helicopter (MODEL.md 14): powered trim at a speed and\n"
-            "flight-path angle (collective, cyclic, attitude, power required against\n"
-            "power available), or steady autorotation (collective, rate of descent).\n"
-            "example: autorot trim scenarios/helicopters/s58.json --speed-kt 60 --json");
-        return 0;
-    }
+    int status;
+    if (cli_start(&c, &trim_command, argc, argv, &status)) return status;
     file_error ferr;
     heli_params heli;
     if (heli_file_load(c.pos[0], &heli, &ferr)) {

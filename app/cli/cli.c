@@ -153,6 +153,51 @@ int cli_number(cli *c, const char *name, double lo, double hi, const char *unit,
     return 0;
 }
 
+int cli_whole(cli *c, const char *name, long long lo, long long hi, const char *unit, long long def,
+              long long *out)
+{
+    *out = def;
+    if (!cli_str(c, name, NULL)) return 0;
+    double x;
+    if (cli_number(c, name, (double)lo, (double)hi, unit, (double)def, &x)) return -1;
+    if (x != floor(x)) {
+        char field[64], allowed[96];
+        snprintf(field, sizeof field, "--%s", name);
+        snprintf(allowed, sizeof allowed, "a whole number from %lld to %lld %s", lo, hi, unit);
+        return file_error_set(&c->err, "command line", 0, field, cli_str(c, name, ""), allowed,
+                              "must be %s", allowed);
+    }
+    *out = (long long)x;
+    return 0;
+}
+
+const char *cli_required(cli *c, const char *name, const char *what)
+{
+    const char *v = cli_str(c, name, NULL);
+    if (!v) {
+        char field[64];
+        snprintf(field, sizeof field, "--%s", name);
+        file_error_set(&c->err, "command line", 0, field, NULL, "a file name", "%s", what);
+    }
+    return v;
+}
+
+int cli_start(cli *c, const cli_command *cmd, int argc, char **argv, int *status)
+{
+    if (cli_parse(c, cmd->name, cmd->opts, cmd->n_opts, argc, argv, cmd->min_pos, cmd->max_pos,
+                  cmd->pos_names)) {
+        cli_print_error(c);
+        *status = 2;
+        return -1;
+    }
+    if (c->help) {
+        cli_print_help(c, cmd->usage, cmd->what);
+        *status = 0;
+        return -1;
+    }
+    return 0;
+}
+
 int cli_choice(cli *c, const char *name, const char *const *choices, int def, int *out)
 {
     const char *v = cli_str(c, name, NULL);

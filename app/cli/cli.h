@@ -46,12 +46,34 @@ const char *cli_str(const cli *c, const char *name, const char *def);
 int cli_number(cli *c, const char *name, double lo, double hi, const char *unit, double def,
                double *out);
 
+/* A whole number (a plain decimal without a fraction: "30", "3e1", not "30.5") in [lo, hi];
+ * def when absent. */
+int cli_whole(cli *c, const char *name, long long lo, long long hi, const char *unit, long long def,
+              long long *out);
+/* The value of an option the command cannot go without; NULL with c->err saying why (what:
+ * "the diagram file is required (-o FILE.json)"). */
+const char *cli_required(cli *c, const char *name, const char *what);
 /* One of choices (NULL-terminated); the index, def when absent. */
 int cli_choice(cli *c, const char *name, const char *const *choices, int def, int *out);
 
 /* "WxH" with both sides in [lo, hi] pixels; def_w x def_h when absent. */
 int cli_size(cli *c, const char *name, int lo, int hi, int def_w, int def_h, int *w, int *h);
 
+/* A subcommand's fixed description: its options, positional arguments and --help text. */
+typedef struct cli_command {
+    const char *name; /* "hv" */
+    const cli_opt *opts;
+    int n_opts;
+    int min_pos, max_pos;
+    const char *pos_names; /* "scenario file" */
+    const char *usage;     /* after "autorot NAME " */
+    const char *what;      /* --help's paragraph */
+} cli_command;
+
+/* Every subcommand's start: parses argv against cmd and answers --help. Returns 0 to go on,
+ * or -1 when the command is done, with *status its exit status (2 after printing a bad
+ * option, 0 after printing the help). */
+int cli_start(cli *c, const cli_command *cmd, int argc, char **argv, int *status);
 /* Prints "autorot CMD: usage ..." and the options to stdout. */
 void cli_print_help(const cli *c, const char *usage, const char *what);
 

@@ -6,8 +6,8 @@
  * JSON_REJECT_DUPLICATES) and the position index of the same bytes (json_where.h, private to
  * sim/files). Every getter checks presence, type and range, and on failure fills the doc's
  * file_error with the file, the line, the dotted field path, the value as written and the
- * allowed range, then returns -1. Numbers are in the file's units; the loaders convert with units.h.
- * The doc owns root and where; it borrows file, text and err, which must outlive it.
+ * allowed range, then returns -1. Numbers are in the file's units; the loaders convert with
+ * units.h. The doc owns root and where; it borrows file, text and err, which must outlive it.
  */
 #ifndef AUTOROT_JSON_DOC_H
 #define AUTOROT_JSON_DOC_H

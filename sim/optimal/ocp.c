@@ -92,9 +92,18 @@ int ocp_tune_process_allocator(void)
     return -1;
 }
 
+static const char *const ocp_methods[] = {
+    [OCP_HERMITE_SIMPSON] = "hermite-simpson", [OCP_TRAPEZOIDAL] = "trapezoidal", NULL};
+
+const char *const *ocp_method_names(void)
+{
+    return ocp_methods;
+}
+
 const char *ocp_method_name(ocp_method m)
 {
-    return m == OCP_HERMITE_SIMPSON ? "hermite-simpson" : "trapezoidal";
+    return m == OCP_HERMITE_SIMPSON ? ocp_methods[OCP_HERMITE_SIMPSON]
+                                    : ocp_methods[OCP_TRAPEZOIDAL];
 }
 
 const char *ocp_status_name(ocp_status s)

@@ -205,6 +205,8 @@ int ocp_tune_process_allocator(void);
 
 /* "trapezoidal" or "hermite-simpson", the command line's and the JSON's names. */
 const char *ocp_method_name(ocp_method m);
+/* The same names indexed by ocp_method, NULL-terminated (the --method choices). */
+const char *const *ocp_method_names(void);
 const ocp_def *ocp_get_def(const ocp *o);
 
 #endif

@@ -265,6 +265,13 @@ TEST(optimal_and_hv_bad_input)
             "--density-altitude-ft", "ft");
     cli_bad(tmp, "hv scenarios/helicopters/s58.json -o /tmp/x.json --intervals 300", "--intervals",
             "10 to 200");
+    /* A fraction used to be truncated silently (30.5 intervals flew as 30). */
+    cli_bad(tmp, "hv scenarios/helicopters/s58.json -o /tmp/x.json --intervals 30.5", "--intervals",
+            "whole number from 10 to 200");
+    cli_bad(tmp, "hv scenarios/helicopters/s58.json -o /tmp/x.json --points 12.7", "--points",
+            "whole number");
+    cli_bad(tmp, "hv scenarios/helicopters/s58.json -o /tmp/x.json --processes 1.5", "--processes",
+            "whole number");
     cli_bad(tmp, "hv scenarios/helicopters/s58.json -o /tmp/x.json --method euler", "--method",
             "hermite-simpson, trapezoidal");
     cli_bad(tmp, "hv scenarios/helicopters/s58.json -o /tmp/x.json --family --compare-models",
