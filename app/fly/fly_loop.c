@@ -577,8 +577,10 @@ static void loop_keys(fly_ctx *c, const SDL_Event *e, bool *retry, bool *next)
     }
 }
 
-/* Steps the flight for this frame. Returns the accumulator left (s). */
-static void advance(fly_ctx *c, double wall_dt_s)
+/* Steps the flight for this frame. Returns the wall time it was given but did not fly because
+ * the flight ended first (the accumulator then dropped; s), so that the flight's wall time
+ * counts only what was flown. */
+static double advance(fly_ctx *c, double wall_dt_s)
 {
     fly_flight *f = &c->fl;
     const double dt = c->sc->physics_step_s;
@@ -609,7 +611,9 @@ static void advance(fly_ctx *c, double wall_dt_s)
                 fprintf(stderr, "autorot fly: %s\n", sum->message);
         }
     }
+    const double dropped = f->done ? c->acc_s : 0.0;
     if (f->done) c->acc_s = 0.0;
+    return dropped;
 }
 
 static int draw_flight(fly_ctx *c)
@@ -798,8 +802,8 @@ static int frame(fly_ctx *c)
             wall_dt = 0.0; /* the new flight starts now */
         }
         if (!c->paused) {
-            advance(c, wall_dt);
-            if (!c->fl.done || c->state == FLY_FLYING) c->res->flight_wall_s += wall_dt;
+            const double unflown = advance(c, wall_dt);
+            if (!c->fl.done || c->state == FLY_FLYING) c->res->flight_wall_s += wall_dt - unflown;
         }
         lag_ms = 1e3 * c->acc_s;
         if (c->state == FLY_FLYING && c->fl.done) c->state = FLY_LANDED;

@@ -107,6 +107,25 @@ static float *read_raw(const char *path, int channels, size_t *frames, bool *sam
     return mono;
 }
 
+/* Where a volume change took effect in the output: the first 512-frame buffer from `from` on
+ * whose level against the offline synthesis ref (the same samples at volume 1, from frame ref0
+ * of y) is below `below`.
+ * The callback applies a change at its next buffer, but the disk driver plays on at 10x real
+ * time while the test's thread may be descheduled on a loaded machine (ASan, other jobs), so
+ * the onset is found in the output rather than assumed at the frame count read before the call;
+ * the tests check that it never comes before that call. n if none. */
+static size_t level_onset(const float *y, const float *ref, size_t ref0, size_t from, size_t n,
+                          double below)
+{
+    for (size_t k = from; k + 512 <= n; k += 512) {
+        double yy = 0.0, rr = 0.0;
+        for (size_t i = k; i < k + 512; i++)
+            yy += (double)y[i] * y[i], rr += (double)ref[i - ref0] * ref[i - ref0];
+        if (rr > 0.0 && sqrt(yy / rr) < below) return k;
+    }
+    return n;
+}
+
 FX_TEST(disk_driver_plays_the_offline_synthesis)
 {
     CHECK_MSG(disk_driver_present(), "SDL has no disk audio driver");
@@ -132,7 +151,7 @@ FX_TEST(disk_driver_plays_the_offline_synthesis)
     CHECK(wait_frames(dev, f1 + fs / 2));
     const uint64_t f2 = frames_now(dev);
     audio_device_set_muted(dev, true);
-    CHECK(wait_frames(dev, f2 + fs / 2));
+    CHECK(wait_frames(dev, f2 + fs));
     audio_device_stats st;
     audio_device_stats_get(dev, &st);
     audio_device_close(dev);
@@ -179,16 +198,24 @@ FX_TEST(disk_driver_plays_the_offline_synthesis)
         CHECK(a > 1e-3);
         CHECK_NEAR(20 * log10(a / b), 0.0, 0.01); /* the same samples: the same spectrum */
     }
-    /* Volume 0.5 from the callback after f1 (at most one buffer later), settled 0.2 s on
-     * (20 ms glide: e^-10): every line at half the offline one, within 0.05 dB. */
-    const size_t v0 = (size_t)f1 + 512 + fs / 5, vn = fs / 4;
-    for (int k = 0; k < 4; k++) {
+    /* Volume 0.5: the output leaves volume 1 (found in it: never before the call, f1 less the
+     * buffer the counter may lead by), settled 0.2 s on (20 ms glide: e^-10): every line at
+     * half the offline one, within 0.05 dB, until the mute. */
+    const size_t kv = level_onset(y, ref, s0, s0, n, 0.999),
+                 km = level_onset(y, ref, s0, kv + 512, n, 0.45);
+    printf("  volume from frame %zu (asked at %llu), mute from %zu (asked at %llu)\n", kv,
+           (unsigned long long)f1, km, (unsigned long long)f2);
+    CHECK(kv + 512 >= f1 && kv < f2);
+    CHECK(km + 512 >= f2 && km < n);
+    const size_t v0 = kv + 512 + fs / 5, vn = fs / 4;
+    CHECK(v0 + vn <= km);
+    for (int k = 0; k < 4 && v0 + vn <= km; k++) {
         const double a = tk_tone(y + v0, vn, 48000, lines[k]);
         const double b = tk_tone(ref + (v0 - s0), vn, 48000, lines[k]);
         CHECK_NEAR(20 * log10(a / b), 20 * log10(0.5), 0.05);
     }
     /* Muted: silent 0.3 s after (the glide from 0.5: 0.5 e^-15 = 1.5e-7). */
-    const size_t m0 = (size_t)f2 + 512 + (size_t)(0.3 * fs);
+    const size_t m0 = km + 512 + (size_t)(0.3 * fs);
     CHECK(m0 < n && tk_peak(y, m0, n) < 1e-5);
     CHECK(tk_peak(y, (size_t)f2 - fs / 10, (size_t)f2) > 0.05); /* not silent before */
     free(ref);

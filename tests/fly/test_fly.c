@@ -655,8 +655,15 @@ TEST(slow_frames_slow_the_flight_down)
         printf("     speed %.3f, dropped %.2f s, frames p50 %.0f ms, max %.0f ms\n",
                num(j, "sim_speed_min"), num(j, "slowed_s"), num(j, "frame_time_p50_ms"),
                num(j, "frame_time_max_ms"));
-        CHECK_NEAR(num(j, "sim_speed_min"), 0.625, 0.08);
-        CHECK_NEAR(num(j, "slowed_s"), 13 * 0.15, 0.4);
+        /* At 400 ms a frame the flight runs at most 0.25/0.4 = 0.625x over any second (a
+         * loaded machine makes some frames longer still, and the speed lower: only the upper
+         * bound is the clamp's); every dropped second is counted, as in the test above. */
+        const double fs = num(j, "flight_time_s"), fw = num(j, "flight_wall_s"),
+                     slowed = num(j, "slowed_s");
+        CHECK(num(j, "sim_speed_min") <= 0.625 + 0.08 && num(j, "sim_speed_min") > 0.05);
+        CHECK(slowed >= 13 * 0.15 - 0.4);
+        CHECK_NEAR(fs + slowed, fw, 0.002);
+        CHECK(fs <= 14 * 0.25 + 0.002);
         /* No spiral: the frames stay near 400 ms (the first one also compiles the shaders). */
         CHECK(num(j, "frame_time_p50_ms") < 600 && num(j, "frame_time_max_ms") < 2000);
         const json_t *n = json_object_get(j, "notice_frames");
