@@ -3,11 +3,18 @@ add_library(autorot_testkit INTERFACE)
 target_include_directories(autorot_testkit INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 function(autorot_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;ARGS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE autorot_testkit ${T_LIBS})
   autorot_warnings(${name})
-  add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  autorot_test_entry(${name} ${name} TIMEOUT "${T_TIMEOUT}" ARGS ${T_ARGS})
+endfunction()
+
+# One more ctest entry of a test executable, with its cases chosen by ARGS (testkit.h's
+# TESTKIT_ONLY: names to run, or -names to skip), so that a heavy file's cases run in parallel.
+function(autorot_test_entry name exe)
+  cmake_parse_arguments(T "" "TIMEOUT" "ARGS" ${ARGN})
+  add_test(NAME ${name} COMMAND ${exe} ${T_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   if(T_TIMEOUT)
     set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
   endif()

@@ -11,22 +11,56 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 
 typedef struct testkit_state {
     int checks;
     int failures;
     const char *current;
+    int n_only; /* TESTKIT_ONLY: run only these cases (0: all) */
+    char **only;
 } testkit_state;
 
 static testkit_state testkit_g; /* test-process state: the one exception to "no globals" */
 
 #define TEST(name) static void test_##name(void)
+/* Wall time for RUN's report (C11 timespec_get: no POSIX needed). */
+static inline double testkit_now_s(void)
+{
+    struct timespec ts;
+    timespec_get(&ts, TIME_UTC);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static inline int testkit_selected(const char *name)
+{
+    int positives = 0, named = 0;
+    for (int i = 0; i < testkit_g.n_only; i++) {
+        const char *a = testkit_g.only[i];
+        if (a[0] == '-') {
+            if (strcmp(a + 1, name) == 0) return 0;
+        } else {
+            positives++;
+            if (strcmp(a, name) == 0) named = 1;
+        }
+    }
+    return positives == 0 || named;
+}
+
+/* In main, before the RUNs: the cases named on the command line run, those named with a
+ * leading '-' do not (all when none is named), so that a heavy test file can be registered as
+ * several ctest entries that run in parallel without listing every case twice. */
+#define TESTKIT_ONLY(argc, argv) (testkit_g.n_only = (argc)-1, testkit_g.only = (argv) + 1)
+
 #define RUN(name)                                                                                  \
     do {                                                                                           \
+        if (!testkit_selected(#name)) break;                                                       \
         int before_ = testkit_g.failures;                                                          \
         testkit_g.current = #name;                                                                 \
+        const double t0_ = testkit_now_s();                                                        \
         test_##name();                                                                             \
-        printf("%s %s\n", testkit_g.failures == before_ ? "ok  " : "FAIL", #name);                 \
+        printf("%s %s (%.1f s)\n", testkit_g.failures == before_ ? "ok  " : "FAIL", #name,         \
+               testkit_now_s() - t0_);                                                             \
         fflush(stdout);                                                                            \
     } while (0)
 #define TESTKIT_DONE()                                                                             \

@@ -1,4 +1,8 @@
 autorot_test(test_node SOURCES test_node.c LIBS autorot_optimal)
 autorot_test(test_toy SOURCES test_toy.c LIBS autorot_optimal)
-autorot_test(test_optimal SOURCES test_optimal.c LIBS autorot_optimal autorot_pilots TIMEOUT 600)
+# The H-V diagrams (two whole sweeps, about 60 % of the file's time) in an entry of their own
+# that runs beside the rest: under ASan on a loaded machine the whole file came near 600 s.
+autorot_test(test_optimal SOURCES test_optimal.c LIBS autorot_optimal autorot_pilots TIMEOUT 600
+  ARGS -hv_key_points_and_climb)
+autorot_test_entry(test_optimal_hv test_optimal TIMEOUT 600 ARGS hv_key_points_and_climb)
 autorot_test(test_replan SOURCES test_replan.c LIBS autorot_optimal autorot_pilots TIMEOUT 300)

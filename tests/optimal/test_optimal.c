@@ -711,8 +711,9 @@ TEST(fig11_cyclic_is_flyable)
     free(sc);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    TESTKIT_ONLY(argc, argv);
     CHECK(world_system_init() == 0);
     RUN(ipopt_derivative_checker);
     RUN(default_landing_inside_limits_and_reflown);
