@@ -254,9 +254,6 @@ static void make_flight_test_script(void)
 
 TEST(joystick_flies_the_default_scenario_end_to_end)
 {
-    make_flight_test_script();
-    snprintf(mapping_linear, sizeof mapping_linear, "%s/linear.json", tmp);
-    write_mapping(mapping_linear, 0.0, false);
     char log[400], args[2000];
     fresh_dir(log, sizeof log, "log-e2e");
     snprintf(args, sizeof args,
@@ -991,10 +988,16 @@ TEST(no_display_and_bad_input)
     free(r);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    TESTKIT_ONLY(argc, argv); /* ctest runs the file as two entries side by side */
     snprintf(tmp, sizeof tmp, "/tmp/autorot-fly-XXXXXX");
     if (!mkdtemp(tmp)) return 1;
+    /* What several cases fly: the flight-test pilot's controls as a joystick script, and the
+     * linear mapping it is written for. */
+    make_flight_test_script();
+    snprintf(mapping_linear, sizeof mapping_linear, "%s/linear.json", tmp);
+    write_mapping(mapping_linear, 0.0, false);
     RUN(joystick_flies_the_default_scenario_end_to_end);
     RUN(window_screenshot_matches_its_golden);
     RUN(unknown_until_moved_then_picked_up_and_the_idle_dead_zone);
