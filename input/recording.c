@@ -192,10 +192,11 @@ static int rec_header(FILE *f, const char *path, const scenario *sc, model_aero 
             return file_error_set(err, path, *ln, "failure_source", fv, "key or random",
                                   "the scenario's failure is manual: something else (a key, a "
                                   "random time) failed the engine");
-        /* Checked last, so that a wrong file is named as such before a wrong option. */
+        /* Checked last, so that a wrong file is named as such before a wrong option. (By
+         * its name: av pointed into line, which now holds line 6.) */
         if (r->meta.aero != aero)
-            return file_error_set(err, path, *ln - 1, "aero", av, allowed,
-                                  "recorded with --aero %s: replay it with --aero %s",
+            return file_error_set(err, path, *ln - 1, "aero", model_aero_name(r->meta.aero),
+                                  allowed, "recorded with --aero %s: replay it with --aero %s",
                                   model_aero_name(r->meta.aero), model_aero_name(r->meta.aero));
     } else if (aero != MODEL_AERO_MODIFIED) {
         snprintf(allowed, sizeof allowed,

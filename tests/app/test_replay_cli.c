@@ -183,7 +183,7 @@ TEST(bad_recordings)
     char args[1000];
     snprintf(args, sizeof args, "sim scenarios/default.json --aero simple --pilot 'recorded:%s'",
              rec_path);
-    cli_bad(tmp, args, "ft.csv:5", "replay it with --aero modified");
+    cli_bad(tmp, args, "ft.csv:5: field 'aero' = modified", "replay it with --aero modified");
     /* An end line that does not count the rows, rows after it, a complete recording too short
      * for its run (a lying end line): refused. */
     {
