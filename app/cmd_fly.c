@@ -19,11 +19,13 @@
 #include <unistd.h>
 
 #include "app/cli/cli.h"
+#include "app/cli/cli_files.h"
 #include "app/cli/output.h"
 #include "app/commands.h"
 #include "app/fly/fly.h"
 #include "app/fly/logbook.h"
 #include "app/run/run_io.h"
+#include "app/view/hv_inset.h"
 #include "sim/world/world.h"
 
 static const cli_opt fly_opts[] = {
@@ -321,10 +323,52 @@ int cmd_fly(int argc, char **argv)
         free(sc);
         return 2;
     }
+    /* The files it reads and writes (cli_files.h), the outputs before the flight that writes
+     * them: --record is copied after each flight, --screenshot on exit. */
+    static const char *const png[] = {".png", NULL};
+    const char *mapping_given = cli_str(&c, "mapping", NULL);
+    cli_files *files = calloc(1, sizeof *files);
+    const int bad_file =
+        !files || cli_files_input(&c, files, "the scenario file", sc->path) ||
+        cli_files_input(&c, files, "its helicopter file", sc->heli_path) ||
+        (d.hv_path && cli_files_input(&c, files, "--hv", d.hv_path)) ||
+        (script_path && cli_files_input(&c, files, "--input", script_path)) ||
+        (mapping_given && !d.calibrate && cli_files_input(&c, files, "--mapping", mapping_given)) ||
+        (d.record_path && cli_files_output(&c, files, "--record", d.record_path, NULL)) ||
+        (d.screenshot_path && cli_files_output(&c, files, "--screenshot", d.screenshot_path, png));
+    free(files);
     free(sc);
+    if (bad_file) {
+        cli_print_error(&c);
+        return 2;
+    }
+    /* The H-V inset's file, read now rather than at the window (one yet to be written is left
+     * out, with a note). */
+    render_hv_point *hv = NULL;
+    int hv_n = 0;
+    d.hv_inset = true;
+    if (d.hv_path) {
+        struct stat st;
+        file_error ferr;
+        if (stat(d.hv_path, &st) != 0 && errno == ENOENT) {
+            fprintf(stderr,
+                    "autorot fly: %s does not exist yet (autorot hv writes it); the H-V "
+                    "inset is left out\n",
+                    d.hv_path);
+            d.hv_inset = false;
+        } else if (hv_inset_load(d.hv_path, &hv, &hv_n, &ferr)) {
+            cli_report("fly", &ferr);
+            return 2;
+        }
+    }
+    d.hv = hv;
+    d.hv_n = hv_n;
     input_mapping mapping;
     char mapping_out[1024];
-    if (load_mapping(&c, &mapping, mapping_out, sizeof mapping_out)) return 2;
+    if (load_mapping(&c, &mapping, mapping_out, sizeof mapping_out)) {
+        free(hv);
+        return 2;
+    }
     d.mapping = &mapping;
     d.mapping_out = mapping_out;
     input_script script = {0};
@@ -332,6 +376,7 @@ int cmd_fly(int argc, char **argv)
         file_error ferr;
         if (input_script_load(script_path, &script, &ferr)) {
             cli_report("fly", &ferr);
+            free(hv);
             return 2;
         }
         d.script = &script;
@@ -339,10 +384,20 @@ int cmd_fly(int argc, char **argv)
             d.input = INPUT_CHOICE_KEYBOARD;
     }
     char logbook[1024], msg[1200];
-    if (logbook_dir(cli_str(&c, "logbook", NULL), logbook, sizeof logbook, msg, sizeof msg)) {
-        fprintf(stderr, "autorot fly: %s\n", msg);
+    const char *logbook_given = cli_str(&c, "logbook", NULL);
+    if (logbook_dir(logbook_given, logbook, sizeof logbook, msg, sizeof msg)) {
+        /* A --logbook that cannot be a directory is bad input; the default's place failing is
+         * the machine's. */
+        if (logbook_given) {
+            file_error_set(&c.err, "command line", 0, "--logbook", logbook_given,
+                           "a directory it may create or write", "%s", msg);
+            cli_print_error(&c);
+        } else {
+            fprintf(stderr, "autorot fly: %s\n", msg);
+        }
         input_script_free(&script);
-        return 1;
+        free(hv);
+        return logbook_given ? 2 : 1;
     }
     d.logbook_dir = logbook;
     if (d.failure == FLY_FAILURE_RANDOM && !cli_has(&c, "seed"))
@@ -368,6 +423,7 @@ int cmd_fly(int argc, char **argv)
                 "`autorot replay` flies a scenario headless and renders it to PNG frames.\n",
                 SDL_GetError());
         input_script_free(&script);
+        free(hv);
         return 1;
     }
     const char *vd = SDL_GetCurrentVideoDriver();
@@ -379,6 +435,7 @@ int cmd_fly(int argc, char **argv)
                 vd);
         SDL_Quit();
         input_script_free(&script);
+        free(hv);
         return 1;
     }
     char db[1024];
@@ -389,6 +446,7 @@ int cmd_fly(int argc, char **argv)
         fprintf(stderr, "autorot fly: cannot initialise ODE\n");
         SDL_Quit();
         input_script_free(&script);
+        free(hv);
         return 1;
     }
     fly_result res;
@@ -402,5 +460,6 @@ int cmd_fly(int argc, char **argv)
     world_system_close();
     SDL_Quit();
     input_script_free(&script);
+    free(hv);
     return rc;
 }

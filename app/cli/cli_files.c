@@ -135,6 +135,7 @@ static cli_file entry(const char *option, const char *path, bool output)
 
 int cli_files_input(cli *c, cli_files *fs, const char *option, const char *path)
 {
+    if (!path[0]) return fail(c, option, path, "a file name", "is empty: it must name a file");
     cli_file f = entry(option, path, false);
     if (canonical(path, &f)) snprintf(f.canon, sizeof f.canon, "%s", path); /* reported later */
     return add(c, fs, &f);

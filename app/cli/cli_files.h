@@ -41,7 +41,8 @@ typedef struct cli_files {
 /* Image extensions of the plots (render/plot/plot.h chooses the format by them). */
 extern const char *const cli_image_exts[]; /* ".png", ".svg", NULL */
 
-/* An input file (it need not exist yet: --hv may be written later). Returns 0 or -1. */
+/* An input file (it need not exist yet: --hv may be written later; an empty name is refused).
+ * Returns 0 or -1. */
 int cli_files_input(cli *c, cli_files *fs, const char *option, const char *path);
 
 /* An output file; exts (NULL-terminated, compared without case) or NULL for any name. */

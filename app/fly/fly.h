@@ -50,8 +50,11 @@ typedef struct fly_def {
     model_aero aero;
     int width, height;
     bool fullscreen, ghost, hud, rate_limits;
-    int camera; /* scenario_camera_kind, or -1 for the scenario's */
-    const char *hv_path;
+    int camera;                /* scenario_camera_kind, or -1 for the scenario's */
+    const char *hv_path;       /* --hv, for messages */
+    const render_hv_point *hv; /* its boundary (the caller's, loaded before the window) */
+    int hv_n;
+    bool hv_inset; /* false: --hv names a file not written yet */
     input_choice input;
     int input_index;
     const input_script *script; /* --input script:FILE, or NULL */

@@ -96,7 +96,7 @@ typedef struct fly_ctx {
     int n_scen, cur;
     scenario *sc;
     app_optimal opt;
-    render_hv_point *hv;
+    const render_hv_point *hv; /* fly_def's */
     int hv_n;
     bool hv_inset;
     fly_flight fl;
@@ -937,22 +937,11 @@ int fly_run(const fly_def *d, fly_result *out)
         rc = 2;
         goto done;
     }
-    c->hv_inset = true;
-    if (d->hv_path) {
-        struct stat st;
-        file_error ferr;
-        if (stat(d->hv_path, &st) != 0 && errno == ENOENT) {
-            fprintf(stderr,
-                    "autorot fly: %s does not exist yet (autorot hv writes it); the H-V "
-                    "inset is left out\n",
-                    d->hv_path);
-            c->hv_inset = false;
-        } else if (hv_inset_load(d->hv_path, &c->hv, &c->hv_n, &ferr)) {
-            cli_report("fly", &ferr);
-            rc = 2;
-            goto done;
-        }
-    }
+    /* cmd_fly read the H-V file before SDL started (bad input exits 2 even without a
+     * display). */
+    c->hv = d->hv;
+    c->hv_n = d->hv_n;
+    c->hv_inset = !d->hv_path || d->hv_inset;
     if (open_window(c)) goto done;
     const input_devices_def dd = {
         .mapping = &c->mapping, .choice = d->input, .index = d->input_index};
@@ -1011,7 +1000,6 @@ done:
     for (int i = 0; i < c->n_scen; i++) free(c->scen[i]);
     free(c->scen);
     free(c->sc);
-    free(c->hv);
     free(c->frame_ms);
     free(c->lag_ms);
     free(c);

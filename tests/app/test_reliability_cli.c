@@ -450,6 +450,50 @@ TEST(options_checked_before_work)
     free(orig);
 }
 
+/* autorot fly's files, before the window: they used to be checked after SDL started (without
+ * a display: exit 1 "no display"; with one: --hv at the window, --record and --screenshot
+ * after the flight). The ctest environment's dummy video driver is "no display": exit 1 is
+ * what a load that passed gives. */
+TEST(fly_files_before_the_window)
+{
+    char a[4096], f[600];
+    const char *S = "scenarios/default.json";
+    snprintf(a, sizeof a, "fly %s --record '%s/no/such/dir/r.csv'", S, tmp);
+    bad_before_work(a, "'--record'", "does not exist", NULL);
+    snprintf(a, sizeof a, "fly %s --record '%s'", S, tmp);
+    bad_before_work(a, "'--record'", "is a directory", NULL);
+    snprintf(a, sizeof a, "fly %s --record scenarios/helicopters/s58.json", S);
+    bad_before_work(a, "'--record'", "its helicopter file", NULL);
+    snprintf(a, sizeof a, "fly %s --screenshot '%s/no/such/dir/s.png'", S, tmp);
+    bad_before_work(a, "'--screenshot'", "does not exist", NULL);
+    snprintf(a, sizeof a, "fly %s --record '%s/same.png' --screenshot '%s/./same.png'", S, tmp,
+             tmp);
+    bad_before_work(a, "'--screenshot'", "two outputs cannot share a file", NULL);
+    snprintf(a, sizeof a, "fly %s --mapping ''", S);
+    bad_before_work(a, "'--mapping'", "is empty", NULL);
+    snprintf(a, sizeof a, "fly %s --hv ''", S);
+    bad_before_work(a, "'--hv'", "is empty", NULL);
+    snprintf(a, sizeof a, "replay %s --frames '%s/fr' --hv ''", S, tmp);
+    bad_before_work(a, "'--hv'", "is empty", NULL);
+    snprintf(a, sizeof a, "fly %s --hv '%s'", S, tmp);
+    bad_before_work(a, tmp, "it is a directory", NULL);
+    spit(at(f, sizeof f, "empty-hv.json"), "{}", 2);
+    snprintf(a, sizeof a, "fly %s --hv '%s'", S, f);
+    bad_before_work(a, "empty-hv.json:1: field 'boundary'", "missing", NULL);
+    snprintf(a, sizeof a, "fly %s --logbook %s", S, S);
+    bad_before_work(a, "'--logbook' = scenarios/default.json", "Not a directory", NULL);
+    /* What loads still reaches the display (here: none, exit 1), an H-V file yet to be
+     * written with a note. */
+    cli_result *r = malloc(sizeof *r);
+    snprintf(a, sizeof a, "fly %s --logbook '%s/lb' --hv '%s/not-yet.json' --record '%s/r.csv'", S,
+             tmp, tmp, tmp);
+    cli_run(r, tmp, a);
+    CHECK_MSG(r->status == 1 && strstr(r->err, "no display") &&
+                  strstr(r->err, "not-yet.json does not exist yet"),
+              "autorot %s: exit %d: %s", a, r->status, r->err);
+    free(r);
+}
+
 int main(void)
 {
     snprintf(tmp, sizeof tmp, "/tmp/autorot-reliability-XXXXXX");
@@ -470,6 +514,7 @@ int main(void)
     RUN(manual_failure_headless);
     RUN(error_has_no_verdict);
     RUN(options_checked_before_work);
+    RUN(fly_files_before_the_window);
     printf("%d bad command lines refused before any work\n", bad_count);
 
     char cmd[600];
