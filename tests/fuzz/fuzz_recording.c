@@ -1,13 +1,21 @@
 /* fuzz_recording.c: the recording (input/recording.h, the current loader) from any bytes,
  * checked against scenarios/default.json: it loads or fails with a file_error naming the file,
  * and what loads has finite controls inside the rigging, one row per step and at most one
- * failure. The seed corpus holds the head of a real recording of that scenario (its hash), so
- * the fuzzer starts past the header. */
+ * failure. The seed corpus holds the head of a real recording of that scenario, so the fuzzer
+ * starts past the header: the scenario is default.json with the seeds' hash (FUZZ_SEED_HASH)
+ * and its failure at 10 ms, so that a change of the shipped files (which changes their hash)
+ * does not strand the seeds at line 2, and their 40 rows reach a failure row. setup refuses to
+ * start if a seed does not load (a seed made before s58.json's sound section did not: 54
+ * edges in 75 s, the hash check and no further). */
 #include "fuzz_util.h"
 
+#include <dirent.h>
 #include <math.h>
 
 #include "input/recording.h"
+
+/* The seeds' "# scenario_hash" (see above). */
+#define FUZZ_SEED_HASH UINT64_C(0x0123456789abcdef)
 
 static fuzz_env env; /* the fuzz process's one state (libFuzzer gives no context) */
 static scenario *sc;
@@ -19,6 +27,27 @@ static void setup(void)
     file_error e;
     if (scenario_load(AUTOROT_SOURCE_DIR "/scenarios/default.json", sc, &e))
         fuzz_die("cannot load the default scenario:", e.message);
+    sc->hash = FUZZ_SEED_HASH;
+    sc->failure_time_s = 0.010;
+    /* Every seed loads. */
+    const char *dir = AUTOROT_SOURCE_DIR "/tests/fuzz/corpus/fuzz_recording";
+    DIR *d = opendir(dir);
+    if (!d) fuzz_die("cannot list the seeds:", dir);
+    struct dirent *de;
+    int seeds = 0;
+    while ((de = readdir(d)) != NULL) {
+        if (de->d_name[0] == '.') continue;
+        char path[1024];
+        snprintf(path, sizeof path, "%s/%s", dir, de->d_name);
+        recording r;
+        if (recording_load(path, sc, MODEL_AERO_MODIFIED, &r, &e))
+            fuzz_die("seed refused:", e.message);
+        if (r.failure_step != 10) fuzz_die("seed without its failure row at step 10:", path);
+        recording_free(&r);
+        seeds++;
+    }
+    closedir(d);
+    if (seeds == 0) fuzz_die("no seeds in", dir);
 }
 
 FUZZ_PATH_TARGET(env, "csv", setup)
