@@ -189,7 +189,9 @@ static int debrief_check(debrief_job *j, int argc, char **argv)
         }
         r->choice = np > 0 ? pilots[i] : scenario_pilot_name(r->ap.kind);
         run_label(j, i);
-        if (r->ap.kind != SCENARIO_PILOT_RECORDED) continue;
+        /* Every pilot but the optimal one (which needs the solve) now: a bad recording or a
+         * flight-test pilot that cannot glide is bad input, found before the solve. */
+        if (r->ap.kind == SCENARIO_PILOT_OPTIMAL) continue;
         const int prc = app_pilot_create(&r->ap, j->sc, &j->m, NULL, &ferr, j->msg, sizeof j->msg);
         if (prc == 2) cli_report("debrief", &ferr);
         if (prc == 1) fprintf(stderr, "autorot debrief: %s\n", j->msg);
@@ -205,7 +207,7 @@ static int debrief_check(debrief_job *j, int argc, char **argv)
 /* One flight at 100 rows a second. Returns 0, 1 or 2 (printed). */
 static int debrief_fly(debrief_job *j, debrief_run *r)
 {
-    if (r->ap.kind != SCENARIO_PILOT_RECORDED) {
+    if (!r->ap.have_pl) { /* the optimal pilot, after the solve */
         file_error ferr;
         const int prc =
             app_pilot_create(&r->ap, j->sc, &j->m, &j->opt, &ferr, j->msg, sizeof j->msg);

@@ -263,8 +263,9 @@ static int replay_load(replay_job *j)
     }
     model_opts mo = {.aero = (model_aero)a->aero};
     model_init(&j->m, &j->sc->heli, j->sc->air_density_kg_m3, &mo);
-    /* Bad recordings are bad input: check them before the solve. */
-    if (j->ap.kind == SCENARIO_PILOT_RECORDED) {
+    /* Bad recordings, and a flight-test pilot that cannot glide, are bad input: the pilot
+     * before the solve (all but the optimal one, which flies the solve). */
+    if (j->ap.kind != SCENARIO_PILOT_OPTIMAL) {
         const int prc = app_pilot_create(&j->ap, j->sc, &j->m, NULL, &ferr, j->msg, sizeof j->msg);
         if (prc == 2) cli_report("replay", &ferr);
         if (prc == 1) fprintf(stderr, "autorot replay: %s\n", j->msg);
@@ -284,7 +285,7 @@ static int replay_solve_and_pilot(replay_job *j)
     if (a->want_ghost || a->debrief_path || j->ap.kind == SCENARIO_PILOT_OPTIMAL)
         app_optimal_solve_reported(&j->opt, "replay", " (the ghost)", ": the replay has no ghost",
                                    j->sc, (model_aero)a->aero, a->rate_limits);
-    if (j->ap.kind == SCENARIO_PILOT_RECORDED) return 0;
+    if (j->ap.have_pl) return 0; /* created before the solve */
     file_error ferr;
     const int prc = app_pilot_create(&j->ap, j->sc, &j->m, &j->opt, &ferr, j->msg, sizeof j->msg);
     if (prc == 2) cli_report("replay", &ferr);

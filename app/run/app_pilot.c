@@ -7,6 +7,7 @@
 
 #include "input/pilots.h"
 #include "sim/base/clock.h"
+#include "sim/model/units.h"
 
 void app_optimal_solve(app_optimal *o, const scenario *sc, model_aero aero, bool rate_limits)
 {
@@ -74,6 +75,16 @@ int app_pilot_create(app_pilot *ap, const scenario *sc, const model *m, const ap
     case SCENARIO_PILOT_FLIGHT_TEST:
     case SCENARIO_PILOT_HUMAN:
         rc = pilot_flight_test_create(&ap->pl, &sc->flight_test, m, msg, msg_size);
+        if (rc) {
+            /* Its only failure: no steady autorotation at the glide speed inside the
+             * helicopter's rigging (the scenario's flight_test.glide_speed_kt, or its default). */
+            char value[32];
+            snprintf(value, sizeof value, "%.10g", units_kt(sc->flight_test.glide_speed_mps));
+            file_error_set(ferr, sc->path, 0, "flight_test.glide_speed_kt", value,
+                           "a glide speed at which the helicopter autorotates inside its rigging",
+                           "%s (with %s)", msg, sc->heli_path);
+            return 2;
+        }
         break;
     case SCENARIO_PILOT_OPTIMAL:
         if (!o || !o->usable) {

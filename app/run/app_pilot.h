@@ -57,7 +57,9 @@ int app_pilot_choose(cli *c, const scenario *sc, app_pilot *ap);
 
 /* Creates the pilot for the scenario: loads and checks the recording (recorded), or tracks
  * o's landing (optimal; o must be usable). m is the run's model (flight-test trims with it).
- * Returns 0; 2 with ferr filled (a bad recording: bad input); 1 with msg (cannot fly). */
+ * Returns 0; 2 with ferr filled (bad input: a bad recording, or a flight-test pilot with no
+ * autorotation at its glide speed inside the rigging, named as the scenario's
+ * flight_test.glide_speed_kt); 1 with msg (cannot fly). */
 int app_pilot_create(app_pilot *ap, const scenario *sc, const model *m, const app_optimal *o,
                      file_error *ferr, char *msg, size_t msg_size);
 void app_pilot_free(app_pilot *ap);

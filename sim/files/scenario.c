@@ -205,6 +205,7 @@ static int load_initial(const json_doc *d, scenario *s, double *height_ft)
     s->initial_speed_mps = speed_kt * UNITS_MPS_PER_KT;
     s->initial_flight_path_rad = units_rad(gamma_deg);
     s->initial_height_line = json_doc_line(d, "initial.height_ft");
+    s->initial_speed_line = json_doc_line(d, "initial.speed_kt");
     return 0;
 }
 

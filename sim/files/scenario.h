@@ -97,6 +97,7 @@ typedef struct scenario {
      * a start with the wheels on the ground at the trim attitude (session.h), a manual
      * failure in a headless run (the app). */
     int initial_height_line; /* initial.height_ft */
+    int initial_speed_line;  /* initial.speed_kt */
     int failure_line;        /* the failure's trigger */
 } scenario;
 

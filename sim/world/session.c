@@ -52,6 +52,18 @@ session *session_create(const session_def *def, char *err, size_t err_size)
     if (ts != TRIM_OK) {
         snprintf(err, err_size, "%s: cannot trim at %.0f kt, %.1f deg: %s", sc->path,
                  units_kt(sc->initial_speed_mps), units_deg(sc->initial_flight_path_rad), msg);
+        /* The start the scenario asks for is one this helicopter cannot fly (its rigging or
+         * its power): the scenario's speed (with its angle) names it. */
+        if (def->bad_input) {
+            char value[32];
+            snprintf(value, sizeof value, "%.10g", units_kt(sc->initial_speed_mps));
+            file_error_set(
+                def->bad_input, sc->path, sc->initial_speed_line, "initial.speed_kt", value,
+                "a speed and flight-path angle at which the helicopter trims inside "
+                "its rigging and power",
+                "cannot trim at %.0f kt, %.1f deg with %s: %s", units_kt(sc->initial_speed_mps),
+                units_deg(sc->initial_flight_path_rad), sc->heli_path, msg);
+        }
         free(s);
         return NULL;
     }

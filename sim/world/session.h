@@ -51,9 +51,10 @@ typedef struct session_def {
     /* Stop after this many steps (0: no limit): a partial recording replays what it holds. The
      * run then ends DONE without a touchdown unless it had one, and the message says why. */
     long max_steps;
-    /* Optional: when the scenario itself cannot be flown from its start (the wheels on the
-     * ground at the trim attitude), session_create fills this with the scenario file, line,
-     * field, value and the range that can (bad input: exit status 2) besides its message. */
+    /* Optional: when the scenario itself cannot be flown from its start (no powered trim at
+     * its speed inside the helicopter's rigging and power, or the wheels on the ground at the
+     * trim attitude), session_create fills this with the scenario file, line, field, value and
+     * the range that can (bad input: exit status 2) besides its message. */
     file_error *bad_input;
 } session_def;
 

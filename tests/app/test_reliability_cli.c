@@ -450,6 +450,46 @@ TEST(options_checked_before_work)
     free(orig);
 }
 
+/* A helicopter, the shipped one with one edit, as tmp/helicopters/NAME, and a scenario
+ * tmp/SCEN flying it (the default one). */
+static void heli_scenario(const char *name, const char *old, const char *rep, const char *scen)
+{
+    char path[600], ref[300];
+    char *h = cli_read_file("scenarios/helicopters/s58.json", NULL);
+    CHECK(h != NULL);
+    if (!h) return;
+    char *t = replace(h, old, rep);
+    snprintf(ref, sizeof ref, "helicopters/%s", name);
+    spit(at(path, sizeof path, ref), t, strlen(t));
+    free(t);
+    free(h);
+    char quoted[320];
+    snprintf(quoted, sizeof quoted, "\"%s\"", ref);
+    const char *const edits[] = {"\"helicopters/s58.json\"", quoted, NULL};
+    scenario_file(scen, edits);
+}
+
+TEST(what_cannot_be_trimmed_is_bad_input)
+{
+    /* A forward cyclic stop at 0: 70 kt needs -1.71 deg. It was exit 1, "cannot trim". */
+    char a[2048], p[600];
+    heli_scenario("cyc0.json", "\"cyclic_min_deg\": -10", "\"cyclic_min_deg\": 0", "cyc0.json");
+    snprintf(a, sizeof a, "sim '%s'", at(p, sizeof p, "cyc0.json"));
+    bad_before_work(a, "cyc0.json:8: field 'initial.speed_kt' = 70", "outside the rigging", NULL);
+    snprintf(a, sizeof a, "replay '%s' --frames '%s/cf' --no-ghost", p, tmp);
+    bad_before_work(a, "field 'initial.speed_kt' = 70", "trims inside its rigging", NULL);
+    /* The hub 1 m ahead of the c.g.: the flight-test pilot's 50 kt glide needs -11.97 deg of
+     * cyclic, beyond the -10 deg stop. It was exit 1 from sim, replay and debrief. */
+    heli_scenario("hub.json", "\"hub_aft_of_cg_m\": 0.0254", "\"hub_aft_of_cg_m\": -1", "hub.json");
+    at(p, sizeof p, "hub.json");
+    snprintf(a, sizeof a, "sim '%s'", p);
+    bad_before_work(a, "hub.json: field 'flight_test.glide_speed_kt' = 50",
+                    "no autorotation at the glide speed", NULL);
+    snprintf(a, sizeof a, "debrief '%s' --pilot flight-test", p);
+    bad_before_work(a, "field 'flight_test.glide_speed_kt' = 50", "autorotates inside its rigging",
+                    NULL);
+}
+
 /* autorot fly's files, before the window: they used to be checked after SDL started (without
  * a display: exit 1 "no display"; with one: --hv at the window, --record and --screenshot
  * after the flight). The ctest environment's dummy video driver is "no display": exit 1 is
@@ -515,6 +555,7 @@ int main(void)
     RUN(error_has_no_verdict);
     RUN(options_checked_before_work);
     RUN(fly_files_before_the_window);
+    RUN(what_cannot_be_trimmed_is_bad_input);
     printf("%d bad command lines refused before any work\n", bad_count);
 
     char cmd[600];
