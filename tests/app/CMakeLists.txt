@@ -28,3 +28,9 @@ autorot_test(test_debrief_cli SOURCES test_debrief_cli.c LIBS PkgConfig::JANSSON
   PkgConfig::CAIRO TIMEOUT 300)
 set_property(TEST test_debrief_cli APPEND PROPERTY ENVIRONMENT "AUTOROT_BIN=$<TARGET_FILE:autorot>")
 add_dependencies(test_debrief_cli autorot)
+
+# A sample of the bad-input sweep through the executable (every 97th case of about 2900: the
+# shipped files' fields mutated, bad option values; about 15 s). scripts/badinputs runs them all.
+autorot_test(test_bad_inputs SOURCES test_bad_inputs.c LIBS PkgConfig::JANSSON TIMEOUT 300)
+set_property(TEST test_bad_inputs APPEND PROPERTY ENVIRONMENT "AUTOROT_BIN=$<TARGET_FILE:autorot>")
+add_dependencies(test_bad_inputs autorot)
