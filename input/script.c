@@ -70,6 +70,18 @@ static int load_event(const json_doc *d, const input_script *s, const json_t *o,
         snprintf(allowed, sizeof allowed, "at least %g s (the event before)", t_prev);
         return json_doc_error(d, p, allowed, "events must be in time order");
     }
+    /* plug and unplug are flags whose one value is true (a 1 or a null used to be read as
+     * no flag, and the event as one that does nothing). */
+    static const char *const flags[] = {"plug", "unplug"};
+    for (int i = 0; i < 2; i++) {
+        const json_t *v = json_object_get(o, flags[i]);
+        if (v && !json_is_true(v)) {
+            char p[JSON_DOC_PATH_MAX];
+            json_doc_path(p, sizeof p, path, flags[i]);
+            return json_doc_error(d, p, "true", "is %s: the event's only value is true",
+                                  json_doc_type_name(v));
+        }
+    }
     const bool has_axis = json_object_get(o, "axis") != NULL,
                has_key = json_object_get(o, "key") != NULL,
                has_button = json_object_get(o, "button") != NULL,

@@ -520,6 +520,14 @@ TEST(fly_files_before_the_window)
     spit(at(f, sizeof f, "empty-hv.json"), "{}", 2);
     snprintf(a, sizeof a, "fly %s --hv '%s'", S, f);
     bad_before_work(a, "empty-hv.json:1: field 'boundary'", "missing", NULL);
+    /* A plug or unplug event's flag other than true: it was "an event does one thing". */
+    static const char script[] =
+        "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+        " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": 4},\n"
+        " \"events\": [{\"t_s\": 1.0, \"unplug\": 1}]}\n";
+    spit(at(f, sizeof f, "unplug1.json"), script, strlen(script));
+    snprintf(a, sizeof a, "fly %s --input 'script:%s'", S, f);
+    bad_before_work(a, "unplug1.json:3: field 'events[0].unplug' = 1", "only value is true", NULL);
     snprintf(a, sizeof a, "fly %s --logbook %s", S, S);
     bad_before_work(a, "'--logbook' = scenarios/default.json", "Not a directory", NULL);
     /* What loads still reaches the display (here: none, exit 1), an H-V file yet to be
