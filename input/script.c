@@ -147,6 +147,12 @@ static int load_event(const json_doc *d, const input_script *s, const json_t *o,
         return 0;
     }
     e->kind = INPUT_SCRIPT_BUTTON;
+    if (s->buttons == 0) { /* device.buttons 0: the range would read "0 to -1" */
+        char bp[JSON_DOC_PATH_MAX];
+        json_doc_path(bp, sizeof bp, path, "button");
+        return json_doc_error(d, bp, "no button event (device.buttons is 0)",
+                              "the device has no buttons");
+    }
     const json_doc_range br = {0, s->buttons - 1, NULL, true, "the device's buttons"};
     double b;
     if (json_doc_get_number(d, o, path, "button", &br, true, &b) < 0) return -1;

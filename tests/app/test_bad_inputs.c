@@ -252,8 +252,64 @@ static const known known_ok[] = {
     {K_HELI, "sound.wind_level_dbfs", false, "0", "inside -60 to 0 dBFS"},
     {K_HELI, "sound.touchdown_level_dbfs", false, "0", "inside -60 to 0 dBFS"},
     {K_HELI, "sound.crash_level_dbfs", false, "0", "inside -60 to 0 dBFS"},
-    {K_HV, "boundary[0].branch", false, "missing", "optional (docs/formats.md)"},
-    {K_HV, "boundary[14].branch", false, "missing", "optional (docs/formats.md)"},
+    /* The mapping: every section and field optional (its default), values inside the
+     * ranges, key lists of 0 to 4 keys (a stick's trainee may unbind them all); a travel
+     * too short for its centre is refused naming raw_centre. */
+    {K_MAPPING, "", true, "missing", "optional: every field keeps its default"},
+    {K_MAPPING, "joystick.device_name", false, NULL, "any part of SDL's name, \"\" any"},
+    {K_MAPPING, "gamepad.device_name", false, NULL, "any part of SDL's name, \"\" any"},
+    {K_MAPPING, "joystick.collective.axis", false, "0", "inside 0 to 15, not the cyclic's"},
+    {K_MAPPING, "joystick.cyclic.axis", false, "0", "inside 0 to 15, not the collective's"},
+    {K_MAPPING, "joystick.collective.idle_dead_zone_fraction", false, "0", "inside 0 to 0.5"},
+    {K_MAPPING, "joystick.cyclic.centre_dead_zone_fraction", false, "0", "inside 0 to 0.5"},
+    {K_MAPPING, "gamepad.cyclic.centre_dead_zone_fraction", false, "0", "inside 0 to 0.5"},
+    {K_MAPPING, "gamepad.collective.dead_zone_fraction", false, "0", "inside 0 to 0.5"},
+    {K_MAPPING, "joystick.collective.raw_min", false, "0", "inside -32768 to 32767, 1000 apart"},
+    {K_MAPPING, "joystick.collective.raw_max", false, "0", "inside -32768 to 32767, 1000 apart"},
+    {K_MAPPING, "joystick.collective.raw_max", false, "-1", "inside -32768 to 32767, 1000 apart"},
+    {K_MAPPING, "gamepad.collective.raw_min", false, "-1", "inside -32768 to 32767, 1000 apart"},
+    {K_MAPPING, "joystick.cyclic.raw_centre", false, "-1", "500 from each end"},
+    {K_MAPPING, "gamepad.cyclic.raw_centre", false, "-1", "500 from each end"},
+    {K_MAPPING, "joystick.cyclic.raw_min", false, "0",
+     "refused, naming raw_centre (500 from each end)"},
+    {K_MAPPING, "joystick.cyclic.raw_max", false, "0",
+     "refused, naming raw_centre (500 from each end)"},
+    {K_MAPPING, "joystick.cyclic.raw_max", false, "-1",
+     "refused, naming raw_centre (500 from each end)"},
+    {K_MAPPING, "gamepad.cyclic.raw_min", false, "0",
+     "refused, naming raw_centre (500 from each end)"},
+    {K_MAPPING, "gamepad.cyclic.raw_max", false, "0",
+     "refused, naming raw_centre (500 from each end)"},
+    {K_MAPPING, "gamepad.cyclic.raw_max", false, "-1",
+     "refused, naming raw_centre (500 from each end)"},
+    {K_MAPPING, "keyboard.", true, "[]", "0 to 4 keys each"},
+    /* The input script: events may be left out or none given, values inside the ranges; a
+     * device with fewer buttons than an event presses is refused naming the event. */
+    {K_SCRIPT, "device.name", false, NULL, "free text"},
+    {K_SCRIPT, "device.axes", false, "missing", "optional: 4"},
+    {K_SCRIPT, "device.buttons", false, "missing", "optional: 4"},
+    {K_SCRIPT, "device.buttons", false, "0", "refused, naming the event pressing button 1"},
+    {K_SCRIPT, "events", false, "[]", "no events: a script may only plug a device"},
+    {K_SCRIPT, "events[", true, "missing", "an event left out"},
+    {K_SCRIPT, "events[0].t_s", false, "0", "inside 0 to 86400 s, in order"},
+    {K_SCRIPT, "events[0].axis", false, "0", "one of the device's 4 axes"},
+    {K_SCRIPT, "events[1].axis", false, "0", "one of the device's 4 axes"},
+    {K_SCRIPT, "events[0].value", false, "0", "inside -1 to 1"},
+    {K_SCRIPT, "events[0].value", false, "-1", "inside -1 to 1"},
+    {K_SCRIPT, "events[1].value", false, "0", "inside -1 to 1"},
+    {K_SCRIPT, "events[1].value", false, "-1", "inside -1 to 1"},
+    {K_SCRIPT, "events[1].ramp_s", false, "0", "inside 0 to 600 s"},
+    {K_SCRIPT, "events[1].ramp_s", false, "missing", "optional: a step"},
+    {K_SCRIPT, "events[3].down", false, "missing", "optional: a press and release"},
+    {K_SCRIPT, "events[4].down", false, "missing", "optional: a press and release"},
+    {K_SCRIPT, "events[5].button", false, "0", "one of the device's 4 buttons"},
+    /* The H-V file: any 3 boundary points or more, heights 0 to 10000 ft, any branch text. */
+    {K_HV, "boundary[0]", false, "missing", "14 points left, 3 or more"},
+    {K_HV, "boundary[14]", false, "missing", "14 points left, 3 or more"},
+    {K_HV, "boundary[0].height_ft", false, "0", "inside 0 to 10000 ft"},
+    {K_HV, "boundary[14].height_ft", false, "0", "inside 0 to 10000 ft"},
+    {K_HV, "boundary[0].branch", false, NULL, "optional, a string or a number (a label)"},
+    {K_HV, "boundary[14].branch", false, NULL, "optional, a string or a number (a label)"},
     {K_HV, "", false, "no such file", "the inset is left out with a note: autorot hv writes it"},
 };
 
@@ -583,12 +639,22 @@ static int sweep_file(sweep *s, const file_sweep *fs)
     return 0;
 }
 
-/* The H-V file: what hv_inset_load reads, the boundary's points (the first and the last; the
- * rest of the file is autorot hv's report, which the inset does not read). */
+/* The H-V file: what hv_inset_load reads, the boundary's points (the first and the last) and
+ * their speed, height and branch (the rest of the file is autorot hv's report, which the inset
+ * does not read). */
 static bool hv_want(const node *nd)
 {
-    return !strcmp(nd->name, "boundary") || !strncmp(nd->name, "boundary[0]", 11) ||
-           !strncmp(nd->name, "boundary[14]", 12);
+    if (!strcmp(nd->name, "boundary") || !strcmp(nd->name, "boundary[0]") ||
+        !strcmp(nd->name, "boundary[14]"))
+        return true;
+    static const char *const keys[] = {"speed_kt", "height_ft", "branch"};
+    for (int i = 0; i < 3; i++) {
+        char a[64], b[64];
+        snprintf(a, sizeof a, "boundary[0].%s", keys[i]);
+        snprintf(b, sizeof b, "boundary[14].%s", keys[i]);
+        if (!strcmp(nd->name, a) || !strcmp(nd->name, b)) return true;
+    }
+    return false;
 }
 
 /* Whole-file damage: truncated, empty, not JSON, a duplicate key, trailing text, a directory,

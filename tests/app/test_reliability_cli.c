@@ -528,6 +528,15 @@ TEST(fly_files_before_the_window)
     spit(at(f, sizeof f, "unplug1.json"), script, strlen(script));
     snprintf(a, sizeof a, "fly %s --input 'script:%s'", S, f);
     bad_before_work(a, "unplug1.json:3: field 'events[0].unplug' = 1", "only value is true", NULL);
+    /* A button event on a device of no buttons: the range read "0 to -1". */
+    static const char buttons0[] =
+        "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+        " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": 0},\n"
+        " \"events\": [{\"t_s\": 1.0, \"button\": 0}]}\n";
+    spit(at(f, sizeof f, "buttons0.json"), buttons0, strlen(buttons0));
+    snprintf(a, sizeof a, "fly %s --input 'script:%s'", S, f);
+    bad_before_work(a, "buttons0.json:3: field 'events[0].button' = 0", "the device has no buttons",
+                    NULL);
     snprintf(a, sizeof a, "fly %s --logbook %s", S, S);
     bad_before_work(a, "'--logbook' = scenarios/default.json", "Not a directory", NULL);
     /* What loads still reaches the display (here: none, exit 1), an H-V file yet to be
