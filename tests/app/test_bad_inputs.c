@@ -26,6 +26,7 @@
  *   test_bad_inputs            a sample (every 97th case, about 30 runs: the ctest test)
  *   test_bad_inputs --full     every case (scripts/badinputs: about 2900 runs, 20-30 min)
  *   test_bad_inputs --full -v  also one line per case
+ *   test_bad_inputs --full --shard K/N   the cases numbered K modulo N (N sweeps side by side)
  * It prints the counts and every finding; the exit status is 1 if there is a finding.
  * Cases run in a temporary directory holding copies of scenarios/ (removed at the end), from
  * AUTOROT_BIN (default: autorot on the PATH) with AUTOROT_SOURCE_DIR (default "."), each under
@@ -59,8 +60,9 @@ typedef struct sweep {
     const char *bin, *src;
     char dir[256]; /* the temporary working directory */
     bool full, verbose;
-    int stride; /* run every stride-th case */
-    long seen;  /* cases generated */
+    int stride;        /* run every stride-th case */
+    int shard, shards; /* --shard K/N: the cases whose number is K modulo N */
+    long seen;         /* cases generated */
     int count[N_OUTCOMES];
     int tried;
     int by_kind[8][N_OUTCOMES];
@@ -338,6 +340,7 @@ static void one_case(sweep *s, char *const *argv, bool no_display, const expect 
 {
     s->seen++;
     if (s->stride > 1 && (s->seen % s->stride) != 0) return;
+    if (s->shards > 1 && (s->seen % s->shards) != s->shard) return;
     double wall = 0;
     const int st = run(s, argv, no_display, &wall);
     s->tried++;
@@ -1111,6 +1114,9 @@ int main(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--full")) s->full = true;
         if (!strcmp(argv[i], "-v")) s->verbose = true;
+        if (!strcmp(argv[i], "--shard") && i + 1 < argc &&
+            sscanf(argv[++i], "%d/%d", &s->shard, &s->shards) != 2)
+            return 2;
     }
     s->stride = s->full ? 1 : SAMPLE_STRIDE;
     s->bin = getenv("AUTOROT_BIN") ? getenv("AUTOROT_BIN") : "autorot";
