@@ -945,6 +945,8 @@ static const known_opt known_opts[] = {
     {"trim", "--density-altitude-ft", "0", "the default"},
     {"trim", "--density-altitude-ft", "-1", "inside -1000 to 10000 ft"},
     {"fly", "--seed", "0", "inside 0 to 2^53"},
+    {"replay", "--frames", "no/such/dir/x", "a frames directory is created (mkdir -p)"},
+    {"fly", "--logbook", "no/such/dir/x", "the logbook directory is created (mkdir -p)"},
     {"fly", "--hv", "/nonexistent.json", "the inset is left out with a note: autorot hv writes it"},
     {"replay", "--hv", "/nonexistent.json",
      "the inset is left out with a note: autorot hv writes it"},
@@ -980,8 +982,8 @@ static void option_case(sweep *s, const opt_case *oc, const char *value, const c
         e.value = NULL;
     }
     /* Outputs of accepted runs are cleared so that the next case starts from nothing. */
-    char rm[600];
-    snprintf(rm, sizeof rm, "rm -rf '%s/fr' '%s/logbook'", s->dir, s->dir);
+    char rm[900];
+    snprintf(rm, sizeof rm, "rm -rf '%s/fr' '%s/logbook' '%s/no'", s->dir, s->dir, s->dir);
     if (system(rm) != 0) fprintf(stderr, "test_bad_inputs: %s failed\n", rm);
     one_case(s, argv, !strcmp(oc->command, "fly"), &e);
 }
@@ -1025,7 +1027,9 @@ static void sweep_options(sweep *s)
         case O_OUT:
             /* Empty, in a directory that does not exist, a directory, the scenario itself. */
             snprintf(outs[0], sizeof outs[0], "%s", "");
-            snprintf(outs[1], sizeof outs[1], "/nonexistent-dir/x%s", oc->ext);
+            /* Inside the working directory: run as root, a missing directory at / would
+             * be created by the --frames case and then hold the others' outputs. */
+            snprintf(outs[1], sizeof outs[1], "no/such/dir/x%s", oc->ext);
             snprintf(outs[2], sizeof outs[2], "%s",
                      oc->ext[0] ? "scenarios" : "scenarios/default.json");
             snprintf(outs[3], sizeof outs[3], "%s",
