@@ -313,6 +313,10 @@ static const known known_ok[] = {
     {K_HV, "boundary[0].branch", false, NULL, "optional, a string or a number (a label)"},
     {K_HV, "boundary[14].branch", false, NULL, "optional, a string or a number (a label)"},
     {K_HV, "", false, "no such file", "the inset is left out with a note: autorot hv writes it"},
+    {K_HV, "format", false, "duplicate format key",
+     "the H-V file has no format key: an added one is an unread key"},
+    {K_RECORDING, "failure_source", false, "line 6: # failure_source key",
+     "a fly --failure key recording of a timed scenario: its own failure step is flown"},
 };
 
 static const known *find_known(const expect *e)
@@ -946,6 +950,7 @@ static const known_opt known_opts[] = {
     {"trim", "--density-altitude-ft", "-1", "inside -1000 to 10000 ft"},
     {"fly", "--seed", "0", "inside 0 to 2^53"},
     {"replay", "--frames", "no/such/dir/x", "a frames directory is created (mkdir -p)"},
+    {"replay", "--to", "-1", "1 s before the failure: inside -3600 to 3600"},
     {"fly", "--logbook", "no/such/dir/x", "the logbook directory is created (mkdir -p)"},
     {"fly", "--hv", "/nonexistent.json", "the inset is left out with a note: autorot hv writes it"},
     {"replay", "--hv", "/nonexistent.json",

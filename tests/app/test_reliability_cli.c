@@ -490,6 +490,22 @@ TEST(what_cannot_be_trimmed_is_bad_input)
                     NULL);
 }
 
+/* An input script tmp/name of a joystick with `buttons` buttons and one event, refused by
+ * fly (before the window) with the needles. */
+static void bad_script(const char *name, int buttons, const char *event, const char *needle1,
+                       const char *needle2)
+{
+    char text[512], f[600], a[1024];
+    snprintf(text, sizeof text,
+             "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+             " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": %d},\n"
+             " \"events\": [%s]}\n",
+             buttons, event);
+    spit(at(f, sizeof f, name), text, strlen(text));
+    snprintf(a, sizeof a, "fly scenarios/default.json --input 'script:%s'", f);
+    bad_before_work(a, needle1, needle2, NULL);
+}
+
 /* autorot fly's files, before the window: they used to be checked after SDL started (without
  * a display: exit 1 "no display"; with one: --hv at the window, --record and --screenshot
  * after the flight). The ctest environment's dummy video driver is "no display": exit 1 is
@@ -520,23 +536,12 @@ TEST(fly_files_before_the_window)
     spit(at(f, sizeof f, "empty-hv.json"), "{}", 2);
     snprintf(a, sizeof a, "fly %s --hv '%s'", S, f);
     bad_before_work(a, "empty-hv.json:1: field 'boundary'", "missing", NULL);
-    /* A plug or unplug event's flag other than true: it was "an event does one thing". */
-    static const char script[] =
-        "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
-        " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": 4},\n"
-        " \"events\": [{\"t_s\": 1.0, \"unplug\": 1}]}\n";
-    spit(at(f, sizeof f, "unplug1.json"), script, strlen(script));
-    snprintf(a, sizeof a, "fly %s --input 'script:%s'", S, f);
-    bad_before_work(a, "unplug1.json:3: field 'events[0].unplug' = 1", "only value is true", NULL);
-    /* A button event on a device of no buttons: the range read "0 to -1". */
-    static const char buttons0[] =
-        "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
-        " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": 0},\n"
-        " \"events\": [{\"t_s\": 1.0, \"button\": 0}]}\n";
-    spit(at(f, sizeof f, "buttons0.json"), buttons0, strlen(buttons0));
-    snprintf(a, sizeof a, "fly %s --input 'script:%s'", S, f);
-    bad_before_work(a, "buttons0.json:3: field 'events[0].button' = 0", "the device has no buttons",
-                    NULL);
+    /* A plug or unplug event's flag other than true: it was "an event does one thing". A
+     * button event on a device of no buttons: the range read "0 to -1". */
+    bad_script("unplug1.json", 4, "{\"t_s\": 1.0, \"unplug\": 1}",
+               "unplug1.json:3: field 'events[0].unplug' = 1", "only value is true");
+    bad_script("buttons0.json", 0, "{\"t_s\": 1.0, \"button\": 0}",
+               "buttons0.json:3: field 'events[0].button' = 0", "the device has no buttons");
     snprintf(a, sizeof a, "fly %s --logbook %s", S, S);
     bad_before_work(a, "'--logbook' = scenarios/default.json", "Not a directory", NULL);
     /* What loads still reaches the display (here: none, exit 1), an H-V file yet to be
