@@ -27,6 +27,8 @@
  *   test_bad_inputs --full     every case (scripts/badinputs: about 2900 runs, 20-30 min)
  *   test_bad_inputs --full -v  also one line per case
  *   test_bad_inputs --full --shard K/N   the cases numbered K modulo N (N sweeps side by side)
+ *   test_bad_inputs --full --only KIND   one kind's cases: scenario, helicopter, mapping,
+ *                                        "input script", "H-V file", recording or option
  * It prints the counts and every finding; the exit status is 1 if there is a finding.
  * Cases run in a temporary directory holding copies of scenarios/ (removed at the end), from
  * AUTOROT_BIN (default: autorot on the PATH) with AUTOROT_SOURCE_DIR (default "."), each under
@@ -62,6 +64,7 @@ typedef struct sweep {
     bool full, verbose;
     int stride;        /* run every stride-th case */
     int shard, shards; /* --shard K/N: the cases whose number is K modulo N */
+    int only;          /* --only KIND: that kind's cases (-1: all) */
     long seen;         /* cases generated */
     int count[N_OUTCOMES];
     int tried;
@@ -345,6 +348,7 @@ static void one_case(sweep *s, char *const *argv, bool no_display, const expect 
     s->seen++;
     if (s->stride > 1 && (s->seen % s->stride) != 0) return;
     if (s->shards > 1 && (s->seen % s->shards) != s->shard) return;
+    if (s->only >= 0 && (int)e->k != s->only) return;
     double wall = 0;
     const int st = run(s, argv, no_display, &wall);
     s->tried++;
@@ -951,6 +955,7 @@ static const known_opt known_opts[] = {
     {"fly", "--seed", "0", "inside 0 to 2^53"},
     {"replay", "--frames", "no/such/dir/x", "a frames directory is created (mkdir -p)"},
     {"replay", "--to", "-1", "1 s before the failure: inside -3600 to 3600"},
+    {"replay", "--audio", "no/such/dir/x.wav", "the soundtrack's directory is created (mkdir -p)"},
     {"fly", "--logbook", "no/such/dir/x", "the logbook directory is created (mkdir -p)"},
     {"fly", "--hv", "/nonexistent.json", "the inset is left out with a note: autorot hv writes it"},
     {"replay", "--hv", "/nonexistent.json",
@@ -1037,13 +1042,15 @@ static void sweep_options(sweep *s)
             snprintf(outs[1], sizeof outs[1], "no/such/dir/x%s", oc->ext);
             snprintf(outs[2], sizeof outs[2], "%s",
                      oc->ext[0] ? "scenarios" : "scenarios/default.json");
+            /* An input of the command (curves inflow reads none: its output may go
+             * anywhere, and the case is left out). */
             snprintf(outs[3], sizeof outs[3], "%s",
-                     !strcmp(oc->command, "hv") || strstr(oc->command, "curves") ||
+                     !strcmp(oc->command, "hv") || !strcmp(oc->command, "curves-torque") ||
                              !strcmp(oc->command, "trim")
                          ? "scenarios/helicopters/s58.json"
                          : "scenarios/default.json");
             for (int k = 0; k < 4; k++) outv[k] = outs[k];
-            vals = outv, nv = 4;
+            vals = outv, nv = strcmp(oc->command, "curves-inflow") ? 4 : 3;
             break;
         case O_IN:
             outv[0] = "", outv[1] = "/nonexistent.json", outv[2] = "scenarios",
@@ -1120,9 +1127,17 @@ static int copy(sweep *s, const char *from_src, const char *to_dir)
 int main(int argc, char **argv)
 {
     sweep *s = calloc(1, sizeof *s);
+    s->only = -1;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--full")) s->full = true;
         if (!strcmp(argv[i], "-v")) s->verbose = true;
+        if (!strcmp(argv[i], "--only") && i + 1 < argc) {
+            s->only = -2;
+            for (int k = 0; k < N_KINDS; k++)
+                if (!strcmp(argv[i + 1], kind_names[k])) s->only = k;
+            if (s->only == -2) return 2;
+            i++;
+        }
         if (!strcmp(argv[i], "--shard") && i + 1 < argc &&
             sscanf(argv[++i], "%d/%d", &s->shard, &s->shards) != 2)
             return 2;
