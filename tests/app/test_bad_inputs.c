@@ -953,6 +953,8 @@ static const known_opt known_opts[] = {
     {"trim", "--density-altitude-ft", "0", "the default"},
     {"trim", "--density-altitude-ft", "-1", "inside -1000 to 10000 ft"},
     {"fly", "--seed", "0", "inside 0 to 2^53"},
+    {"fly", "--seed", "1e9", "inside 0 to 2^53, a whole number"},
+    {"fly", "--max-frames", "1e9", "inside 1 to 10^9"},
     {"replay", "--frames", "no/such/dir/x", "a frames directory is created (mkdir -p)"},
     {"replay", "--to", "-1", "1 s before the failure: inside -3600 to 3600"},
     {"replay", "--audio", "no/such/dir/x.wav", "the soundtrack's directory is created (mkdir -p)"},
