@@ -450,6 +450,112 @@ TEST(options_checked_before_work)
     free(orig);
 }
 
+/* A helicopter, the shipped one with one edit, as tmp/helicopters/NAME, and a scenario
+ * tmp/SCEN flying it (the default one). */
+static void heli_scenario(const char *name, const char *old, const char *rep, const char *scen)
+{
+    char path[600], ref[300];
+    char *h = cli_read_file("scenarios/helicopters/s58.json", NULL);
+    CHECK(h != NULL);
+    if (!h) return;
+    char *t = replace(h, old, rep);
+    snprintf(ref, sizeof ref, "helicopters/%s", name);
+    spit(at(path, sizeof path, ref), t, strlen(t));
+    free(t);
+    free(h);
+    char quoted[320];
+    snprintf(quoted, sizeof quoted, "\"%s\"", ref);
+    const char *const edits[] = {"\"helicopters/s58.json\"", quoted, NULL};
+    scenario_file(scen, edits);
+}
+
+TEST(what_cannot_be_trimmed_is_bad_input)
+{
+    /* A forward cyclic stop at 0: 70 kt needs -1.71 deg. It was exit 1, "cannot trim". */
+    char a[2048], p[600];
+    heli_scenario("cyc0.json", "\"cyclic_min_deg\": -10", "\"cyclic_min_deg\": 0", "cyc0.json");
+    snprintf(a, sizeof a, "sim '%s'", at(p, sizeof p, "cyc0.json"));
+    bad_before_work(a, "cyc0.json:8: field 'initial.speed_kt' = 70", "outside the rigging", NULL);
+    snprintf(a, sizeof a, "replay '%s' --frames '%s/cf' --no-ghost", p, tmp);
+    bad_before_work(a, "field 'initial.speed_kt' = 70", "trims inside its rigging", NULL);
+    /* The hub 1 m ahead of the c.g.: the flight-test pilot's 50 kt glide needs -11.97 deg of
+     * cyclic, beyond the -10 deg stop. It was exit 1 from sim, replay and debrief. */
+    heli_scenario("hub.json", "\"hub_aft_of_cg_m\": 0.0254", "\"hub_aft_of_cg_m\": -1", "hub.json");
+    at(p, sizeof p, "hub.json");
+    snprintf(a, sizeof a, "sim '%s'", p);
+    bad_before_work(a, "hub.json: field 'flight_test.glide_speed_kt' = 50",
+                    "no autorotation at the glide speed", NULL);
+    snprintf(a, sizeof a, "debrief '%s' --pilot flight-test", p);
+    bad_before_work(a, "field 'flight_test.glide_speed_kt' = 50", "autorotates inside its rigging",
+                    NULL);
+}
+
+/* An input script tmp/name of a joystick with `buttons` buttons and one event, refused by
+ * fly (before the window) with the needles. */
+static void bad_script(const char *name, int buttons, const char *event, const char *needle1,
+                       const char *needle2)
+{
+    char text[512], f[600], a[1024];
+    snprintf(text, sizeof text,
+             "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+             " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": %d},\n"
+             " \"events\": [%s]}\n",
+             buttons, event);
+    spit(at(f, sizeof f, name), text, strlen(text));
+    snprintf(a, sizeof a, "fly scenarios/default.json --input 'script:%s'", f);
+    bad_before_work(a, needle1, needle2, NULL);
+}
+
+/* autorot fly's files, before the window: they used to be checked after SDL started (without
+ * a display: exit 1 "no display"; with one: --hv at the window, --record and --screenshot
+ * after the flight). The ctest environment's dummy video driver is "no display": exit 1 is
+ * what a load that passed gives. */
+TEST(fly_files_before_the_window)
+{
+    char a[4096], f[600];
+    const char *S = "scenarios/default.json";
+    snprintf(a, sizeof a, "fly %s --record '%s/no/such/dir/r.csv'", S, tmp);
+    bad_before_work(a, "'--record'", "does not exist", NULL);
+    snprintf(a, sizeof a, "fly %s --record '%s'", S, tmp);
+    bad_before_work(a, "'--record'", "is a directory", NULL);
+    snprintf(a, sizeof a, "fly %s --record scenarios/helicopters/s58.json", S);
+    bad_before_work(a, "'--record'", "its helicopter file", NULL);
+    snprintf(a, sizeof a, "fly %s --screenshot '%s/no/such/dir/s.png'", S, tmp);
+    bad_before_work(a, "'--screenshot'", "does not exist", NULL);
+    snprintf(a, sizeof a, "fly %s --record '%s/same.png' --screenshot '%s/./same.png'", S, tmp,
+             tmp);
+    bad_before_work(a, "'--screenshot'", "two outputs cannot share a file", NULL);
+    snprintf(a, sizeof a, "fly %s --mapping ''", S);
+    bad_before_work(a, "'--mapping'", "is empty", NULL);
+    snprintf(a, sizeof a, "fly %s --hv ''", S);
+    bad_before_work(a, "'--hv'", "is empty", NULL);
+    snprintf(a, sizeof a, "replay %s --frames '%s/fr' --hv ''", S, tmp);
+    bad_before_work(a, "'--hv'", "is empty", NULL);
+    snprintf(a, sizeof a, "fly %s --hv '%s'", S, tmp);
+    bad_before_work(a, tmp, "it is a directory", NULL);
+    spit(at(f, sizeof f, "empty-hv.json"), "{}", 2);
+    snprintf(a, sizeof a, "fly %s --hv '%s'", S, f);
+    bad_before_work(a, "empty-hv.json:1: field 'boundary'", "missing", NULL);
+    /* A plug or unplug event's flag other than true: it was "an event does one thing". A
+     * button event on a device of no buttons: the range read "0 to -1". */
+    bad_script("unplug1.json", 4, "{\"t_s\": 1.0, \"unplug\": 1}",
+               "unplug1.json:3: field 'events[0].unplug' = 1", "only value is true");
+    bad_script("buttons0.json", 0, "{\"t_s\": 1.0, \"button\": 0}",
+               "buttons0.json:3: field 'events[0].button' = 0", "the device has no buttons");
+    snprintf(a, sizeof a, "fly %s --logbook %s", S, S);
+    bad_before_work(a, "'--logbook' = scenarios/default.json", "Not a directory", NULL);
+    /* What loads still reaches the display (here: none, exit 1), an H-V file yet to be
+     * written with a note. */
+    cli_result *r = malloc(sizeof *r);
+    snprintf(a, sizeof a, "fly %s --logbook '%s/lb' --hv '%s/not-yet.json' --record '%s/r.csv'", S,
+             tmp, tmp, tmp);
+    cli_run(r, tmp, a);
+    CHECK_MSG(r->status == 1 && strstr(r->err, "no display") &&
+                  strstr(r->err, "not-yet.json does not exist yet"),
+              "autorot %s: exit %d: %s", a, r->status, r->err);
+    free(r);
+}
+
 int main(void)
 {
     snprintf(tmp, sizeof tmp, "/tmp/autorot-reliability-XXXXXX");
@@ -470,6 +576,8 @@ int main(void)
     RUN(manual_failure_headless);
     RUN(error_has_no_verdict);
     RUN(options_checked_before_work);
+    RUN(fly_files_before_the_window);
+    RUN(what_cannot_be_trimmed_is_bad_input);
     printf("%d bad command lines refused before any work\n", bad_count);
 
     char cmd[600];
