@@ -66,6 +66,7 @@
 
 #include "input/pilots.h"
 #include "sim/model/units.h"
+#include "sim/optimal/planner.h"
 #include "sim/world/world.h"
 
 /* Attitude loop: as the flight-test pilot's (0.5 rad of cyclic per rad of attitude error, 0.3 s
@@ -112,8 +113,11 @@
 #define STALL_MARGIN_RAD (0.5 * UNITS_RAD_PER_DEG)
 
 typedef struct opt_pilot {
-    trajectory traj; /* owned copy */
-    double h_fail_m; /* wheel height at the failure: h_g = h_fail - z_g */
+    trajectory traj;   /* owned copy: the plan flown (the first, or the live planner's latest) */
+    double h_fail_m;   /* the plan's height reference: h_g = h_fail - z_g */
+    planner *live;     /* the live pilot's planner (owned), NULL: the first plan open loop */
+    uint64_t live_seq; /* the planner's plan now flown (0: the first plan) */
+    pilot_optimal_stats stats;
     double omega0;   /* nominal rotor speed */
     double gear_h_m; /* c.g. above the wheels' bottoms at zero pitch */
     bool held;       /* the controls at the failure are known */
@@ -167,12 +171,38 @@ static double opt_time_at_height(const opt_pilot *op, double h)
     return t->t_s[0];
 }
 
+/* The live pilot: hands the planner the state now (it solves at its re-plan instants) and
+ * takes the newest plan it shows, if it is a new good one, as the plan to fly. A failed or
+ * too-short re-plan keeps the plan flown; so does a copy that runs out of memory. */
+static void opt_live_update(opt_pilot *op, const pilot_obs *obs)
+{
+    replan_state st;
+    if (replan_state_from_snapshot(obs->snap, obs->pilot_delay_s, &st)) return;
+    if (planner_post(op->live, &st) == 1) op->stats.replans++;
+    const planner_plan *pp = planner_latest(op->live, st.time_since_failure_s);
+    if (pp->seq == 0 || pp->seq == op->live_seq) return;
+    op->live_seq = pp->seq;
+    op->stats.last_status = pp->status;
+    op->stats.failed += pp->status == REPLAN_FAILED || pp->status == REPLAN_BAD_STATE;
+    op->stats.too_short += pp->status == REPLAN_TOO_SHORT;
+    if (pp->status != REPLAN_OK || !pp->has_trajectory) return;
+    trajectory t;
+    if (trajectory_copy(&t, &pp->traj)) return;
+    trajectory_free(&op->traj);
+    op->traj = t;
+    op->h_fail_m = pp->height_ref_m;
+    if (op->stats.plans++ == 0) op->stats.first_e_star = pp->e_star;
+    op->stats.last_e_star = pp->e_star;
+    op->stats.last_plan_time_s = pp->state_time_s;
+}
+
 static int opt_controls(void *self, const pilot_obs *obs, double *th0, double *ths)
 {
     opt_pilot *op = self;
     const world_snapshot *sn = obs->snap;
     const model_state *s = &sn->s;
     const heli_params *p = obs->heli;
+    if (op->live && obs->engine_failed && !obs->on_ground) opt_live_update(op, obs);
 
     if (!obs->engine_failed) {
         *th0 = obs->trim_collective_rad;
@@ -280,12 +310,20 @@ static const char *opt_error(void *self)
 static void opt_destroy(void *self)
 {
     opt_pilot *op = self;
+    planner_destroy(op->live);
     trajectory_free(&op->traj);
     free(op);
 }
 
 int pilot_optimal_create(pilot *out, const trajectory *traj, double height_at_failure_m,
                          const heli_params *heli, char *msg, size_t msg_size)
+{
+    return pilot_optimal_live_create(out, traj, height_at_failure_m, heli, NULL, msg, msg_size);
+}
+
+int pilot_optimal_live_create(pilot *out, const trajectory *traj, double height_at_failure_m,
+                              const heli_params *heli, const planner_def *live, char *msg,
+                              size_t msg_size)
 {
     if (!traj || traj->n < 2 || traj->dyn != MODEL_DYN_RIGID) {
         snprintf(msg, msg_size,
@@ -298,6 +336,12 @@ int pilot_optimal_create(pilot *out, const trajectory *traj, double height_at_fa
         snprintf(msg, msg_size, "out of memory");
         return -1;
     }
+    if (live && !(op->live = planner_create(live, msg, msg_size))) {
+        trajectory_free(&op->traj);
+        free(op);
+        return -1;
+    }
+    op->stats.first_e_star = op->stats.last_e_star = -1.0;
     op->h_fail_m = height_at_failure_m;
     op->omega0 = heli->rotor_speed_rad_s;
     op->gear_h_m = world_gear_height_m(heli);
@@ -306,5 +350,22 @@ int pilot_optimal_create(pilot *out, const trajectory *traj, double height_at_fa
                    .controls = opt_controls,
                    .error = opt_error,
                    .destroy = opt_destroy};
+    return 0;
+}
+
+void pilot_optimal_planner_def(planner_def *d, const scenario *sc, model_aero aero)
+{
+    planner_def_from_scenario(d, sc);
+    d->mode = PLANNER_DETERMINISTIC;
+    d->replan.time_to_go_min_s = PILOT_OPTIMAL_TIME_TO_GO_MIN_S;
+    model_opts mo = d->replan.ocp.model.opts;
+    mo.aero = aero;
+    model_init(&d->replan.ocp.model, &sc->heli, sc->air_density_kg_m3, &mo);
+}
+
+int pilot_optimal_stats_get(const pilot *pl, pilot_optimal_stats *out)
+{
+    if (!pl || pl->controls != opt_controls) return -1;
+    *out = ((const opt_pilot *)pl->self)->stats;
     return 0;
 }

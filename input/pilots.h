@@ -26,6 +26,7 @@
 #include "input/controls.h"
 #include "sim/files/scenario.h"
 #include "sim/model/model.h"
+#include "sim/optimal/planner.h"
 #include "sim/optimal/trajectory.h"
 #include "sim/world/pilot.h"
 
@@ -37,6 +38,38 @@ int pilot_flight_test_create(pilot *out, const scenario_flight_test *ft, const m
  * height at the failure, which places it (h = height_at_failure_m - z). */
 int pilot_optimal_create(pilot *out, const trajectory *traj, double height_at_failure_m,
                          const heli_params *heli, char *msg, size_t msg_size);
+/* The live optimal pilot: the same law, flying traj until its own planner (made from live,
+ * copied, owned by the pilot) shows a plan, then always the newest good plan, re-planned from
+ * the helicopter's own state (sim/optimal/planner.h). For a headless run live->mode must be
+ * PLANNER_DETERMINISTIC (re-plans at fixed flight-time instants, in the pilot's own call,
+ * shown a fixed flight time later: the flight is the same bit for bit on any machine); the
+ * process must run no other IPOPT solve while the pilot flies (one solve at a time). */
+int pilot_optimal_live_create(pilot *out, const trajectory *traj, double height_at_failure_m,
+                              const heli_params *heli, const planner_def *live, char *msg,
+                              size_t msg_size);
+
+/* The live pilot's planner for sc with aerodynamics aero: planner_def_from_scenario's problem
+ * (the ghost's flyable one), PLANNER_DETERMINISTIC (re-plans every 0.1 s of flight time, each
+ * shown 0.1 s after its state), and no re-plan with less than PILOT_OPTIMAL_TIME_TO_GO_MIN_S
+ * left of the last plan (input/pilot_optimal.c says why). */
+#define PILOT_OPTIMAL_TIME_TO_GO_MIN_S 1.5
+void pilot_optimal_planner_def(planner_def *d, const scenario *sc, model_aero aero);
+
+/* The live pilot's re-planning so far. */
+typedef struct pilot_optimal_stats {
+    int replans;             /* solves started (the planner's re-plan instants reached) */
+    int plans;               /* good plans taken over */
+    int failed;              /* failed or bad-state re-plans (the plan flown kept) */
+    int too_short;           /* too-short re-plans (the last second: the plan flown kept) */
+    double first_e_star;     /* the first good plan's E* (-1: none yet) */
+    double last_e_star;      /* the newest good plan's E* (-1: none yet) */
+    double last_plan_time_s; /* its state's time since the failure */
+    int last_status;         /* the newest shown plan's replan_status */
+} pilot_optimal_stats;
+
+/* Fills out for an optimal pilot (zero counts for the open-loop one). Returns 0, or -1 if pl
+ * is not an optimal pilot. */
+int pilot_optimal_stats_get(const pilot *pl, pilot_optimal_stats *out);
 
 /* ic: the window's controls (the caller's; it must outlive the pilot). */
 int pilot_human_create(pilot *out, input_controls *ic, char *msg, size_t msg_size);

@@ -83,8 +83,14 @@ int app_pilot_create(app_pilot *ap, const scenario *sc, const model *m, const ap
                      o ? o->message : "not solved");
             return 1;
         }
-        rc = pilot_optimal_create(&ap->pl, &o->so.landing.traj, o->so.height_at_failure_m,
-                                  &sc->heli, msg, msg_size);
+        {
+            /* The live optimal pilot (input/pilot_optimal.c): the ghost until its own planner,
+             * deterministic (headless), re-plans from the helicopter's state. */
+            planner_def pd;
+            pilot_optimal_planner_def(&pd, sc, m->opts.aero);
+            rc = pilot_optimal_live_create(&ap->pl, &o->so.landing.traj, o->so.height_at_failure_m,
+                                           &sc->heli, &pd, msg, msg_size);
+        }
         break;
     case SCENARIO_PILOT_RECORDED:
         if (recording_load(ap->recording_path, sc, m->opts.aero, &ap->rec, ferr)) return 2;

@@ -1,3 +1,6 @@
 add_executable(bench_optimal optimal.c)
 target_link_libraries(bench_optimal PRIVATE autorot_optimal)
 autorot_warnings(bench_optimal)
+add_executable(bench_optimal_pilot optimal_pilot.c)
+target_link_libraries(bench_optimal_pilot PRIVATE autorot_optimal autorot_pilots)
+autorot_warnings(bench_optimal_pilot)

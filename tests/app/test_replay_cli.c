@@ -431,6 +431,7 @@ TEST(replay_optimal_pilot_and_debrief)
         CHECK_STR(str(j, "verdict"), "safe");
         CHECK(num(j, "touchdown_ellipse") < 1.0);
         CHECK(num(j, "touchdown_u_mps") < 13.4112 && num(j, "touchdown_w_mps") < 2.4384);
+        CHECK(num(j, "touchdown_rotor_rpm") >= 0.73 * 239.0); /* 3 points above 70 % */
         CHECK(json_is_true(json_object_get(j, "ghost")));
         CHECK_STR(str(j, "ghost_status"), "success");
         CHECK(json_is_true(json_object_get(j, "ghost_rate_limited"))); /* no fallback needed */
@@ -498,7 +499,9 @@ static void check_optimal_pilot_lands(const char *args)
     CHECK(num(j, "touchdown_ellipse") < 1.0);
     CHECK(num(j, "touchdown_u_mps") < 13.4112 && num(j, "touchdown_w_mps") < 2.4384);
     CHECK(fabs(num(j, "touchdown_pitch_deg")) < 12.0);
-    CHECK(num(j, "touchdown_rotor_rpm") > 0.70 * 239.0);
+    /* The live pilot (issue 12): the rotor 3 points above the 70 % touchdown minimum. */
+    CHECK_MSG(num(j, "touchdown_rotor_rpm") >= 0.73 * 239.0, "%s: rotor %.1f %%", args,
+              100.0 * num(j, "touchdown_rotor_rpm") / 239.0);
     json_decref(j);
 }
 

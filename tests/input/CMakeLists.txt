@@ -5,3 +5,9 @@ autorot_test(test_input SOURCES test_input.c LIBS autorot_pilots)
 
 # The optimal pilot's law on a made-up ghost (its end-to-end landings are tests/app and replay).
 autorot_test(test_pilot_optimal SOURCES test_pilot_optimal.c LIBS autorot_pilots)
+
+# The live optimal pilot (re-planning, deterministic) at the knee: safe, 3 points of rotor margin,
+# twice the same (two flights of 5.5 s, each about 40 re-plans: 20 s RelWithDebInfo on a loaded
+# machine, so 300 s leaves the sanitizer build room).
+autorot_test(test_pilot_optimal_live SOURCES test_pilot_optimal_live.c LIBS autorot_pilots
+  TIMEOUT 300)

@@ -1,0 +1,95 @@
+/* test_pilot_optimal_live: the live optimal pilot (input/pilot_optimal.c re-planning with a
+ * deterministic planner, issue 12 item 6) on the shipped failure with the narrowest margin,
+ * scenarios/level-40kt-100ft.json (40 kt at 100 ft, next to the H-V knee: the first plan's E* is
+ * 0.79, the others shipped are 0.29). Asserted: it re-plans through the flight (a plan every
+ * 0.1 s until 1.5 s before the touchdown: over 30 good plans in its 5.5 s, none failed), its
+ * first plan is a safe landing (E* <= 1), it lands safe with the rotor at least 3 points above
+ * the S-58's 70 % touchdown minimum, and a second flight is the same bit for bit (the
+ * session's telemetry hash over every step, and the same plans). The other shipped landings
+ * are tests/app's (sim and replay --pilot optimal) and the whole table bench_optimal_pilot's. */
+#include "testkit.h"
+
+#include "input/pilots.h"
+#include "optimal/optimal_testkit.h"
+#include "sim/optimal/scenario_optimal.h"
+#include "sim/world/session.h"
+
+typedef struct flight {
+    touchdown_result td;
+    uint64_t hash;
+    pilot_optimal_stats st;
+    bool flown;
+} flight;
+
+static void fly(const scenario *sc, flight *f)
+{
+    memset(f, 0, sizeof *f);
+    scenario_optimal_def sd;
+    scenario_optimal_def_default(&sd);
+    scenario_optimal so;
+    char msg[512];
+    const ocp_status os = scenario_optimal_solve(sc, &sd, &so, msg, sizeof msg);
+    CHECK_MSG(os == OCP_SUCCESS || os == OCP_ACCEPTABLE, "ghost: %s", msg);
+    planner_def pd;
+    pilot_optimal_planner_def(&pd, sc, MODEL_AERO_MODIFIED);
+    pilot pl;
+    const int prc = pilot_optimal_live_create(&pl, &so.landing.traj, so.height_at_failure_m,
+                                              &sc->heli, &pd, msg, sizeof msg);
+    scenario_optimal_free(&so);
+    CHECK_MSG(prc == 0, "%s", msg);
+    if (prc) return;
+    session_def d;
+    session_def_default(&d);
+    d.sc = sc;
+    d.pilot = &pl;
+    d.telemetry_every = 0;
+    session *s = session_create(&d, msg, sizeof msg);
+    CHECK_MSG(s != NULL, "%s", msg);
+    if (s) {
+        CHECK(session_run(s) == SESSION_DONE);
+        f->td = session_get_summary(s)->touchdown;
+        f->hash = session_get_summary(s)->telemetry_hash;
+        CHECK(pilot_optimal_stats_get(&pl, &f->st) == 0);
+        f->flown = true;
+        session_destroy(s);
+    }
+    pilot_destroy(&pl);
+}
+
+TEST(lands_at_the_knee_with_rotor_margin_and_twice_the_same)
+{
+    scenario *sc = tk_scenario("scenarios/level-40kt-100ft.json");
+    if (!sc) return;
+    flight a, b;
+    fly(sc, &a);
+    if (a.flown) {
+        const heli_params *p = &sc->heli;
+        const double rotor_pts =
+            100.0 * (a.td.omega_rad_s / p->rotor_speed_rad_s - p->touchdown_rotor_min_ratio);
+        /* The bench's figures (docs/model-notes.md): E* 0.794, then 40 plans; E 0.99 at
+         * 24 kt and 2.8 ft/s, the rotor 5 points above the minimum. */
+        CHECK_MSG(a.st.first_e_star > 0.0 && a.st.first_e_star <= 1.0, "first E* %.3f",
+                  a.st.first_e_star);
+        CHECK_MSG(a.st.plans > 30 && a.st.failed == 0, "%d plans, %d failed", a.st.plans,
+                  a.st.failed);
+        CHECK_MSG(a.td.verdict == TOUCHDOWN_SAFE, "%s: %s", touchdown_verdict_name(a.td.verdict),
+                  a.td.reason);
+        CHECK(a.td.ellipse <= 1.0);
+        CHECK_MSG(rotor_pts >= 3.0, "the rotor %.1f points above the touchdown minimum", rotor_pts);
+    }
+    fly(sc, &b);
+    if (a.flown && b.flown) {
+        CHECK_MSG(a.hash == b.hash, "telemetry hash %016llx then %016llx",
+                  (unsigned long long)a.hash, (unsigned long long)b.hash);
+        CHECK(a.st.plans == b.st.plans && a.st.last_e_star == b.st.last_e_star);
+    }
+    free(sc);
+}
+
+int main(void)
+{
+    if (world_system_init()) return 1;
+    RUN(lands_at_the_knee_with_rotor_margin_and_twice_the_same);
+    world_system_close();
+    return TESTKIT_DONE();
+}
