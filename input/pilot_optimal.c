@@ -1,4 +1,5 @@
-/* pilot_optimal.c: a pilot who flies the optimal landing (the ghost) with feedback.
+/* pilot_optimal.c: a pilot who flies the optimal landing (the ghost, or the live plan from its
+ * own state) with feedback.
  *
  * The trajectory (sim/optimal) is the optimal landing from the scenario's failure state,
  * indexed by the time since the failure t. The optimizer's model is the simulator's with its
@@ -47,13 +48,31 @@
  *      TOUCHDOWN_PITCH_FLOOR, so the return to level attitude cannot overshoot nose-down.
  * 4. On the ground: collective down over 1 s, the attitude level.
  *
- * Tuned on the shipped scenarios whose optimal landing exists and is safe (default,
- * level-60kt-500ft, climb-60kt, hover-600ft, level-40kt-100ft) and checked on ten more level
- * failures from 100 to 1000 ft and 20 to 100 kt and seven more around the knee (80-150 ft,
- * 40-55 kt), against the rate-limited ghost (E about 0.29 from most): every one whose ghost is
- * safe lands safely, most at 18 kt and 2.0 ft/s (E 0.52-0.54), the knee cases at E 0.73-0.95
- * (level-40kt-100ft, ghost E 0.79: 24 kt, 2.5 ft/s). Those whose ghost is itself unsafe (250 ft
- * at 20 kt, 120 ft at 35 kt, 130 ft at 30 kt) land hard or crash. Against the unlimited ghost
+ * The live pilot (pilot_optimal_live_create, what --pilot optimal flies since issue 12): the
+ * same law, but the plan it flies is re-planned from its own state. From the failure on it
+ * hands its planner (sim/optimal/planner.h, deterministic: a solve at every 0.1 s of flight
+ * time, shown 0.1 s after its state) the state of every step, and flies the newest good plan
+ * from the step it is shown; until the first one, the ghost. A failed re-plan keeps the plan
+ * flown. Re-planning cancels the drift the feedback corrected (each plan starts where the
+ * helicopter is), and most of the rotor speed the open-loop pilot lost in its flare: a plan
+ * keeps the rotor at or above rotor_speed_min_ratio (75 %) to the touchdown, and the pilot
+ * arrives at 73-75 % instead of 71-72 % (the 70 % touchdown minimum plus 3 points is the
+ * issue's criterion). No re-plan is taken with less than PILOT_OPTIMAL_TIME_TO_GO_MIN_S
+ * (1.5 s) left of the last plan: in the last second and a half the tail-wheel cap holds the
+ * nose below the plan's flare, and a re-plan from there, starting from the cap's cyclic under
+ * the rate limit, lands later and faster at each step (level-40kt-100ft, E* 0.80 to 0.92 over
+ * its last half second of re-plans at 1 s, touching down hard at E 1.12; at 1.5 s safe, E 0.99),
+ * while from the long glides a re-plan stopped at 2 s lands with the rotor at 72 % (at 1 s,
+ * 75 %). docs/model-notes.md ("The live optimal pilot") has the measurements and the table.
+ *
+ * Tuned, open loop on the ghost (before the live plans), on the shipped scenarios whose optimal
+ * landing exists and is safe (default, level-60kt-500ft, climb-60kt, hover-600ft,
+ * level-40kt-100ft) and checked on ten more level failures from 100 to 1000 ft and 20 to 100 kt and
+ * seven more around the knee (80-150 ft, 40-55 kt), against the rate-limited ghost (E about 0.29
+ * from most): every one whose ghost is safe lands safely, most at 18 kt and 2.0 ft/s (E 0.52-0.54),
+ * the knee cases at E 0.73-0.95 (level-40kt-100ft, ghost E 0.79: 24 kt, 2.5 ft/s). Those whose
+ * ghost is itself unsafe (250 ft at 20 kt, 120 ft at 35 kt, 130 ft at 30 kt) land hard or crash.
+ * Against the unlimited ghost
  * (--no-rate-limits) default, level-60kt-500ft and level-40kt-100ft land safely too (E 0.75,
  * 0.89, 0.93). The rotor arrives at 71-74 %, the touchdown minimum being 70 %. Without the
  * height-indexed flare all land hard; without the cap's blend, the attitude lead and the stall

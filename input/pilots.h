@@ -9,7 +9,8 @@
  *              rotor speed with it, holds the glide speed with the cyclic, and starts the
  *              collective flare early, at a fixed height.
  * optimal:     tracks the optimal landing (a trajectory from sim/optimal, the ghost) with
- *              feedback (input/pilot_optimal.c documents the law and its gains).
+ *              feedback (input/pilot_optimal.c documents the law and its gains); the live
+ *              one re-plans it from its own state as it flies (sim/optimal/planner.h).
  * recorded:    flies a recording again (input/recording.h, with the recorder).
  * human:       the trainee in the window: flies the positions of input/controls.h, advancing
  *              its keys and rate axes one physics step at a time (the loop feeds the devices
