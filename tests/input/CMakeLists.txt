@@ -7,7 +7,7 @@ autorot_test(test_input SOURCES test_input.c LIBS autorot_pilots)
 autorot_test(test_pilot_optimal SOURCES test_pilot_optimal.c LIBS autorot_pilots)
 
 # The live optimal pilot (re-planning, deterministic) at the knee: safe, 3 points of rotor margin,
-# twice the same (two flights of 5.5 s, each about 40 re-plans: 20 s RelWithDebInfo on a loaded
-# machine, so 300 s leaves the sanitizer build room).
+# twice the same (two flights of 5.5 s, about 40 re-plans each; measured at load average 10-13 on
+# the 2 cores: 49 s RelWithDebInfo, 165 s ASan, about 35 s of processor time there).
 autorot_test(test_pilot_optimal_live SOURCES test_pilot_optimal_live.c LIBS autorot_pilots
-  TIMEOUT 300)
+  TIMEOUT 600)
