@@ -46,8 +46,10 @@ int cmd_sim(int argc, char **argv)
             "or crash. Prints a JSON summary (verdict, reason, touchdown speeds,\n"
             "attitude and rotor rpm, time_s from the failure to the touchdown).\n"
             "The optimal pilot solves the optimal landing first (a few seconds) and\n"
-            "tracks it; --record writes the inputs of any pilot, and --pilot\n"
-            "recorded:FILE flies them again to the same telemetry, bit for bit.\n"
+            "tracks it, re-planned from its own state every 0.1 s of flight time\n"
+            "(the same flight on every run); --record writes the inputs of any\n"
+            "pilot, and --pilot recorded:FILE flies them again to the same\n"
+            "telemetry, bit for bit.\n"
             "example: autorot sim scenarios/default.json --pilot flight-test "
             "--telemetry out/telemetry.csv");
         return 0;

@@ -138,14 +138,22 @@ static scenario *load(const char *path)
 int main(int argc, char **argv)
 {
     bool open_loop = false, grid = false;
-    int first = 1;
+    int first = 1, n_level = 0;
+    double level_kt[64], level_ft[64];
     for (; first < argc && argv[first][0] == '-'; first++) {
         if (!strcmp(argv[first], "--open-loop"))
             open_loop = true;
         else if (!strcmp(argv[first], "--grid"))
             grid = true;
-        else {
-            fprintf(stderr, "usage: bench_optimal_pilot [--open-loop] [--grid] [SCENARIO...]\n"
+        else if (!strcmp(argv[first], "--level") && first + 1 < argc && n_level < 64 &&
+                 sscanf(argv[first + 1], "%lf:%lf", &level_kt[n_level], &level_ft[n_level]) == 2 &&
+                 level_kt[n_level] >= 0.0 && level_kt[n_level] <= 150.0 &&
+                 level_ft[n_level] >= 10.0 && level_ft[n_level] <= 5000.0) {
+            n_level++;
+            first++;
+        } else {
+            fprintf(stderr, "usage: bench_optimal_pilot [--open-loop] [--grid] [--level KT:FT]... "
+                            "[SCENARIO...]\n"
                             "(run from the source tree's root: scenarios/*.json by default)\n");
             return 2;
         }
@@ -158,7 +166,7 @@ int main(int argc, char **argv)
     glob_t g = {0};
     char **paths = argv + first;
     size_t n_paths = (size_t)(argc - first);
-    if (n_paths == 0 && !grid) {
+    if (n_paths == 0 && !grid && n_level == 0) {
         if (glob("scenarios/*.json", 0, NULL, &g) != 0) {
             fprintf(stderr, "no scenarios/*.json here: run from the source tree's root\n");
             world_system_close();
@@ -189,25 +197,30 @@ int main(int argc, char **argv)
     if (grid) {
         static const double speeds_kt[] = {0, 20, 40, 60, 80, 100};
         static const double heights_ft[] = {50, 100, 200, 400, 700, 1000};
-        scenario *base = load("scenarios/default.json");
-        for (size_t a = 0; base && a < sizeof heights_ft / sizeof *heights_ft; a++)
-            for (size_t b = 0; b < sizeof speeds_kt / sizeof *speeds_kt; b++) {
-                scenario *sc = malloc(sizeof *sc);
-                if (!sc) break;
-                *sc = *base;
-                sc->initial_height_m = heights_ft[a] * UNITS_M_PER_FT;
-                sc->initial_speed_mps = speeds_kt[b] * UNITS_MPS_PER_KT;
-                sc->initial_flight_path_rad = 0.0;
-                sc->failure_kind = SCENARIO_FAILURE_AT_TIME;
-                sc->failure_time_s = 1.0;
-                char name[64];
-                snprintf(name, sizeof name, "level %.0f kt at %.0f ft", speeds_kt[b],
-                         heights_ft[a]);
-                row r;
-                fly(sc, open_loop, &r);
-                print_row(name, &r, open_loop, &t);
-                free(sc);
+        for (size_t a = 0; a < sizeof heights_ft / sizeof *heights_ft; a++)
+            for (size_t b = 0; b < sizeof speeds_kt / sizeof *speeds_kt && n_level < 64; b++) {
+                level_kt[n_level] = speeds_kt[b];
+                level_ft[n_level++] = heights_ft[a];
             }
+    }
+    if (n_level) {
+        scenario *base = load("scenarios/default.json");
+        for (int k = 0; base && k < n_level; k++) {
+            scenario *sc = malloc(sizeof *sc);
+            if (!sc) break;
+            *sc = *base;
+            sc->initial_height_m = level_ft[k] * UNITS_M_PER_FT;
+            sc->initial_speed_mps = level_kt[k] * UNITS_MPS_PER_KT;
+            sc->initial_flight_path_rad = 0.0;
+            sc->failure_kind = SCENARIO_FAILURE_AT_TIME;
+            sc->failure_time_s = 1.0;
+            char name[64];
+            snprintf(name, sizeof name, "level %.0f kt at %.0f ft", level_kt[k], level_ft[k]);
+            row r;
+            fly(sc, open_loop, &r);
+            print_row(name, &r, open_loop, &t);
+            free(sc);
+        }
         free(base);
     }
     printf("\n%d flights; %d in scope (first plan E* <= 1), %d of them safe with the rotor "
