@@ -2,9 +2,11 @@ autorot_test(test_cli SOURCES test_cli.c LIBS PkgConfig::JANSSON)
 set_property(TEST test_cli APPEND PROPERTY ENVIRONMENT "AUTOROT_BIN=$<TARGET_FILE:autorot>")
 add_dependencies(test_cli autorot)
 
-# Recordings and autorot replay through the executable (two optimizer solves: about 5 s).
+# Recordings and autorot replay through the executable (two optimizer solves: about 5 s; and two
+# flights of the live optimal pilot at the knee, about 40 re-plans each: 203 s in all
+# RelWithDebInfo at load average 15 on the 2 cores).
 autorot_test(test_replay_cli SOURCES test_replay_cli.c LIBS autorot_render PkgConfig::JANSSON
-  TIMEOUT 300)
+  TIMEOUT 600)
 set_property(TEST test_replay_cli APPEND PROPERTY ENVIRONMENT "AUTOROT_BIN=$<TARGET_FILE:autorot>")
 add_dependencies(test_replay_cli autorot)
 

@@ -413,7 +413,7 @@ TEST(replay_optimal_pilot_and_debrief)
     char dir[300], args[1200], err[8192];
     snprintf(dir, sizeof dir, "%s/frames_opt", tmp);
     snprintf(args, sizeof args,
-             "replay scenarios/default.json --pilot optimal --frames '%s' --size 320x180 "
+             "replay scenarios/level-40kt-100ft.json --pilot optimal --frames '%s' --size 320x180 "
              "--from 3 --to 3.1 --debrief '%s/debrief.png' --camera chase",
              dir, dir);
     cli_result *r = malloc(sizeof *r);
@@ -426,7 +426,10 @@ TEST(replay_optimal_pilot_and_debrief)
     json_t *j = load_json(p);
     if (j) {
         /* The optimal pilot lands inside the S-58's limits: the ellipse of 30 mph and 8 ft/s,
-         * attitude inside -5..12 deg, rotor above 70 % (its header's tuning: E about 0.7). */
+         * attitude inside -5..12 deg, rotor above 70 %, from the shipped failure with the
+         * narrowest margin (next to the H-V knee; its ghost's E 0.79, the pilot's 0.99: the
+         * flight is deterministic; the long glides, E 0.45, are bench_optimal_pilot's, since
+         * each re-plans 200 times). */
         CHECK_STR(str(j, "pilot"), "optimal");
         CHECK_STR(str(j, "verdict"), "safe");
         CHECK(num(j, "touchdown_ellipse") < 1.0);
@@ -440,16 +443,17 @@ TEST(replay_optimal_pilot_and_debrief)
         CHECK(num(j, "optimal_solve_s") > 0);
         /* --debrief: the flare keys. The live optimal pilot flies the newest plan, not the
          * ghost the debrief compares it with (the optimum from the failure): its plans, re-made
-         * from its own state, pull earlier (measured: 59.7 ft against the ghost's 48.0, 0.34 s
-         * earlier since the failure), so within 15 ft and 0.5 s of the ghost's. */
+         * from its own state, pull a little earlier (measured: 66.2 ft against the ghost's
+         * 63.6, 0.08 s earlier; from the default scenario's long glide 59.7 against 48.0 ft,
+         * 0.34 s), so within 6 ft and 0.3 s of the ghost's. */
         const json_t *fl = json_object_get(j, "flare");
         const json_t *fp = json_object_get(fl, "pilot"), *fo = json_object_get(fl, "optimal");
         CHECK(json_is_object(fp) && json_is_object(fo));
         CHECK(json_is_string(json_object_get(json_object_get(fl, "difference"), "words")));
         CHECK(fabs(num(fp, "collective_flare_start_height_ft") -
-                   num(fo, "collective_flare_start_height_ft")) < 15.0);
+                   num(fo, "collective_flare_start_height_ft")) < 6.0);
         CHECK(fabs(num(fp, "collective_flare_start_time_since_failure_s") -
-                   num(fo, "collective_flare_start_time_since_failure_s")) < 0.5);
+                   num(fo, "collective_flare_start_time_since_failure_s")) < 0.3);
         CHECK(strstr(str(j, "debrief_flare"), "debrief-flare.png") != NULL);
         json_decref(j);
     }
@@ -511,11 +515,10 @@ static void check_optimal_pilot_lands(const char *args)
 
 TEST(sim_optimal_pilot_lands)
 {
-    /* level-60kt-500ft lands as the default scenario does (replay_optimal_pilot_and_debrief;
-     * bench_optimal_pilot has the table): a long flight of re-plans not flown twice here. */
-    /* Next to the knee: the ghost's own E is 0.79 there, the narrowest margin shipped. */
-    check_optimal_pilot_lands("sim scenarios/level-40kt-100ft.json");
-    /* The ghost of the paper's problem, whose cyclic flicks between its stops in the flare. */
+    /* level-40kt-100ft (the ghost's own E 0.79, the narrowest margin shipped) is
+     * replay_optimal_pilot_and_debrief's and test_pilot_optimal_live's; the long glides
+     * (level-60kt-500ft, 230 re-plans a flight) bench_optimal_pilot's. The ghost of the paper's
+     * problem, whose cyclic flicks between its stops in the flare, then the live plans: */
     check_optimal_pilot_lands("sim scenarios/level-40kt-100ft.json --no-rate-limits");
 }
 
