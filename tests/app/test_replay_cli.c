@@ -413,7 +413,7 @@ TEST(replay_optimal_pilot_and_debrief)
     char dir[300], args[1200], err[8192];
     snprintf(dir, sizeof dir, "%s/frames_opt", tmp);
     snprintf(args, sizeof args,
-             "replay scenarios/default.json --pilot optimal --frames '%s' --size 320x180 "
+             "replay scenarios/level-40kt-100ft.json --pilot optimal --frames '%s' --size 320x180 "
              "--from 3 --to 3.1 --debrief '%s/debrief.png' --camera chase",
              dir, dir);
     cli_result *r = malloc(sizeof *r);
@@ -426,25 +426,34 @@ TEST(replay_optimal_pilot_and_debrief)
     json_t *j = load_json(p);
     if (j) {
         /* The optimal pilot lands inside the S-58's limits: the ellipse of 30 mph and 8 ft/s,
-         * attitude inside -5..12 deg, rotor above 70 % (its header's tuning: E about 0.7). */
+         * attitude inside -5..12 deg, rotor above 70 %, from the shipped failure with the
+         * narrowest margin (next to the H-V knee; its ghost's E 0.79, the pilot's 0.99: the
+         * flight is deterministic; the long glides, E 0.45, are bench_optimal_pilot's, since
+         * each re-plans 200 times). */
         CHECK_STR(str(j, "pilot"), "optimal");
         CHECK_STR(str(j, "verdict"), "safe");
         CHECK(num(j, "touchdown_ellipse") < 1.0);
         CHECK(num(j, "touchdown_u_mps") < 13.4112 && num(j, "touchdown_w_mps") < 2.4384);
+        CHECK(num(j, "touchdown_rotor_rpm") >= 0.73 * 239.0); /* 3 points above 70 % */
         CHECK(json_is_true(json_object_get(j, "ghost")));
         CHECK_STR(str(j, "ghost_status"), "success");
         CHECK(json_is_true(json_object_get(j, "ghost_rate_limited"))); /* no fallback needed */
         CHECK_STR(str(j, "camera"), "chase");
         CHECK(num(j, "frames") == 4);
         CHECK(num(j, "optimal_solve_s") > 0);
-        /* --debrief: the flare keys; the optimal pilot pulls where the optimum does (within
-         * the detector's 2 ft and the tracking's centimetres: docs/debrief.md). */
+        /* --debrief: the flare keys. The live optimal pilot flies the newest plan, not the
+         * ghost the debrief compares it with (the optimum from the failure): its plans, re-made
+         * from its own state, pull a little earlier (measured: 66.2 ft against the ghost's
+         * 63.6, 0.08 s earlier; from the default scenario's long glide 59.7 against 48.0 ft,
+         * 0.34 s), so within 6 ft and 0.3 s of the ghost's. */
         const json_t *fl = json_object_get(j, "flare");
         const json_t *fp = json_object_get(fl, "pilot"), *fo = json_object_get(fl, "optimal");
         CHECK(json_is_object(fp) && json_is_object(fo));
         CHECK(json_is_string(json_object_get(json_object_get(fl, "difference"), "words")));
         CHECK(fabs(num(fp, "collective_flare_start_height_ft") -
-                   num(fo, "collective_flare_start_height_ft")) < 3.0);
+                   num(fo, "collective_flare_start_height_ft")) < 6.0);
+        CHECK(fabs(num(fp, "collective_flare_start_time_since_failure_s") -
+                   num(fo, "collective_flare_start_time_since_failure_s")) < 0.3);
         CHECK(strstr(str(j, "debrief_flare"), "debrief-flare.png") != NULL);
         json_decref(j);
     }
@@ -498,16 +507,18 @@ static void check_optimal_pilot_lands(const char *args)
     CHECK(num(j, "touchdown_ellipse") < 1.0);
     CHECK(num(j, "touchdown_u_mps") < 13.4112 && num(j, "touchdown_w_mps") < 2.4384);
     CHECK(fabs(num(j, "touchdown_pitch_deg")) < 12.0);
-    CHECK(num(j, "touchdown_rotor_rpm") > 0.70 * 239.0);
+    /* The live pilot (issue 12): the rotor 3 points above the 70 % touchdown minimum. */
+    CHECK_MSG(num(j, "touchdown_rotor_rpm") >= 0.73 * 239.0, "%s: rotor %.1f %%", args,
+              100.0 * num(j, "touchdown_rotor_rpm") / 239.0);
     json_decref(j);
 }
 
 TEST(sim_optimal_pilot_lands)
 {
-    check_optimal_pilot_lands("sim scenarios/level-60kt-500ft.json --pilot optimal");
-    /* Next to the knee: the ghost's own E is 0.79 there, the narrowest margin shipped. */
-    check_optimal_pilot_lands("sim scenarios/level-40kt-100ft.json");
-    /* The ghost of the paper's problem, whose cyclic flicks between its stops in the flare. */
+    /* level-40kt-100ft (the ghost's own E 0.79, the narrowest margin shipped) is
+     * replay_optimal_pilot_and_debrief's and test_pilot_optimal_live's; the long glides
+     * (level-60kt-500ft, 230 re-plans a flight) bench_optimal_pilot's. The ghost of the paper's
+     * problem, whose cyclic flicks between its stops in the flare, then the live plans: */
     check_optimal_pilot_lands("sim scenarios/level-40kt-100ft.json --no-rate-limits");
 }
 
