@@ -5,7 +5,9 @@
  * left: rotor-speed dial (green/yellow/red arcs from render_def) and the flight data (airspeed,
  * height, rate of descent, pitch). Top centre: time since the failure, engine state, warnings.
  * Top right: collective and cyclic bars with the ghost's positions marked in cyan. Bottom
- * right: the H-V inset. Top centre, under the warnings: the touchdown verdict once known. Font:
+ * right: the H-V inset. Top centre, under the warnings: the touchdown verdict once known. Left,
+ * under the flight data, when the frame asks for it: the survivability gauge (E* from here, its
+ * bands and words). Bottom left: the window's notices. Font:
  * DejaVu Sans (Debian fonts-dejavu-core) through cairo's toy text API. */
 #include "render/render_internal.h"
 #include "sim/model/units.h"
@@ -60,6 +62,37 @@ void render_hud_format(const render_frame *f, render_hud_text *o)
     static const char *const verdicts[] = {"", "SAFE", "HARD", "CRASH"};
     int v = (int)h->verdict;
     snprintf(o->verdict, sizeof o->verdict, "%s", (v >= 0 && v <= 3) ? verdicts[v] : "");
+    /* The gauge: a number only from a current plan (never a stale one). */
+    const bool num = (h->gauge == RENDER_GAUGE_LIVE || h->gauge == RENDER_GAUGE_HELD) &&
+                     isfinite(h->gauge_e_star);
+    if (h->gauge == RENDER_GAUGE_OFF) return;
+    if (num)
+        snprintf(o->gauge, sizeof o->gauge, "E* %.2f", h->gauge_e_star);
+    else
+        snprintf(o->gauge, sizeof o->gauge, "E* ---");
+    const char *words = "", *note = "";
+    switch (h->gauge) {
+    case RENDER_GAUGE_LIVE:
+        if (!num) {
+            words = "E* UNKNOWN", note = "no current plan";
+        } else if (h->gauge_e_star > 1.0) {
+            words = "NO SAFE LANDING LEFT", note = "ghost: the softest touchdown";
+        } else if (h->gauge_e_star > RENDER_GAUGE_AMBER_FROM) {
+            words = "SAFE LANDING: LITTLE MARGIN", note = "fly the ghost's controls";
+        } else {
+            words = "SAFE LANDING EXISTS", note = "the ghost flies it from here";
+        }
+        break;
+    case RENDER_GAUGE_HELD:
+        words = "LAST PLAN KEPT", note = "too low to re-plan: flare";
+        break;
+    case RENDER_GAUGE_UNKNOWN:
+    default:
+        words = "E* UNKNOWN", note = h->gauge_failed ? "the re-plan failed" : "no current plan";
+        break;
+    }
+    snprintf(o->gauge_words, sizeof o->gauge_words, "%s", words);
+    snprintf(o->gauge_note, sizeof o->gauge_note, "%s", note);
 }
 
 static void set_rgb(cairo_t *cr, hud_rgb c, double a)
@@ -358,6 +391,63 @@ static void draw_hv_inset(cairo_t *cr, double W, double H, const render_hud *h)
 #undef SY
 }
 
+/* The survivability gauge: left, under the flight data (design units). A scale of E* from 0 to
+ * GAUGE_E_MAX with its bands, a pointer at E* when there is a current number, and the words. */
+#define GAUGE_X     20.0
+#define GAUGE_Y     435.0
+#define GAUGE_W     240.0
+#define GAUGE_H     104.0
+#define GAUGE_E_MAX 2.0
+
+static hud_rgb gauge_color(double e)
+{
+    return e > 1.0 ? c_red : e > RENDER_GAUGE_AMBER_FROM ? c_yellow : c_green;
+}
+
+static void draw_gauge(cairo_t *cr, const render_hud *h, const render_hud_text *t)
+{
+    if (h->gauge == RENDER_GAUGE_OFF) return;
+    panel(cr, GAUGE_X, GAUGE_Y, GAUGE_W, GAUGE_H);
+    const bool num = t->gauge[3] != '-';
+    const bool held = h->gauge == RENDER_GAUGE_HELD;
+    const hud_rgb c = !num ? c_grey : held ? c_white : gauge_color(h->gauge_e_star);
+    text(cr, GAUGE_X + 12, GAUGE_Y + 22, 13, false, AL_LEFT, c_grey, "LANDING");
+    text(cr, GAUGE_X + GAUGE_W - 12, GAUGE_Y + 26, 22, true, AL_RIGHT, c, t->gauge);
+    /* The scale: green, amber, red; dimmed when there is no current number. */
+    const double sx = GAUGE_X + 12, sw = GAUGE_W - 24, sy = GAUGE_Y + 36, sh = 10;
+    const struct {
+        double lo, hi;
+        hud_rgb c;
+    } bands[] = {{0.0, RENDER_GAUGE_AMBER_FROM, c_green},
+                 {RENDER_GAUGE_AMBER_FROM, 1.0, c_yellow},
+                 {1.0, GAUGE_E_MAX, c_red}};
+    for (size_t i = 0; i < sizeof bands / sizeof bands[0]; i++) {
+        cairo_rectangle(cr, sx + sw * bands[i].lo / GAUGE_E_MAX, sy,
+                        sw * (bands[i].hi - bands[i].lo) / GAUGE_E_MAX, sh);
+        set_rgb(cr, bands[i].c, num && !held ? 0.9 : 0.3);
+        cairo_fill(cr);
+    }
+    /* The safe landing's edge, E* = 1. */
+    cairo_move_to(cr, sx + sw / GAUGE_E_MAX, sy - 3);
+    cairo_line_to(cr, sx + sw / GAUGE_E_MAX, sy + sh + 3);
+    set_rgb(cr, c_white, 0.9);
+    cairo_set_line_width(cr, 1.5);
+    cairo_stroke(cr);
+    if (num) {
+        const double e = fmin(fmax(h->gauge_e_star, 0.0), GAUGE_E_MAX);
+        const double px = sx + sw * e / GAUGE_E_MAX;
+        cairo_move_to(cr, px, sy + sh + 1);
+        cairo_line_to(cr, px - 7, sy + sh + 12);
+        cairo_line_to(cr, px + 7, sy + sh + 12);
+        cairo_close_path(cr);
+        set_rgb(cr, c_white, 1.0);
+        cairo_fill(cr);
+    }
+    const hud_rgb wc = !num || held ? c_grey : gauge_color(h->gauge_e_star);
+    text(cr, GAUGE_X + 12, GAUGE_Y + 78, 15, true, AL_LEFT, wc, t->gauge_words);
+    text(cr, GAUGE_X + 12, GAUGE_Y + 96, 12, false, AL_LEFT, c_grey, t->gauge_note);
+}
+
 static void draw_verdict(cairo_t *cr, double W, double H, const render_hud *h,
                          const render_hud_text *t)
 {
@@ -387,23 +477,41 @@ static double hud_scale(int width, int height)
 #define NOTICE_W      600.0
 #define NOTICE_LINE_H 30.0
 
+/* The notice panel's box (design units): bottom left; when the gauge is drawn and the notices
+ * would reach up to it (a small window with several notices), beside the gauge instead, as
+ * wide as the room left of the H-V inset allows (its text scaled down to fit). */
+static void notice_box(double W, double H, const render_hud *h, int n, double box[4])
+{
+    const double nh = 12.0 + NOTICE_LINE_H * n;
+    box[0] = NOTICE_X, box[1] = H - 20 - nh, box[2] = NOTICE_W, box[3] = nh;
+    if (h->gauge != RENDER_GAUGE_OFF && box[1] < GAUGE_Y + GAUGE_H + 10.0) {
+        box[0] = GAUGE_X + GAUGE_W + 10.0;
+        box[2] = fmin(NOTICE_W, fmax(W - 350.0 - 10.0 - box[0], 200.0));
+    }
+}
+
 int render_hud_rects(int width, int height, const render_frame *f,
                      render_rect out[RENDER_HUD_RECTS])
 {
     const double s = hud_scale(width, height), W = width / s, H = height / s;
     const int nn =
         f->hud.notice_count < RENDER_NOTICES_MAX ? f->hud.notice_count : RENDER_NOTICES_MAX;
-    const double nh = 12.0 + NOTICE_LINE_H * nn;
+    double nb[4];
+    notice_box(W, H, &f->hud, nn, nb);
     /* The panels of the draw_* functions (design units), the centre column as one. */
-    const double r[RENDER_HUD_RECTS][4] = {
-        {20, 20, 200, 215},                    /* rotor dial */
-        {20, 245, 240, 180},                   /* flight data */
-        {0.5 * W - 252, 18, 504, 300},         /* time, warnings, verdict */
-        {W - 230, 20, 210, 300},               /* controls */
-        {W - 350, H - 260, 330, 240},          /* H-V inset */
-        {NOTICE_X, H - 20 - nh, NOTICE_W, nh}, /* notices */
+    double r[RENDER_HUD_RECTS][4] = {
+        {20, 20, 200, 215},            /* rotor dial */
+        {20, 245, 240, 180},           /* flight data */
+        {0.5 * W - 252, 18, 504, 300}, /* time, warnings, verdict */
+        {W - 230, 20, 210, 300},       /* controls */
+        {W - 350, H - 260, 330, 240},  /* H-V inset */
     };
-    const int n = nn > 0 ? RENDER_HUD_RECTS : RENDER_HUD_RECTS - 1;
+    int n = 5;
+    if (f->hud.gauge != RENDER_GAUGE_OFF) {
+        const double g[4] = {GAUGE_X, GAUGE_Y, GAUGE_W, GAUGE_H};
+        memcpy(r[n++], g, sizeof g);
+    }
+    if (nn > 0) memcpy(r[n++], nb, sizeof nb);
     for (int i = 0; i < n; i++) {
         int x0 = (int)floor(r[i][0] * s) - 2, y0 = (int)floor(r[i][1] * s) - 2;
         int x1 = (int)ceil((r[i][0] + r[i][2]) * s) + 2,
@@ -415,18 +523,20 @@ int render_hud_rects(int width, int height, const render_frame *f,
     return n;
 }
 
-static void draw_notices(cairo_t *cr, double H, const render_hud *h)
+static void draw_notices(cairo_t *cr, double W, double H, const render_hud *h)
 {
     const int n = h->notice_count < RENDER_NOTICES_MAX ? h->notice_count : RENDER_NOTICES_MAX;
     if (n <= 0) return;
-    const double nh = 12.0 + NOTICE_LINE_H * n, y0 = H - 20 - nh;
-    panel(cr, NOTICE_X, y0, NOTICE_W, nh);
+    double b[4];
+    notice_box(W, H, h, n, b);
+    panel(cr, b[0], b[1], b[2], b[3]);
+    const double size = 18.0 * fmin(b[2] / NOTICE_W, 1.0);
     for (int i = 0; i < n; i++) {
         const render_notice *k = &h->notices[i];
         const hud_rgb c = k->level == RENDER_NOTICE_WARNING   ? c_red
                           : k->level == RENDER_NOTICE_CAUTION ? c_yellow
                                                               : c_white;
-        text(cr, NOTICE_X + 14, y0 + 6 + NOTICE_LINE_H * (i + 0.75), 18,
+        text(cr, b[0] + 14, b[1] + 6 + NOTICE_LINE_H * (i + 0.75), size,
              k->level != RENDER_NOTICE_INFO, AL_LEFT, c, k->text);
     }
 }
@@ -446,6 +556,7 @@ void render_hud_draw(cairo_t *cr, int width, int height, const render_def *def,
     draw_controls(cr, W, f, &t);
     if (def->hv_inset) draw_hv_inset(cr, W, H, &f->hud);
     draw_verdict(cr, W, H, &f->hud, &t);
-    draw_notices(cr, H, &f->hud);
+    draw_gauge(cr, &f->hud, &t);
+    draw_notices(cr, W, H, &f->hud);
     cairo_restore(cr);
 }

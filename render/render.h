@@ -130,6 +130,20 @@ typedef struct render_notice {
     render_notice_level level;
 } render_notice;
 
+/* The survivability gauge (issue 12): E*, the smallest touchdown ellipse value the helicopter
+ * can still reach from its state now (the live ghost's plan). E* <= 1: a safe landing still
+ * exists; above 1 none remains (the plan then lands as softly as it can). */
+typedef enum render_gauge_state {
+    RENDER_GAUGE_OFF = 0, /* no gauge (no live ghost, or before the failure) */
+    RENDER_GAUGE_LIVE,    /* a current plan: gauge_e_star is its E* */
+    RENDER_GAUGE_HELD,    /* too low or too late to re-plan: the last plan is kept (its E* in
+                             gauge_e_star while it is current, NaN once it has aged) */
+    RENDER_GAUGE_UNKNOWN, /* no plan yet, a failed re-plan, or a plan too old: no number */
+} render_gauge_state;
+
+/* Where the gauge's colours change (E*): green up to this, amber up to 1, red above. */
+#define RENDER_GAUGE_AMBER_FROM 0.7
+
 typedef struct render_hud {
     double rotor_speed_ratio; /* Omega / Omega_0 (1 = 100 %) */
     double airspeed_mps;      /* shown in kt */
@@ -150,10 +164,14 @@ typedef struct render_hud {
     int hv_boundary_count;
     const render_hv_point *hv_track;
     int hv_track_count;
-    render_verdict verdict;                 /* NONE until touchdown */
-    char verdict_reason[RENDER_REASON_MAX]; /* e.g. "sink rate 11.2 ft/s > 8 ft/s" */
+    render_verdict verdict;                    /* NONE until touchdown */
+    char verdict_reason[RENDER_REASON_MAX];    /* e.g. "sink rate 11.2 ft/s > 8 ft/s" */
     render_notice notices[RENDER_NOTICES_MAX]; /* the notice panel, drawn when count > 0 */
     int notice_count;
+    render_gauge_state gauge; /* OFF: not drawn (the HUD as before, pixel for pixel) */
+    double gauge_e_star;      /* LIVE (and HELD while current): E*; else NaN */
+    bool gauge_failed;        /* UNKNOWN because the latest re-plan failed (else: none yet or
+                                 too old) */
 } render_hud;
 
 typedef struct render_frame {
@@ -175,16 +193,19 @@ typedef struct render_frame {
 
 /* The HUD's formatted strings (UTF-8), as drawn. */
 typedef struct render_hud_text {
-    char rotor[24];      /* "87 %" */
-    char airspeed[24];   /* "65 kt" */
-    char height[24];     /* "350 ft" */
-    char descent[24];    /* "1850 ft/min" (negative when climbing) */
-    char pitch[24];      /* "+5.0°" */
-    char time[32];       /* "T+3.2 s", "T-2.0 s" */
-    char engine[24];     /* "ENGINE OUT" or "ENGINE ON" */
-    char collective[24]; /* "42 %" (of full up) */
-    char cyclic[24];     /* "12 % AFT", "30 % FWD", "0 %" */
-    char verdict[16];    /* "SAFE", "HARD", "CRASH" or "" */
+    char rotor[24];       /* "87 %" */
+    char airspeed[24];    /* "65 kt" */
+    char height[24];      /* "350 ft" */
+    char descent[24];     /* "1850 ft/min" (negative when climbing) */
+    char pitch[24];       /* "+5.0°" */
+    char time[32];        /* "T+3.2 s", "T-2.0 s" */
+    char engine[24];      /* "ENGINE OUT" or "ENGINE ON" */
+    char collective[24];  /* "42 %" (of full up) */
+    char cyclic[24];      /* "12 % AFT", "30 % FWD", "0 %" */
+    char verdict[16];     /* "SAFE", "HARD", "CRASH" or "" */
+    char gauge[24];       /* "E* 0.42", "E* ---" (unknown), "" (off) */
+    char gauge_words[48]; /* "SAFE LANDING EXISTS", "NO SAFE LANDING LEFT", ... */
+    char gauge_note[48];  /* the line under it: "margin", "re-plan failed", ... */
 } render_hud_text;
 
 /* Fills d with the defaults written beside each field. */

@@ -69,7 +69,7 @@ void render_scene_draw(render_scene *s, const render_def *def, const render_fram
 typedef struct render_rect {
     int x, y, w, h;
 } render_rect;
-#define RENDER_HUD_RECTS 6 /* at most */
+#define RENDER_HUD_RECTS 7 /* at most */
 
 /* Blends a premultiplied B,G,R,A overlay (top row first, stride_bytes) over the frame, only
  * inside the n rectangles (uploaded and drawn there alone). */
@@ -87,7 +87,8 @@ void render_scene_read(render_scene *s, uint8_t *bgra, int stride_bytes);
 void render_hud_draw(cairo_t *cr, int width, int height, const render_def *def,
                      const render_frame *f);
 /* The rectangles (pixels) that hold everything render_hud_draw draws for frame f (the notice
- * panel only when it has notices); returns how many, at most RENDER_HUD_RECTS. */
+ * panel only when it has notices, the gauge only when it is on); returns how many, at most
+ * RENDER_HUD_RECTS. */
 int render_hud_rects(int width, int height, const render_frame *f,
                      render_rect out[RENDER_HUD_RECTS]);
 

@@ -2,6 +2,7 @@
 #include "sim/files/telemetry.h"
 
 #include <errno.h>
+#include <math.h>
 #include <string.h>
 #include <stdlib.h>
 
@@ -21,15 +22,28 @@ const char *telemetry_column_name(int i)
     return (i >= 0 && i < telemetry_column_count()) ? telemetry_names[i] : NULL;
 }
 
-int telemetry_write_header(FILE *f)
+/* The header line without its end; extra (or NULL) appended after a comma. */
+static int telemetry_header_line(FILE *f, const char *extra)
 {
     if (fputs("# autorot telemetry, format 1\n", f) < 0) return -1;
     for (int i = 0; i < telemetry_column_count(); i++)
         if (fprintf(f, "%s%s", i ? "," : "", telemetry_names[i]) < 0) return -1;
+    if (extra && fprintf(f, ",%s", extra) < 0) return -1;
     return fputc('\n', f) == EOF ? -1 : 0;
 }
 
-int telemetry_write_row(FILE *f, const telemetry_row *r)
+int telemetry_write_header(FILE *f)
+{
+    return telemetry_header_line(f, NULL);
+}
+
+int telemetry_write_header_gauge(FILE *f)
+{
+    return telemetry_header_line(f, TELEMETRY_GAUGE_HEADER);
+}
+
+/* The physics' columns, without the line's end. */
+static int telemetry_row_columns(FILE *f, const telemetry_row *r)
 {
     int first = 1;
 #define TELEMETRY_OUT(field, name, scale)                                                          \
@@ -37,6 +51,31 @@ int telemetry_write_row(FILE *f, const telemetry_row *r)
     first = 0;
     TELEMETRY_COLUMNS(TELEMETRY_OUT)
 #undef TELEMETRY_OUT
+    return 0;
+}
+
+int telemetry_write_row(FILE *f, const telemetry_row *r)
+{
+    if (telemetry_row_columns(f, r)) return -1;
+    return fputc('\n', f) == EOF ? -1 : 0;
+}
+
+int telemetry_write_row_gauge(FILE *f, const telemetry_row *r, const telemetry_gauge *g)
+{
+    if (telemetry_row_columns(f, r)) return -1;
+    /* "nan" spelled out: printf's spelling of a NaN differs between C libraries. */
+    char e[32], a[32];
+    if (isfinite(g->e_star))
+        snprintf(e, sizeof e, "%.9g", g->e_star);
+    else
+        snprintf(e, sizeof e, "nan");
+    if (isfinite(g->plan_age_s))
+        snprintf(a, sizeof a, "%.9g", g->plan_age_s);
+    else
+        snprintf(a, sizeof a, "nan");
+    if (fprintf(f, ",%s,%s,%s,%d", e, a, g->plan_status ? g->plan_status : "none",
+                g->plan_iterations) < 0)
+        return -1;
     return fputc('\n', f) == EOF ? -1 : 0;
 }
 
@@ -58,12 +97,29 @@ static void telemetry_file_note_failure(telemetry_file *t)
     }
 }
 
-int telemetry_file_open(telemetry_file *t, const char *path)
+static int telemetry_file_open_with(telemetry_file *t, const char *path, bool gauge)
 {
     t->failed = 0;
     if (atomic_file_open(&t->f, path)) return -1;
-    if (telemetry_write_header(t->f.fp)) telemetry_file_note_failure(t);
+    if (gauge ? telemetry_write_header_gauge(t->f.fp) : telemetry_write_header(t->f.fp))
+        telemetry_file_note_failure(t);
     return t->failed ? -1 : 0;
+}
+
+int telemetry_file_open(telemetry_file *t, const char *path)
+{
+    return telemetry_file_open_with(t, path, false);
+}
+
+int telemetry_file_open_gauge(telemetry_file *t, const char *path)
+{
+    return telemetry_file_open_with(t, path, true);
+}
+
+void telemetry_file_row_gauge(void *ctx, const telemetry_row *r, const telemetry_gauge *g)
+{
+    telemetry_file *t = ctx;
+    if (!t->failed && telemetry_write_row_gauge(t->f.fp, r, g)) telemetry_file_note_failure(t);
 }
 
 void telemetry_file_row(void *ctx, const telemetry_row *r)

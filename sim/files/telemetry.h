@@ -62,6 +62,27 @@ int telemetry_write_header(FILE *f);
 /* Writes one row, converted to the header's units, with 9 significant digits. */
 int telemetry_write_row(FILE *f, const telemetry_row *r);
 
+/* The survivability gauge at a row (issue 12: `--live-ghost`), written after the physics'
+ * columns and outside the hash: the hash is the physics', equal with and without the gauge for
+ * the same pilot inputs. e_star is NaN (written "nan") when the plan is stale or there is none,
+ * as the HUD then says "unknown"; plan_age_s is the shown plan's age (NaN without one);
+ * plan_status names the latest solve's outcome ("ok", "too_short", "failed", "bad_state", or
+ * "none" before the first plan); plan_iterations is its IPOPT iterations. The status string is
+ * the caller's (a literal). */
+typedef struct telemetry_gauge {
+    double e_star;
+    double plan_age_s;
+    const char *plan_status;
+    int plan_iterations;
+} telemetry_gauge;
+
+/* The gauge's column names, after the physics' (docs/formats.md). */
+#define TELEMETRY_GAUGE_HEADER "e_star,plan_age_s,plan_status,plan_iterations"
+
+/* The header with the gauge's columns, and a row with them. */
+int telemetry_write_header_gauge(FILE *f);
+int telemetry_write_row_gauge(FILE *f, const telemetry_row *r, const telemetry_gauge *g);
+
 /* FNV-1a 64 (sim/files/hash.h) continued over the raw bytes of the row's doubles, in column
  * order; start with TELEMETRY_HASH_INIT. */
 #define TELEMETRY_HASH_INIT HASH_FNV1A_INIT
@@ -89,6 +110,10 @@ typedef struct telemetry_file {
 
 int telemetry_file_open(telemetry_file *t, const char *path);
 void telemetry_file_row(void *ctx, const telemetry_row *r);
+/* The same with the gauge's columns: open writes their header, and rows are written by
+ * telemetry_file_row_gauge (a live ghost's row sink, ctx: the telemetry_file). */
+int telemetry_file_open_gauge(telemetry_file *t, const char *path);
+void telemetry_file_row_gauge(void *ctx, const telemetry_row *r, const telemetry_gauge *g);
 int telemetry_file_commit(telemetry_file *t);
 void telemetry_file_abort(telemetry_file *t);
 
