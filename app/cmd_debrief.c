@@ -9,14 +9,12 @@
  * the flights, the measurement; last the figure and the JSON, each written whole or not at all.
  */
 #define _POSIX_C_SOURCE 200809L
-#include <libgen.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
-#include <unistd.h>
 
 #include "app/cli/cli.h"
+#include "app/cli/cli_files.h"
 #include "app/cli/output.h"
 #include "app/commands.h"
 #include "app/debrief/flare_debrief.h"
@@ -50,6 +48,7 @@ typedef struct debrief_run {
 
 typedef struct debrief_job {
     cli c;
+    cli_files files;
     const char *scenario_path, *json_path, *plot_path;
     int aero;
     bool rate_limits;
@@ -95,31 +94,6 @@ static int collect_pilots(cli *c, int argc, char **argv, const char **out)
         out[n++] = v;
     }
     return n;
-}
-
-/* An output path: the extension among exts ("a .json file"), a directory that exists. */
-static int check_output(cli *c, const char *opt, const char *path, const char *const *exts,
-                        const char *allowed)
-{
-    const char *dot = strrchr(path, '.');
-    bool ok = false;
-    for (int i = 0; exts[i] && dot; i++) ok = ok || !strcasecmp(dot, exts[i]);
-    if (!ok)
-        return file_error_set(&c->err, "command line", 0, opt, path, allowed, "must be %s",
-                              allowed);
-    char *copy = malloc(strlen(path) + 1);
-    if (!copy) return file_error_set(&c->err, "command line", 0, opt, path, NULL, "out of memory");
-    strcpy(copy, path);
-    const char *dir = dirname(copy);
-    const int writable = access(dir, W_OK | X_OK) == 0;
-    char d[256];
-    snprintf(d, sizeof d, "%s", dir);
-    free(copy);
-    if (!writable)
-        return file_error_set(&c->err, "command line", 0, opt, path,
-                              "a file in an existing, writable directory",
-                              "the directory '%s' does not exist or cannot be written", d);
-    return 0;
 }
 
 /* A flight's label: the pilot's name, a recording's file name without its directory and .csv;
@@ -174,19 +148,24 @@ static int debrief_check(debrief_job *j, int argc, char **argv)
     }
     j->scenario_path = c->pos[0];
     const int np = collect_pilots(c, argc, argv, pilots);
-    static const char *const json_ext[] = {".json", NULL}, *const plot_ext[] = {".png", ".svg",
-                                                                                NULL};
+    static const char *const json_ext[] = {".json", NULL};
     j->json_path = cli_str(c, "output", NULL);
     j->plot_path = cli_str(c, "plot", NULL);
-    if (np < 0 || cli_choice(c, "aero", model_aero_names(), 0, &j->aero) ||
-        (j->json_path && check_output(c, "--output", j->json_path, json_ext, "a .json file")) ||
-        (j->plot_path &&
-         check_output(c, "--plot", j->plot_path, plot_ext, "a .png or .svg file"))) {
+    if (np < 0 || cli_choice(c, "aero", model_aero_names(), 0, &j->aero)) {
         cli_print_error(c);
         return 2;
     }
     j->rate_limits = !cli_has(c, "no-rate-limits");
     if (app_load_scenario("debrief", j->scenario_path, &j->sc)) return 2;
+    /* The files it reads and writes (app/cli/cli_files.h); each recording below. */
+    cli_files *files = &j->files;
+    if (cli_files_input(c, files, "the scenario file", j->sc->path) ||
+        cli_files_input(c, files, "its helicopter file", j->sc->heli_path) ||
+        (j->json_path && cli_files_output(c, files, "--output", j->json_path, json_ext)) ||
+        (j->plot_path && cli_files_output(c, files, "--plot", j->plot_path, cli_image_exts))) {
+        cli_print_error(c);
+        return 2;
+    }
     model_opts mo = {.aero = (model_aero)j->aero};
     model_init(&j->m, &j->sc->heli, j->sc->air_density_kg_m3, &mo);
 
@@ -198,18 +177,27 @@ static int debrief_check(debrief_job *j, int argc, char **argv)
         debrief_run *r = &j->runs[i];
         c->value[k] = np > 0 ? pilots[i] : NULL;
         c->present[k] = np > 0;
-        if (app_pilot_choose(c, j->sc, &r->ap)) {
+        if (app_pilot_choose(c, j->sc, &r->ap) ||
+            (r->ap.recording_path && cli_files_input(c, files, "--pilot", r->ap.recording_path))) {
             cli_print_error(c);
+            return 2;
+        }
+        file_error ferr;
+        if (app_pilot_check_failure(&r->ap, j->sc, &ferr)) { /* nobody to trigger a manual one */
+            cli_report("debrief", &ferr);
             return 2;
         }
         r->choice = np > 0 ? pilots[i] : scenario_pilot_name(r->ap.kind);
         run_label(j, i);
         if (r->ap.kind != SCENARIO_PILOT_RECORDED) continue;
-        file_error ferr;
         const int prc = app_pilot_create(&r->ap, j->sc, &j->m, NULL, &ferr, j->msg, sizeof j->msg);
         if (prc == 2) cli_report("debrief", &ferr);
         if (prc == 1) fprintf(stderr, "autorot debrief: %s\n", j->msg);
         if (prc) return prc;
+        if (app_pilot_check_failure(&r->ap, j->sc, &ferr)) {
+            cli_report("debrief", &ferr);
+            return 2;
+        }
     }
     return 0;
 }
@@ -234,8 +222,15 @@ static int debrief_fly(debrief_job *j, debrief_run *r)
     d.on_row = telemetry_rows_keep;
     d.row_ctx = &r->kept;
     app_pilot_session_setup(&r->ap, &d);
+    file_error start_err;
+    file_error_clear(&start_err);
+    d.bad_input = &start_err;
     session *s = session_create(&d, j->msg, sizeof j->msg);
     if (!s) {
+        if (start_err.message[0]) {
+            cli_report("debrief", &start_err);
+            return 2;
+        }
         fprintf(stderr, "autorot debrief: %s: %s\n", r->label, j->msg);
         return 1;
     }

@@ -8,6 +8,7 @@
 
 #include "app/run/app_pilot.h"
 #include "app/cli/cli.h"
+#include "app/cli/cli_files.h"
 #include "app/commands.h"
 #include "app/cli/output.h"
 #include "app/run/run_io.h"
@@ -52,9 +53,7 @@ int cmd_sim(int argc, char **argv)
         return 0;
     }
     int aero;
-    double hz;
-    if (cli_choice(&c, "aero", model_aero_names(), 0, &aero) ||
-        cli_number(&c, "telemetry-hz", 1, 1000, "Hz", 100, &hz)) {
+    if (cli_choice(&c, "aero", model_aero_names(), 0, &aero)) {
         cli_print_error(&c);
         return 2;
     }
@@ -62,8 +61,22 @@ int cmd_sim(int argc, char **argv)
     if (app_load_scenario("sim", c.pos[0], &sc)) return 2;
     file_error ferr;
     app_pilot ap;
-    if (app_pilot_choose(&c, sc, &ap)) {
+    const char *rpath = cli_str(&c, "record", NULL);
+    const char *tpath = cli_str(&c, "telemetry", NULL);
+    int every;
+    cli_files files = {0};
+    if (app_pilot_choose(&c, sc, &ap) || app_telemetry_rate(&c, sc->physics_step_s, &every) ||
+        cli_files_input(&c, &files, "the scenario file", sc->path) ||
+        cli_files_input(&c, &files, "its helicopter file", sc->heli_path) ||
+        (ap.recording_path && cli_files_input(&c, &files, "--pilot", ap.recording_path)) ||
+        (tpath && cli_files_output(&c, &files, "--telemetry", tpath, NULL)) ||
+        (rpath && cli_files_output(&c, &files, "--record", rpath, NULL))) {
         cli_print_error(&c);
+        free(sc);
+        return 2;
+    }
+    if (app_pilot_check_failure(&ap, sc, &ferr)) {
+        cli_report("sim", &ferr);
         free(sc);
         return 2;
     }
@@ -90,8 +103,11 @@ int cmd_sim(int argc, char **argv)
         fprintf(stderr, "autorot sim: %s\n", msg);
         goto done;
     }
-    const char *rpath = cli_str(&c, "record", NULL);
-    const char *tpath = cli_str(&c, "telemetry", NULL);
+    if (app_pilot_check_failure(&ap, sc, &ferr)) { /* the recording holds no failure step */
+        cli_report("sim", &ferr);
+        rc = 2;
+        goto done;
+    }
     pilot *flier = app_run_io_open(&io, "sim", sc, (model_aero)aero, &ap, tpath, rpath);
     if (!flier) goto done;
     session_def d;
@@ -99,7 +115,7 @@ int cmd_sim(int argc, char **argv)
     d.sc = sc;
     d.opts = mo;
     d.pilot = flier;
-    d.telemetry_every = app_telemetry_every(hz, sc->physics_step_s);
+    d.telemetry_every = every;
     d.on_row = tpath ? telemetry_file_row : NULL;
     d.row_ctx = &io.sink;
     app_pilot_session_setup(&ap, &d);
@@ -108,9 +124,17 @@ int cmd_sim(int argc, char **argv)
         goto done;
     }
     ode = true;
+    file_error start_err;
+    file_error_clear(&start_err);
+    d.bad_input = &start_err;
     s = session_create(&d, msg, sizeof msg);
     if (!s) {
-        fprintf(stderr, "autorot sim: %s\n", msg);
+        if (start_err.message[0]) {
+            cli_report("sim", &start_err);
+            rc = 2;
+        } else {
+            fprintf(stderr, "autorot sim: %s\n", msg);
+        }
         goto done;
     }
     const session_status st = session_run(s);
@@ -129,15 +153,18 @@ int cmd_sim(int argc, char **argv)
     json_object_set_new(o, "aero", json_string(model_aero_name(m.opts.aero)));
     run_summary_add(o, sum, st);
     app_pilot_summary_add(&ap, o);
-    if (tpath) json_object_set_new(o, "telemetry", json_string(tpath));
-    if (rpath) json_object_set_new(o, "recording", json_string(rpath));
+    rc = st == SESSION_ERROR ? 1 : 0;
+    /* Files first: the summary names only those in place (null for one that failed). */
+    if (app_run_io_commit(&io)) rc = 1;
+    if (tpath)
+        json_object_set_new(o, "telemetry",
+                            io.telemetry_written ? json_string(tpath) : json_null());
+    if (rpath)
+        json_object_set_new(o, "recording", io.record_written ? json_string(rpath) : json_null());
     if (opt.attempted) {
         json_object_set_new(o, "optimal_status", json_string(app_optimal_status_name(&opt)));
         json_object_set_new(o, "optimal_solve_s", output_real(opt.solve_s));
     }
-    rc = st == SESSION_ERROR ? 1 : 0;
-    /* Files first: the summary names them, so it is printed only once they are in place. */
-    if (app_run_io_commit(&io)) rc = 1;
     output_json_stdout(o);
     json_decref(o);
 done:

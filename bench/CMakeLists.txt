@@ -1,5 +1,5 @@
 # Benchmarks: programs that print figures (never timed tests).
-foreach(area physics optimal planner render fly)
+foreach(area physics optimal planner render audio fly)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

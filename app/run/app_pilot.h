@@ -62,6 +62,15 @@ int app_pilot_create(app_pilot *ap, const scenario *sc, const model *m, const ap
                      file_error *ferr, char *msg, size_t msg_size);
 void app_pilot_free(app_pilot *ap);
 
+/* A manual failure (failure.manual) needs someone to trigger it: the trainee in `autorot fly`,
+ * or, in a headless run, a recording that holds the step where it was triggered (the recorded
+ * pilot's file supplies it). Refuses a manual-failure scenario for any other headless pilot, or
+ * ap NULL (a command without a pilot: optimal), and a loaded complete recording without a
+ * failure row (a partial one is flown to where it ends).
+ * Returns 0, or -1 with ferr (bad input: exit status 2). Call it again once a recording is
+ * loaded (app_pilot_create). */
+int app_pilot_check_failure(const app_pilot *ap, const scenario *sc, file_error *ferr);
+
 /* A recorded pilot's keys of a run's summary: "recording_partial" (true when the recording was
  * cut short and the run flew what it holds). Nothing for the other pilots. */
 void app_pilot_summary_add(const app_pilot *ap, json_t *o);

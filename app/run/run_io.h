@@ -33,6 +33,7 @@ typedef struct app_run_io {
     recording_writer rw;
     pilot recorder;
     bool sink_open, rec_open, have_recorder;
+    bool telemetry_written, record_written; /* committed: only these may be named */
 } app_run_io;
 
 /* Opens the recording around ap's pilot (record_path; its header names the run's aerodynamics
@@ -42,7 +43,8 @@ typedef struct app_run_io {
 pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, model_aero aero,
                        app_pilot *ap, const char *telemetry_path, const char *record_path);
 
-/* Renames both files into place. Returns 0, or 1 after printing why. */
+/* Renames both files into place (each that fails is removed, and its *_written stays false).
+ * Returns 0, or 1 after printing why. */
 int app_run_io_commit(app_run_io *io);
 
 /* Removes what was not committed and frees the recorder. */
@@ -53,5 +55,13 @@ int app_mkdirs(const char *dir);
 
 /* Telemetry rows every so many physics steps for hz rows per second (at least 1). */
 int app_telemetry_every(double hz, double physics_step_s);
+
+/* --telemetry-hz (1 to 1000, default 100) for the scenario's physics step, as rows every
+ * *every steps. A rate must be one the step gives exactly, the step rate divided by a whole
+ * number (a 10 ms step gives 100, 50, 33.33 ... Hz: 1000 Hz used to give 100 Hz silently);
+ * another is refused with the nearest rates that work. Without the option, 100 Hz, or the
+ * nearest rate the step gives, stated on stderr as "autorot CMD: ...". Returns 0, or -1 with
+ * c->err (bad input). */
+int app_telemetry_rate(cli *c, double physics_step_s, int *every);
 
 #endif

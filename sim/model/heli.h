@@ -16,6 +16,25 @@
 /* Standard gravity (MODEL.md: g = 9.80665 m/s^2). */
 #define HELI_G_MPS2 9.80665
 
+/* What the helicopter sounds like (audio/ synthesises it; docs/audio.md has the formulas).
+ * Levels are the peak amplitude of each sound at its reference condition, in dB relative to
+ * full scale (0 dBFS = 1.0 in the synthesis's float output); the synthesis converts them. */
+typedef struct heli_sound {
+    double tail_rotor_gear_ratio;  /* tail rotor turns per main rotor turn */
+    double engine_gear_ratio;      /* engine crankshaft turns per main rotor turn (powered) */
+    double engine_firings_per_rev; /* cylinder firings per crankshaft turn (4-stroke: n/2) */
+    double horn_hz;                /* the low-rotor horn's fundamental */
+    double horn_level_dbfs;
+    double rotor_level_dbfs;      /* blade passage at Omega_0 and T = W */
+    double blade_slap_level_dbfs; /* slap at T = W, wake in the disc, forward flight */
+    double tail_rotor_level_dbfs; /* at Omega_0, full engine torque */
+    double engine_level_dbfs;     /* at full torque */
+    double wind_level_dbfs;       /* at 100 kt */
+    double touchdown_level_dbfs;  /* at a sink rate of touchdown_w_max_mps */
+    double crash_level_dbfs;
+    int tail_rotor_blade_count;
+} heli_sound;
+
 typedef struct heli_params {
     char name[HELI_NAME_MAX];
 
@@ -93,6 +112,13 @@ typedef struct heli_params {
     double touchdown_pitch_min_rad;   /* nose-down limit (nose-over) */
     double touchdown_pitch_max_rad;   /* nose-up limit (tail strike) */
     double touchdown_rotor_min_ratio; /* Omega/Omega_0 below which the rotor cannot cushion */
+
+    /* Low-rotor-RPM warning (sim/model/low_rotor.h), one for the horn and the HUD: on below
+     * low_rotor_warning_ratio of Omega_0, off again at or above that plus the hysteresis. */
+    double low_rotor_warning_ratio;
+    double low_rotor_hysteresis_ratio;
+
+    heli_sound sound;
 } heli_params;
 
 /* Constants that follow from the parameters and the air density (MODEL.md 16.1). */
@@ -111,6 +137,9 @@ typedef struct heli_derived {
 /* Fills p with the S-58-class example of MODEL.md (Table 1 and Section 2.2 estimates). */
 void heli_params_s58(heli_params *p);
 
+/* Fills s with the S-58's sound (also the helicopter file's defaults for a file without them). */
+void heli_sound_s58(heli_sound *s);
+
 /* Computes the derived constants for the air density rho_kg_m3. */
 void heli_derive(const heli_params *p, double rho_kg_m3, heli_derived *d);
 
@@ -122,6 +151,23 @@ double heli_collective_position(const heli_params *p, double collective_rad);
 double heli_cyclic_position(const heli_params *p, double cyclic_rad);
 double heli_collective_rad(const heli_params *p, double lever_position);
 double heli_cyclic_rad(const heli_params *p, double stick_position);
+
+/* The landing gear at rest, what the ODE world's contacts can carry (sim/world/world.h): the
+ * c.g. must lie between the axles (main ahead, tail behind), and each wheel's contact sphere,
+ * whose depth in the ground is the strut's compression, must sink less than its radius under
+ * its static share of the weight: the tail wheel carries W x_main / (x_main - x_tail), each of
+ * the two mains half of W (-x_tail) / (x_main - x_tail). Past the radius the axle would be
+ * underground; with the c.g. at the tail wheel (tail_gear_x_m 0) it carries all the weight,
+ * sinks 0.71 m on the S-58's 0.2 m tyre, and the helicopter teeters on it (ODE's LCP solver
+ * then failed in the roll-out). The S-58's tail wheel carries 15 % and sinks 0.11 m. */
+typedef struct heli_gear_limits {
+    double tail_x_min_m, tail_x_max_m; /* tail_gear_x_m strictly between (-HUGE_VAL: none) */
+    double weight_max_n;               /* the largest weight the gear carries so (HUGE_VAL) */
+} heli_gear_limits;
+
+/* The limits for p's gear at p->mass_kg (weight_max_n for its geometry, any mass); the
+ * tail limits need main_gear_x_m > 0 (else both are 0: no tail position works). */
+void heli_gear_limits_of(const heli_params *p, heli_gear_limits *out);
 
 /* Returns the name of the first parameter outside its physical range, or NULL if all are
  * acceptable. Used as a last guard by every entry point (files validate with ranges first). */

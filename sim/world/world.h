@@ -5,7 +5,8 @@
  * model (sim/model) are computed from the state at the start of the step and applied as
  * custom forces at the c.g.; ODE integrates the body, and the rotor speed is integrated
  * alongside with the same step. The ground is a plane; the wheels are sphere geoms whose
- * contact stiffness and damping come from the gear parameters through ERP and CFM. This file
+ * contact stiffness and damping come from the gear parameters through ERP and CFM (the two
+ * main wheels, which the plane keeps level, as one sphere on the centre line). This file
  * and world.c are the only place that converts between ODE's frame and the paper's state.
  *
  * Heights: height_m is the height of the wheels above the ground at zero pitch (the c.g.
@@ -85,5 +86,10 @@ const char *world_message(const world *w);
 
 /* The wheels' unloaded height below the c.g. at zero pitch. */
 double world_gear_height_m(const heli_params *p);
+
+/* The lowest wheel's clearance above the ground, m (negative: below it), with the wheels at
+ * height_m (world_snapshot.height_m) and the fuselage at pitch_rad; *tail (may be NULL) tells
+ * whether that wheel is the tail wheel. */
+double world_wheel_clearance_m(const heli_params *p, double height_m, double pitch_rad, bool *tail);
 
 #endif

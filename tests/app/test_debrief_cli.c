@@ -128,9 +128,12 @@ TEST(bad_input_exits_2_before_any_work)
     snprintf(args, sizeof args, "debrief scenarios/hover-600ft.json --pilot 'recorded:%s'", rec);
     cli_bad(tmp, args, "attempt1.csv", "scenario");
     snprintf(args, sizeof args, "debrief scenarios/default.json -o '%s/x.txt'", tmp);
-    cli_bad(tmp, args, "--output", "a .json file");
+    cli_bad(tmp, args, "--output", "ending in .json");
     snprintf(args, sizeof args, "debrief scenarios/default.json --plot '%s/x.jpg'", tmp);
-    cli_bad(tmp, args, "--plot", "a .png or .svg file");
+    cli_bad(tmp, args, "--plot", "ending in .png or .svg");
+    /* An output that is an input (app/cli/cli_files.h). */
+    cli_bad(tmp, "debrief scenarios/default.json -o scenarios/./default.json", "--output",
+            "an output would overwrite an input");
     cli_bad(tmp, "debrief scenarios/default.json --plot /nonexistent/dir/x.png", "--plot",
             "/nonexistent/dir");
     cli_bad(tmp,

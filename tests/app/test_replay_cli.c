@@ -3,7 +3,8 @@
  * line and field with exit status 2; the replay writes frames of the asked size that are not
  * blank, identical on a second run, with DIR/telemetry.csv and DIR/summary.json; the optimal
  * pilot lands the default scenario and a 500 ft, 60 kt failure inside the limits (one
- * optimizer solve each); bad options exit 2 with the option, value and range. */
+ * optimizer solve each); --audio writes the soundtrack as long as the frames; bad options exit
+ * 2 with the option, value and range. */
 #define _POSIX_C_SOURCE 200809L /* mkdtemp, before any system header */
 #include "testkit.h"
 
@@ -17,17 +18,9 @@
 
 static char tmp[256];
 
-static json_t *run_json(const char *args, int status, char *err_out, size_t err_size)
+static json_t *run_json(const char *args, int status, char *err, size_t err_size)
 {
-    cli_result *r = malloc(sizeof *r);
-    cli_run(r, tmp, args);
-    CHECK_MSG(r->status == status, "autorot %s: exit %d, stderr: %s", args, r->status, r->err);
-    if (err_out) snprintf(err_out, err_size, "%s", r->err);
-    json_error_t je;
-    json_t *j = json_loads(r->out, 0, &je);
-    CHECK_MSG(j != NULL, "autorot %s: stdout is not JSON (%s): %.200s", args, je.text, r->out);
-    free(r);
-    return j;
+    return cli_run_json(tmp, args, status, err, err_size);
 }
 
 static const char *str(const json_t *j, const char *key)
@@ -42,25 +35,6 @@ static double num(const json_t *j, const char *key)
     const json_t *v = json_object_get(j, key);
     CHECK_MSG(json_is_number(v), "key %s missing or not a number", key);
     return json_is_number(v) ? json_number_value(v) : NAN;
-}
-
-/* Reads a whole file; NULL if it cannot. */
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    const long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
-        free(b);
-        b = NULL;
-    }
-    fclose(f);
-    if (b) b[n] = '\0';
-    if (len) *len = (size_t)n;
-    return b;
 }
 
 /* Writes text to tmp/name and returns the path (static buffer per call site). */
@@ -108,13 +82,13 @@ TEST(record_and_replay_bit_for_bit)
         CHECK(num(rep, "steps") == num(rec, "steps"));
     }
     size_t n1 = 0, n2 = 0;
-    char *a = slurp(t1, &n1), *b = slurp(t2, &n2);
+    char *a = cli_read_file(t1, &n1), *b = cli_read_file(t2, &n2);
     CHECK(a && b && n1 == n2 && n1 > 100000 && memcmp(a, b, n1) == 0);
     free(a);
     free(b);
     /* The file: the header, one row per step from 0, the failure marked once at 2.0 s. */
     size_t n = 0;
-    char *r = slurp(rec_path, &n);
+    char *r = cli_read_file(rec_path, &n);
     CHECK(r != NULL);
     if (r) {
         static const char head[] = "# autorot-recording format_version 2\n# scenario_hash ";
@@ -145,7 +119,7 @@ TEST(record_and_replay_bit_for_bit)
 static void mutate(const char *out, int line, const char *repl)
 {
     size_t n = 0;
-    char *r = slurp(rec_path, &n);
+    char *r = cli_read_file(rec_path, &n);
     CHECK(r != NULL);
     if (!r) return;
     FILE *f = fopen(out, "wb");
@@ -216,7 +190,7 @@ TEST(bad_recordings)
         char path[400];
         snprintf(path, sizeof path, "%s/cut.csv", tmp);
         mutate(path, 3008, NULL); /* 3000 rows, no end line: a partial recording */
-        char *cut = slurp(path, NULL);
+        char *cut = cli_read_file(path, NULL);
         CHECK(cut != NULL);
         const char *tails[][3] = {
             {"endn.csv", "# end 5 steps\n", "the end line counts 5 steps"},
@@ -371,7 +345,7 @@ TEST(replay_contract)
     }
     snprintf(p, sizeof p, "%s/telemetry.csv", dir1);
     size_t n = 0;
-    char *t = slurp(p, &n);
+    char *t = cli_read_file(p, &n);
     CHECK(t && t[0] == '#' && n > 100000);
     free(t);
 }
@@ -395,7 +369,7 @@ TEST(replay_identical_frames_on_a_second_run)
         snprintf(a, sizeof a, "%s/frame_%05d.png", dir1, k);
         snprintf(b, sizeof b, "%s/frame_%05d.png", dir2, k);
         size_t na = 0, nb = 0;
-        char *x = slurp(a, &na), *y = slurp(b, &nb);
+        char *x = cli_read_file(a, &na), *y = cli_read_file(b, &nb);
         CHECK_MSG(x && y && na == nb && memcmp(x, y, na) == 0, "frame %d differs", k);
         free(x);
         free(y);
@@ -537,9 +511,69 @@ TEST(sim_optimal_pilot_lands)
     check_optimal_pilot_lands("sim scenarios/level-40kt-100ft.json --no-rate-limits");
 }
 
+/* The soundtrack: --audio writes a 16-bit 48 kHz stereo WAV exactly as long as the frames'
+ * flight time (N frames at fps: N / fps s, to one sample period), starting at the first
+ * frame's time, into a directory it makes; the engine's firing note (4.5 x 11.72 x 239 / 60 =
+ * 210 Hz) sounds before the failure and is gone after it. */
+static double wav_tone(const int16_t *x, size_t n, size_t stride, double fs, double f)
+{
+    const double w = 2 * 3.14159265358979 * f / fs, c = 2 * cos(w);
+    double s1 = 0, s2 = 0, sw = 0;
+    for (size_t i = 0; i < n; i++) {
+        const double win = 0.5 - 0.5 * cos(2 * 3.14159265358979 * (double)i / (double)(n - 1));
+        sw += win;
+        const double s0 = win * x[i * stride] / 32767.0 + c * s1 - s2;
+        s2 = s1;
+        s1 = s0;
+    }
+    return 2 * hypot(s1 - s2 * cos(w), s2 * sin(w)) / sw;
+}
+
+static uint32_t le32(const unsigned char *p)
+{
+    return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
+}
+
+TEST(replay_audio_as_long_as_the_frames)
+{
+    char args[1200], dir[300], wav[300];
+    snprintf(dir, sizeof dir, "%s/frames-audio", tmp);
+    snprintf(wav, sizeof wav, "%s/sound/new/replay.wav", tmp);
+    snprintf(args, sizeof args,
+             "replay scenarios/default.json --pilot flight-test --no-ghost --no-hud --frames '%s' "
+             "--size 64x64 --fps 24 --from -1 --to 1.5 --audio '%s'",
+             dir, wav);
+    json_t *j = replay_summary(args, dir);
+    size_t n = 0;
+    unsigned char *b = (unsigned char *)cli_read_file(wav, &n);
+    CHECK(j && b && n > 44);
+    if (j && b && n > 44) {
+        const double frames = num(j, "frames"), fps = num(j, "fps");
+        CHECK(frames == 61 && fps == 24); /* -1 to 1.5 s at 24 frames/s */
+        CHECK(memcmp(b, "RIFF", 4) == 0 && memcmp(b + 8, "WAVEfmt ", 8) == 0);
+        CHECK(b[20] == 1 && b[22] == 2 && le32(b + 24) == 48000 && b[34] == 16);
+        const uint32_t data = le32(b + 40);
+        CHECK(n == 44 + (size_t)data && le32(b + 4) == 36 + data);
+        const double samples = data / 4.0;
+        CHECK_NEAR(samples / 48000.0, frames / fps, 1.0 / 48000.0);
+        CHECK(num(j, "audio_samples") == samples && num(j, "audio_sample_rate_hz") == 48000);
+        CHECK_STR(str(j, "audio"), wav);
+        /* The first frame shows 1 s of flight (the failure at 2 s, the frames from -1 s). */
+        CHECK_NEAR(num(j, "audio_start_s"), 1.0, 1e-9);
+        const int16_t *x = (const int16_t *)(b + 44);
+        const size_t fs = 48000, len = fs / 2;
+        const double before = wav_tone(x, len, 2, 48000, 210.1);             /* 1.0-1.5 s */
+        const double after = wav_tone(x + 2 * 2 * fs, len, 2, 48000, 210.1); /* 3.0-3.5 s */
+        printf("  engine 210 Hz: %.4f before the failure, %.4f after\n", before, after);
+        CHECK(before > 0.01 && before > 5 * after);
+    }
+    free(b);
+    json_decref(j);
+}
+
 TEST(replay_bad_input)
 {
-    char a[700];
+    char a[1200];
     const char *base = "replay scenarios/default.json";
     cli_bad(tmp, "replay", "missing scenario file", NULL);
     cli_bad(tmp, "replay scenarios/default.json", "--frames", "required");
@@ -567,7 +601,20 @@ TEST(replay_bad_input)
     BAD("--wind 10", "--wind", "--frames");
     BAD("--telemetry-hz 0", "--telemetry-hz", "1 to 1000 Hz");
     BAD("--hv scenarios/default.json", "default.json:1", "boundary");
-    BAD("--no-ghost --from 500", "--from 500 s", "after the failure");
+    BAD("--no-ghost --from 500", "'--from' = 500", "the run's span after the failure");
+    BAD("--no-ghost --from 117", "--from 117 s", "after the failure"); /* after the flight */
+    /* --audio is checked before anything is flown or written. */
+    char file[300], wavdir[300], opt[400];
+    snprintf(file, sizeof file, "%s/plain-file", tmp);
+    write_file(file, "x", 1);
+    snprintf(wavdir, sizeof wavdir, "%s/dir.wav", tmp);
+    mkdir(wavdir, 0755);
+    BAD("--audio out.mp3", "--audio", "WAV file");
+    BAD("--audio", "--audio", "value");
+    snprintf(opt, sizeof opt, "--audio '%s/sound.wav'", file);
+    BAD(opt, "--audio", "is not a directory");
+    snprintf(opt, sizeof opt, "--audio '%s'", wavdir);
+    BAD(opt, "--audio", "is a directory");
 #undef BAD
     /* Nothing was written for bad options. */
     char p[400];
@@ -579,7 +626,8 @@ TEST(replay_bad_input)
     cli_run(r, tmp, "replay scenarios/default.json --no-ghost --frames /proc/autorot-frames");
     CHECK(r->status == 1 && strstr(r->err, "/proc/autorot-frames") != NULL);
     cli_run(r, tmp, "replay --help");
-    CHECK(r->status == 0 && strstr(r->out, "--frames") && strstr(r->out, "ffmpeg"));
+    CHECK(r->status == 0 && strstr(r->out, "--frames") && strstr(r->out, "ffmpeg") &&
+          strstr(r->out, "--audio"));
     cli_run(r, tmp, "--help");
     CHECK(r->status == 0 && strstr(r->out, "replay") != NULL);
     free(r);
@@ -597,6 +645,7 @@ int main(void)
     RUN(replay_optimal_pilot_and_debrief);
     RUN(replay_ghost_without_rate_limits);
     RUN(sim_optimal_pilot_lands);
+    RUN(replay_audio_as_long_as_the_frames);
     RUN(replay_bad_input);
     char cmd[300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);
