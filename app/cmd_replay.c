@@ -45,6 +45,10 @@ static const cli_opt replay_opts[] = {
     {"camera", true, "side, chase or cockpit (default: the scenario's)"},
     {"no-ghost", false, "no ghost (the optimal landing is then not solved, unless needed)"},
     {"no-rate-limits", false, "the ghost without the control rate limits (the paper's problem)"},
+    {"live-ghost", false,
+     "the ghost re-planned from the helicopter's state every 0.1 s of flight (each plan shown "
+     "0.1 s later, the same on any machine), with the survivability gauge and its telemetry "
+     "columns"},
     {"no-hud", false, "the 3D scene only"},
     {"hv", true, "H-V diagram FILE.json (autorot hv's output) for the HUD inset"},
     {"debrief", true,
@@ -68,7 +72,7 @@ typedef struct replay_args {
     int aero, width, height, camera; /* camera -1: the scenario's */
     double fps, from_s, to_s;
     int telemetry_every; /* physics steps per telemetry row (--telemetry-hz) */
-    bool want_ghost, rate_limits, hud;
+    bool want_ghost, rate_limits, hud, live;
 } replay_args;
 
 /* What the phases share; replay_job_free releases it all. */
@@ -85,6 +89,7 @@ typedef struct replay_job {
     bool hv_inset;
     app_optimal opt;
     app_run_io io;
+    live_ghost *lg; /* --live-ghost */
     bool ode;
     replay_def rd;
     replay_flight fl;
@@ -114,12 +119,15 @@ static int replay_parse(replay_job *j, int argc, char **argv)
             c,
             "SCENARIO.json --frames DIR [--pilot P] [--fps 30] [--size 1280x720] "
             "[--camera side|chase|cockpit] [--no-ghost] [--no-hud] [--hv FILE.json] "
-            "[--debrief FILE.png] [--audio FILE.wav]",
+            "[--debrief FILE.png] [--audio FILE.wav] [--live-ghost]",
             "Flies a scenario headless at the physics step and renders it at the frame\n"
             "rate (OSMesa, no display needed): DIR/frame_00000.png onwards, with\n"
             "DIR/telemetry.csv and DIR/summary.json. The ghost is the optimal landing at\n"
             "the same time since the failure (solved first, a few seconds); the HUD shows\n"
-            "the telemetry row of the step drawn. --audio writes the soundtrack, exactly\n"
+            "the telemetry row of the step drawn. --live-ghost re-plans the ghost from the\n"
+            "helicopter's state as it flies (deterministic: at every 0.1 s, each plan\n"
+            "shown 0.1 s later) and shows the survivability gauge. --audio writes the soundtrack, "
+            "exactly\n"
             "as long as the frames. Make a video with, e.g.,\n"
             "  ffmpeg -framerate 30 -i DIR/frame_%05d.png -i FILE.wav -c:v libx264 \\\n"
             "    -pix_fmt yuv420p -c:a aac -shortest replay.mp4\n"
@@ -154,6 +162,7 @@ static int replay_parse(replay_job *j, int argc, char **argv)
         return 2;
     }
     a->want_ghost = !cli_has(c, "no-ghost");
+    a->live = cli_has(c, "live-ghost");
     a->rate_limits = !cli_has(c, "no-rate-limits");
     a->hud = !cli_has(c, "no-hud");
     a->hv_path = cli_str(c, "hv", NULL);
@@ -281,7 +290,8 @@ static int replay_load(replay_job *j)
 static int replay_solve_and_pilot(replay_job *j)
 {
     const replay_args *a = &j->a;
-    if (a->want_ghost || a->debrief_path || j->ap.kind == SCENARIO_PILOT_OPTIMAL)
+    /* The live ghost re-plans from the flight: the fixed one only for the debrief or pilot. */
+    if ((a->want_ghost && !a->live) || a->debrief_path || j->ap.kind == SCENARIO_PILOT_OPTIMAL)
         app_optimal_solve_reported(&j->opt, "replay", " (the ghost)", ": the replay has no ghost",
                                    j->sc, (model_aero)a->aero, a->rate_limits);
     if (j->ap.kind == SCENARIO_PILOT_RECORDED) return 0;
@@ -299,8 +309,16 @@ static int replay_run_flight(replay_job *j)
     char tpath[1100];
     snprintf(tpath, sizeof tpath, "%s/telemetry.csv", a->dir);
     pilot *flier = app_run_io_open(&j->io, "replay", j->sc, (model_aero)a->aero, &j->ap, tpath,
-                                   a->record_path);
+                                   a->record_path, a->live);
     if (!flier) return 1;
+    if (a->live) {
+        j->lg = live_ghost_create(j->sc, PLANNER_DETERMINISTIC, j->msg, sizeof j->msg);
+        if (!j->lg) {
+            fprintf(stderr, "autorot replay: the live ghost: %s\n", j->msg);
+            return 1;
+        }
+        live_ghost_set_sink(j->lg, &j->io.sink);
+    }
 
     replay_def *rd = &j->rd;
     replay_def_default(rd);
@@ -308,11 +326,12 @@ static int replay_run_flight(replay_job *j)
     rd->session.opts = j->m.opts;
     rd->session.pilot = flier;
     rd->session.telemetry_every = a->telemetry_every;
-    rd->session.on_row = telemetry_file_row;
-    rd->session.row_ctx = &j->io.sink;
+    rd->session.on_row = j->lg ? live_ghost_row : telemetry_file_row;
+    rd->session.row_ctx = j->lg ? (void *)j->lg : (void *)&j->io.sink;
+    rd->live = j->lg;
     app_pilot_session_setup(&j->ap, &rd->session);
     rd->fps = a->fps;
-    if (a->want_ghost && j->opt.usable) {
+    if (a->want_ghost && !a->live && j->opt.usable) {
         rd->ghost = &j->opt.so.landing.traj;
         rd->ghost_height_at_failure_m = j->opt.so.height_at_failure_m;
     }
@@ -366,11 +385,11 @@ static int replay_draw(replay_job *j)
     def.width_px = a->width;
     def.height_px = a->height;
     def.camera = flight_view_camera((scenario_camera_kind)a->camera);
-    def.ghost = j->rd.ghost != NULL;
+    def.ghost = j->rd.ghost != NULL || (j->lg && a->want_ghost);
     def.hud = a->hud;
     def.hv_inset = j->hv_inset;
     const flight_view_opts view = {
-        .ghost = j->rd.ghost != NULL, .hv_boundary = j->hv, .hv_boundary_count = j->hv_n};
+        .ghost = def.ghost, .hv_boundary = j->hv, .hv_boundary_count = j->hv_n};
     const replay_frames_def fd = {.flight = &j->fl,
                                   .heli = &j->sc->heli,
                                   .first = j->first,
@@ -412,10 +431,13 @@ static json_t *replay_summary(const replay_job *j, double wall_s)
                         output_real(render_s > 0 ? j->frames.drawn / render_s : 0.0));
     json_object_set_new(o, "render_wall_s", output_real(render_s));
     json_object_set_new(o, "physics_wall_s", output_real(j->fly_s));
-    json_object_set_new(o, "ghost", json_boolean(j->rd.ghost != NULL));
+    json_object_set_new(o, "ghost", json_boolean(j->rd.ghost != NULL || (j->lg && a->want_ghost)));
+    if (j->lg) live_ghost_summary_add(j->lg, o);
     json_object_set_new(o, "ghost_status",
-                        json_string(a->want_ghost || opt->attempted ? app_optimal_status_name(opt)
-                                                                    : "off (--no-ghost)"));
+                        json_string(j->lg && a->want_ghost ? "live (--live-ghost)"
+                                    : (a->want_ghost && !j->lg) || opt->attempted
+                                        ? app_optimal_status_name(opt)
+                                        : "off (--no-ghost)"));
     if (opt->attempted) {
         json_object_set_new(o, "optimal_solve_s", output_real(opt->solve_s));
         json_object_set_new(o, "optimal_touchdown_ellipse",
@@ -534,6 +556,7 @@ static void replay_job_free(replay_job *j)
     app_run_io_close(&j->io);
     replay_dir_release(&j->rdir);
     replay_flight_free(&j->fl);
+    live_ghost_destroy(j->lg);
     if (j->ode) world_system_close();
     app_pilot_free(&j->ap);
     if (j->have_fd) flare_debrief_free(&j->fd);

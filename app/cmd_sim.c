@@ -13,6 +13,7 @@
 #include "app/cli/output.h"
 #include "app/run/run_io.h"
 #include "app/run/run_summary.h"
+#include "app/view/live_ghost.h"
 #include "input/recording.h"
 #include "sim/files/scenario.h"
 #include "sim/files/telemetry.h"
@@ -28,6 +29,9 @@ static const cli_opt sim_opts[] = {
     {"record", true, "write the pilot's inputs to FILE.csv (replay with --pilot recorded:FILE)"},
     {"no-rate-limits", false,
      "--pilot optimal: the ghost without the control rate limits (the paper's problem)"},
+    {"live-ghost", false,
+     "re-plan the optimal landing from the helicopter's state every 0.1 s of flight (the "
+     "survivability gauge E*: telemetry columns and summary keys; the same on any machine)"},
 };
 
 int cmd_sim(int argc, char **argv)
@@ -88,6 +92,8 @@ int cmd_sim(int argc, char **argv)
     app_optimal opt = {0};
     app_run_io io = {0};
     session *s = NULL;
+    live_ghost *lg = NULL;
+    const bool live = cli_has(&c, "live-ghost");
     bool ode = false;
 
     if (ap.kind == SCENARIO_PILOT_OPTIMAL)
@@ -108,16 +114,24 @@ int cmd_sim(int argc, char **argv)
         rc = 2;
         goto done;
     }
-    pilot *flier = app_run_io_open(&io, "sim", sc, (model_aero)aero, &ap, tpath, rpath);
+    pilot *flier = app_run_io_open(&io, "sim", sc, (model_aero)aero, &ap, tpath, rpath, live);
     if (!flier) goto done;
+    if (live) {
+        lg = live_ghost_create(sc, PLANNER_DETERMINISTIC, msg, sizeof msg);
+        if (!lg) {
+            fprintf(stderr, "autorot sim: the live ghost: %s\n", msg);
+            goto done;
+        }
+        live_ghost_set_sink(lg, tpath ? &io.sink : NULL);
+    }
     session_def d;
     session_def_default(&d);
     d.sc = sc;
     d.opts = mo;
     d.pilot = flier;
     d.telemetry_every = every;
-    d.on_row = tpath ? telemetry_file_row : NULL;
-    d.row_ctx = &io.sink;
+    d.on_row = lg ? (tpath ? live_ghost_row : NULL) : tpath ? telemetry_file_row : NULL;
+    d.row_ctx = lg ? (void *)lg : (void *)&io.sink;
     app_pilot_session_setup(&ap, &d);
     if (world_system_init()) {
         fprintf(stderr, "autorot sim: cannot initialise ODE\n");
@@ -137,7 +151,18 @@ int cmd_sim(int argc, char **argv)
         }
         goto done;
     }
-    const session_status st = session_run(s);
+    session_status st;
+    if (!lg) {
+        st = session_run(s);
+    } else { /* session_run's loop, the live ghost fed after every step */
+        do {
+            st = session_step(s);
+            if (st != SESSION_ERROR && live_ghost_after_step(lg, s)) {
+                fprintf(stderr, "autorot sim: out of memory recording the live ghost's flight\n");
+                goto done;
+            }
+        } while (st == SESSION_RUNNING);
+    }
     const session_summary *sum = session_get_summary(s);
     const file_error *rec_err = pilot_recorded_input_error(&ap.pl);
     if (rec_err) { /* the recording is too short: bad input, and no output */
@@ -153,6 +178,7 @@ int cmd_sim(int argc, char **argv)
     json_object_set_new(o, "aero", json_string(model_aero_name(m.opts.aero)));
     run_summary_add(o, sum, st);
     app_pilot_summary_add(&ap, o);
+    if (lg) live_ghost_summary_add(lg, o);
     rc = st == SESSION_ERROR ? 1 : 0;
     /* Files first: the summary names only those in place (null for one that failed). */
     if (app_run_io_commit(&io)) rc = 1;
@@ -170,6 +196,7 @@ int cmd_sim(int argc, char **argv)
 done:
     app_run_io_close(&io); /* nothing flown: leave no file behind */
     session_destroy(s);
+    live_ghost_destroy(lg);
     if (ode) world_system_close();
     app_pilot_free(&ap);
     app_optimal_free(&opt);

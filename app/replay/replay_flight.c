@@ -33,6 +33,16 @@ static long replay_sample_step(const replay_def *d, long j)
     return n < 1 ? 1 : n;
 }
 
+/* A sample of the step, with the live ghost's plan at its time when there is one. */
+static int replay_capture(const replay_def *d, flight_view *v, const session *s)
+{
+    if (!d->live) return flight_view_capture(v, s);
+    const telemetry_row *r = session_last_row(s);
+    if (r->engine_failed == 0.0) return flight_view_capture_live(v, s, NULL, NAN);
+    const planner_plan *pl = live_ghost_latest(d->live, r->time_since_failure_s);
+    return flight_view_capture_live(v, s, pl, live_ghost_x_at(d->live, pl->state_time_s));
+}
+
 int replay_fly(const replay_def *d, replay_flight *out, char *msg, size_t msg_size)
 {
     memset(out, 0, sizeof *out);
@@ -61,8 +71,13 @@ int replay_fly(const replay_def *d, replay_flight *out, char *msg, size_t msg_si
         st = session_step(s);
         if (st == SESSION_ERROR) break;
         const world_snapshot *sn = session_snapshot(s);
+        if (d->live && live_ghost_after_step(d->live, s)) {
+            snprintf(msg, msg_size, "out of memory recording the live ghost's flight");
+            rc = -1;
+            break;
+        }
         while (next == sn->step) {
-            if (flight_view_capture(out->view, s)) {
+            if (replay_capture(d, out->view, s)) {
                 snprintf(msg, msg_size, "out of memory after %d frames",
                          flight_view_count(out->view));
                 rc = -1;
@@ -78,7 +93,7 @@ int replay_fly(const replay_def *d, replay_flight *out, char *msg, size_t msg_si
     }
     out->status = st;
     out->summary = *session_get_summary(s);
-    out->has_ghost = d->ghost != NULL;
+    out->has_ghost = d->ghost != NULL || d->live != NULL;
     out->ghost_touchdown_x_m = flight_view_ghost_touchdown_x_m(out->view);
     out->n = flight_view_count(out->view);
     out->samples = out->n ? flight_view_sample(out->view, 0) : NULL;

@@ -19,6 +19,7 @@
 #include <stddef.h>
 
 #include "app/view/flight_view.h"
+#include "app/view/live_ghost.h"
 #include "sim/world/session.h"
 
 typedef struct replay_def {
@@ -30,6 +31,10 @@ typedef struct replay_def {
     const trajectory *ghost;
     double ghost_height_at_failure_m; /* its wheel height at t = 0 (h = this - z) */
     bool keep_rows;                   /* also keep the telemetry rows (for the debrief) */
+    /* The live ghost (--live-ghost; NULL: none): fed after every step and shown in place of
+     * the fixed ghost (PLANNER_DETERMINISTIC, so that the frames are the same on any machine).
+     * The caller's; for the gauge's telemetry columns, session.on_row = live_ghost_row. */
+    live_ghost *live;
 } replay_def;
 
 /* session_def_default's run, 30 samples a second, no ghost. */
@@ -40,10 +45,10 @@ typedef struct replay_flight {
     flight_view *view;
     int n;                        /* samples, as the view has them */
     const flight_sample *samples; /* the view's, valid until replay_flight_free */
-    bool has_ghost;
-    double ghost_touchdown_x_m; /* where the ghost lands (the touchdown zone's centre) */
-    double ghost_end_s;         /* the ghost's touchdown, s since the failure */
-    session_status status;      /* SESSION_DONE, or SESSION_ERROR (summary.message says) */
+    bool has_ghost;               /* a fixed or a live ghost */
+    double ghost_touchdown_x_m;   /* where the ghost lands (the touchdown zone's centre) */
+    double ghost_end_s;           /* the ghost's touchdown, s since the failure */
+    session_status status;        /* SESSION_DONE, or SESSION_ERROR (summary.message says) */
     session_summary summary;
     telemetry_rows rows; /* keep_rows: the telemetry rows */
 } replay_flight;

@@ -56,7 +56,8 @@ void app_optimal_solve_reported(app_optimal *o, const char *cmd, const char *wha
 }
 
 pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, model_aero aero,
-                       app_pilot *ap, const char *telemetry_path, const char *record_path)
+                       app_pilot *ap, const char *telemetry_path, const char *record_path,
+                       bool gauge_columns)
 {
     memset(io, 0, sizeof *io);
     io->cmd = cmd;
@@ -82,7 +83,8 @@ pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, mode
     }
     if (telemetry_path) {
         io->sink_open = true;
-        if (telemetry_file_open(&io->sink, telemetry_path)) {
+        if ((gauge_columns ? telemetry_file_open_gauge : telemetry_file_open)(&io->sink,
+                                                                              telemetry_path)) {
             report_file(cmd, &io->sink.f);
             return NULL;
         }

@@ -39,9 +39,11 @@ typedef struct app_run_io {
 /* Opens the recording around ap's pilot (record_path; its header names the run's aerodynamics
  * and, for a recording flown again, its failure source) and the telemetry file
  * (telemetry_path); either may be NULL. Returns the pilot to fly (the recorder or ap's own), or
- * NULL after printing why. */
+ * NULL after printing why. gauge_columns: the telemetry has the live ghost's gauge columns
+ * (telemetry_file_open_gauge; its rows then come from live_ghost_row). */
 pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, model_aero aero,
-                       app_pilot *ap, const char *telemetry_path, const char *record_path);
+                       app_pilot *ap, const char *telemetry_path, const char *record_path,
+                       bool gauge_columns);
 
 /* Renames both files into place (each that fails is removed, and its *_written stays false).
  * Returns 0, or 1 after printing why. */

@@ -1,6 +1,7 @@
 # autorot_app_view: the flight view (a session's state as a render_frame, for the replay and the
-# window) and the H-V inset's file.
-add_library(autorot_app_view STATIC flight_view.c hv_inset.c)
+# window), the live ghost (the planner fed from a flight, its gauge and statistics) and the H-V
+# inset's file.
+add_library(autorot_app_view STATIC flight_view.c hv_inset.c live_ghost.c)
 target_include_directories(autorot_app_view PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(autorot_app_view PUBLIC autorot_render autorot_optimal autorot_world
   autorot_files autorot_model PkgConfig::JANSSON)

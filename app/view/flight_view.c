@@ -17,6 +17,8 @@ struct flight_view {
     flight_sample *samples;
     render_point *trail, *ghost_trail; /* c.g. positions, one per sample */
     render_hv_point *track;            /* (u, h), one per sample */
+    render_point *path;                /* the live ghost's paths ahead, path_count per sample */
+    int n_path, cap_path;
     /* The ghost's state between samples. */
     bool failed_seen;
     double x_fail_m;
@@ -46,12 +48,14 @@ void flight_view_destroy(flight_view *v)
     free(v->trail);
     free(v->ghost_trail);
     free(v->track);
+    free(v->path);
     free(v);
 }
 
 void flight_view_reset(flight_view *v)
 {
     v->n = 0;
+    v->n_path = 0;
     v->failed_seen = false;
     v->x_fail_m = v->azimuth_rad = v->last_t_s = 0.0;
 }
@@ -88,6 +92,7 @@ static double traj_distance(const trajectory *t, double tq)
 
 double flight_view_ghost_touchdown_x_m(const flight_view *v)
 {
+    if (v->n > 0 && v->samples[v->n - 1].live) return v->samples[v->n - 1].ghost_touchdown_x_m;
     if (!v->def.ghost || !v->failed_seen) return NAN;
     return v->x_fail_m + traj_distance(v->def.ghost, trajectory_end_time(v->def.ghost));
 }
@@ -147,12 +152,14 @@ static int view_grow(flight_view *v)
     return 0;
 }
 
-/* The ghost's pose and controls at the sample. */
-static void view_ghost(flight_view *v, flight_sample *smp)
+/* The ghost's pose and controls at the sample: trajectory t (NULL: with the helicopter) placed
+ * at distance x0_m (its distance 0) with wheel heights href_m - z. */
+static void view_ghost(flight_view *v, flight_sample *smp, const trajectory *t, double x0_m,
+                       double href_m)
 {
     const heli_params *p = &v->def.sc->heli;
     const telemetry_row *r = &smp->row;
-    if (!v->def.ghost || !v->failed_seen || r->engine_failed == 0.0) {
+    if (!t || r->engine_failed == 0.0) {
         smp->ghost_pose = smp->pose;
         smp->ghost_collective = heli_collective_position(p, r->collective_rad);
         smp->ghost_cyclic = heli_cyclic_position(p, r->cyclic_rad);
@@ -160,7 +167,6 @@ static void view_ghost(flight_view *v, flight_sample *smp)
         v->last_t_s = r->time_s;
         return;
     }
-    const trajectory *t = v->def.ghost;
     const double ts = fmax(r->time_since_failure_s, 0.0);
     double x[TRAJ_NX], u[2];
     trajectory_sample(t, ts, x, u);
@@ -168,8 +174,8 @@ static void view_ghost(flight_view *v, flight_sample *smp)
         fmod(v->azimuth_rad + x[TRAJ_OMEGA] * (r->time_s - v->last_t_s), 2.0 * UNITS_PI);
     v->last_t_s = r->time_s;
     render_pose *gp = &smp->ghost_pose;
-    gp->x_m = v->x_fail_m + traj_distance(t, ts);
-    gp->height_m = v->def.ghost_height_at_failure_m - x[TRAJ_Z] + v->gear_h_m;
+    gp->x_m = x0_m + traj_distance(t, ts);
+    gp->height_m = href_m - x[TRAJ_Z] + v->gear_h_m;
     gp->pitch_rad = x[TRAJ_PITCH];
     gp->rotor_azimuth_rad = v->azimuth_rad;
     gp->tail_rotor_azimuth_rad =
@@ -185,9 +191,69 @@ static void view_ghost(flight_view *v, flight_sample *smp)
     smp->ghost_cyclic = heli_cyclic_position(p, u[1]);
 }
 
-int flight_view_capture(flight_view *v, const session *s)
+/* The live ghost's path ahead: the plan from the sample's time to its touchdown, in
+ * FLIGHT_VIEW_PATH_POINTS points of the view's pool. Returns 0 or -1 (out of memory). */
+#define FLIGHT_VIEW_PATH_POINTS 48
+static int view_path(flight_view *v, flight_sample *smp, const trajectory *t, double x0_m,
+                     double href_m)
 {
-    if (view_grow(v)) return -1;
+    if (v->n_path + FLIGHT_VIEW_PATH_POINTS > v->cap_path) {
+        const int cap = v->cap_path ? 2 * v->cap_path : 64 * FLIGHT_VIEW_PATH_POINTS;
+        render_point *q = realloc(v->path, (size_t)cap * sizeof *q);
+        if (!q) return -1;
+        v->path = q;
+        v->cap_path = cap;
+    }
+    const double t0 = fmax(smp->row.time_since_failure_s, t->t_s[0]),
+                 t1 = fmax(trajectory_end_time(t), t0);
+    smp->path_first = v->n_path;
+    smp->path_count = FLIGHT_VIEW_PATH_POINTS;
+    for (int i = 0; i < FLIGHT_VIEW_PATH_POINTS; i++) {
+        const double tq = t0 + (t1 - t0) * i / (FLIGHT_VIEW_PATH_POINTS - 1);
+        double x[TRAJ_NX], u[2];
+        trajectory_sample(t, tq, x, u);
+        /* The c.g., as the trail is: the wheels' height plus the gear's (at zero pitch). */
+        v->path[v->n_path++] =
+            (render_point){x0_m + traj_distance(t, tq), href_m - x[TRAJ_Z] + v->gear_h_m};
+    }
+    return 0;
+}
+
+void flight_view_gauge_from_plan(const planner_plan *plan, bool engine_failed,
+                                 render_gauge_state *state, double *e_star, bool *failed)
+{
+    *e_star = NAN;
+    *failed = false;
+    if (!engine_failed) {
+        *state = RENDER_GAUGE_OFF;
+        return;
+    }
+    if (!plan || plan->seq == 0 || !plan->has_trajectory) {
+        *state = RENDER_GAUGE_UNKNOWN;
+        *failed = plan && plan->seq && plan->status == REPLAN_FAILED;
+        return;
+    }
+    switch (plan->status) {
+    case REPLAN_TOO_SHORT: /* the last plan kept: its number while it is current */
+        *state = RENDER_GAUGE_HELD;
+        if (!plan->stale) *e_star = plan->e_star;
+        return;
+    case REPLAN_FAILED:
+    case REPLAN_BAD_STATE:
+        *state = RENDER_GAUGE_UNKNOWN;
+        *failed = true;
+        return;
+    case REPLAN_OK:
+    default:
+        *state = plan->stale ? RENDER_GAUGE_UNKNOWN : RENDER_GAUGE_LIVE;
+        if (!plan->stale) *e_star = plan->e_star;
+        return;
+    }
+}
+
+/* The sample of s's state now, without its ghost. */
+static flight_sample *view_sample(flight_view *v, const session *s)
+{
     const world_snapshot *sn = session_snapshot(s);
     const session_summary *sum = session_get_summary(s);
     const heli_params *p = &v->def.sc->heli;
@@ -214,11 +280,57 @@ int flight_view_capture(flight_view *v, const session *s)
     smp->low_rotor_rpm =
         !smp->on_ground && smp->row.rotor_rad_s / p->rotor_speed_rad_s < p->rotor_speed_min_ratio;
     smp->vortex_ring = !smp->on_ground && vortex_ring_contains(sn->eval.mu_hat, sn->eval.nu_hat);
-    view_ghost(v, smp);
-    v->trail[v->n] = (render_point){pose->x_m, pose->height_m};
+    smp->ghost_touchdown_x_m = NAN;
+    smp->gauge_e_star = NAN;
+    smp->plan_age_s = NAN;
+    return smp;
+}
+
+/* The sample's trails and track, and the sample counted. */
+static void view_append(flight_view *v, flight_sample *smp)
+{
+    v->trail[v->n] = (render_point){smp->pose.x_m, smp->pose.height_m};
     v->ghost_trail[v->n] = (render_point){smp->ghost_pose.x_m, smp->ghost_pose.height_m};
     v->track[v->n] = (render_hv_point){smp->row.u_mps, smp->row.height_m};
     v->n++;
+}
+
+int flight_view_capture(flight_view *v, const session *s)
+{
+    if (view_grow(v)) return -1;
+    flight_sample *smp = view_sample(v, s);
+    view_ghost(v, smp, v->def.ghost && v->failed_seen ? v->def.ghost : NULL, v->x_fail_m,
+               v->def.ghost_height_at_failure_m);
+    view_append(v, smp);
+    return 0;
+}
+
+int flight_view_capture_live(flight_view *v, const session *s, const planner_plan *plan,
+                             double x_at_plan_state_m)
+{
+    if (view_grow(v)) return -1;
+    flight_sample *smp = view_sample(v, s);
+    smp->live = true;
+    const bool failed = smp->row.engine_failed != 0.0;
+    const bool fly =
+        failed && plan && plan->seq && plan->has_trajectory && isfinite(x_at_plan_state_m);
+    smp->ghost_hidden = failed && !fly;
+    view_ghost(v, smp, fly ? &plan->traj : NULL, x_at_plan_state_m, fly ? plan->height_ref_m : 0);
+    if (fly) {
+        smp->ghost_touchdown_x_m =
+            x_at_plan_state_m + traj_distance(&plan->traj, trajectory_end_time(&plan->traj));
+        if (!smp->on_ground &&
+            view_path(v, smp, &plan->traj, x_at_plan_state_m, plan->height_ref_m))
+            return -1;
+    }
+    flight_view_gauge_from_plan(plan, failed && !smp->on_ground, &smp->gauge, &smp->gauge_e_star,
+                                &smp->gauge_failed);
+    if (plan && plan->seq) {
+        smp->plan_seq = plan->seq;
+        smp->plan_status = plan->status;
+        if (plan->has_trajectory) smp->plan_age_s = plan->age_s;
+    }
+    view_append(v, smp);
     return 0;
 }
 
@@ -243,7 +355,29 @@ void flight_view_frame(const flight_view *v, int k, const flight_view_opts *o, r
     h->verdict = smp->verdict;
     if (smp->verdict != RENDER_VERDICT_NONE)
         snprintf(h->verdict_reason, sizeof h->verdict_reason, "%s", smp->verdict_reason);
-    if (o->ghost && v->def.ghost) {
+    if (smp->live) {
+        h->gauge = smp->gauge;
+        h->gauge_e_star = smp->gauge_e_star;
+        h->gauge_failed = smp->gauge_failed;
+    }
+    if (o->ghost && smp->live) {
+        /* The live ghost: where the latest plan flies from here (hidden before the first). */
+        if (!smp->ghost_hidden) {
+            out->ghost = smp->ghost_pose;
+            out->ghost_visible = true;
+            h->ghost_controls = true;
+            h->ghost_collective = smp->ghost_collective;
+            h->ghost_cyclic = smp->ghost_cyclic;
+            if (smp->path_count > 0) {
+                out->ghost_trail = v->path + smp->path_first;
+                out->ghost_trail_count = smp->path_count;
+            }
+            if (isfinite(smp->ghost_touchdown_x_m)) {
+                out->touchdown_begin_m = smp->ghost_touchdown_x_m - 20.0;
+                out->touchdown_end_m = smp->ghost_touchdown_x_m + 20.0;
+            }
+        }
+    } else if (o->ghost && v->def.ghost) {
         out->ghost = smp->ghost_pose;
         out->ghost_visible = true;
         out->ghost_trail = v->ghost_trail;

@@ -12,6 +12,18 @@
  * to the frame. The replay captures one sample per frame time of a whole flight before drawing;
  * the window captures one per frame as it flies and draws the newest.
  *
+ * The live ghost (issue 12): flight_view_capture_live takes, with the session, the planner's
+ * latest plan (sim/optimal/planner.h) at each capture. The ghost then flies that plan from the
+ * helicopter's present position: its time is the sample's time since the failure, its heights
+ * the plan's (height_ref_m - z) and its distance x_at_plan_state_m + the plan's distance, where
+ * x_at_plan_state_m is the helicopter's distance at the plan's state time (the caller knows it:
+ * live_ghost.h keeps it). The HUD's ghost markers show the plan's controls now, the ghost's trail
+ * is the plan's path from now to its touchdown (where it would go, not where it went), the
+ * touchdown zone is round the plan's touchdown, and the HUD's survivability gauge shows its E*
+ * (flight_view_gauge_from_plan: "unknown" when stale, "last plan kept" when too short to
+ * plan). Before the first plan the ghost is hidden. A view's captures are all live or all fixed;
+ * a fixed view (flight_view_capture) is the replay's as it always was, bit for bit.
+ *
  * Warnings: LOW ROTOR RPM below the helicopter's rotor_speed_min_ratio, VORTEX RING STATE inside
  * sim/model/vortex_ring.h's region at the step's rotor state; both only in flight (before the
  * first gear contact).
@@ -29,6 +41,7 @@
 #include "render/render.h"
 #include "sim/files/scenario.h"
 #include "sim/files/telemetry.h"
+#include "sim/optimal/planner.h"
 #include "sim/optimal/trajectory.h"
 #include "sim/world/session.h"
 
@@ -55,6 +68,17 @@ typedef struct flight_sample {
     char verdict_reason[RENDER_REASON_MAX];
     render_pose ghost_pose;
     double ghost_collective, ghost_cyclic; /* the ghost's lever and stick, as render_hud's */
+    /* The live ghost's (flight_view_capture_live); zero for a fixed view. */
+    bool live;                  /* captured with a plan pointer */
+    bool ghost_hidden;          /* live, and no plan to fly yet */
+    double ghost_touchdown_x_m; /* live: the plan's touchdown, NaN without one */
+    int path_first, path_count; /* live: the plan's path ahead in the view's pool */
+    render_gauge_state gauge;   /* the HUD's gauge (OFF before the failure) */
+    double gauge_e_star;        /* as render_hud's: NaN unless current */
+    bool gauge_failed;
+    double plan_age_s;         /* the shown plan's age (NaN without one) */
+    replan_status plan_status; /* the latest solve's */
+    uint64_t plan_seq;         /* 0: no plan yet */
 } flight_sample;
 
 typedef struct flight_view flight_view;
@@ -67,11 +91,20 @@ void flight_view_reset(flight_view *v);
 
 /* Appends a sample of s's state now. Returns 0, or -1 when out of memory. */
 int flight_view_capture(flight_view *v, const session *s);
+/* The same with the live ghost: plan is planner_latest's at the session's time now (NULL: no
+ * planner yet, as seq 0), x_at_plan_state_m the helicopter's distance at plan->state_time_s. */
+int flight_view_capture_live(flight_view *v, const session *s, const planner_plan *plan,
+                             double x_at_plan_state_m);
+
+/* The gauge a plan shows at a time after the failure (engine_failed false: OFF). */
+void flight_view_gauge_from_plan(const planner_plan *plan, bool engine_failed,
+                                 render_gauge_state *state, double *e_star, bool *failed);
 
 int flight_view_count(const flight_view *v);
 const flight_sample *flight_view_sample(const flight_view *v, int k);
 bool flight_view_has_ghost(const flight_view *v);
-/* Where the ghost lands (the touchdown zone's centre), NaN before the failure or without one. */
+/* Where the ghost lands (the touchdown zone's centre), NaN before the failure or without one
+ * (the live ghost: the last sample's plan's). */
 double flight_view_ghost_touchdown_x_m(const flight_view *v);
 
 /* What a frame shows besides the flight. */

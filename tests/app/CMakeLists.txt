@@ -28,3 +28,10 @@ autorot_test(test_debrief_cli SOURCES test_debrief_cli.c LIBS PkgConfig::JANSSON
   PkgConfig::CAIRO TIMEOUT 300)
 set_property(TEST test_debrief_cli APPEND PROPERTY ENVIRONMENT "AUTOROT_BIN=$<TARGET_FILE:autorot>")
 add_dependencies(test_debrief_cli autorot)
+
+# replay/sim --live-ghost through the executable: two replays and a sim of the default
+# scenario with the deterministic planner, byte for byte the same (about 20 s).
+autorot_test(test_live_ghost_cli SOURCES test_live_ghost_cli.c LIBS PkgConfig::JANSSON TIMEOUT 400)
+set_property(TEST test_live_ghost_cli APPEND PROPERTY ENVIRONMENT
+  "AUTOROT_BIN=$<TARGET_FILE:autorot>")
+add_dependencies(test_live_ghost_cli autorot)

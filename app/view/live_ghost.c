@@ -1,0 +1,294 @@
+/* live_ghost.c: the live ghost of a flight (see live_ghost.h). */
+#include "app/view/live_ghost.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "app/view/flight_view.h"
+#include "sim/model/units.h"
+
+struct live_ghost {
+    const scenario *sc;
+    planner *p;
+    telemetry_file *sink;
+    uint64_t seen_seq; /* the newest plan counted */
+    bool last_unknown, any_plan;
+    live_ghost_point *rec; /* one per step after the failure, before the touchdown */
+    int n_rec, cap_rec;
+    live_ghost_e_sample *es; /* one per solved plan */
+    int n_es, cap_es;
+    live_ghost_stats st;
+};
+
+static void stats_clear(live_ghost_stats *s)
+{
+    memset(s, 0, sizeof *s);
+    s->e_star_first = s->e_star_first_time_s = NAN;
+    s->e_star_at_first_input = s->e_star_first_input_time_s = NAN;
+    s->e_star_min = s->e_star_max = s->e_star_last = s->lost_e_star = NAN;
+}
+
+live_ghost *live_ghost_create(const scenario *sc, planner_mode mode, char *err, size_t err_size)
+{
+    live_ghost *g = calloc(1, sizeof *g);
+    if (!g) {
+        snprintf(err, err_size, "out of memory");
+        return NULL;
+    }
+    g->sc = sc;
+    planner_def d;
+    planner_def_from_scenario(&d, sc);
+    d.mode = mode;
+    g->p = planner_create(&d, err, err_size);
+    if (!g->p) {
+        free(g);
+        return NULL;
+    }
+    stats_clear(&g->st);
+    return g;
+}
+
+void live_ghost_destroy(live_ghost *g)
+{
+    if (!g) return;
+    planner_destroy(g->p);
+    free(g->rec);
+    free(g->es);
+    free(g);
+}
+
+void live_ghost_reset(live_ghost *g)
+{
+    planner_reset(g->p);
+    g->seen_seq = 0;
+    g->last_unknown = g->any_plan = false;
+    g->n_rec = g->n_es = 0;
+    stats_clear(&g->st);
+}
+
+planner *live_ghost_planner(live_ghost *g)
+{
+    return g->p;
+}
+
+void live_ghost_set_sink(live_ghost *g, telemetry_file *sink)
+{
+    g->sink = sink;
+}
+
+const live_ghost_stats *live_ghost_get_stats(const live_ghost *g)
+{
+    return &g->st;
+}
+
+const live_ghost_e_sample *live_ghost_e_series(const live_ghost *g, int *n)
+{
+    *n = g->n_es;
+    return g->es;
+}
+
+/* The record's last point at or before t (the first one's before it), or NULL. */
+static const live_ghost_point *record_at(const live_ghost *g, double t)
+{
+    if (g->n_rec == 0) return NULL;
+    int lo = 0, hi = g->n_rec - 1;
+    if (t <= g->rec[0].t_s) return &g->rec[0];
+    while (hi > lo) { /* the last point with t_s <= t + 1e-9 */
+        const int mid = (lo + hi + 1) / 2;
+        if (g->rec[mid].t_s <= t + 1e-9)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    return &g->rec[lo];
+}
+
+double live_ghost_x_at(const live_ghost *g, double t)
+{
+    const live_ghost_point *p = record_at(g, t);
+    return p ? p->x_m : NAN;
+}
+
+/* A new plan: its status and, solved, its E* into the statistics and E*(t). */
+static void count_plan(live_ghost *g, const planner_plan *pl)
+{
+    live_ghost_stats *s = &g->st;
+    s->plans++;
+    s->iterations_total += pl->iterations;
+    if (pl->iterations > s->iterations_max) s->iterations_max = pl->iterations;
+    switch (pl->status) {
+    case REPLAN_OK:
+        s->ok++;
+        break;
+    case REPLAN_TOO_SHORT:
+        s->too_short++;
+        return;
+    case REPLAN_FAILED:
+        s->failed++;
+        return;
+    case REPLAN_BAD_STATE:
+    default:
+        s->bad_state++;
+        return;
+    }
+    const double e = pl->e_star, t = pl->state_time_s;
+    if (g->n_es == g->cap_es) {
+        const int cap = g->cap_es ? 2 * g->cap_es : 256;
+        live_ghost_e_sample *es = realloc(g->es, (size_t)cap * sizeof *es);
+        if (!es) return; /* the series is for the figure; the statistics go on */
+        g->es = es;
+        g->cap_es = cap;
+    }
+    g->es[g->n_es++] = (live_ghost_e_sample){t, e};
+    if (!isfinite(s->e_star_first)) {
+        s->e_star_first = e;
+        s->e_star_first_time_s = t;
+    }
+    if (!isfinite(s->e_star_at_first_input) && t >= g->sc->pilot_delay_s - 1e-9) {
+        s->e_star_at_first_input = e;
+        s->e_star_first_input_time_s = t;
+    }
+    s->e_star_min = isfinite(s->e_star_min) ? fmin(s->e_star_min, e) : e;
+    s->e_star_max = isfinite(s->e_star_max) ? fmax(s->e_star_max, e) : e;
+    s->e_star_last = e;
+    if (!s->lost && e > 1.0) {
+        s->lost = true;
+        s->lost_at_first_plan = s->ok == 1;
+        s->lost_e_star = e;
+        const live_ghost_point *p = record_at(g, t);
+        if (p) {
+            s->lost_at = *p;
+            s->lost_at.t_s = t;
+        } else {
+            s->lost_at = (live_ghost_point){t, NAN, NAN, NAN, NAN, NAN};
+        }
+    }
+}
+
+const planner_plan *live_ghost_latest(live_ghost *g, double t)
+{
+    const planner_plan *pl = planner_latest(g->p, t);
+    if (pl->seq > g->seen_seq) {
+        g->seen_seq = pl->seq;
+        count_plan(g, pl);
+    }
+    return pl;
+}
+
+int live_ghost_after_step(live_ghost *g, const session *s)
+{
+    const world_snapshot *sn = session_snapshot(s);
+    if (!sn->engine_failed || session_get_summary(s)->touchdown.verdict != TOUCHDOWN_NONE) return 0;
+    replan_state st;
+    if (replan_state_from_snapshot(sn, g->sc->pilot_delay_s, &st)) return 0;
+    if (g->n_rec == g->cap_rec) {
+        const int cap = g->cap_rec ? 2 * g->cap_rec : 4096;
+        live_ghost_point *r = realloc(g->rec, (size_t)cap * sizeof *r);
+        if (!r) return -1;
+        g->rec = r;
+        g->cap_rec = cap;
+    }
+    g->rec[g->n_rec++] =
+        (live_ghost_point){st.time_since_failure_s, sn->s.x_m,     sn->height_m, sn->s.u_mps,
+                           sn->collective_rad,      sn->cyclic_rad};
+    planner_post(g->p, &st);
+    /* The gauge this step shows: unknown time counts from the first plan on (before it the
+     * ghost is only being planned: the first plan's latency). */
+    const planner_plan *pl = live_ghost_latest(g, st.time_since_failure_s);
+    render_gauge_state gs;
+    double e;
+    bool failed;
+    flight_view_gauge_from_plan(pl, true, &gs, &e, &failed);
+    const bool unknown = gs == RENDER_GAUGE_UNKNOWN;
+    if (pl->seq) {
+        if (unknown) {
+            g->st.unknown_s += g->sc->physics_step_s;
+            if (!g->last_unknown && g->any_plan) g->st.unknown_spans++;
+        }
+        g->any_plan = true;
+    }
+    g->last_unknown = unknown;
+    return 0;
+}
+
+void live_ghost_telemetry_gauge(const planner_plan *pl, bool engine_failed, telemetry_gauge *out)
+{
+    render_gauge_state gs;
+    double e;
+    bool failed;
+    flight_view_gauge_from_plan(pl, engine_failed, &gs, &e, &failed);
+    const bool any = engine_failed && pl && pl->seq;
+    out->e_star = e;
+    out->plan_age_s = any && pl->has_trajectory ? pl->age_s : NAN;
+    out->plan_status = any ? replan_status_name(pl->status) : "none";
+    out->plan_iterations = any ? pl->iterations : 0;
+}
+
+void live_ghost_row(void *ctx, const telemetry_row *r)
+{
+    live_ghost *g = ctx;
+    if (!g->sink) return;
+    const bool failed = r->engine_failed != 0.0;
+    const planner_plan *pl = failed ? live_ghost_latest(g, r->time_since_failure_s) : NULL;
+    telemetry_gauge tg;
+    live_ghost_telemetry_gauge(pl, failed, &tg);
+    telemetry_file_row_gauge(g->sink, r, &tg);
+}
+
+/* A number, or null when it is not finite (JSON has no NaN). */
+static json_t *real_or_null(double x)
+{
+    return isfinite(x) ? json_real(x == 0.0 ? 0.0 : x) : json_null();
+}
+
+json_t *live_ghost_lost_json(const live_ghost_stats *st, const heli_params *heli)
+{
+    if (!st->lost) return json_null();
+    const live_ghost_point *p = &st->lost_at;
+    json_t *o = json_object();
+    json_object_set_new(o, "time_since_failure_s", real_or_null(p->t_s));
+    json_object_set_new(o, "at_first_plan", json_boolean(st->lost_at_first_plan));
+    json_object_set_new(o, "e_star", real_or_null(st->lost_e_star));
+    json_object_set_new(o, "height_m", real_or_null(p->height_m));
+    json_object_set_new(o, "height_ft", real_or_null(units_ft(p->height_m)));
+    json_object_set_new(o, "speed_mps", real_or_null(p->u_mps));
+    json_object_set_new(o, "speed_kt", real_or_null(units_kt(p->u_mps)));
+    json_object_set_new(o, "collective_deg", real_or_null(units_deg(p->collective_rad)));
+    json_object_set_new(o, "collective_position",
+                        real_or_null(heli_collective_position(heli, p->collective_rad)));
+    json_object_set_new(o, "cyclic_deg", real_or_null(units_deg(p->cyclic_rad)));
+    json_object_set_new(o, "cyclic_position",
+                        real_or_null(heli_cyclic_position(heli, p->cyclic_rad)));
+    return o;
+}
+
+void live_ghost_summary_add(const live_ghost *g, json_t *o)
+{
+    const live_ghost_stats *s = &g->st;
+    const planner_def *d = planner_get_def(g->p);
+    json_object_set_new(o, "live_ghost", json_true());
+    json_object_set_new(o, "live_ghost_mode",
+                        json_string(d->mode == PLANNER_DETERMINISTIC ? "deterministic" : "async"));
+    json_object_set_new(o, "live_ghost_plans", json_integer(s->plans));
+    json_object_set_new(o, "live_ghost_plans_ok", json_integer(s->ok));
+    json_object_set_new(o, "live_ghost_plans_too_short", json_integer(s->too_short));
+    json_object_set_new(o, "live_ghost_plans_failed", json_integer(s->failed));
+    json_object_set_new(o, "live_ghost_plans_bad_state", json_integer(s->bad_state));
+    json_object_set_new(o, "live_ghost_iterations_per_plan",
+                        real_or_null(s->plans ? (double)s->iterations_total / s->plans : NAN));
+    json_object_set_new(o, "live_ghost_iterations_max", json_integer(s->iterations_max));
+    json_object_set_new(o, "live_ghost_unknown_s", real_or_null(s->unknown_s));
+    json_object_set_new(o, "live_ghost_unknown_spans", json_integer(s->unknown_spans));
+    json_object_set_new(o, "e_star_first", real_or_null(s->e_star_first));
+    json_object_set_new(o, "e_star_first_time_since_failure_s",
+                        real_or_null(s->e_star_first_time_s));
+    json_object_set_new(o, "e_star_at_first_input", real_or_null(s->e_star_at_first_input));
+    json_object_set_new(o, "e_star_first_input_time_since_failure_s",
+                        real_or_null(s->e_star_first_input_time_s));
+    json_object_set_new(o, "e_star_min", real_or_null(s->e_star_min));
+    json_object_set_new(o, "e_star_max", real_or_null(s->e_star_max));
+    json_object_set_new(o, "e_star_last", real_or_null(s->e_star_last));
+    json_object_set_new(o, "safe_landing_lost", live_ghost_lost_json(s, &g->sc->heli));
+}
