@@ -360,6 +360,11 @@ static int replay_run_flight(replay_job *j)
         return 2;
     }
     if (j->fl.summary.message[0]) fprintf(stderr, "autorot replay: %s\n", j->fl.summary.message);
+    if (j->lg) {
+        char words[400];
+        live_ghost_lost_words(live_ghost_get_stats(j->lg), words, sizeof words);
+        if (words[0]) fprintf(stderr, "autorot replay: the live ghost: %s\n", words);
+    }
     replay_frame_range(&j->fl, a->from_s, a->to_s, &j->first, &j->count);
     if (j->count == 0) {
         char from[32] = "the start", to[32] = "the end";
@@ -519,14 +524,18 @@ static int replay_outputs(replay_job *j, double t_start)
     if (a->debrief_path) {
         char label[64];
         snprintf(label, sizeof label, "%s pilot", j->ap.pl.name);
-        const debrief_figure_def dd = {.rows = j->fl.rows.rows,
-                                       .n_rows = j->fl.rows.n,
-                                       .summary = &j->fl.summary,
-                                       .sc = j->sc,
-                                       .pilot_label = label,
-                                       .optimal = j->opt.usable ? &j->opt.so.landing.traj : NULL,
-                                       .optimal_height_at_failure_m =
-                                           j->opt.so.height_at_failure_m};
+        debrief_figure_def dd = {.rows = j->fl.rows.rows,
+                                 .n_rows = j->fl.rows.n,
+                                 .summary = &j->fl.summary,
+                                 .sc = j->sc,
+                                 .pilot_label = label,
+                                 .optimal = j->opt.usable ? &j->opt.so.landing.traj : NULL,
+                                 .optimal_height_at_failure_m = j->opt.so.height_at_failure_m};
+        if (j->lg) { /* E*(t) and the moment the safe landing was lost */
+            const live_ghost_stats *ls = live_ghost_get_stats(j->lg);
+            dd.e_star_count = live_ghost_e_series(j->lg, &dd.e_star_time_s, &dd.e_star);
+            dd.safe_landing_lost_s = ls->lost ? ls->lost_at.t_s : NAN;
+        }
         if (debrief_figure_write(&dd, a->debrief_path, j->msg, sizeof j->msg)) {
             fprintf(stderr, "autorot replay: %s\n", j->msg);
             j->debrief_ok = false;

@@ -7,6 +7,9 @@
 #include <string.h>
 
 #include "render/plot/figures.h"
+#include "sim/model/units.h"
+
+#define DB_E_STAR_SHOWN 3.0
 
 enum { DB_T, DB_H, DB_U, DB_W, DB_PITCH, DB_OMEGA, DB_COLL, DB_CYC, DB_N, DB_AOA, DB_COLS };
 
@@ -29,7 +32,9 @@ static int debrief_figure_make(const debrief_figure_def *d, const char *path, in
     }
     const trajectory *t = d->optimal;
     const size_t no = t ? (size_t)t->n : 0;
-    double *a = malloc((np + no) * DB_COLS * sizeof *a);
+    const size_t ne =
+        d->e_star && d->e_star_time_s && d->e_star_count >= 2 ? (size_t)d->e_star_count : 0;
+    double *a = malloc(((np + no) * DB_COLS + ne) * sizeof *a);
     if (!a) {
         snprintf(msg, msg_size, "debrief: out of memory");
         return -1;
@@ -65,6 +70,10 @@ static int debrief_figure_make(const debrief_figure_def *d, const char *path, in
         o[DB_N][i] = t->load_factor[i];
         o[DB_AOA][i] = t->alpha_e_rad[i];
     }
+    /* E* drawn up to DB_E_STAR_SHOWN: above 1 the number says how soft the softest touchdown
+     * is, not worth the panel's whole height (a late flare's reaches 8 and more). */
+    double *e_shown = a + (np + no) * DB_COLS;
+    for (size_t i = 0; i < ne; i++) e_shown[i] = fmin(d->e_star[i], DB_E_STAR_SHOWN);
     figures_run runs[2];
     size_t nr = 0;
     if (t && no >= 2)
@@ -95,10 +104,22 @@ static int debrief_figure_make(const debrief_figure_def *d, const char *path, in
                       .cyclic_rad = p[DB_CYC],
                       .load_factor = p[DB_N],
                       .blade_aoa_rad = p[DB_AOA],
-                      .touchdown_s = touched ? sum->touchdown.t_s - sum->failure_time_s : NAN};
+                      .touchdown_s = touched ? sum->touchdown.t_s - sum->failure_time_s : NAN,
+                      .e_star_time_s = ne ? d->e_star_time_s : NULL,
+                      .e_star = ne ? e_shown : NULL,
+                      .e_star_count = ne};
     char title[SCENARIO_TEXT_MAX + 64];
     snprintf(title, sizeof title, "%s against the optimal landing: %s", d->pilot_label,
              d->sc->name);
+    /* The loss's line: the height and speed of the pilot's row then. */
+    char lost[96] = "safe landing lost";
+    if (ne && isfinite(d->safe_landing_lost_s))
+        for (size_t i = 0; i < np; i++)
+            if (p[DB_T][i] >= d->safe_landing_lost_s - 1e-9) {
+                snprintf(lost, sizeof lost, "safe landing lost (%.0f ft, %.0f kt)",
+                         units_ft(p[DB_H][i]), units_kt(p[DB_U][i]));
+                break;
+            }
     figures_time_def def = figures_time_def_default();
     def.page.title = title;
     def.runs = runs;
@@ -111,6 +132,10 @@ static int debrief_figure_make(const debrief_figure_def *d, const char *path, in
     def.blade_aoa_max_rad = d->sc->heli.blade_aoa_max_rad;
     def.collective_min_rad = d->sc->heli.collective_min_rad;
     def.collective_max_rad = d->sc->heli.collective_max_rad;
+    if (ne) {
+        def.safe_landing_lost_s = d->safe_landing_lost_s;
+        def.safe_landing_lost_label = lost;
+    }
     plot_error err;
     plot_status st;
     if (path) {

@@ -17,7 +17,7 @@ struct live_ghost {
     bool last_unknown, any_plan;
     live_ghost_point *rec; /* one per step after the failure, before the touchdown */
     int n_rec, cap_rec;
-    live_ghost_e_sample *es; /* one per solved plan */
+    double *es_t, *es_e; /* E*(t): one per solved plan */
     int n_es, cap_es;
     live_ghost_stats st;
 };
@@ -55,7 +55,8 @@ void live_ghost_destroy(live_ghost *g)
     if (!g) return;
     planner_destroy(g->p);
     free(g->rec);
-    free(g->es);
+    free(g->es_t);
+    free(g->es_e);
     free(g);
 }
 
@@ -83,10 +84,11 @@ const live_ghost_stats *live_ghost_get_stats(const live_ghost *g)
     return &g->st;
 }
 
-const live_ghost_e_sample *live_ghost_e_series(const live_ghost *g, int *n)
+int live_ghost_e_series(const live_ghost *g, const double **t_s, const double **e_star)
 {
-    *n = g->n_es;
-    return g->es;
+    *t_s = g->es_t;
+    *e_star = g->es_e;
+    return g->n_es;
 }
 
 /* The record's last point at or before t (the first one's before it), or NULL. */
@@ -134,14 +136,19 @@ static void count_plan(live_ghost *g, const planner_plan *pl)
         return;
     }
     const double e = pl->e_star, t = pl->state_time_s;
-    if (g->n_es == g->cap_es) {
+    if (g->n_es == g->cap_es) { /* the series is for the figure: without memory, the
+                                   statistics go on */
         const int cap = g->cap_es ? 2 * g->cap_es : 256;
-        live_ghost_e_sample *es = realloc(g->es, (size_t)cap * sizeof *es);
-        if (!es) return; /* the series is for the figure; the statistics go on */
-        g->es = es;
-        g->cap_es = cap;
+        double *a = realloc(g->es_t, (size_t)cap * sizeof *a);
+        if (a) g->es_t = a;
+        double *b = a ? realloc(g->es_e, (size_t)cap * sizeof *b) : NULL;
+        if (b) g->es_e = b;
+        if (a && b) g->cap_es = cap;
     }
-    g->es[g->n_es++] = (live_ghost_e_sample){t, e};
+    if (g->n_es < g->cap_es) {
+        g->es_t[g->n_es] = t;
+        g->es_e[g->n_es++] = e;
+    }
     if (!isfinite(s->e_star_first)) {
         s->e_star_first = e;
         s->e_star_first_time_s = t;
@@ -291,4 +298,25 @@ void live_ghost_summary_add(const live_ghost *g, json_t *o)
     json_object_set_new(o, "e_star_max", real_or_null(s->e_star_max));
     json_object_set_new(o, "e_star_last", real_or_null(s->e_star_last));
     json_object_set_new(o, "safe_landing_lost", live_ghost_lost_json(s, &g->sc->heli));
+    char words[400];
+    live_ghost_lost_words(s, words, sizeof words);
+    json_object_set_new(o, "safe_landing_words", json_string(words));
+}
+
+void live_ghost_lost_words(const live_ghost_stats *st, char *out, size_t out_size)
+{
+    const live_ghost_point *p = &st->lost_at;
+    if (st->ok == 0)
+        snprintf(out, out_size, "%s", "");
+    else if (st->lost && st->lost_at_first_plan)
+        snprintf(out, out_size, "no safe landing from the failure on (E* %.2f)", st->lost_e_star);
+    else if (st->lost)
+        snprintf(out, out_size,
+                 "safe landing lost %.1f s after the failure, at %.0f ft and %.0f kt (collective "
+                 "%.1f deg, cyclic %.1f deg)",
+                 p->t_s, units_ft(p->height_m), units_kt(p->u_mps), units_deg(p->collective_rad),
+                 units_deg(p->cyclic_rad));
+    else
+        snprintf(out, out_size, "a safe landing existed throughout (E* at most %.2f)",
+                 st->e_star_max);
 }

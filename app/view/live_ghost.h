@@ -40,11 +40,6 @@ typedef struct live_ghost_point {
     double t_s, x_m, height_m, u_mps, collective_rad, cyclic_rad;
 } live_ghost_point;
 
-/* E* of a solved plan at its state's time. */
-typedef struct live_ghost_e_sample {
-    double t_s, e_star;
-} live_ghost_e_sample;
-
 /* What the flight's summary says of the live ghost. */
 typedef struct live_ghost_stats {
     int plans;                            /* plans shown (each new one seen by live_ghost_latest) */
@@ -91,8 +86,13 @@ void live_ghost_set_sink(live_ghost *g, telemetry_file *sink);
 void live_ghost_row(void *ctx, const telemetry_row *r);
 
 const live_ghost_stats *live_ghost_get_stats(const live_ghost *g);
-/* E*(t), in state-time order. */
-const live_ghost_e_sample *live_ghost_e_series(const live_ghost *g, int *n);
+/* E*(t): each solved plan's E* (e_star) at its state's time (t_s), in time order; returns how
+ * many. Valid until the next live_ghost_latest, reset or destroy. */
+int live_ghost_e_series(const live_ghost *g, const double **t_s, const double **e_star);
+/* The debrief's words for the loss: "safe landing lost 6.6 s after the failure, at 45 ft and
+ * 66 kt (collective 3.0 deg, cyclic 1.0 deg)", "no safe landing from the failure on", "a safe
+ * landing existed throughout (E* at most 0.65)", or "" without a solved plan. */
+void live_ghost_lost_words(const live_ghost_stats *st, char *out, size_t out_size);
 planner *live_ghost_planner(live_ghost *g);
 
 /* The summary's keys (README: "live_ghost_*", "e_star_*", "safe_landing_lost") into o, an

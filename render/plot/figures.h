@@ -66,7 +66,8 @@ typedef enum figures_panel {
     FIGURES_PANEL_CYCLIC = 1u << 6,     /* theta_s, deg (nose up +) */
     FIGURES_PANEL_LOAD = 1u << 7,       /* vertical load factor n */
     FIGURES_PANEL_AOA = 1u << 8,        /* blade angle of attack alpha_e at 0.75R, deg */
-    FIGURES_PANEL_ALL = (1u << 9) - 1u
+    FIGURES_PANEL_E_STAR = 1u << 9,     /* the live ghost's E* (issue 12), E* = 1 marked */
+    FIGURES_PANEL_ALL = (1u << 10) - 1u
 } figures_panel;
 
 typedef struct figures_run {
@@ -83,6 +84,9 @@ typedef struct figures_run {
     const double *load_factor;   /* n = 1 - (dw/dt)/g */
     const double *blade_aoa_rad; /* alpha_e at 0.75R */
     double touchdown_s;          /* NaN: the last sample */
+    /* E*(t): the live ghost's re-plans, on their own times (since the failure), or NULL. */
+    const double *e_star_time_s, *e_star;
+    size_t e_star_count; /* >= 2 to be drawn */
 } figures_run;
 
 typedef struct figures_time_def {
@@ -98,6 +102,8 @@ typedef struct figures_time_def {
     double load_factor_max;                        /* on the load panel; NaN none (default) */
     double blade_aoa_max_rad;                      /* on the alpha panel; NaN none (default) */
     double collective_min_rad, collective_max_rad; /* on the collective panel; NaN none */
+    double safe_landing_lost_s;          /* a vertical line on every panel; NaN none (default) */
+    const char *safe_landing_lost_label; /* on the top panels' line; NULL "safe landing lost" */
 } figures_time_def;
 
 figures_time_def figures_time_def_default(void);

@@ -8,7 +8,7 @@
 #include <stdio.h>
 
 #define TIME_RUNS_MAX 8
-#define TIME_PANELS   9
+#define TIME_PANELS   10
 
 figures_time_def figures_time_def_default(void)
 {
@@ -22,6 +22,7 @@ figures_time_def figures_time_def_default(void)
         .blade_aoa_max_rad = NAN,
         .collective_min_rad = NAN,
         .collective_max_rad = NAN,
+        .safe_landing_lost_s = NAN,
     };
 }
 
@@ -104,6 +105,7 @@ plot_status figures_time_build(const figures_time_def *def, plot_figure **out, p
                                 "time histories: run %zu needs time_s and 2 samples", i);
         for (unsigned b = 1; b <= FIGURES_PANEL_AOA; b <<= 1)
             if (run_data(r, b)) have |= b;
+        if (r->e_star && r->e_star_time_s && r->e_star_count >= 2) have |= FIGURES_PANEL_E_STAR;
     }
     unsigned want = def->panels ? def->panels & FIGURES_PANEL_ALL : have;
     if ((want & FIGURES_PANEL_ROTOR) && !(def->nominal_rotor_speed_rad_s > 0.0))
@@ -121,6 +123,7 @@ plot_status figures_time_build(const figures_time_def *def, plot_figure **out, p
         {FIGURES_PANEL_CYCLIC, "Cyclic \u03b8_{s} (deg)", {units_deg, 1.0}},
         {FIGURES_PANEL_LOAD, "Load factor n", {NULL, 1.0}},
         {FIGURES_PANEL_AOA, "\u03b1_{e} at 0.75R (deg)", {units_deg, 1.0}},
+        {FIGURES_PANEL_E_STAR, "Survivability E* from here", {NULL, 1.0}},
     };
     int order[TIME_PANELS], n = 0;
     for (int k = 0; k < TIME_PANELS; k++)
@@ -183,8 +186,22 @@ plot_status figures_time_build(const figures_time_def *def, plot_figure **out, p
                            i == 0 ? plot_rgb(0.35, 0.35, 0.35) : plot_palette((int)i),
                            PLOT_DASH_DASHED);
         }
+        if (st == PLOT_OK)
+            st = add_vline(fig, panel, def->safe_landing_lost_s,
+                           top ? (def->safe_landing_lost_label ? def->safe_landing_lost_label
+                                                               : "safe landing lost")
+                               : NULL,
+                           plot_rgb(0.72, 0.16, 0.0), PLOT_DASH_DOTTED);
         for (size_t i = 0; i < def->run_count && st == PLOT_OK; i++) {
             const figures_run *r = &def->runs[i];
+            if (kind->bit == FIGURES_PANEL_E_STAR) { /* on the re-plans' own times */
+                if (!r->e_star || !r->e_star_time_s || r->e_star_count < 2) continue;
+                plot_series_def s = figures_line_style((int)i);
+                s.label = r->label;
+                st = figures_series(fig, panel, r->e_star_time_s, FIGURES_AS_IS, r->e_star,
+                                    kind->conv, r->e_star_count, &s);
+                continue;
+            }
             const double *y = run_data(r, kind->bit);
             if (!y) continue;
             plot_series_def s = figures_line_style((int)i);
@@ -204,6 +221,9 @@ plot_status figures_time_build(const figures_time_def *def, plot_figure **out, p
             break;
         case FIGURES_PANEL_AOA:
             st = add_hline(fig, panel, units_deg(def->blade_aoa_max_rad), am);
+            break;
+        case FIGURES_PANEL_E_STAR:
+            st = add_hline(fig, panel, 1.0, "E* = 1: no safe landing above");
             break;
         case FIGURES_PANEL_COLLECTIVE:
             st = add_hline(fig, panel, units_deg(def->collective_min_rad), "\u03b8_{0,min}");

@@ -656,7 +656,7 @@ TEST(every_figure_builds)
         r[i] = 1.5 * sin(0.06 * i);
         a[i] = 1.2 * (1.0 - (double)i / N) + 0.2;
     }
-    figures_run run = {"run", N, t, hm, um, wm, th, om, th, th, n, th, NAN};
+    figures_run run = {"run", N, t, hm, um, wm, th, om, th, th, n, th, NAN, NULL, NULL, 0};
     figures_time_def td = figures_time_def_default();
     td.runs = &run;
     td.run_count = 1;

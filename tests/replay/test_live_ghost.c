@@ -11,6 +11,7 @@
 #include <jansson.h>
 #include <stdlib.h>
 
+#include "app/debrief/debrief_figure.h"
 #include "app/view/flight_view.h"
 #include "app/view/live_ghost.h"
 #include "input/pilots.h"
@@ -96,6 +97,34 @@ TEST(gauge_rules_and_words)
     CHECK_STR(tg.plan_status, "none");
 }
 
+/* The debrief figure with and without E*(t) (its panel, the loss's line, the words): both
+ * draw, and they differ in more than a few pixels. */
+static void check_debrief(const live_ghost *g, const telemetry_rows *rows, const session *s,
+                          const scenario *sc)
+{
+    const int w = 900, h = 700, stride = 4 * w;
+    uint8_t *a = calloc((size_t)stride * h, 1), *b = calloc((size_t)stride * h, 1);
+    char msg[512], words[400];
+    debrief_figure_def dd = {.rows = rows->rows,
+                             .n_rows = rows->n,
+                             .summary = session_get_summary(s),
+                             .sc = sc,
+                             .pilot_label = "schedule pilot"};
+    CHECK_MSG(a && b && debrief_figure_draw(&dd, w, h, a, stride, msg, sizeof msg) == 0, "%s", msg);
+    const live_ghost_stats *st = live_ghost_get_stats(g);
+    dd.e_star_count = live_ghost_e_series(g, &dd.e_star_time_s, &dd.e_star);
+    dd.safe_landing_lost_s = st->lost_at.t_s;
+    live_ghost_lost_words(st, words, sizeof words);
+    CHECK(strstr(words, "safe landing lost") == words);
+    CHECK(dd.e_star_count > 20);
+    CHECK_MSG(a && b && debrief_figure_draw(&dd, w, h, b, stride, msg, sizeof msg) == 0, "%s", msg);
+    long differ = 0;
+    for (long i = 0; a && b && i < (long)stride * h; i += 4) differ += memcmp(a + i, b + i, 4) != 0;
+    CHECK_MSG(differ > 2000, "E*(t) changes only %ld pixels of the debrief", differ);
+    free(a);
+    free(b);
+}
+
 /* The late flare flown with the live ghost until the safe landing is lost (or 14 s). */
 TEST(late_collective_loses_the_safe_landing)
 {
@@ -113,6 +142,10 @@ TEST(late_collective_loses_the_safe_landing)
     session_def_default(&d);
     d.sc = sc;
     d.pilot = &pl;
+    telemetry_rows rows = {0};
+    d.telemetry_every = 10;
+    d.on_row = telemetry_rows_keep;
+    d.row_ctx = &rows;
     session *s = g ? session_create(&d, msg, sizeof msg) : NULL;
     CHECK_MSG(s != NULL, "%s", msg);
     const flight_view_def vd = {.sc = sc};
@@ -181,7 +214,9 @@ TEST(late_collective_loses_the_safe_landing)
         CHECK(json_is_real(json_object_get(j, "speed_kt")));
         CHECK(json_is_real(json_object_get(j, "cyclic_deg")));
         json_decref(j);
+        check_debrief(g, &rows, s, sc);
     }
+    telemetry_rows_free(&rows);
     flight_view_destroy(v);
     session_destroy(s);
     world_system_close();
