@@ -35,7 +35,11 @@ static const cli_opt fly_opts[] = {
     {"size", true, "window size WxH in pixels, each side 160 to 7680 (default 1280x720)"},
     {"fullscreen", false, "full screen on the desktop"},
     {"camera", true, "side, chase or cockpit (default: the scenario's; C changes it in flight)"},
-    {"no-ghost", false, "no ghost (the optimal landing is then not solved)"},
+    {"no-ghost", false,
+     "no ghost drawn (the optimal landing is then not solved; the live ghost's gauge stays)"},
+    {"no-live-ghost", false,
+     "the ghost from the failure alone, not re-planned from the helicopter in flight, and no "
+     "survivability gauge"},
     {"no-rate-limits", false, "the ghost without the control rate limits (the paper's problem)"},
     {"no-hud", false, "the 3D scene only"},
     {"hv", true, "H-V diagram FILE.json (autorot hv's output) for the HUD inset"},
@@ -239,7 +243,8 @@ int cmd_fly(int argc, char **argv)
         cli_print_help(
             &c, "[SCENARIO.json] [--input auto|keyboard|joystick[:N]|gamepad[:N]] [options]",
             "The trainee's cockpit: flies a power failure in real time in a window, with a\n"
-            "joystick, a gamepad or the keyboard, beside the ghost (the optimal landing),\n"
+            "joystick, a gamepad or the keyboard, beside the ghost (the optimal landing,\n"
+            "re-planned from the helicopter as it flies) and the survivability gauge,\n"
             "to a graded touchdown and an on-screen debrief. Every flight goes into the\n"
             "logbook (recording, summary, debrief figure). Default scenario:\n"
             "scenarios/default.json. Keys: F fail the engine (--failure key), P pause,\n"
@@ -281,6 +286,7 @@ int cmd_fly(int argc, char **argv)
     d.clock = (fly_clock)clock_kind;
     d.max_frames = (long)max_frames;
     d.ghost = !cli_has(&c, "no-ghost");
+    d.live_ghost = !cli_has(&c, "no-live-ghost");
     d.hud = !cli_has(&c, "no-hud");
     d.rate_limits = !cli_has(&c, "no-rate-limits");
     d.fullscreen = cli_has(&c, "fullscreen");

@@ -50,6 +50,11 @@ typedef struct fly_def {
     model_aero aero;
     int width, height;
     bool fullscreen, ghost, hud, rate_limits;
+    /* The live ghost (issue 12; app/view/live_ghost.h): re-planned on the planner's thread as
+     * the trainee flies (--clock steps: the deterministic planner, a re-plan every 0.1 s of
+     * flight in the loop, so that tests see the same frames), with the survivability gauge on
+     * the HUD, E*(t) and the safe landing's loss in the debrief and the logbook's summary. */
+    bool live_ghost;
     int camera; /* scenario_camera_kind, or -1 for the scenario's */
     const char *hv_path;
     input_choice input;

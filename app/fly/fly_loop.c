@@ -38,6 +38,7 @@
 #include "app/run/run_summary.h"
 #include "app/view/flight_view.h"
 #include "app/view/hv_inset.h"
+#include "app/view/live_ghost.h"
 #include "input/pilots.h"
 #include "input/recording.h"
 #include "render/png_io.h"
@@ -96,6 +97,7 @@ typedef struct fly_ctx {
     int n_scen, cur;
     scenario *sc;
     app_optimal opt;
+    live_ghost *lg; /* the scenario's live ghost (NULL: --no-live-ghost, or it failed) */
     render_hv_point *hv;
     int hv_n;
     bool hv_inset;
@@ -251,6 +253,7 @@ static json_t *flight_summary(fly_ctx *c)
     json_object_set_new(o, "device_unplugs", json_integer(input_devices_unplugs(c->dev)));
     json_object_set_new(o, "recording", json_string(f->entry.recording));
     json_object_set_new(o, "ghost", json_boolean(c->opt.usable && c->d->ghost));
+    if (c->lg) live_ghost_summary_add(c->lg, o);
     if (c->opt.attempted)
         json_object_set_new(o, "optimal_touchdown_ellipse",
                             c->opt.usable ? output_real(c->opt.so.landing.ocp.objective)
@@ -260,13 +263,19 @@ static json_t *flight_summary(fly_ctx *c)
 
 static debrief_figure_def flight_debrief_def(const fly_ctx *c)
 {
-    return (debrief_figure_def){.rows = c->fl.rows.rows,
-                                .n_rows = c->fl.rows.n,
-                                .summary = session_get_summary(c->fl.s),
-                                .sc = c->sc,
-                                .pilot_label = "trainee",
-                                .optimal = c->opt.usable ? &c->opt.so.landing.traj : NULL,
-                                .optimal_height_at_failure_m = c->opt.so.height_at_failure_m};
+    debrief_figure_def dd = {.rows = c->fl.rows.rows,
+                             .n_rows = c->fl.rows.n,
+                             .summary = session_get_summary(c->fl.s),
+                             .sc = c->sc,
+                             .pilot_label = "trainee",
+                             .optimal = c->opt.usable ? &c->opt.so.landing.traj : NULL,
+                             .optimal_height_at_failure_m = c->opt.so.height_at_failure_m};
+    if (c->lg) { /* E*(t) and the safe landing's loss */
+        const live_ghost_stats *ls = live_ghost_get_stats(c->lg);
+        dd.e_star_count = live_ghost_e_series(c->lg, &dd.e_star_time_s, &dd.e_star);
+        dd.safe_landing_lost_s = ls->lost ? ls->lost_at.t_s : NAN;
+    }
+    return dd;
 }
 
 /* Finishes the flight: the recording completed (or left partial), the summary and the debrief
@@ -388,6 +397,7 @@ static int flight_start(fly_ctx *c)
                         c->mapping.keyboard.collective_rate_travel_per_s,
                         c->mapping.keyboard.cyclic_rate_travel_per_s);
     input_devices_reset_controls(c->dev);
+    if (c->lg) live_ghost_reset(c->lg);
     const flight_view_def vd = {.sc = sc,
                                 .opts = {.aero = d->aero},
                                 .ghost = c->opt.usable ? &c->opt.so.landing.traj : NULL,
@@ -425,9 +435,17 @@ static int load_scenario(fly_ctx *c, int k)
         c->rc = 2;
         return -1;
     }
+    live_ghost_destroy(c->lg); /* it points to the scenario */
+    c->lg = NULL;
     free(c->sc);
     c->sc = sc;
     c->cur = k;
+    if (c->d->live_ghost) {
+        c->lg = live_ghost_create(
+            sc, c->d->clock == FLY_CLOCK_STEPS ? PLANNER_DETERMINISTIC : PLANNER_ASYNC, c->msg,
+            sizeof c->msg);
+        if (!c->lg) fprintf(stderr, "autorot fly: no live ghost: %s\n", c->msg);
+    }
     app_optimal_free(&c->opt);
     if (c->camera < 0 || c->d->camera < 0)
         c->camera = (int)flight_view_camera(c->d->camera >= 0 ? (scenario_camera_kind)c->d->camera
@@ -588,9 +606,12 @@ static void advance(fly_ctx *c, double wall_dt_s)
         add = FLY_MAX_FRAME_S;
     }
     c->acc_s += add;
+    const bool was_done = f->done;
     bool first = true;
     while (c->acc_s >= dt - 1e-12 && !f->done) {
         f->status = session_step(f->s);
+        if (c->lg && f->status != SESSION_ERROR && live_ghost_after_step(c->lg, f->s))
+            fprintf(stderr, "autorot fly: out of memory for the live ghost's record\n");
         c->acc_s -= dt;
         c->flight_s += dt;
         c->res->flight_s += dt;
@@ -609,7 +630,23 @@ static void advance(fly_ctx *c, double wall_dt_s)
                 fprintf(stderr, "autorot fly: %s\n", sum->message);
         }
     }
-    if (f->done) c->acc_s = 0.0;
+    if (f->done) {
+        /* The frame's time after the flight's end is not flight: flight_wall_s, which the
+         * frame adds wall_dt to, keeps to the flight's (flight time plus slowed time). */
+        if (!was_done) c->res->flight_wall_s -= c->acc_s;
+        c->acc_s = 0.0;
+    }
+}
+
+/* A sample of the newest state, with the live ghost's plan now when there is one. */
+static int capture(fly_ctx *c)
+{
+    if (!c->lg) return flight_view_capture(c->fl.view, c->fl.s);
+    const telemetry_row *r = session_last_row(c->fl.s);
+    if (r->engine_failed == 0.0) return flight_view_capture_live(c->fl.view, c->fl.s, NULL, NAN);
+    const planner_plan *pl = live_ghost_latest(c->lg, r->time_since_failure_s);
+    return flight_view_capture_live(c->fl.view, c->fl.s, pl,
+                                    live_ghost_x_at(c->lg, pl->state_time_s));
 }
 
 static int draw_flight(fly_ctx *c)
@@ -705,6 +742,11 @@ static int draw_debrief(fly_ctx *c)
                          c->opt.so.landing.ocp.objective);
             else
                 snprintf(l[n++], sizeof l[0], "no optimal landing to compare with");
+            if (c->lg) {
+                char words[400];
+                live_ghost_lost_words(live_ghost_get_stats(c->lg), words, sizeof words);
+                if (words[0]) snprintf(l[n++], sizeof l[0], "live ghost: %.140s", words);
+            }
             snprintf(l[n++], sizeof l[0], "%s", keys);
             const char *lines[7];
             for (int i = 0; i < n; i++) lines[i] = l[i];
@@ -804,7 +846,7 @@ static int frame(fly_ctx *c)
         lag_ms = 1e3 * c->acc_s;
         if (c->state == FLY_FLYING && c->fl.done) c->state = FLY_LANDED;
         /* A sample of the newest state (none before the first step: its row is empty). */
-        if (session_get_summary(c->fl.s)->steps > 0 && flight_view_capture(c->fl.view, c->fl.s)) {
+        if (session_get_summary(c->fl.s)->steps > 0 && capture(c)) {
             fprintf(stderr, "autorot fly: out of memory\n");
             return -1;
         }
@@ -1008,6 +1050,7 @@ done:
     render_destroy(c->r);
     free(c->pic.px);
     app_optimal_free(&c->opt);
+    live_ghost_destroy(c->lg);
     for (int i = 0; i < c->n_scen; i++) free(c->scen[i]);
     free(c->scen);
     free(c->sc);

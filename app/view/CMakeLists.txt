@@ -3,6 +3,6 @@
 # inset's file.
 add_library(autorot_app_view STATIC flight_view.c hv_inset.c live_ghost.c)
 target_include_directories(autorot_app_view PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(autorot_app_view PUBLIC autorot_render autorot_optimal autorot_world
+target_link_libraries(autorot_app_view PUBLIC autorot_app_cli autorot_render autorot_optimal autorot_world
   autorot_files autorot_model PkgConfig::JANSSON)
 autorot_warnings(autorot_app_view)

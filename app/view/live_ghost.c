@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "app/cli/output.h"
 #include "app/view/flight_view.h"
 #include "sim/model/units.h"
 
@@ -15,6 +16,7 @@ struct live_ghost {
     telemetry_file *sink;
     uint64_t seen_seq; /* the newest plan counted */
     bool last_unknown, any_plan;
+    double next_post_s;    /* ASYNC: the next re-plan instant */
     live_ghost_point *rec; /* one per step after the failure, before the touchdown */
     int n_rec, cap_rec;
     double *es_t, *es_e; /* E*(t): one per solved plan */
@@ -65,6 +67,7 @@ void live_ghost_reset(live_ghost *g)
     planner_reset(g->p);
     g->seen_seq = 0;
     g->last_unknown = g->any_plan = false;
+    g->next_post_s = 0.0;
     g->n_rec = g->n_es = 0;
     stats_clear(&g->st);
 }
@@ -200,7 +203,18 @@ int live_ghost_after_step(live_ghost *g, const session *s)
     g->rec[g->n_rec++] =
         (live_ghost_point){st.time_since_failure_s, sn->s.x_m,     sn->height_m, sn->s.u_mps,
                            sn->collective_rad,      sn->cyclic_rad};
-    planner_post(g->p, &st);
+    /* ASYNC too re-plans at the deterministic mode's instants (every replan_every_s of
+     * flight), not at every step: the solver thread then idles between solves (a re-plan takes
+     * some 30 ms) instead of taking a core from the window's drawing, and a plan's age is its
+     * solve's latency plus a frame. */
+    const planner_def *pd = planner_get_def(g->p);
+    if (pd->mode == PLANNER_DETERMINISTIC) {
+        planner_post(g->p, &st);
+    } else if (st.time_since_failure_s >= g->next_post_s - 1e-9) {
+        planner_post(g->p, &st);
+        g->next_post_s =
+            (floor(st.time_since_failure_s / pd->replan_every_s + 1e-9) + 1.0) * pd->replan_every_s;
+    }
     /* The gauge this step shows: unknown time counts from the first plan on (before it the
      * ghost is only being planned: the first plan's latency). */
     const planner_plan *pl = live_ghost_latest(g, st.time_since_failure_s);
@@ -244,30 +258,24 @@ void live_ghost_row(void *ctx, const telemetry_row *r)
     telemetry_file_row_gauge(g->sink, r, &tg);
 }
 
-/* A number, or null when it is not finite (JSON has no NaN). */
-static json_t *real_or_null(double x)
-{
-    return isfinite(x) ? json_real(x == 0.0 ? 0.0 : x) : json_null();
-}
-
 json_t *live_ghost_lost_json(const live_ghost_stats *st, const heli_params *heli)
 {
     if (!st->lost) return json_null();
     const live_ghost_point *p = &st->lost_at;
     json_t *o = json_object();
-    json_object_set_new(o, "time_since_failure_s", real_or_null(p->t_s));
+    json_object_set_new(o, "time_since_failure_s", output_real(p->t_s));
     json_object_set_new(o, "at_first_plan", json_boolean(st->lost_at_first_plan));
-    json_object_set_new(o, "e_star", real_or_null(st->lost_e_star));
-    json_object_set_new(o, "height_m", real_or_null(p->height_m));
-    json_object_set_new(o, "height_ft", real_or_null(units_ft(p->height_m)));
-    json_object_set_new(o, "speed_mps", real_or_null(p->u_mps));
-    json_object_set_new(o, "speed_kt", real_or_null(units_kt(p->u_mps)));
-    json_object_set_new(o, "collective_deg", real_or_null(units_deg(p->collective_rad)));
+    json_object_set_new(o, "e_star", output_real(st->lost_e_star));
+    json_object_set_new(o, "height_m", output_real(p->height_m));
+    json_object_set_new(o, "height_ft", output_real(units_ft(p->height_m)));
+    json_object_set_new(o, "speed_mps", output_real(p->u_mps));
+    json_object_set_new(o, "speed_kt", output_real(units_kt(p->u_mps)));
+    json_object_set_new(o, "collective_deg", output_real(units_deg(p->collective_rad)));
     json_object_set_new(o, "collective_position",
-                        real_or_null(heli_collective_position(heli, p->collective_rad)));
-    json_object_set_new(o, "cyclic_deg", real_or_null(units_deg(p->cyclic_rad)));
+                        output_real(heli_collective_position(heli, p->collective_rad)));
+    json_object_set_new(o, "cyclic_deg", output_real(units_deg(p->cyclic_rad)));
     json_object_set_new(o, "cyclic_position",
-                        real_or_null(heli_cyclic_position(heli, p->cyclic_rad)));
+                        output_real(heli_cyclic_position(heli, p->cyclic_rad)));
     return o;
 }
 
@@ -284,19 +292,19 @@ void live_ghost_summary_add(const live_ghost *g, json_t *o)
     json_object_set_new(o, "live_ghost_plans_failed", json_integer(s->failed));
     json_object_set_new(o, "live_ghost_plans_bad_state", json_integer(s->bad_state));
     json_object_set_new(o, "live_ghost_iterations_per_plan",
-                        real_or_null(s->plans ? (double)s->iterations_total / s->plans : NAN));
+                        output_real(s->plans ? (double)s->iterations_total / s->plans : NAN));
     json_object_set_new(o, "live_ghost_iterations_max", json_integer(s->iterations_max));
-    json_object_set_new(o, "live_ghost_unknown_s", real_or_null(s->unknown_s));
+    json_object_set_new(o, "live_ghost_unknown_s", output_real(s->unknown_s));
     json_object_set_new(o, "live_ghost_unknown_spans", json_integer(s->unknown_spans));
-    json_object_set_new(o, "e_star_first", real_or_null(s->e_star_first));
+    json_object_set_new(o, "e_star_first", output_real(s->e_star_first));
     json_object_set_new(o, "e_star_first_time_since_failure_s",
-                        real_or_null(s->e_star_first_time_s));
-    json_object_set_new(o, "e_star_at_first_input", real_or_null(s->e_star_at_first_input));
+                        output_real(s->e_star_first_time_s));
+    json_object_set_new(o, "e_star_at_first_input", output_real(s->e_star_at_first_input));
     json_object_set_new(o, "e_star_first_input_time_since_failure_s",
-                        real_or_null(s->e_star_first_input_time_s));
-    json_object_set_new(o, "e_star_min", real_or_null(s->e_star_min));
-    json_object_set_new(o, "e_star_max", real_or_null(s->e_star_max));
-    json_object_set_new(o, "e_star_last", real_or_null(s->e_star_last));
+                        output_real(s->e_star_first_input_time_s));
+    json_object_set_new(o, "e_star_min", output_real(s->e_star_min));
+    json_object_set_new(o, "e_star_max", output_real(s->e_star_max));
+    json_object_set_new(o, "e_star_last", output_real(s->e_star_last));
     json_object_set_new(o, "safe_landing_lost", live_ghost_lost_json(s, &g->sc->heli));
     char words[400];
     live_ghost_lost_words(s, words, sizeof words);

@@ -5,7 +5,10 @@
  * the physics step that flies it, and beside each the ratio to the floor measured in the same
  * run: the same loop drawing an empty frame (clear and present only). Budgets on the
  * development machine (DESIGN.md): frame p99 <= 33 ms with llvmpipe, lag p99 <= 5 ms, an event
- * flown by the next physics step after the frame that read it.
+ * flown by the next physics step after the frame that read it. The scene runs twice: with the
+ * live ghost (its planner on its own thread, the window's default) and without it
+ * (--no-live-ghost), and the frame time p99 with it is printed against the one without (issue
+ * 12's budget: within 10 %), with the live ghost's plans and the gauge's unknown time.
  *
  *   bench_fly [--frames N] [--size WxH] [--no-ghost]
  *
@@ -162,12 +165,17 @@ int main(int argc, char **argv)
                  .logbook_dir = dir,
                  .clock = FLY_CLOCK_REAL,
                  .failure = FLY_FAILURE_SCENARIO};
-    fly_result floor_r, scene_r;
+    fly_result floor_r, scene_r, plain_r;
     /* The floor first (a third of the frames: its spread is small). */
     int rc = run(&d, true, frames / 3 > 60 ? frames / 3 : 60, &floor_r);
     input_script_free(&script);
     if (!rc) input_script_load(script_path, &script, &fe);
+    d.live_ghost = true;
     if (!rc) rc = run(&d, false, frames, &scene_r);
+    input_script_free(&script);
+    if (!rc) input_script_load(script_path, &script, &fe);
+    d.live_ghost = false;
+    if (!rc) rc = run(&d, false, frames, &plain_r);
     if (rc) {
         fprintf(stderr, "bench_fly: the window loop failed\n");
         return 1;
@@ -193,8 +201,20 @@ int main(int argc, char **argv)
            floor_r.input_latency_ms_p99);
     printf("  slowed %.3f s, slowest second %.2fx real time, %s\n", scene_r.slowed_s,
            scene_r.sim_speed_min, scene_r.device);
+    const json_t *lf = scene_r.last_flight;
+    printf("  live ghost: %lld plans (%lld failed), %.1f iterations a plan, gauge unknown %.2f s\n",
+           (long long)json_integer_value(json_object_get(lf, "live_ghost_plans")),
+           (long long)json_integer_value(json_object_get(lf, "live_ghost_plans_failed")),
+           json_number_value(json_object_get(lf, "live_ghost_iterations_per_plan")),
+           json_number_value(json_object_get(lf, "live_ghost_unknown_s")));
+    printf("  without the live ghost: frame p50 %.2f ms, p99 %.2f ms\n", plain_r.frame_ms_p50,
+           plain_r.frame_ms_p99);
+    printf("  frame time p99 with the planner %.2f ms = %.2fx without   budget 1.10x: %s\n",
+           scene_r.frame_ms_p99, scene_r.frame_ms_p99 / plain_r.frame_ms_p99,
+           scene_r.frame_ms_p99 <= 1.10 * plain_r.frame_ms_p99 ? "met" : "MISSED");
     fly_result_free(&floor_r);
     fly_result_free(&scene_r);
+    fly_result_free(&plain_r);
     input_script_free(&script);
     SDL_Quit();
     world_system_close();

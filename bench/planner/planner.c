@@ -1,8 +1,10 @@
 /* bench/planner: the live ghost's planner over real-time flights (issue 12's budgets).
  *
  * The flight-test pilot flies scenarios/default.json and scenarios/hover-600ft.json in real
- * time (the session's 1 ms steps paced by the wall clock, as the window's loop will), posting
- * every state after the failure to an async planner (sim/optimal/planner.h) and taking its
+ * time (the session's 1 ms steps paced by the wall clock, as the window's loop does), posting
+ * the state at every 0.1 s of flight after the failure to an async planner, as the window's
+ * live ghost does (app/view/live_ghost.h; `--every-step`: every step's state, the newest
+ * winning), (sim/optimal/planner.h) and taking its
  * latest plan at 60 frames a second. Printed per flight and in all: plan latency (the solver's
  * wall time per plan; the state it solves was posted less than a millisecond before it began)
  * p50 and p99, the gauge's age (flight time now minus the shown plan's state's time) p50 and
@@ -17,6 +19,7 @@
  */
 #define _POSIX_C_SOURCE 200809L /* nanosleep */
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -86,7 +89,8 @@ static int load(const char *path, scenario *sc)
 
 /* One flight of sc by the flight-test pilot; with p (async) paced by the wall clock, else fed
  * to a deterministic planner as fast as it goes. */
-static int flight(const scenario *sc, planner *p, bool realtime, figures *f, const char *name)
+static int flight(const scenario *sc, planner *p, bool realtime, bool every_step, figures *f,
+                  const char *name)
 {
     model m;
     model_init(&m, &sc->heli, sc->air_density_kg_m3, NULL);
@@ -111,6 +115,7 @@ static int flight(const scenario *sc, planner *p, bool realtime, figures *f, con
     double next_frame = 0.0;
     long steps = 0;
     uint64_t seen = 0;
+    double next_post = 0.0;
     session_status st = SESSION_RUNNING;
     while (st == SESSION_RUNNING) {
         st = session_step(s);
@@ -120,7 +125,12 @@ static int flight(const scenario *sc, planner *p, bool realtime, figures *f, con
         const bool failed = replan_state_from_snapshot(sn, sc->pilot_delay_s, &rs) == 0;
         if (failed) {
             if (realtime) {
-                planner_post(p, &rs);
+                const double every = planner_get_def(p)->replan_every_s,
+                             t = rs.time_since_failure_s;
+                if (every_step || t >= next_post - 1e-9) {
+                    planner_post(p, &rs);
+                    next_post = (floor(t / every + 1e-9) + 1.0) * every;
+                }
             } else {
                 const planner_def *d = planner_get_def(p);
                 if (planner_post(p, &rs)) {
@@ -235,10 +245,17 @@ static void report(const char *name, figures *f, double floor_s)
 
 int main(int argc, char **argv)
 {
-    /* bench_planner [INTERVALS]: the plans' mesh (default 100, the ghost's). */
-    const int intervals = argc > 1 ? atoi(argv[1]) : 100;
+    /* bench_planner [INTERVALS] [--every-step]: the plans' mesh (default 100, the ghost's). */
+    int intervals = 100;
+    bool every_step = false;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--every-step"))
+            every_step = true;
+        else
+            intervals = atoi(argv[i]);
+    }
     if (intervals < 10 || intervals > 400) {
-        fprintf(stderr, "usage: bench_planner [intervals, 10 to 400]\n");
+        fprintf(stderr, "usage: bench_planner [intervals, 10 to 400] [--every-step]\n");
         return 2;
     }
     ocp_tune_process_allocator(); /* as the autorot executable does */
@@ -248,7 +265,8 @@ int main(int argc, char **argv)
     static scenario sc[2];
     for (int i = 0; i < 2; i++)
         if (load(paths[i], &sc[i])) return 1;
-    printf("plans on %d intervals\n", intervals);
+    printf("plans on %d intervals, states posted %s\n", intervals,
+           every_step ? "every step" : "every 0.1 s of flight (the window's live ghost)");
     const double floor_s = floor_replan_s(&sc[0], intervals);
     figures all = {0}, each[2];
     memset(each, 0, sizeof each);
@@ -264,7 +282,7 @@ int main(int argc, char **argv)
                 fprintf(stderr, "%s\n", err);
                 return 1;
             }
-            if (flight(&sc[i], p, mode == 0, &each[i], names[i])) return 1;
+            if (flight(&sc[i], p, mode == 0, every_step, &each[i], names[i])) return 1;
             planner_destroy(p);
         }
         report(names[i], &each[i], floor_s);

@@ -5,7 +5,8 @@
  * blades were given), its summary and the summary printed on exit:
  *  - the default scenario flown end to end by a scripted joystick (the flight-test pilot's
  *    controls, sampled once a frame), its recording flown headless to the same telemetry hash,
- *    and a window screenshot against a golden;
+ *    and a window screenshot against a golden (with the live ghost's survivability gauge); the
+ *    live ghost's keys in the logbook's summary;
  *  - unknown until moved and pick-up, the collective's dead zone at the idle end only,
  *    inversion, unplug and replug in flight, the keyboard fallback, calibration writing its file;
  *  - --clock real keeping physics time with wall time, and slow frames slowing the flight down
@@ -250,6 +251,14 @@ TEST(joystick_flies_the_default_scenario_end_to_end)
     CHECK(json_is_object(json_object_get(flare, "pilot")) && json_is_object(opt));
     CHECK_NEAR(json_number_value(json_object_get(opt, "collective_flare_start_height_ft")), 47.0,
                5.0);
+    /* The live ghost under --clock steps: the deterministic planner, a re-plan every 0.1 s
+     * from the failure to the last second (the flight-test pilot's 22 s: some 210), none
+     * failed; the flight-test pilot never loses the safe landing (E* at most about 0.65). */
+    CHECK_STR(json_string_value(json_object_get(lb, "live_ghost_mode")), "deterministic");
+    CHECK(json_number_value(json_object_get(lb, "live_ghost_plans")) > 150);
+    CHECK(json_integer_value(json_object_get(lb, "live_ghost_plans_failed")) == 0);
+    CHECK(json_number_value(json_object_get(lb, "e_star_max")) < 1.0);
+    CHECK(json_is_null(json_object_get(lb, "safe_landing_lost")));
     CHECK(json_string_value(json_object_get(json_object_get(flare, "difference"), "words")));
     json_decref(lb);
     snprintf(other, sizeof other, "%.*s.png", (int)strlen(rec) - 4, rec);
@@ -284,8 +293,8 @@ TEST(window_screenshot_matches_its_golden)
     char log[400], shot[400], args[2000];
     fresh_dir(log, sizeof log, "log-shot");
     snprintf(shot, sizeof shot, "%s/shot.png", tmp);
-    /* 270 frames: 4.5 s of flight, the collective lowered after the failure; no ghost (a
-     * solver's last digits are not the window's to test). */
+    /* 270 frames: 4.5 s of flight, the collective lowered after the failure; no ghost drawn (a
+     * solver's last digits are not the window's to test), the gauge's E* to two digits. */
     snprintf(args, sizeof args,
              "fly scenarios/default.json --input 'script:%s' --mapping '%s' --clock steps "
              "--logbook '%s' --max-frames 270 --size 640x360 --no-ghost --screenshot '%s'",
@@ -640,12 +649,13 @@ TEST(slow_frames_slow_the_flight_down)
 {
     /* Every frame made to take 400 ms: each adds only 250 ms of flight (the clamp), so the flight
      * runs at 0.62x, the HUD says so, and the frames stay 400 ms (no spiral: the work of a frame
-     * is bounded). */
+     * is bounded). The live ghost's planner off: its thread's solves would take their share of a
+     * loaded machine's cores from the 400 ms frames, and the clamp's arithmetic is the test. */
     char log[400], args[1000];
     fresh_dir(log, sizeof log, "log-slow");
     snprintf(args, sizeof args,
              "fly scenarios/default.json --input keyboard --clock real --logbook '%s' "
-             "--max-frames 14 --size 320x180 --no-ghost",
+             "--max-frames 14 --size 320x180 --no-ghost --no-live-ghost",
              log);
     setenv("AUTOROT_FLY_TEST_SLOW_FRAME_MS", "400", 1);
     cli_result *r = malloc(sizeof *r);
