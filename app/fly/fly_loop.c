@@ -595,8 +595,10 @@ static void loop_keys(fly_ctx *c, const SDL_Event *e, bool *retry, bool *next)
     }
 }
 
-/* Steps the flight for this frame. Returns the accumulator left (s). */
-static void advance(fly_ctx *c, double wall_dt_s)
+/* Steps the flight for this frame. Returns the wall time it was given but did not fly because
+ * the flight ended first (the accumulator then dropped; s), so that the flight's wall time
+ * counts only what was flown. */
+static double advance(fly_ctx *c, double wall_dt_s)
 {
     fly_flight *f = &c->fl;
     const double dt = c->sc->physics_step_s;
@@ -606,7 +608,6 @@ static void advance(fly_ctx *c, double wall_dt_s)
         add = FLY_MAX_FRAME_S;
     }
     c->acc_s += add;
-    const bool was_done = f->done;
     bool first = true;
     while (c->acc_s >= dt - 1e-12 && !f->done) {
         f->status = session_step(f->s);
@@ -630,12 +631,9 @@ static void advance(fly_ctx *c, double wall_dt_s)
                 fprintf(stderr, "autorot fly: %s\n", sum->message);
         }
     }
-    if (f->done) {
-        /* The frame's time after the flight's end is not flight: flight_wall_s, which the
-         * frame adds wall_dt to, keeps to the flight's (flight time plus slowed time). */
-        if (!was_done) c->res->flight_wall_s -= c->acc_s;
-        c->acc_s = 0.0;
-    }
+    const double dropped = f->done ? c->acc_s : 0.0;
+    if (f->done) c->acc_s = 0.0;
+    return dropped;
 }
 
 /* A sample of the newest state, with the live ghost's plan now when there is one. */
@@ -840,8 +838,8 @@ static int frame(fly_ctx *c)
             wall_dt = 0.0; /* the new flight starts now */
         }
         if (!c->paused) {
-            advance(c, wall_dt);
-            if (!c->fl.done || c->state == FLY_FLYING) c->res->flight_wall_s += wall_dt;
+            const double unflown = advance(c, wall_dt);
+            if (!c->fl.done || c->state == FLY_FLYING) c->res->flight_wall_s += wall_dt - unflown;
         }
         lag_ms = 1e3 * c->acc_s;
         if (c->state == FLY_FLYING && c->fl.done) c->state = FLY_LANDED;
