@@ -30,8 +30,9 @@ set_property(TEST test_debrief_cli APPEND PROPERTY ENVIRONMENT "AUTOROT_BIN=$<TA
 add_dependencies(test_debrief_cli autorot)
 
 # replay/sim --live-ghost through the executable: two replays and a sim of the default
-# scenario with the deterministic planner, byte for byte the same (about 20 s).
-autorot_test(test_live_ghost_cli SOURCES test_live_ghost_cli.c LIBS PkgConfig::JANSSON TIMEOUT 400)
+# scenario with the deterministic planner, byte for byte the same (about 25 s of processor time
+# in release; under ASan at a load of 15 on 2 cores it took over 400 s).
+autorot_test(test_live_ghost_cli SOURCES test_live_ghost_cli.c LIBS PkgConfig::JANSSON TIMEOUT 900)
 set_property(TEST test_live_ghost_cli APPEND PROPERTY ENVIRONMENT
   "AUTOROT_BIN=$<TARGET_FILE:autorot>")
 add_dependencies(test_live_ghost_cli autorot)
