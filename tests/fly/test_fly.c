@@ -5,7 +5,8 @@
  * blades were given), its summary and the summary printed on exit:
  *  - the default scenario flown end to end by a scripted joystick (the flight-test pilot's
  *    controls, sampled once a frame), its recording flown headless to the same telemetry hash,
- *    and a window screenshot against a golden;
+ *    and a window screenshot against a golden (with the live ghost's survivability gauge); the
+ *    live ghost's keys in the logbook's summary;
  *  - unknown until moved and pick-up, the collective's dead zone at the idle end only,
  *    inversion, unplug and replug in flight, the keyboard fallback, calibration writing its file;
  *  - --clock real keeping physics time with wall time, and slow frames slowing the flight down
@@ -292,6 +293,14 @@ TEST(joystick_flies_the_default_scenario_end_to_end)
     CHECK(json_is_object(json_object_get(flare, "pilot")) && json_is_object(opt));
     CHECK_NEAR(json_number_value(json_object_get(opt, "collective_flare_start_height_ft")), 47.0,
                5.0);
+    /* The live ghost under --clock steps: the deterministic planner, a re-plan every 0.1 s
+     * from the failure to the last second (the flight-test pilot's 22 s: some 210), none
+     * failed; the flight-test pilot never loses the safe landing (E* at most about 0.65). */
+    CHECK_STR(json_string_value(json_object_get(lb, "live_ghost_mode")), "deterministic");
+    CHECK(json_number_value(json_object_get(lb, "live_ghost_plans")) > 150);
+    CHECK(json_integer_value(json_object_get(lb, "live_ghost_plans_failed")) == 0);
+    CHECK(json_number_value(json_object_get(lb, "e_star_max")) < 1.0);
+    CHECK(json_is_null(json_object_get(lb, "safe_landing_lost")));
     CHECK(json_string_value(json_object_get(json_object_get(flare, "difference"), "words")));
     json_decref(lb);
     snprintf(other, sizeof other, "%.*s.png", (int)strlen(rec) - 4, rec);
@@ -326,8 +335,8 @@ TEST(window_screenshot_matches_its_golden)
     char log[400], shot[400], args[2000];
     fresh_dir(log, sizeof log, "log-shot");
     snprintf(shot, sizeof shot, "%s/shot.png", tmp);
-    /* 270 frames: 4.5 s of flight, the collective lowered after the failure; no ghost (a
-     * solver's last digits are not the window's to test). */
+    /* 270 frames: 4.5 s of flight, the collective lowered after the failure; no ghost drawn (a
+     * solver's last digits are not the window's to test), the gauge's E* to two digits. */
     snprintf(args, sizeof args,
              "fly scenarios/default.json --input 'script:%s' --mapping '%s' --clock steps "
              "--logbook '%s' --max-frames 270 --size 640x360 --no-ghost --mute --screenshot '%s'",
