@@ -44,3 +44,6 @@ autorot_test(test_live_ghost_cli SOURCES test_live_ghost_cli.c LIBS PkgConfig::J
 set_property(TEST test_live_ghost_cli APPEND PROPERTY ENVIRONMENT
   "AUTOROT_BIN=$<TARGET_FILE:autorot>")
 add_dependencies(test_live_ghost_cli autorot)
+# Label "heavy": scripts/test's ASan+UBSan stage leaves it to the release build (143 s there;
+# the live ghost's code runs under ASan in test_live_ghost and test_fly's flight).
+set_property(TEST test_live_ghost_cli APPEND PROPERTY LABELS heavy)

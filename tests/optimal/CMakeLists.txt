@@ -5,4 +5,7 @@ autorot_test(test_toy SOURCES test_toy.c LIBS autorot_optimal)
 autorot_test(test_optimal SOURCES test_optimal.c LIBS autorot_optimal autorot_pilots TIMEOUT 600
   ARGS -hv_key_points_and_climb)
 autorot_test_entry(test_optimal_hv test_optimal TIMEOUT 600 ARGS hv_key_points_and_climb)
+# Label "heavy": scripts/test's ASan+UBSan stage leaves it to the release build (146 s there,
+# its code, hv.c's sweep, also runs under ASan in test_optimal's hv_point_mass_simple_converges).
+set_property(TEST test_optimal_hv APPEND PROPERTY LABELS heavy)
 autorot_test(test_replan SOURCES test_replan.c LIBS autorot_optimal autorot_pilots TIMEOUT 300)
