@@ -286,7 +286,8 @@ int cmd_fly(int argc, char **argv)
     memset(&d, 0, sizeof d);
     d.scenario_path = c.n_pos ? c.pos[0] : "scenarios/default.json";
     int aero, camera = -1, clock_kind;
-    double max_frames, seed = NAN, volume;
+    long long max_frames, seed = -1;
+    double volume;
     const char *script_path = NULL;
     static const char *const cameras[] = {"side", "chase", "cockpit", NULL};
     static const char *const clocks[] = {"real", "steps", NULL};
@@ -294,19 +295,11 @@ int cmd_fly(int argc, char **argv)
         cli_size(&c, "size", 160, 7680, 1280, 720, &d.width, &d.height) ||
         (cli_has(&c, "camera") && cli_choice(&c, "camera", cameras, 0, &camera)) ||
         cli_choice(&c, "clock", clocks, 0, &clock_kind) ||
-        cli_number(&c, "max-frames", 1, 1e9, "frames", 0, &max_frames) ||
+        cli_whole(&c, "max-frames", 1, 1000000000, "frames", 0, &max_frames) ||
         cli_number(&c, "volume", 0, 100, "%", 100, &volume) ||
-        (cli_has(&c, "seed") && cli_number(&c, "seed", 0, 9007199254740992.0, "", 0, &seed)) ||
+        cli_whole(&c, "seed", 0, 9007199254740992LL, "", -1, &seed) ||
         parse_input(&c, &d.input, &d.input_index, &script_path) ||
         parse_failure(&c, &d.failure, &d.failure_min_s, &d.failure_max_s)) {
-        cli_print_error(&c);
-        return 2;
-    }
-    if (max_frames != floor(max_frames) || (isfinite(seed) && seed != floor(seed))) {
-        const bool mf = max_frames != floor(max_frames);
-        file_error_set(&c.err, "command line", 0, mf ? "--max-frames" : "--seed",
-                       cli_str(&c, mf ? "max-frames" : "seed", ""), "a whole number",
-                       "must be a whole number");
         cli_print_error(&c);
         return 2;
     }
@@ -340,7 +333,7 @@ int cmd_fly(int argc, char **argv)
         cli_print_error(&c);
         return 2;
     }
-    d.seed = isfinite(seed) ? (uint64_t)seed : (uint64_t)time(NULL);
+    d.seed = seed >= 0 ? (uint64_t)seed : (uint64_t)time(NULL);
     const char *slow = getenv("AUTOROT_FLY_TEST_SLOW_FRAME_MS"); /* the slow-down test's hook */
     d.slow_frame_s = slow ? fmax(atof(slow), 0.0) / 1e3 : 0.0;
 

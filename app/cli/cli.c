@@ -163,7 +163,8 @@ int cli_whole(cli *c, const char *name, long long lo, long long hi, const char *
     if (x != floor(x)) {
         char field[64], allowed[96];
         snprintf(field, sizeof field, "--%s", name);
-        snprintf(allowed, sizeof allowed, "a whole number from %lld to %lld %s", lo, hi, unit);
+        snprintf(allowed, sizeof allowed, "a whole number from %lld to %lld%s%s", lo, hi,
+                 unit[0] ? " " : "", unit);
         return file_error_set(&c->err, "command line", 0, field, cli_str(c, name, ""), allowed,
                               "must be %s", allowed);
     }

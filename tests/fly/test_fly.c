@@ -990,6 +990,9 @@ TEST(no_display_and_bad_input)
     cli_bad(tmp, "fly --clock fast", "--clock", "steps");
     cli_bad(tmp, "fly --size 100x100", "--size", "160 to 7680");
     cli_bad(tmp, "fly --max-frames 0", "--max-frames", "1 to");
+    cli_bad(tmp, "fly --max-frames 1.5", "--max-frames",
+            "whole number from 1 to 1000000000 frames");
+    cli_bad(tmp, "fly --seed 2.5", "--seed", "whole number from 0 to 9007199254740992");
     cli_bad(tmp, "fly --volume 150", "--volume", "0 to 100");
     cli_bad(tmp, "fly --screenshot shot.jpg", "--screenshot", ".png");
     cli_bad(tmp, "fly --input script:/nonexistent.json", "/nonexistent.json", "cannot open");
