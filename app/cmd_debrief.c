@@ -159,8 +159,7 @@ static int debrief_check(debrief_job *j, int argc, char **argv)
     if (app_load_scenario("debrief", j->scenario_path, &j->sc)) return 2;
     /* The files it reads and writes (app/cli/cli_files.h); each recording below. */
     cli_files *files = &j->files;
-    if (cli_files_input(c, files, "the scenario file", j->sc->path) ||
-        cli_files_input(c, files, "its helicopter file", j->sc->heli_path) ||
+    if (cli_files_scenario(c, files, j->sc) ||
         (j->json_path && cli_files_output(c, files, "--output", j->json_path, json_ext)) ||
         (j->plot_path && cli_files_output(c, files, "--plot", j->plot_path, cli_image_exts))) {
         cli_print_error(c);

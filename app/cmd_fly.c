@@ -357,8 +357,7 @@ int cmd_fly(int argc, char **argv)
     const char *mapping_given = cli_str(&c, "mapping", NULL);
     cli_files *files = calloc(1, sizeof *files);
     const int bad_file =
-        !files || cli_files_input(&c, files, "the scenario file", sc->path) ||
-        cli_files_input(&c, files, "its helicopter file", sc->heli_path) ||
+        !files || cli_files_scenario(&c, files, sc) ||
         (d.hv_path && cli_files_input(&c, files, "--hv", d.hv_path)) ||
         (script_path && cli_files_input(&c, files, "--input", script_path)) ||
         (mapping_given && !d.calibrate && cli_files_input(&c, files, "--mapping", mapping_given)) ||

@@ -356,8 +356,7 @@ static int optimal_read_args(cli *c, optimal_args *a)
     const char *plot = cli_str(c, "plot", NULL), *locus = cli_str(c, "locus", NULL),
                *path = cli_str(c, "path", NULL);
     cli_files files = {0};
-    if (cli_files_input(c, &files, "the scenario file", a->sc->path) ||
-        cli_files_input(c, &files, "its helicopter file", a->sc->heli_path) ||
+    if (cli_files_scenario(c, &files, a->sc) ||
         cli_files_output(c, &files, "--output", a->out, NULL) ||
         (a->csv && cli_files_output(c, &files, "--csv", a->csv, NULL)) ||
         (plot && cli_files_output(c, &files, "--plot", plot, cli_image_exts)) ||

@@ -216,8 +216,7 @@ static int replay_load(replay_job *j)
     cli_files *files = &j->files;
     cli *c = &j->c;
     if (app_telemetry_rate(c, j->sc->physics_step_s, &a->telemetry_every) ||
-        cli_files_input(c, files, "the scenario file", j->sc->path) ||
-        cli_files_input(c, files, "its helicopter file", j->sc->heli_path) ||
+        cli_files_scenario(c, files, j->sc) ||
         (a->hv_path && cli_files_input(c, files, "--hv", a->hv_path)) ||
         (j->ap.recording_path && cli_files_input(c, files, "--pilot", j->ap.recording_path)) ||
         cli_files_frames_dir(c, files, "--frames", a->dir, dir_files, "frame_", ".png") ||

@@ -68,8 +68,7 @@ static int sim_read_args(sim_job *j)
     const int bad = app_pilot_choose(c, j->sc, &j->ap);
     j->ap_chosen = bad == 0;
     if (bad || app_telemetry_rate(c, j->sc->physics_step_s, &j->every) ||
-        cli_files_input(c, &files, "the scenario file", j->sc->path) ||
-        cli_files_input(c, &files, "its helicopter file", j->sc->heli_path) ||
+        cli_files_scenario(c, &files, j->sc) ||
         (j->ap.recording_path && cli_files_input(c, &files, "--pilot", j->ap.recording_path)) ||
         (j->tpath && cli_files_output(c, &files, "--telemetry", j->tpath, NULL)) ||
         (j->rpath && cli_files_output(c, &files, "--record", j->rpath, NULL))) {

@@ -266,3 +266,9 @@ int cli_files_frames_dir(cli *c, cli_files *fs, const char *option, const char *
     }
     return 0;
 }
+
+int cli_files_scenario(cli *c, cli_files *fs, const scenario *sc)
+{
+    if (cli_files_input(c, fs, "the scenario file", sc->path)) return -1;
+    return cli_files_input(c, fs, "its helicopter file", sc->heli_path);
+}

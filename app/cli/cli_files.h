@@ -18,6 +18,7 @@
 #include <stdbool.h>
 
 #include "app/cli/cli.h"
+#include "sim/files/scenario.h"
 
 #define CLI_FILES_MAX      16
 #define CLI_FILES_PATH_MAX 4096
@@ -44,6 +45,9 @@ extern const char *const cli_image_exts[]; /* ".png", ".svg", NULL */
 /* An input file (it need not exist yet: --hv may be written later; an empty name is refused).
  * Returns 0 or -1. */
 int cli_files_input(cli *c, cli_files *fs, const char *option, const char *path);
+
+/* The scenario file and its helicopter file, the inputs of every command that flies one. */
+int cli_files_scenario(cli *c, cli_files *fs, const scenario *sc);
 
 /* An output file; exts (NULL-terminated, compared without case) or NULL for any name. */
 int cli_files_output(cli *c, cli_files *fs, const char *option, const char *path,
