@@ -99,7 +99,7 @@ typedef struct fly_ctx {
     int n_scen, cur;
     scenario *sc;
     app_optimal opt;
-    live_ghost *lg; /* the scenario's live ghost (NULL: --no-live-ghost, or it failed) */
+    live_ghost *lg;            /* the scenario's live ghost (NULL: --no-live-ghost, or it failed) */
     const render_hv_point *hv; /* fly_def's */
     int hv_n;
     bool hv_inset;
@@ -107,8 +107,10 @@ typedef struct fly_ctx {
     fly_calibration cal;
     fly_audio audio; /* the sound (fly_audio.h) */
     /* The clock. */
-    double clock_s; /* the window's: frames / 60 (steps) or wall time since the start */
+    double clock_s; /* the window's: frames / 60 (steps) or wall time since the first frame */
     double start_wall_s, last_wall_s, acc_s;
+    double
+        clock0_wall_s; /* the real clock's zero: the first frame (after the first plan and trim) */
     bool paused;
     double flight_s;                            /* flight time flown */
     double speed_flight_s, speed_wall_s, speed; /* this second's flight and wall time */
@@ -790,7 +792,7 @@ static int frame(fly_ctx *c)
     double wall_dt = t0 - c->last_wall_s;
     c->last_wall_s = t0;
     c->clock_s = c->d->clock == FLY_CLOCK_STEPS ? (double)c->res->frames / FLY_STEPS_FPS
-                                                : t0 - c->start_wall_s;
+                                                : t0 - c->clock0_wall_s;
     if (c->script && input_script_player_play(c->script, c->clock_s) > 0)
         c->script_event_wall = clock_monotonic_s();
     bool retry = false, next = false;
@@ -1025,6 +1027,7 @@ int fly_run(const fly_def *d, fly_result *out)
                               ? 1.0 / mode.refresh_rate
                               : 1.0 / 60.0;
     bool said_device = false;
+    c->clock0_wall_s = clock_monotonic_s();
     while (c->state != FLY_QUIT && (d->max_frames <= 0 || out->frames < d->max_frames)) {
         const double fs = clock_monotonic_s();
         if (frame(c)) {
@@ -1058,7 +1061,8 @@ done:
     for (int i = 0; i < c->n_scen; i++) free(c->scen[i]);
     free(c->scen);
     free(c->sc);
-    free(c->frame_ms);
+    out->frame_ms = c->frame_ms; /* the frame times go to the result */
+    out->n_frame_ms = c->n_frames;
     free(c->lag_ms);
     free(c);
     return rc;
@@ -1068,4 +1072,7 @@ void fly_result_free(fly_result *r)
 {
     json_decref(r->last_flight);
     r->last_flight = NULL;
+    free(r->frame_ms);
+    r->frame_ms = NULL;
+    r->n_frame_ms = 0;
 }

@@ -18,6 +18,12 @@
  * E*(t) it keeps is each solved plan's E* at its state's time; the safe landing is lost at the
  * first of them above 1 (the state then from the record above), or never.
  *
+ * The gauge's problem is the planner's (replan_def_from_scenario) on LIVE_GHOST_INTERVALS
+ * intervals, in both modes, so that the window and a headless replay give the same E* for the
+ * same state: 60 rather than the optimal pilot's 100, E* within 1 % of it and each iteration
+ * about 40 % cheaper, which on two cores is what keeps the window's frame time within 10 % of
+ * its figure without the planner (bench/fly; bench/planner measures both meshes).
+ *
  * Units SI and radians; times are seconds since the failure. The live ghost owns its planner
  * and records; the scenario must outlive it. Used from the flight loop's thread only.
  */
@@ -36,6 +42,8 @@
 #include "sim/world/session.h"
 
 typedef struct live_ghost live_ghost;
+
+#define LIVE_GHOST_INTERVALS 60
 
 /* The helicopter at a time after the failure, as the record keeps it. */
 typedef struct live_ghost_point {

@@ -9,10 +9,11 @@
  * development machine (DESIGN.md): frame p99 <= 33 ms with llvmpipe, lag p99 <= 5 ms, an event
  * flown by the next physics step after the frame that read it. The scene runs twice: with the
  * live ghost (its planner on its own thread, the window's default) and without it
- * (--no-live-ghost), and the frame time p99 with it is printed against the one without (issue
- * 12's budget: within 10 %), with the live ghost's plans and the gauge's unknown time.
+ * (--no-live-ghost), in --rounds (default 3) of each, alternating, and the frame times pooled
+ * over the rounds: the frame time p99 with it is printed against the one without (issue 12's
+ * budget: within 10 %), with the live ghost's plans and the gauge's unknown time.
  *
- *   bench_fly [--frames N] [--size WxH] [--no-ghost]
+ *   bench_fly [--frames N] [--rounds N] [--size WxH] [--no-ghost]
  *
  * Without a display it runs itself again under xvfb-run (Debian package xvfb). */
 #define _POSIX_C_SOURCE 200809L
@@ -79,6 +80,39 @@ static int write_script(const scenario *sc, const char *path)
     return s ? 0 : -1;
 }
 
+typedef struct series {
+    long n, cap;
+    double *v;
+} series;
+
+static void push(series *s, double v)
+{
+    if (s->n == s->cap) {
+        const long cap = s->cap ? 2 * s->cap : 4096;
+        double *nv = realloc(s->v, (size_t)cap * sizeof *nv);
+        if (!nv) return;
+        s->v = nv;
+        s->cap = cap;
+    }
+    s->v[s->n++] = v;
+}
+
+static int cmp(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* The q-quantile (nearest rank) of s, sorting it; NAN when empty. */
+static double quantile(series *s, double q)
+{
+    if (s->n == 0) return NAN;
+    qsort(s->v, (size_t)s->n, sizeof *s->v, cmp);
+    long k = (long)ceil(q * (double)s->n) - 1;
+    if (k < 0) k = 0;
+    return s->v[k];
+}
+
 static int run(const fly_def *base, bool empty, long frames, fly_result *r)
 {
     fly_def d = *base;
@@ -91,18 +125,23 @@ static int run(const fly_def *base, bool empty, long frames, fly_result *r)
 int main(int argc, char **argv)
 {
     long frames = 1200;
-    int w = 1280, h = 720;
+    int w = 1280, h = 720, rounds = 3;
     bool ghost = true;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--frames") && i + 1 < argc)
             frames = atol(argv[++i]);
+        else if (!strcmp(argv[i], "--rounds") && i + 1 < argc)
+            rounds = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--size") && i + 1 < argc &&
                  sscanf(argv[++i], "%dx%d", &w, &h) == 2)
             ;
         else if (!strcmp(argv[i], "--no-ghost"))
             ghost = false;
-        else {
-            fprintf(stderr, "usage: bench_fly [--frames N] [--size WxH] [--no-ghost]\n");
+        else
+            rounds = 0; /* the usage below */
+        if (rounds < 1 || rounds > 20 || frames < 60) {
+            fprintf(stderr,
+                    "usage: bench_fly [--frames N] [--rounds N] [--size WxH] [--no-ghost]\n");
             return 2;
         }
     }
@@ -134,12 +173,12 @@ int main(int argc, char **argv)
     snprintf(mapping_path, sizeof mapping_path, "%s/linear.json", dir);
     FILE *mf = fopen(mapping_path, "w");
     if (!mf) return 1;
-    fprintf(
-        mf,
-        "{\"format\": \"autorot-input-mapping\", \"format_version\": 1, \"joystick\": {\n"
-        " \"collective\": {\"mode\": \"position\", \"axis\": 2, \"idle_dead_zone_fraction\": 0},\n"
-        " \"cyclic\": {\"mode\": \"position\", \"axis\": 1, \"centre_dead_zone_fraction\": 0,\n"
-        "   \"curve_exponent\": 1, \"centre_is_trim\": false}}}\n");
+    fprintf(mf,
+            "{\"format\": \"autorot-input-mapping\", \"format_version\": 1, \"joystick\": {\n"
+            " \"collective\": {\"mode\": \"position\", \"axis\": 2, \"invert\": false,\n"
+            "   \"idle_dead_zone_fraction\": 0, \"curve_exponent\": 1},\n"
+            " \"cyclic\": {\"mode\": \"position\", \"axis\": 1, \"centre_dead_zone_fraction\": 0,\n"
+            "   \"curve_exponent\": 1, \"centre_is_trim\": false}}}\n");
     fclose(mf);
     input_mapping map;
     input_script script;
@@ -168,32 +207,54 @@ int main(int argc, char **argv)
                  .clock = FLY_CLOCK_REAL,
                  .failure = FLY_FAILURE_SCENARIO,
                  .volume = 1.0};
-    fly_result floor_r, scene_r, plain_r;
+    fly_result floor_r, scene_r = {0}, plain_r = {0};
     /* The floor first (a third of the frames: its spread is small). */
     int rc = run(&d, true, frames / 3 > 60 ? frames / 3 : 60, &floor_r);
-    input_script_free(&script);
-    if (!rc) input_script_load(script_path, &script, &fe);
-    d.live_ghost = true;
-    if (!rc) rc = run(&d, false, frames, &scene_r);
-    input_script_free(&script);
-    if (!rc) input_script_load(script_path, &script, &fe);
-    d.live_ghost = false;
-    if (!rc) rc = run(&d, false, frames, &plain_r);
+    /* Then rounds of the scene with and without the live ghost, in alternating order so that
+     * a drift of the machine's speed falls on both; each condition's frames are pooled over the
+     * rounds (one run's p99 is its 12th-slowest frame: runs of the same condition differ by
+     * 10-25 % here). The figures other than the frame times are the first round's. */
+    series with = {0}, without = {0};
+    for (int k = 0; k < rounds && !rc; k++) {
+        for (int j = 0; j < 2 && !rc; j++) {
+            const bool live = (j == 0) == (k % 2 == 0);
+            fly_result r;
+            input_script_free(&script);
+            if (input_script_load(script_path, &script, &fe)) {
+                rc = 1;
+                break;
+            }
+            d.live_ghost = live;
+            rc = run(&d, false, frames, &r);
+            if (rc) break;
+            series *ser = live ? &with : &without;
+            for (long i = 0; i < r.n_frame_ms; i++) push(ser, r.frame_ms[i]);
+            printf("  round %d %s the live ghost: frame p50 %.2f ms, p99 %.2f ms\n", k + 1,
+                   live ? "with" : "without", r.frame_ms_p50, r.frame_ms_p99);
+            fly_result *keep = live ? &scene_r : &plain_r;
+            if (!keep->frames)
+                *keep = r;
+            else
+                fly_result_free(&r);
+        }
+    }
     if (rc) {
         fprintf(stderr, "bench_fly: the window loop failed\n");
         return 1;
     }
+    const double with50 = quantile(&with, 0.5), with99 = quantile(&with, 0.99),
+                 without50 = quantile(&without, 0.5), without99 = quantile(&without, 0.99);
     SDL_DisplayMode mode;
     SDL_GetCurrentDisplayMode(0, &mode);
-    printf("bench_fly: %dx%d, %ld frames, %s, display %d Hz (%s)\n", w, h, scene_r.frames,
-           ghost ? "ghost" : "no ghost", mode.refresh_rate, SDL_GetCurrentVideoDriver());
+    printf("bench_fly: %dx%d, %d rounds of %ld frames, %s, display %d Hz (%s)\n", w, h, rounds,
+           scene_r.frames, ghost ? "ghost" : "no ghost", mode.refresh_rate,
+           SDL_GetCurrentVideoDriver());
     printf("  floor (empty frame): frame p50 %.2f ms, p99 %.2f ms\n", floor_r.frame_ms_p50,
            floor_r.frame_ms_p99);
-    printf("  frame time p50      %7.2f ms  (%.1fx the floor)\n", scene_r.frame_ms_p50,
-           scene_r.frame_ms_p50 / floor_r.frame_ms_p50);
-    printf("  frame time p99      %7.2f ms  (%.1fx the floor)   budget 33 ms: %s\n",
-           scene_r.frame_ms_p99, scene_r.frame_ms_p99 / floor_r.frame_ms_p99,
-           scene_r.frame_ms_p99 <= 33.0 ? "met" : "MISSED");
+    printf("  frame time p50      %7.2f ms  (%.1fx the floor)\n", with50,
+           with50 / floor_r.frame_ms_p50);
+    printf("  frame time p99      %7.2f ms  (%.1fx the floor)   budget 33 ms: %s\n", with99,
+           with99 / floor_r.frame_ms_p99, with99 <= 33.0 ? "met" : "MISSED");
     printf("  physics lag p99     %7.2f ms  (%.1fx the floor's %.2f ms)   budget 5 ms: %s\n",
            scene_r.lag_ms_p99, scene_r.lag_ms_p99 / fmax(floor_r.lag_ms_p99, 1e-6),
            floor_r.lag_ms_p99, scene_r.lag_ms_p99 <= 5.0 ? "met" : "MISSED");
@@ -219,17 +280,21 @@ int main(int argc, char **argv)
            (long long)json_integer_value(json_object_get(lf, "live_ghost_plans_failed")),
            json_number_value(json_object_get(lf, "live_ghost_iterations_per_plan")),
            json_number_value(json_object_get(lf, "live_ghost_unknown_s")));
-    printf("  without the live ghost: frame p50 %.2f ms, p99 %.2f ms\n", plain_r.frame_ms_p50,
-           plain_r.frame_ms_p99);
-    printf("  frame time p99 with the planner %.2f ms = %.2fx without   budget 1.10x: %s\n",
-           scene_r.frame_ms_p99, scene_r.frame_ms_p99 / plain_r.frame_ms_p99,
-           scene_r.frame_ms_p99 <= 1.10 * plain_r.frame_ms_p99 ? "met" : "MISSED");
+    printf("  without the live ghost: frame p50 %.2f ms, p99 %.2f ms\n", without50, without99);
+    printf("  frame time p99 with the planner %.2f ms = %.2fx without   budget 1.10x: %s\n", with99,
+           with99 / without99, with99 <= 1.10 * without99 ? "met" : "MISSED");
+    free(with.v);
+    free(without.v);
     fly_result_free(&floor_r);
     fly_result_free(&scene_r);
     fly_result_free(&plain_r);
     input_script_free(&script);
     SDL_Quit();
     world_system_close();
+    if (getenv("BENCH_FLY_KEEP")) {
+        printf("  kept %s\n", dir);
+        return 0;
+    }
     char cmd[200];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
     return system(cmd) ? 1 : 0;

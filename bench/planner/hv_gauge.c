@@ -5,7 +5,8 @@
  * its boundary points, two failures: inside the unsafe region and outside it (3 kt slower and
  * faster on the boundary; 15 % lower and higher at the two hover points, where the boundary is
  * a height; both settable). For each, the gauge's E* at the instant of the pilot's first control
- * input: a replan (the planner's problem and settings: 100 trapezoidal intervals, tolerance 1e-4)
+ * input: a replan (the planner's problem and settings on the live ghost's mesh: 60 trapezoidal
+ * intervals, app/view/live_ghost.h's LIVE_GHOST_INTERVALS, or a third argument; tolerance 1e-4)
  * in the same paper's form, from the failure state with the whole delay to run, so that the plan
  * begins at the end of the delay. They agree when E* > 1 inside and E* <= 1 outside. Printed: the
  * table, the agreement count, and for each point hv's own E* there (the sweep's landing problem
@@ -65,11 +66,15 @@ static double hv_e(landing *l, double h, double u)
 
 int main(int argc, char **argv)
 {
-    /* bench_hv_gauge [DKT [DH]]: the failures DKT knots (default 3) either side of the
-     * boundary's speeds and a fraction DH (default 0.15) either side of the hover heights. */
+    /* bench_hv_gauge [DKT [DH [INTERVALS]]]: the failures DKT knots (default 3) either side of
+     * the boundary's speeds and a fraction DH (default 0.15) either side of the hover heights;
+     * the gauge's mesh (default 60, the live ghost's). */
     const double dkt = argc > 1 ? atof(argv[1]) : 3.0, dh = argc > 2 ? atof(argv[2]) : 0.15;
-    if (!(dkt > 0.0 && dkt < 20.0) || !(dh > 0.0 && dh < 0.5)) {
-        fprintf(stderr, "usage: bench_hv_gauge [knots 0-20 [height fraction 0-0.5]]\n");
+    const int intervals = argc > 3 ? atoi(argv[3]) : 60;
+    if (!(dkt > 0.0 && dkt < 20.0) || !(dh > 0.0 && dh < 0.5) || intervals < 10 ||
+        intervals > 400) {
+        fprintf(stderr,
+                "usage: bench_hv_gauge [knots 0-20 [height fraction 0-0.5 [intervals 10-400]]]\n");
         return 2;
     }
     ocp_tune_process_allocator();
@@ -99,6 +104,7 @@ int main(int argc, char **argv)
     ocp_def_flyable(&rd.ocp, NULL); /* the paper's form: no rate limits, its smoothing */
     rd.ocp.wheel_clearance = false;
     rd.ocp.threads = 1;
+    rd.ocp.intervals = intervals;
     char err[256];
     replan *r = replan_create(&rd, err, sizeof err);
     landing *l = landing_create(&hd.landing, err, sizeof err);

@@ -14,8 +14,10 @@
  * ten; latency is printed as a ratio to it. Then the deterministic mode's iterations over the
  * same flights (re-plans every 0.1 s, no wall clock in them). Budgets (DESIGN.md): latency p50
  * <= 50 ms and p99 <= 150 ms, gauge age <= 0.3 s at p99, on the 2-core development machine;
- * run it on a quiet machine (wall-clock figures). `bench_planner 60` plans on 60 intervals
- * instead of the ghost's 100 (E* within 1 % of them, each iteration about 40 % cheaper).
+ * run it on a quiet machine (wall-clock figures). The plans are on the live ghost's 60
+ * intervals (app/view/live_ghost.h); `bench_planner 100` plans on the optimal pilot's 100 (E*
+ * within 1 % of each other, each iteration about 40 % dearer). The solver thread runs at the
+ * planner's default nice value (10), as in the window.
  */
 #define _POSIX_C_SOURCE 200809L /* nanosleep */
 #include <math.h>
@@ -245,8 +247,8 @@ static void report(const char *name, figures *f, double floor_s)
 
 int main(int argc, char **argv)
 {
-    /* bench_planner [INTERVALS] [--every-step]: the plans' mesh (default 100, the ghost's). */
-    int intervals = 100;
+    /* bench_planner [INTERVALS] [--every-step]: the plans' mesh (default 60, the live ghost's). */
+    int intervals = 60;
     bool every_step = false;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--every-step"))

@@ -1,5 +1,5 @@
 /* planner.c: the live ghost's planner (see planner.h). */
-#define _POSIX_C_SOURCE 200809L /* clock_gettime */
+#define _GNU_SOURCE /* clock_gettime; Linux: gettid, a thread's own nice value */
 #include "sim/optimal/planner.h"
 
 #include <math.h>
@@ -8,6 +8,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#ifdef __linux__
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
 
 #define PLANNER_PENDING_MAX 16
 
@@ -46,6 +50,7 @@ void planner_def_default(planner_def *d)
     replan_def_default(&d->replan);
     d->mode = PLANNER_ASYNC;
     d->max_age_s = 0.5;
+    d->thread_nice = 10;
     d->replan_every_s = 0.1;
     d->latency_s = 0.1;
 }
@@ -124,6 +129,11 @@ static void *planner_main(void *arg)
 {
     planner *p = arg;
     uint64_t gen = 0;
+#ifdef __linux__
+    /* Linux gives each thread its own nice value (setpriority(2), "BUGS"): only the solver's
+     * changes. Best effort: a refusal leaves it at the caller's priority. */
+    if (p->def.thread_nice > 0) (void)setpriority(PRIO_PROCESS, (id_t)gettid(), p->def.thread_nice);
+#endif
     pthread_mutex_lock(&p->lock);
     for (;;) {
         while (!p->quit && !p->has_mail) pthread_cond_wait(&p->wake, &p->lock);
@@ -158,6 +168,10 @@ planner *planner_create(const planner_def *def, char *err, size_t err_size)
     }
     if (def->mode != PLANNER_ASYNC && def->mode != PLANNER_DETERMINISTIC) {
         snprintf(err, err_size, "planner mode %d is neither async nor deterministic", def->mode);
+        return NULL;
+    }
+    if (def->thread_nice < 0 || def->thread_nice > 19) {
+        snprintf(err, err_size, "thread_nice %d out of range (0 to 19)", def->thread_nice);
         return NULL;
     }
     if (!(def->max_age_s > 0.0)) {
