@@ -56,8 +56,9 @@
  * flown. Re-planning cancels the drift the feedback corrected (each plan starts where the
  * helicopter is), and most of the rotor speed the open-loop pilot lost in its flare: a plan
  * keeps the rotor at or above rotor_speed_min_ratio (75 %) to the touchdown, and the pilot
- * arrives at 73-75 % instead of 71-72 % (the 70 % touchdown minimum plus 3 points is the
- * issue's criterion). No re-plan is taken with less than PILOT_OPTIMAL_TIME_TO_GO_MIN_S
+ * arrives at 73.7-75.3 % instead of 71-72 % (the 70 % touchdown minimum plus 3 points is the
+ * issue's criterion; the rotor-speed floor's gain K_OMEGA_FLOOR buys the long glides' last
+ * points). No re-plan is taken with less than PILOT_OPTIMAL_TIME_TO_GO_MIN_S
  * (1.5 s) left of the last plan: in the last second and a half the tail-wheel cap holds the
  * nose below the plan's flare, and a re-plan from there, starting from the cap's cyclic under
  * the rate limit, lands later and faster at each step (level-40kt-100ft, E* 0.80 to 0.92 over
@@ -101,9 +102,12 @@
 #define K_W     (1.5 * UNITS_RAD_PER_DEG)
 #define K_H     (0.2 * UNITS_RAD_PER_DEG)
 #define K_OMEGA 0.3
-/* Below the rotor's lower limit (Eq. 22f), 2 rad of collective off per unit of speed ratio
- * (1 % short: 1.1 deg). */
-#define K_OMEGA_FLOOR 2.0
+/* Below the rotor's lower limit (Eq. 22f), 12 rad of collective off per unit of speed ratio
+ * (1 % short: 6.9 deg). The live pilot's long glides reach the floor only in the final flare,
+ * where it trades a little sink for rotor: at 2 rad they touched down at 72.6-73.1 %, at 12 at
+ * 73.7-73.9 % (E 0.43-0.45 to 0.46-0.48, sink 0.5 to 1.1-1.4 ft/s); 4 and 8 gave 73.0-73.4 and
+ * 73.4-73.7 %. The landings near the knee keep their rotor above 75 % and do not feel it. */
+#define K_OMEGA_FLOOR 12.0
 /* The flare by height in the last 3 m (about 10 ft). */
 #define HEIGHT_INDEX_BELOW_M 3.0
 /* The attitude cap: 0.5 m of tail-wheel clearance 0.8 s ahead, never below 9 deg (the S-58's

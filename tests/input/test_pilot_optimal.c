@@ -120,15 +120,15 @@ TEST(tracks_the_ghost_with_the_stated_gains)
     high.dh = 5.0; /* 5 m above the ghost: 1 deg less collective */
     fly(&pl, &high, &th0, &ths);
     CHECK_NEAR(th0 - TH0, -0.2 * 5.0 * UNITS_RAD_PER_DEG, 1e-12);
-    /* The rotor 24 % slow, then 26 % (1 % short of the 75 % floor): 0.3 a unit of speed ratio,
-     * and 2 more below the floor. */
+    /* The rotor 24 % slow, then 25.2 % (0.2 % short of the 75 % floor): 0.3 a unit of speed ratio,
+     * and 12 more below the floor (not 1 % short: the lever would meet its stop). */
     situation slow = base;
     slow.omega_ratio = 0.76;
     fly(&pl, &slow, &th0, &ths);
     CHECK_NEAR(th0 - TH0, -0.3 * 0.24, 1e-12);
-    slow.omega_ratio = 0.74;
+    slow.omega_ratio = 0.748;
     fly(&pl, &slow, &th0, &ths);
-    CHECK_NEAR(th0 - TH0, -0.3 * 0.26 - 2.0 * 0.01, 1e-12);
+    CHECK_NEAR(th0 - TH0, -0.3 * 0.252 - 12.0 * 0.002, 1e-12);
     pilot_destroy(&pl);
 }
 

@@ -6,7 +6,8 @@
  * first plan is a safe landing (E* <= 1), it lands safe with the rotor at least 3 points above
  * the S-58's 70 % touchdown minimum, and a second flight is the same bit for bit (the
  * session's telemetry hash over every step, and the same plans). The other shipped landings
- * are tests/app's (sim and replay --pilot optimal) and the whole table bench_optimal_pilot's. */
+ * are tests/app's (sim and replay --pilot optimal) and the whole table bench_optimal_pilot's,
+ * but for the longest glide, scenarios/hover-600ft.json, whose rotor margin was the narrowest. */
 #include "testkit.h"
 
 #include "input/pilots.h"
@@ -86,10 +87,33 @@ TEST(lands_at_the_knee_with_rotor_margin_and_twice_the_same)
     free(sc);
 }
 
+/* The longest glide shipped (a hover failure at 600 ft, 14 s to the touchdown): its rotor had
+ * the narrowest margin of the shipped landings (72.6 %, 2.6 points, before the rotor-speed
+ * floor's gain went from 2 to 12). The bench's figures: E 0.46, the rotor 3.7 points above. */
+TEST(lands_the_long_glide_with_rotor_margin)
+{
+    scenario *sc = tk_scenario("scenarios/hover-600ft.json");
+    if (!sc) return;
+    flight a;
+    fly(sc, &a);
+    if (a.flown) {
+        const heli_params *p = &sc->heli;
+        const double rotor_pts =
+            100.0 * (a.td.omega_rad_s / p->rotor_speed_rad_s - p->touchdown_rotor_min_ratio);
+        CHECK_MSG(a.st.first_e_star > 0.0 && a.st.first_e_star <= 1.0, "first E* %.3f",
+                  a.st.first_e_star);
+        CHECK_MSG(a.td.verdict == TOUCHDOWN_SAFE, "%s: %s", touchdown_verdict_name(a.td.verdict),
+                  a.td.reason);
+        CHECK_MSG(rotor_pts >= 3.0, "the rotor %.1f points above the touchdown minimum", rotor_pts);
+    }
+    free(sc);
+}
+
 int main(void)
 {
     if (world_system_init()) return 1;
     RUN(lands_at_the_knee_with_rotor_margin_and_twice_the_same);
+    RUN(lands_the_long_glide_with_rotor_margin);
     world_system_close();
     return TESTKIT_DONE();
 }
