@@ -24,12 +24,16 @@
  *      flare by height, where the ground is (by time alone, a quarter second of lag is a
  *      touchdown at 8 ft/s with the rotor unused); one that leads it keeps the time and its
  *      height error is fed back.
- *    - The attitude cap: the optimizer has no landing gear, and its 20 deg flare a few feet up
- *      would put the S-58's tail wheel into the ground. Theta_cap is the attitude that keeps
+ *    - The attitude cap: a helicopter that lags the ghost's 20 deg flare a few feet up would
+ *      put the S-58's tail wheel into the ground (the paper's optimizer, without the wheel
+ *      rows, has no landing gear at all). Theta_cap is the attitude that keeps
  *      the tail wheel TAIL_MARGIN_M clear at the height the helicopter will have in
  *      PITCH_LEAD_S (the ghost's height loss over that time plus the helicopter's excess
  *      rate of descent; from the gear geometry), but never below
  *      FLARE_PITCH_FLOOR, a tail-wheel-first touchdown attitude inside the tail-strike limit.
+ *      The cap yields to the ghost's attitude (up to the pitch limit) while the helicopter is
+ *      at or above the ghost's height: the optimizer's wheel rows keep the tail wheel clear at
+ *      its own attitude.
  *      While the cap holds the nose below the ghost's, the ghost's cyclic and pitch rate are
  *      not fed forward (they would fight the cap): the cyclic is its own recent average (the
  *      cyclic flown, low-passed over CYCLIC_LP_S) plus K_THETA_CAP (Theta_cmd - Theta) - K_Q q.
@@ -56,7 +60,7 @@
  * flown. Re-planning cancels the drift the feedback corrected (each plan starts where the
  * helicopter is), and most of the rotor speed the open-loop pilot lost in its flare: a plan
  * keeps the rotor at or above rotor_speed_min_ratio (75 %) to the touchdown, and the pilot
- * arrives at 73.7-75.3 % instead of 71-72 % (the 70 % touchdown minimum plus 3 points is the
+ * arrives at 74.0-75.7 % instead of 71-72 % (the 70 % touchdown minimum plus 3 points is the
  * issue's criterion; the rotor-speed floor's gain K_OMEGA_FLOOR buys the long glides' last
  * points). No re-plan is taken with less than PILOT_OPTIMAL_TIME_TO_GO_MIN_S
  * (1.5 s) left of the last plan: in the last second and a half the tail-wheel cap holds the
@@ -106,7 +110,8 @@
  * (1 % short: 6.9 deg). The live pilot's long glides reach the floor only in the final flare,
  * where it trades a little sink for rotor: at 2 rad they touched down at 72.6-73.1 %, at 12 at
  * 73.7-73.9 % (E 0.43-0.45 to 0.46-0.48, sink 0.5 to 1.1-1.4 ft/s); 4 and 8 gave 73.0-73.4 and
- * 73.4-73.7 %. The landings near the knee keep their rotor above 75 % and do not feel it. */
+ * 73.4-73.7 % (all before the attitude cap yielded to the plan, which took them to 74.0-74.2 %
+ * and E 0.34-0.36). The landings near the knee keep their rotor above 75 % and do not feel it. */
 #define K_OMEGA_FLOOR 12.0
 /* The flare by height in the last 3 m (about 10 ft). */
 #define HEIGHT_INDEX_BELOW_M 3.0
@@ -117,9 +122,10 @@
 #define FLARE_PITCH_FLOOR (9.0 * UNITS_RAD_PER_DEG)
 /* The ghost's cyclic is fed forward averaged over half a second (its collocated flare cyclic
  * chatters), and in the last HEIGHT_INDEX_BELOW_M the attitude is never commanded below
- * 1 deg nose-up. */
+ * 3 deg nose-up (at 1 deg the nose-down rate of a short flare carried it to -2 or -3 deg at the
+ * touchdown; at 5 deg the knee landings were hard, E 1.13-1.23, nose-high). */
 #define CYCLIC_FF_WINDOW_S    0.5
-#define TOUCHDOWN_PITCH_FLOOR (1.0 * UNITS_RAD_PER_DEG)
+#define TOUCHDOWN_PITCH_FLOOR (3.0 * UNITS_RAD_PER_DEG)
 /* The cyclic's reference while the cap holds: the cyclic flown over the last second. */
 #define CYCLIC_LP_S 1.0
 /* Once the cap lets go, the cyclic returns from the capped law to the tracking law over 0.6 s:
@@ -299,7 +305,13 @@ static int opt_controls(void *self, const pilot_obs *obs, double *th0, double *t
         const double ghost_loss = fmax(xa[TRAJ_Z] - xg[TRAJ_Z], 0.0);
         const double h_ahead =
             sn->height_m - ghost_loss - PITCH_LEAD_S * fmax(s->w_mps - xg[TRAJ_W], 0.0);
-        const double cap = opt_pitch_cap(op, p, h_ahead);
+        double cap = opt_pitch_cap(op, p, h_ahead);
+        /* The cap yields to the plan while the helicopter is at or above the plan's height: the
+         * plan's wheel rows keep every wheel, the tail wheel too, clear at its own attitude, so
+         * its attitude flown from as high is clear. Capping there anyway took the nose down
+         * early in the short flares (40 kt at 50 ft: 25 deg, then -2 deg at the touchdown,
+         * hard at 27 kt); the cap is for a helicopter below its plan, lagging its flare. */
+        if (sn->height_m >= hg) cap = fmax(cap, fmin(xg[TRAJ_PITCH], p->pitch_max_rad));
         /* Near the ground never below level: the touchdown must not be nose-down. */
         const double floor_cmd = final ? TOUCHDOWN_PITCH_FLOOR : p->pitch_min_rad;
         const double pitch_cmd = fmin(fmax(wanted, floor_cmd), cap);

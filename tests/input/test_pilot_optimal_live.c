@@ -7,11 +7,13 @@
  * the S-58's 70 % touchdown minimum, and a second flight is the same bit for bit (the
  * session's telemetry hash over every step, and the same plans). The other shipped landings
  * are tests/app's (sim and replay --pilot optimal) and the whole table bench_optimal_pilot's,
- * but for the longest glide, scenarios/hover-600ft.json, whose rotor margin was the narrowest. */
+ * but for the longest glide, scenarios/hover-600ft.json, whose rotor margin was the narrowest,
+ * and the short flare at 50 ft, tests/scenarios/level-40kt-50ft.json, the hardest in scope. */
 #include "testkit.h"
 
 #include "input/pilots.h"
 #include "optimal/optimal_testkit.h"
+#include "sim/model/units.h"
 #include "sim/optimal/scenario_optimal.h"
 #include "sim/world/session.h"
 
@@ -67,8 +69,8 @@ TEST(lands_at_the_knee_with_rotor_margin_and_twice_the_same)
         const heli_params *p = &sc->heli;
         const double rotor_pts =
             100.0 * (a.td.omega_rad_s / p->rotor_speed_rad_s - p->touchdown_rotor_min_ratio);
-        /* The bench's figures (docs/model-notes.md): E* 0.794, then 40 plans; E 0.99 at
-         * 24 kt and 2.8 ft/s, the rotor 5 points above the minimum. */
+        /* The bench's figures (docs/model-notes.md): E* 0.794, then 41 plans; E 0.95 at
+         * 22.9 kt and 3.4 ft/s, the rotor 5.7 points above the minimum. */
         CHECK_MSG(a.st.first_e_star > 0.0 && a.st.first_e_star <= 1.0, "first E* %.3f",
                   a.st.first_e_star);
         CHECK_MSG(a.st.plans > 30 && a.st.failed == 0, "%d plans, %d failed", a.st.plans,
@@ -89,7 +91,7 @@ TEST(lands_at_the_knee_with_rotor_margin_and_twice_the_same)
 
 /* The longest glide shipped (a hover failure at 600 ft, 14 s to the touchdown): its rotor had
  * the narrowest margin of the shipped landings (72.6 %, 2.6 points, before the rotor-speed
- * floor's gain went from 2 to 12). The bench's figures: E 0.46, the rotor 3.7 points above. */
+ * floor's gain went from 2 to 12). The bench's figures: E 0.34, the rotor 4.2 points above. */
 TEST(lands_the_long_glide_with_rotor_margin)
 {
     scenario *sc = tk_scenario("scenarios/hover-600ft.json");
@@ -109,11 +111,39 @@ TEST(lands_the_long_glide_with_rotor_margin)
     free(sc);
 }
 
+/* The hardest landing in scope: 40 kt at 50 ft (first plan E* 0.89), whose 20 deg flare the
+ * plan holds down to 12 ft. It landed hard (E 1.18, 27 kt, -2 deg) until the tail-wheel cap
+ * yielded to the plan at or above its height. The bench's figures: E 0.95 at 24.1 kt and
+ * 2.4 ft/s, the rotor 5.0 points above the minimum. */
+TEST(lands_the_short_flare_at_50_ft)
+{
+    scenario *sc = tk_scenario("tests/scenarios/level-40kt-50ft.json");
+    if (!sc) return;
+    flight a;
+    fly(sc, &a);
+    if (a.flown) {
+        const heli_params *p = &sc->heli;
+        const double rotor_pts =
+            100.0 * (a.td.omega_rad_s / p->rotor_speed_rad_s - p->touchdown_rotor_min_ratio);
+        CHECK_MSG(a.st.first_e_star > 0.8 && a.st.first_e_star <= 1.0, "first E* %.3f",
+                  a.st.first_e_star);
+        CHECK_MSG(a.td.verdict == TOUCHDOWN_SAFE, "%s: %s", touchdown_verdict_name(a.td.verdict),
+                  a.td.reason);
+        /* Not nose-down: the floor commands 3 deg in the last 3 m; a degree below level is the
+         * attitude loop's lag at most (it was -2 deg when it landed hard). */
+        CHECK_MSG(a.td.pitch_rad >= -1.0 * UNITS_RAD_PER_DEG, "pitch %.1f deg at the touchdown",
+                  a.td.pitch_rad / UNITS_RAD_PER_DEG);
+        CHECK_MSG(rotor_pts >= 3.0, "the rotor %.1f points above the touchdown minimum", rotor_pts);
+    }
+    free(sc);
+}
+
 int main(void)
 {
     if (world_system_init()) return 1;
     RUN(lands_at_the_knee_with_rotor_margin_and_twice_the_same);
     RUN(lands_the_long_glide_with_rotor_margin);
+    RUN(lands_the_short_flare_at_50_ft);
     world_system_close();
     return TESTKIT_DONE();
 }
