@@ -91,8 +91,8 @@ typedef struct fly_result {
     int flights;
     long frames;
     double frame_ms_p50, frame_ms_p99, frame_ms_max;
-    double *frame_ms; /* every frame's time, ms, sorted (benches pool runs); owned, freed by
-                         fly_result_free */
+    double *frame_ms; /* every frame's time, ms, in frame order (benches pool runs); owned,
+                         freed by fly_result_free */
     long n_frame_ms;
     double lag_ms_p99, lag_ms_max;
     double slowed_s;                /* flight time lost to frames longer than FLY_MAX_FRAME_S */
