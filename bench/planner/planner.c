@@ -78,7 +78,7 @@ static double quantile(series *s, double q)
 typedef struct figures {
     series latency_s, cpu_s, age_s, iterations;
     int plans, failed, too_short, stale_frames, frames, det_plans, det_iterations;
-    double first_s; /* the first (cold) solve's time */
+    double first_s; /* the first (cold) solve's time, when a frame saw it (plan 1) */
 } figures;
 
 static int load(const char *path, scenario *sc)
@@ -155,7 +155,9 @@ static int flight(const scenario *sc, planner *p, bool realtime, bool every_step
                     push(&f->latency_s, pp->solve_time_s);
                     push(&f->cpu_s, pp->solve_cpu_s);
                     push(&f->iterations, pp->iterations);
-                    if (!f->first_s) f->first_s = pp->solve_time_s;
+                    /* Plan 1 is the cold one; a warm re-plan a few ms later can replace it
+                     * before the next frame, and the frame then sees plan 2 first. */
+                    if (!f->first_s && pp->seq == 1) f->first_s = pp->solve_time_s;
                 }
                 f->failed += pp->status == REPLAN_FAILED || pp->status == REPLAN_BAD_STATE;
                 f->too_short += pp->status == REPLAN_TOO_SHORT;
@@ -230,7 +232,10 @@ static void report(const char *name, figures *f, double floor_s)
     const double l50 = quantile(&f->latency_s, 0.5), l99 = quantile(&f->latency_s, 0.99);
     printf("%s_plans: %d solved (failed %d), %d too short\n", name, f->plans, f->failed,
            f->too_short);
-    if (f->first_s > 0.0) printf("%s_first_plan_ms: %.0f (cold)\n", name, 1e3 * f->first_s);
+    if (f->first_s > 0.0)
+        printf("%s_first_plan_ms: %.0f (cold)\n", name, 1e3 * f->first_s);
+    else if (f->plans && strcmp(name, "all") != 0) /* "all" pools the flights' series only */
+        printf("%s_first_plan_ms: not seen (the next plan replaced it within a frame)\n", name);
     printf("%s_latency_p50_ms: %.1f (%.2f x floor)\n%s_latency_p99_ms: %.1f (%.2f x floor)\n", name,
            1e3 * l50, l50 / floor_s, name, 1e3 * l99, l99 / floor_s);
     printf("%s_solve_cpu_p50_ms: %.1f\n%s_solve_cpu_p99_ms: %.1f\n", name,
