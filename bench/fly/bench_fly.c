@@ -25,6 +25,7 @@
 #include <unistd.h>
 
 #include "app/fly/fly.h"
+#include "bench/common/series.h"
 #include "input/pilots.h"
 #include "sim/files/scenario.h"
 #include "sim/world/session.h"
@@ -78,39 +79,6 @@ static int write_script(const scenario *sc, const char *path)
     fprintf(f, "\n  {\"t_s\": 3600, \"axis\": 1, \"value\": 0}]}\n");
     fclose(f);
     return s ? 0 : -1;
-}
-
-typedef struct series {
-    long n, cap;
-    double *v;
-} series;
-
-static void push(series *s, double v)
-{
-    if (s->n == s->cap) {
-        const long cap = s->cap ? 2 * s->cap : 4096;
-        double *nv = realloc(s->v, (size_t)cap * sizeof *nv);
-        if (!nv) return;
-        s->v = nv;
-        s->cap = cap;
-    }
-    s->v[s->n++] = v;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    const double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-/* The q-quantile (nearest rank) of s, sorting it; NAN when empty. */
-static double quantile(series *s, double q)
-{
-    if (s->n == 0) return NAN;
-    qsort(s->v, (size_t)s->n, sizeof *s->v, cmp);
-    long k = (long)ceil(q * (double)s->n) - 1;
-    if (k < 0) k = 0;
-    return s->v[k];
 }
 
 static int run(const fly_def *base, bool empty, long frames, fly_result *r)
@@ -228,7 +196,7 @@ int main(int argc, char **argv)
             rc = run(&d, false, frames, &r);
             if (rc) break;
             series *ser = live ? &with : &without;
-            for (long i = 0; i < r.n_frame_ms; i++) push(ser, r.frame_ms[i]);
+            for (long i = 0; i < r.n_frame_ms; i++) series_push(ser, r.frame_ms[i]);
             printf("  round %d %s the live ghost: frame p50 %.2f ms, p99 %.2f ms\n", k + 1,
                    live ? "with" : "without", r.frame_ms_p50, r.frame_ms_p99);
             fly_result *keep = live ? &scene_r : &plain_r;
@@ -242,8 +210,9 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_fly: the window loop failed\n");
         return 1;
     }
-    const double with50 = quantile(&with, 0.5), with99 = quantile(&with, 0.99),
-                 without50 = quantile(&without, 0.5), without99 = quantile(&without, 0.99);
+    const double with50 = series_quantile(&with, 0.5), with99 = series_quantile(&with, 0.99),
+                 without50 = series_quantile(&without, 0.5),
+                 without99 = series_quantile(&without, 0.99);
     SDL_DisplayMode mode;
     SDL_GetCurrentDisplayMode(0, &mode);
     printf("bench_fly: %dx%d, %d rounds of %ld frames, %s, display %d Hz (%s)\n", w, h, rounds,

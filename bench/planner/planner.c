@@ -27,6 +27,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench/common/series.h"
 #include "input/pilots.h"
 #include "sim/base/clock.h"
 #include "sim/model/trim.h"
@@ -40,39 +41,6 @@ static void sleep_until(double t)
     if (d <= 0.0) return;
     const struct timespec ts = {.tv_sec = (time_t)d, .tv_nsec = (long)(fmod(d, 1.0) * 1e9)};
     nanosleep(&ts, NULL);
-}
-
-typedef struct series {
-    int n, cap;
-    double *v;
-} series;
-
-static void push(series *s, double v)
-{
-    if (s->n == s->cap) {
-        const int cap = s->cap ? 2 * s->cap : 256;
-        double *nv = realloc(s->v, (size_t)cap * sizeof *nv);
-        if (!nv) return;
-        s->v = nv;
-        s->cap = cap;
-    }
-    s->v[s->n++] = v;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    const double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-/* The q-quantile (nearest rank) of s, sorting it; NAN when empty. */
-static double quantile(series *s, double q)
-{
-    if (s->n == 0) return NAN;
-    qsort(s->v, (size_t)s->n, sizeof *s->v, cmp);
-    int k = (int)ceil(q * s->n) - 1;
-    if (k < 0) k = 0;
-    return s->v[k];
 }
 
 typedef struct figures {
@@ -152,9 +120,9 @@ static int flight(const scenario *sc, planner *p, bool realtime, bool every_step
                 /* Solves only: a too-short state publishes at once, without one. */
                 if (pp->status != REPLAN_TOO_SHORT) {
                     f->plans++;
-                    push(&f->latency_s, pp->solve_time_s);
-                    push(&f->cpu_s, pp->solve_cpu_s);
-                    push(&f->iterations, pp->iterations);
+                    series_push(&f->latency_s, pp->solve_time_s);
+                    series_push(&f->cpu_s, pp->solve_cpu_s);
+                    series_push(&f->iterations, pp->iterations);
                     /* Plan 1 is the cold one; a warm re-plan a few ms later can replace it
                      * before the next frame, and the frame then sees plan 2 first. */
                     if (!f->first_s && pp->seq == 1) f->first_s = pp->solve_time_s;
@@ -165,7 +133,8 @@ static int flight(const scenario *sc, planner *p, bool realtime, bool every_step
             if (getenv("BENCH_PLANNER_TRACE") && pp->age_s > 0.2)
                 fprintf(stderr, "t %.3f age %.3f it %d status %s\n", rs.time_since_failure_s,
                         pp->age_s, pp->iterations, replan_status_name(pp->status));
-            if (pp->has_trajectory && pp->status != REPLAN_TOO_SHORT) push(&f->age_s, pp->age_s);
+            if (pp->has_trajectory && pp->status != REPLAN_TOO_SHORT)
+                series_push(&f->age_s, pp->age_s);
             f->frames++;
             f->stale_frames += pp->stale;
         }
@@ -216,10 +185,10 @@ static double floor_replan_s(const scenario *sc, int intervals)
         replan_solve(r, &s0, &res);
         replan_result_free(&res);
         replan_solve(r, &s1, &res);
-        if (k > 0) push(&t, res.solve_time_s), it += res.iterations; /* the first warms up */
+        if (k > 0) series_push(&t, res.solve_time_s), it += res.iterations; /* the first warms up */
         replan_result_free(&res);
     }
-    const double med = quantile(&t, 0.5);
+    const double med = series_quantile(&t, 0.5);
     printf("floor: a warm re-plan 1 kt off, %.1f iterations, median %.1f ms of 10\n", it / 10.0,
            1e3 * med);
     free(t.v);
@@ -229,7 +198,8 @@ static double floor_replan_s(const scenario *sc, int intervals)
 
 static void report(const char *name, figures *f, double floor_s)
 {
-    const double l50 = quantile(&f->latency_s, 0.5), l99 = quantile(&f->latency_s, 0.99);
+    const double l50 = series_quantile(&f->latency_s, 0.5),
+                 l99 = series_quantile(&f->latency_s, 0.99);
     printf("%s_plans: %d solved (failed %d), %d too short\n", name, f->plans, f->failed,
            f->too_short);
     if (f->first_s > 0.0)
@@ -239,11 +209,11 @@ static void report(const char *name, figures *f, double floor_s)
     printf("%s_latency_p50_ms: %.1f (%.2f x floor)\n%s_latency_p99_ms: %.1f (%.2f x floor)\n", name,
            1e3 * l50, l50 / floor_s, name, 1e3 * l99, l99 / floor_s);
     printf("%s_solve_cpu_p50_ms: %.1f\n%s_solve_cpu_p99_ms: %.1f\n", name,
-           1e3 * quantile(&f->cpu_s, 0.5), name, 1e3 * quantile(&f->cpu_s, 0.99));
-    printf("%s_age_p50_s: %.3f\n%s_age_p99_s: %.3f\n", name, quantile(&f->age_s, 0.5), name,
-           quantile(&f->age_s, 0.99));
+           1e3 * series_quantile(&f->cpu_s, 0.5), name, 1e3 * series_quantile(&f->cpu_s, 0.99));
+    printf("%s_age_p50_s: %.3f\n%s_age_p99_s: %.3f\n", name, series_quantile(&f->age_s, 0.5), name,
+           series_quantile(&f->age_s, 0.99));
     printf("%s_iterations_p50: %.0f\n%s_iterations_p99: %.0f\n", name,
-           quantile(&f->iterations, 0.5), name, quantile(&f->iterations, 0.99));
+           series_quantile(&f->iterations, 0.5), name, series_quantile(&f->iterations, 0.99));
     printf("%s_stale_frames: %d of %d\n", name, f->stale_frames, f->frames);
     if (f->det_plans)
         printf("%s_deterministic_plans: %d, %.2f iterations a plan\n", name, f->det_plans,
@@ -293,11 +263,12 @@ int main(int argc, char **argv)
             planner_destroy(p);
         }
         report(names[i], &each[i], floor_s);
-        for (int k = 0; k < each[i].latency_s.n; k++) push(&all.latency_s, each[i].latency_s.v[k]);
-        for (int k = 0; k < each[i].age_s.n; k++) push(&all.age_s, each[i].age_s.v[k]);
-        for (int k = 0; k < each[i].cpu_s.n; k++) push(&all.cpu_s, each[i].cpu_s.v[k]);
+        for (int k = 0; k < each[i].latency_s.n; k++)
+            series_push(&all.latency_s, each[i].latency_s.v[k]);
+        for (int k = 0; k < each[i].age_s.n; k++) series_push(&all.age_s, each[i].age_s.v[k]);
+        for (int k = 0; k < each[i].cpu_s.n; k++) series_push(&all.cpu_s, each[i].cpu_s.v[k]);
         for (int k = 0; k < each[i].iterations.n; k++)
-            push(&all.iterations, each[i].iterations.v[k]);
+            series_push(&all.iterations, each[i].iterations.v[k]);
         all.plans += each[i].plans;
         all.failed += each[i].failed;
         all.too_short += each[i].too_short;

@@ -59,6 +59,21 @@ static void fly(const scenario *sc, flight *f)
     pilot_destroy(&pl);
 }
 
+/* The item's criterion for a failure in scope: its first plan a safe landing (E* in
+ * (first_e_min, 1]), the touchdown safe, the rotor at least 3 points above the touchdown
+ * minimum. */
+static void check_in_scope_landing(const scenario *sc, const flight *a, double first_e_min)
+{
+    const heli_params *p = &sc->heli;
+    const double rotor_pts =
+        100.0 * (a->td.omega_rad_s / p->rotor_speed_rad_s - p->touchdown_rotor_min_ratio);
+    CHECK_MSG(a->st.first_e_star > first_e_min && a->st.first_e_star <= 1.0, "first E* %.3f",
+              a->st.first_e_star);
+    CHECK_MSG(a->td.verdict == TOUCHDOWN_SAFE, "%s: %s", touchdown_verdict_name(a->td.verdict),
+              a->td.reason);
+    CHECK_MSG(rotor_pts >= 3.0, "the rotor %.1f points above the touchdown minimum", rotor_pts);
+}
+
 TEST(lands_at_the_knee_with_rotor_margin_and_twice_the_same)
 {
     scenario *sc = tk_scenario("scenarios/level-40kt-100ft.json");
@@ -66,19 +81,12 @@ TEST(lands_at_the_knee_with_rotor_margin_and_twice_the_same)
     flight a, b;
     fly(sc, &a);
     if (a.flown) {
-        const heli_params *p = &sc->heli;
-        const double rotor_pts =
-            100.0 * (a.td.omega_rad_s / p->rotor_speed_rad_s - p->touchdown_rotor_min_ratio);
         /* The bench's figures (docs/model-notes.md): E* 0.794, then 41 plans; E 0.95 at
          * 22.9 kt and 3.4 ft/s, the rotor 5.7 points above the minimum. */
-        CHECK_MSG(a.st.first_e_star > 0.0 && a.st.first_e_star <= 1.0, "first E* %.3f",
-                  a.st.first_e_star);
+        check_in_scope_landing(sc, &a, 0.0);
         CHECK_MSG(a.st.plans > 30 && a.st.failed == 0, "%d plans, %d failed", a.st.plans,
                   a.st.failed);
-        CHECK_MSG(a.td.verdict == TOUCHDOWN_SAFE, "%s: %s", touchdown_verdict_name(a.td.verdict),
-                  a.td.reason);
         CHECK(a.td.ellipse <= 1.0);
-        CHECK_MSG(rotor_pts >= 3.0, "the rotor %.1f points above the touchdown minimum", rotor_pts);
     }
     fly(sc, &b);
     if (a.flown && b.flown) {
@@ -98,16 +106,7 @@ TEST(lands_the_long_glide_with_rotor_margin)
     if (!sc) return;
     flight a;
     fly(sc, &a);
-    if (a.flown) {
-        const heli_params *p = &sc->heli;
-        const double rotor_pts =
-            100.0 * (a.td.omega_rad_s / p->rotor_speed_rad_s - p->touchdown_rotor_min_ratio);
-        CHECK_MSG(a.st.first_e_star > 0.0 && a.st.first_e_star <= 1.0, "first E* %.3f",
-                  a.st.first_e_star);
-        CHECK_MSG(a.td.verdict == TOUCHDOWN_SAFE, "%s: %s", touchdown_verdict_name(a.td.verdict),
-                  a.td.reason);
-        CHECK_MSG(rotor_pts >= 3.0, "the rotor %.1f points above the touchdown minimum", rotor_pts);
-    }
+    if (a.flown) check_in_scope_landing(sc, &a, 0.0);
     free(sc);
 }
 
@@ -122,18 +121,11 @@ TEST(lands_the_short_flare_at_50_ft)
     flight a;
     fly(sc, &a);
     if (a.flown) {
-        const heli_params *p = &sc->heli;
-        const double rotor_pts =
-            100.0 * (a.td.omega_rad_s / p->rotor_speed_rad_s - p->touchdown_rotor_min_ratio);
-        CHECK_MSG(a.st.first_e_star > 0.8 && a.st.first_e_star <= 1.0, "first E* %.3f",
-                  a.st.first_e_star);
-        CHECK_MSG(a.td.verdict == TOUCHDOWN_SAFE, "%s: %s", touchdown_verdict_name(a.td.verdict),
-                  a.td.reason);
+        check_in_scope_landing(sc, &a, 0.8);
         /* Not nose-down: the floor commands 3 deg in the last 3 m; a degree below level is the
          * attitude loop's lag at most (it was -2 deg when it landed hard). */
         CHECK_MSG(a.td.pitch_rad >= -1.0 * UNITS_RAD_PER_DEG, "pitch %.1f deg at the touchdown",
                   a.td.pitch_rad / UNITS_RAD_PER_DEG);
-        CHECK_MSG(rotor_pts >= 3.0, "the rotor %.1f points above the touchdown minimum", rotor_pts);
     }
     free(sc);
 }
