@@ -24,6 +24,9 @@ struct render_backend {
     bool headless;     /* true: nothing to present; frames are read back */
     int window_width, window_height; /* the window's drawable (a full-screen window's may
                                         differ from the frame's size); headless: the frame's */
+    bool window_depth_stencil;       /* framebuffer 0 has 24-bit depth and 8-bit stencil, so that
+                                        render/ can draw a frame of the window's size straight into
+                                        it (headless: false) */
     char error[256];
     /* Makes the GL context current on the calling thread. */
     int (*make_current)(render_backend *b);

@@ -2,7 +2,8 @@
  *
  * Entry points come from SDL_GL_GetProcAddress, so that they are the window's driver's even
  * when libOSMesa (which exports every gl* symbol) is linked into the same program. Frames are
- * drawn into render/'s FBO and blitted to framebuffer 0; present swaps. SDL's video subsystem
+ * drawn straight into framebuffer 0 (24-bit depth, 8-bit stencil) when it has the frame's size,
+ * else into render/'s FBO and blitted; present swaps. SDL's video subsystem
  * is initialised here and quit on destroy (SDL counts nested initialisations). */
 #include "render/backend.h"
 
@@ -87,22 +88,32 @@ render_backend *render_backend_sdl_create(int width, int height, const char *tit
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
     SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
-    SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 0);
-    s->window = SDL_CreateWindow(title ? title : "autorot", SDL_WINDOWPOS_UNDEFINED,
-                                 SDL_WINDOWPOS_UNDEFINED, width, height,
-                                 SDL_WINDOW_OPENGL |
-                                     (fullscreen ? SDL_WINDOW_FULLSCREEN_DESKTOP : 0));
-    if (!s->window) {
-        if (err) snprintf(err, err_size, "sdl: SDL_CreateWindow: %s", SDL_GetError());
-        sdl_destroy(&s->base);
-        return NULL;
+    /* Depth and stencil in the window itself: on llvmpipe, blitting a frame from an FBO to
+     * the window cost as much CPU as drawing the whole scene again (bench/render --window). A
+     * driver without such a visual gets the window without them, and the FBO. */
+    for (int attempt = 0; attempt < 2 && !s->gl; attempt++) {
+        SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, attempt == 0 ? 24 : 0);
+        SDL_GL_SetAttribute(SDL_GL_STENCIL_SIZE, attempt == 0 ? 8 : 0);
+        if (s->window) SDL_DestroyWindow(s->window);
+        s->window = SDL_CreateWindow(
+            title ? title : "autorot", SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, width,
+            height, SDL_WINDOW_OPENGL | (fullscreen ? SDL_WINDOW_FULLSCREEN_DESKTOP : 0));
+        if (!s->window) {
+            if (err) snprintf(err, err_size, "sdl: SDL_CreateWindow: %s", SDL_GetError());
+            sdl_destroy(&s->base);
+            return NULL;
+        }
+        s->gl = SDL_GL_CreateContext(s->window);
     }
-    s->gl = SDL_GL_CreateContext(s->window);
     if (!s->gl) {
         if (err) snprintf(err, err_size, "sdl: SDL_GL_CreateContext: %s", SDL_GetError());
         sdl_destroy(&s->base);
         return NULL;
     }
+    int depth = 0, stencil = 0;
+    if (SDL_GL_GetAttribute(SDL_GL_DEPTH_SIZE, &depth) == 0 &&
+        SDL_GL_GetAttribute(SDL_GL_STENCIL_SIZE, &stencil) == 0)
+        s->base.window_depth_stencil = depth >= 24 && stencil >= 8;
     if (!vsync || (SDL_GL_SetSwapInterval(-1) != 0 && SDL_GL_SetSwapInterval(1) != 0))
         SDL_GL_SetSwapInterval(0);
     SDL_GL_GetDrawableSize(s->window, &s->base.window_width, &s->base.window_height);

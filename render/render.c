@@ -168,6 +168,19 @@ static void hud_to_surface(render_ctx *ctx, const render_frame *f, const render_
 }
 
 /* Names the first non-finite field of a pose, or NULL. */
+/* Straight into the window when it can take the frame as it is (its size, its own depth and
+ * stencil, no multisampling), else into the FBO, resolved or blitted after. Chosen at each
+ * frame: a full-screen window's drawable may differ from the frame's size. */
+static void choose_target(render_ctx *ctx)
+{
+    const render_backend *b = ctx->backend;
+    const bool direct = !b->headless && !ctx->def.window_readback && b->window_depth_stencil &&
+                        ctx->scene.samples <= 1 && b->window_width == ctx->def.width_px &&
+                        b->window_height == ctx->def.height_px;
+    ctx->scene.target = direct ? 0 : ctx->scene.fbo_draw;
+    ctx->presented = false;
+}
+
 static const char *pose_bad_field(const render_pose *p)
 {
     if (!isfinite(p->x_m)) return "x_m";
@@ -205,6 +218,7 @@ int render_draw(render_ctx *ctx, const render_frame *f)
     render_camera_compute(kind, &ctx->scene.geom, &f->heli, ctx->def.width_px, ctx->def.height_px,
                           ctx->scene.flip_y, &view);
     const render_hud_mode mode = hud_mode_of(ctx);
+    choose_target(ctx);
 
     double t0 = 1e3 * clock_monotonic_s();
     render_scene_draw(&ctx->scene, &ctx->def, f, &view);
@@ -260,6 +274,7 @@ int render_draw_picture(render_ctx *ctx, const uint8_t *bgra, int stride_bytes)
         snprintf(ctx->error, sizeof ctx->error, "render: %s", b->error);
         return -1;
     }
+    choose_target(ctx);
     const double t0 = 1e3 * clock_monotonic_s();
     render_scene_clear(&ctx->scene, 0.0f, 0.0f, 0.0f);
     const render_rect all = {0, 0, ctx->def.width_px, ctx->def.height_px};
@@ -280,6 +295,12 @@ const uint8_t *render_pixels(render_ctx *ctx, int *stride_bytes)
 {
     if (!ctx->backend->headless) {
         /* Window: read the frame (bottom row first) and turn it over. */
+        if (ctx->scene.target == 0 && ctx->presented) {
+            snprintf(ctx->error, sizeof ctx->error,
+                     "render: the window's frame is gone once presented (window_readback keeps "
+                     "it)");
+            return NULL;
+        }
         if (ctx->backend->make_current(ctx->backend) != 0) {
             snprintf(ctx->error, sizeof ctx->error, "render: %s", ctx->backend->error);
             return NULL;
@@ -315,6 +336,7 @@ int render_present(render_ctx *ctx)
         snprintf(ctx->error, sizeof ctx->error, "render: %s", ctx->backend->error);
         return -1;
     }
+    ctx->presented = true;
     return 0;
 }
 

@@ -81,6 +81,11 @@ typedef struct render_def {
     bool vsync;                  /* false; SDL: swap on the display's retrace where it can */
     bool fullscreen;             /* false; SDL: full screen on the desktop (the frame is scaled
                                     to it, aspect kept) */
+    bool window_readback;        /* false: a window's frames go straight into it and
+                                    render_pixels() reads one only before render_present();
+                                    true: through an FBO and a blit, readable after the swap too
+                                    (on llvmpipe the blit costs about a third of a frame's CPU:
+                                    bench/render --window) */
 } render_def;
 
 /* The helicopter's pose in the world (the ghost uses the same type). */
@@ -228,7 +233,8 @@ int render_draw_picture(render_ctx *ctx, const uint8_t *bgra, int stride_bytes);
 
 /* The last drawn frame: width x height pixels, top row first, 4 bytes a pixel in memory order
  * B, G, R, X (X undefined), stride_bytes apart. Owned by ctx, valid until the next draw or
- * destroy. Headless: the pixels render_draw read back. Window: read back on this call.
+ * destroy. Headless: the pixels render_draw read back. Window: read back on this call, before
+ * render_present() unless window_readback (a swapped window's back buffer is undefined).
  * Returns NULL with render_error() set on failure. */
 const uint8_t *render_pixels(render_ctx *ctx, int *stride_bytes);
 

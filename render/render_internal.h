@@ -38,15 +38,36 @@ typedef struct scene_gpu_mesh {
     GLsizeiptr capacity; /* bytes of the buffer (streamed meshes grow it, then update in place) */
 } scene_gpu_mesh;
 
+/* The lit shader's modes: each its own program (scene.c). */
+typedef enum scene_mode {
+    MODE_LIT = 0,     /* vertex lighting and fog */
+    MODE_LIT_TEX = 1, /* and the ground's detail texture */
+    MODE_FLAT = 2,    /* the tint only (the shadow, the ghost's depth prepass) */
+    MODE_DECAL = 3,   /* lit, the atlas's alpha, discarding the clear texels */
+    MODE_COLOR = 4,   /* vertex colour only (the sky) */
+    SCENE_MODES
+} scene_mode;
+
+typedef struct scene_lit_program {
+    GLuint prog;
+    GLint mvp, model, eye, tint, mix, two_sided, tex, light, fog_color, fog_density;
+} scene_lit_program;
+
+typedef struct scene_uniforms {
+    float mvp[16], model[16], eye[3], light[3], tint[4], mix[4];
+    int two_sided;
+} scene_uniforms;
+
 typedef struct render_scene {
     const render_gl *gl;
     int width, height, samples;
     bool flip_y; /* draw upside down so that glReadPixels gives the top row first */
     render_heli_geom geom;
-    GLuint prog_lit, prog_hud;
-    struct {
-        GLint mvp, model, eye, tint, mix, two_sided, mode, tex, light, fog_color, fog_density;
-    } u_lit;
+    scene_lit_program lit[SCENE_MODES]; /* one program a mode (scene.c) */
+    scene_uniforms u;                   /* the values every lit program is given */
+    scene_mode mode;                    /* the program in use, once mode_bound */
+    bool mode_bound;
+    GLuint prog_hud;
     struct {
         GLint tex, flip;
     } u_hud;
@@ -55,8 +76,9 @@ typedef struct render_scene {
     GLuint vao_empty;
     GLuint tex_detail, tex_atlas, tex_hud;
     GLuint fbo_draw, rb_draw_color, rb_draw_depth; /* multisampled when samples > 1 */
-    GLuint fbo_read, rb_read_color;                /* resolve target when samples > 1 */
-    mesh scratch, scratch_decals;                  /* per-frame trails and touchdown zone */
+    GLuint target; /* the frame's framebuffer: fbo_draw, or 0 (straight into the window) */
+    GLuint fbo_read, rb_read_color; /* resolve target when samples > 1 */
+    mesh scratch, scratch_decals;   /* per-frame trails and touchdown zone */
 } render_scene;
 
 int render_scene_init(render_scene *s, const render_gl *gl, const heli_params *hp, int width,
@@ -76,11 +98,13 @@ typedef struct render_rect {
 void render_scene_overlay(render_scene *s, const uint8_t *bgra, int stride_bytes,
                           const render_rect *rects, int n);
 /* Resolves multisampling into the read target, or shows the frame in framebuffer 0 of a window
- * of window_w x window_h (scaled to fit, aspect kept, when that is not the frame's size). */
+ * of window_w x window_h (scaled to fit, aspect kept, when that is not the frame's size);
+ * nothing when the frame was drawn straight into the window (target 0). */
 void render_scene_resolve(render_scene *s, bool to_window, int window_w, int window_h);
 /* Clears the frame to a colour (and the depth). */
 void render_scene_clear(render_scene *s, float r, float g, float b);
-/* Reads the resolved frame as B,G,R,A rows in GL order (bottom first unless flip_y). */
+/* Reads the resolved frame as B,G,R,A rows in GL order (bottom first unless flip_y); drawn
+ * straight into the window, from its back buffer (before the swap). */
 void render_scene_read(render_scene *s, uint8_t *bgra, int stride_bytes);
 
 /* Draws the HUD of frame on cr over a width x height area (cairo user units = pixels). */
@@ -100,6 +124,7 @@ struct render_ctx {
     render_gl gl;
     render_scene scene;
     bool scene_ready;
+    bool presented;  /* the window was swapped since the last frame was drawn */
     uint8_t *pixels; /* width x height B,G,R,X, top row first */
     int stride;
     cairo_surface_t *hud_surface; /* GL mode: the overlay; CPU mode: wraps pixels */

@@ -6,7 +6,8 @@
  * (drawn last among opaques so that early depth rejects most of it); the translucent rotor
  * disc; the ghost (a depth-only prepass, then one blended layer, so that only its front surface
  * shows, at ghost_alpha). Frames go into an FBO (multisampled when asked) and are resolved and
- * read back, or blitted to the window. */
+ * read back; a window's go straight into its framebuffer 0 when it can take them as they are
+ * (render.c's choose_target), else through the FBO and a blit. */
 #include "render/render_internal.h"
 #include "sim/model/units.h"
 
@@ -53,13 +54,13 @@ static void build_sky(mesh *m)
 /* Exponential-squared fog: 20 % of the colour left at 2.5 km. */
 static const float fog_density = 5.07e-4f;
 
-enum { MODE_LIT = 0, MODE_LIT_TEX = 1, MODE_FLAT = 2, MODE_DECAL = 3, MODE_COLOR = 4 };
-
 /* Lighting per vertex (hemisphere ambient plus the sun); per pixel only the texture and the
  * fog. Per-pixel lighting cost about a third more on llvmpipe, and the meshes are fine enough
- * for Gouraud shading. */
+ * for Gouraud shading. Each mode is its own program, MODE a constant defined before the source
+ * (render_scene_init): with one program branching on a uniform mode, llvmpipe took 15 ms for
+ * the scene at 1280x720 against 8 ms (bench/render --window), and the sky and the shadow need
+ * no fog at all. */
 static const char *lit_vs =
-    "#version 330 core\n"
     "layout(location = 0) in vec3 a_pos;\n"
     "layout(location = 1) in vec3 a_normal;\n"
     "layout(location = 2) in vec4 a_color;\n"
@@ -70,47 +71,54 @@ static const char *lit_vs =
     "uniform vec3 u_light;\n"
     "uniform vec4 u_tint;\n"
     "uniform vec4 u_mix;\n"
-    "uniform int u_mode;\n"
     "uniform int u_two_sided;\n"
     "out vec4 v_color;\n"
     "out vec2 v_uv;\n"
     "out float v_dist;\n"
+    "invariant gl_Position;\n"
     "void main() {\n"
     "  vec4 w = u_model * vec4(a_pos, 1.0);\n"
     "  gl_Position = u_mvp * vec4(a_pos, 1.0);\n"
     "  v_uv = a_uv;\n"
     "  v_dist = length(w.xyz - u_eye);\n"
-    "  if (u_mode == 2) { v_color = u_tint; return; }\n"
-    "  if (u_mode == 4) { v_color = a_color; return; }\n"
+    "#if MODE == 2\n"
+    "  v_color = u_tint;\n"
+    "#elif MODE == 4\n"
+    "  v_color = a_color;\n"
+    "#else\n"
     "  vec3 n = normalize(mat3(u_model) * a_normal);\n"
     "  float d = dot(n, u_light);\n"
     "  if (u_two_sided != 0) { if (dot(n, u_eye - w.xyz) < 0.0) { n = -n; d = -d; } }\n"
     "  float amb = mix(0.30, 0.50, 0.5 + 0.5 * n.y);\n"
     "  vec3 rgb = a_color.rgb * (amb + 0.65 * max(d, 0.0)) * u_tint.rgb;\n"
     "  v_color = vec4(mix(rgb, u_mix.rgb, u_mix.a), a_color.a * u_tint.a);\n"
+    "#endif\n"
     "}\n";
 
-static const char *lit_fs =
-    "#version 330 core\n"
-    "in vec4 v_color;\n"
-    "in vec2 v_uv;\n"
-    "in float v_dist;\n"
-    "uniform int u_mode;\n"
-    "uniform sampler2D u_tex;\n"
-    "uniform vec3 u_fog_color;\n"
-    "uniform float u_fog_density;\n"
-    "out vec4 o_color;\n"
-    "void main() {\n"
-    "  vec4 c = v_color;\n"
-    "  if (u_mode == 2 || u_mode == 4) { o_color = c; return; }\n"
-    "  if (u_mode == 1) c.rgb *= texture(u_tex, v_uv).rgb;\n"
-    "  if (u_mode == 3) { c.a *= texture(u_tex, v_uv).a; if (c.a < 0.01) discard; }\n"
-    "  float fd = v_dist * u_fog_density;\n"
-    "  o_color = vec4(mix(u_fog_color, c.rgb, exp(-fd * fd)), c.a);\n"
-    "}\n";
+static const char *lit_fs = "in vec4 v_color;\n"
+                            "in vec2 v_uv;\n"
+                            "in float v_dist;\n"
+                            "uniform sampler2D u_tex;\n"
+                            "uniform vec3 u_fog_color;\n"
+                            "uniform float u_fog_density;\n"
+                            "out vec4 o_color;\n"
+                            "void main() {\n"
+                            "  vec4 c = v_color;\n"
+                            "#if MODE == 2 || MODE == 4\n"
+                            "  o_color = c;\n"
+                            "#else\n"
+                            "#if MODE == 1\n"
+                            "  c.rgb *= texture(u_tex, v_uv).rgb;\n"
+                            "#elif MODE == 3\n"
+                            "  c.a *= texture(u_tex, v_uv).a;\n"
+                            "  if (c.a < 0.01) discard;\n"
+                            "#endif\n"
+                            "  float fd = v_dist * u_fog_density;\n"
+                            "  o_color = vec4(mix(u_fog_color, c.rgb, exp(-fd * fd)), c.a);\n"
+                            "#endif\n"
+                            "}\n";
 
 static const char *fullscreen_vs =
-    "#version 330 core\n"
     "uniform int u_flip;\n"
     "out vec2 v_ndc;\n"
     "out vec2 v_uv;\n"
@@ -121,17 +129,19 @@ static const char *fullscreen_vs =
     "  gl_Position = vec4(p, 1.0, 1.0);\n"
     "}\n";
 
-static const char *hud_fs = "#version 330 core\n"
-                            "in vec2 v_ndc;\n"
+static const char *hud_fs = "in vec2 v_ndc;\n"
                             "in vec2 v_uv;\n"
                             "uniform sampler2D u_tex;\n"
                             "out vec4 o_color;\n"
                             "void main() { o_color = texture(u_tex, v_uv); }\n";
 
-static GLuint compile(const render_gl *gl, GLenum type, const char *src, char *err, size_t n)
+/* Compiles prelude (the #version line and any #defines) followed by src. */
+static GLuint compile(const render_gl *gl, GLenum type, const char *prelude, const char *src,
+                      char *err, size_t n)
 {
     GLuint sh = gl->CreateShader(type);
-    gl->ShaderSource(sh, 1, &src, NULL);
+    const char *parts[2] = {prelude, src};
+    gl->ShaderSource(sh, 2, parts, NULL);
     gl->CompileShader(sh);
     GLint ok = 0;
     gl->GetShaderiv(sh, GL_COMPILE_STATUS, &ok);
@@ -145,11 +155,12 @@ static GLuint compile(const render_gl *gl, GLenum type, const char *src, char *e
     return sh;
 }
 
-static GLuint program(const render_gl *gl, const char *vs, const char *fs, char *err, size_t n)
+static GLuint program(const render_gl *gl, const char *prelude, const char *vs, const char *fs,
+                      char *err, size_t n)
 {
-    GLuint v = compile(gl, GL_VERTEX_SHADER, vs, err, n);
+    GLuint v = compile(gl, GL_VERTEX_SHADER, prelude, vs, err, n);
     if (!v) return 0;
-    GLuint f = compile(gl, GL_FRAGMENT_SHADER, fs, err, n);
+    GLuint f = compile(gl, GL_FRAGMENT_SHADER, prelude, fs, err, n);
     if (!f) {
         gl->DeleteShader(v);
         return 0;
@@ -361,24 +372,29 @@ int render_scene_init(render_scene *s, const render_gl *gl, const heli_params *h
     gl->GetIntegerv(GL_MAX_SAMPLES, &max_samples);
     if (s->samples > max_samples) s->samples = max_samples;
 
-    s->prog_lit = program(gl, lit_vs, lit_fs, err, err_size);
-    s->prog_hud = s->prog_lit ? program(gl, fullscreen_vs, hud_fs, err, err_size) : 0;
-    if (!s->prog_hud) return -1;
-#define LOC(prog, field, name) s->field = gl->GetUniformLocation(s->prog, name)
-    LOC(prog_lit, u_lit.mvp, "u_mvp");
-    LOC(prog_lit, u_lit.model, "u_model");
-    LOC(prog_lit, u_lit.eye, "u_eye");
-    LOC(prog_lit, u_lit.tint, "u_tint");
-    LOC(prog_lit, u_lit.mix, "u_mix");
-    LOC(prog_lit, u_lit.two_sided, "u_two_sided");
-    LOC(prog_lit, u_lit.mode, "u_mode");
-    LOC(prog_lit, u_lit.tex, "u_tex");
-    LOC(prog_lit, u_lit.light, "u_light");
-    LOC(prog_lit, u_lit.fog_color, "u_fog_color");
-    LOC(prog_lit, u_lit.fog_density, "u_fog_density");
-    LOC(prog_hud, u_hud.tex, "u_tex");
-    LOC(prog_hud, u_hud.flip, "u_flip");
+    for (int m = 0; m < SCENE_MODES; m++) {
+        char prelude[64];
+        snprintf(prelude, sizeof prelude, "#version 330 core\n#define MODE %d\n", m);
+        scene_lit_program *lp = &s->lit[m];
+        lp->prog = program(gl, prelude, lit_vs, lit_fs, err, err_size);
+        if (!lp->prog) return -1;
+#define LOC(field, name) lp->field = gl->GetUniformLocation(lp->prog, name)
+        LOC(mvp, "u_mvp");
+        LOC(model, "u_model");
+        LOC(eye, "u_eye");
+        LOC(tint, "u_tint");
+        LOC(mix, "u_mix");
+        LOC(two_sided, "u_two_sided");
+        LOC(tex, "u_tex");
+        LOC(light, "u_light");
+        LOC(fog_color, "u_fog_color");
+        LOC(fog_density, "u_fog_density");
 #undef LOC
+    }
+    s->prog_hud = program(gl, "#version 330 core\n", fullscreen_vs, hud_fs, err, err_size);
+    if (!s->prog_hud) return -1;
+    s->u_hud.tex = gl->GetUniformLocation(s->prog_hud, "u_tex");
+    s->u_hud.flip = gl->GetUniformLocation(s->prog_hud, "u_flip");
 
     /* Geometry. */
     mesh ground, strip, objects, decals, body, rotor, tail, disc, sky;
@@ -419,6 +435,7 @@ int render_scene_init(render_scene *s, const render_gl *gl, const heli_params *h
     gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
 
     if (make_targets(s, err, err_size) != 0) return -1;
+    s->target = s->fbo_draw;
     GLenum e = gl->GetError();
     if (e != GL_NO_ERROR) {
         snprintf(err, err_size, "GL error 0x%04x setting up the scene", (unsigned)e);
@@ -442,22 +459,65 @@ void render_scene_free(render_scene *s)
     gl->DeleteFramebuffers(2, fb);
     GLuint rb[] = {s->rb_draw_color, s->rb_draw_depth, s->rb_read_color};
     gl->DeleteRenderbuffers(3, rb);
-    if (s->prog_lit) gl->DeleteProgram(s->prog_lit);
+    for (int m = 0; m < SCENE_MODES; m++)
+        if (s->lit[m].prog) gl->DeleteProgram(s->lit[m].prog);
     if (s->prog_hud) gl->DeleteProgram(s->prog_hud);
     mesh_free(&s->scratch);
     mesh_free(&s->scratch_decals);
     memset(s, 0, sizeof *s);
 }
 
-/* Sets the model and model-view-projection matrices of the lit program. */
+/* The lit programs' uniforms live in s->u (every program has them all); the current
+ * program's are sent as they change, and all of them when the mode changes. */
+static void send_uniforms(render_scene *s)
+{
+    const render_gl *gl = s->gl;
+    const scene_lit_program *lp = &s->lit[s->mode];
+    const scene_uniforms *u = &s->u;
+    gl->UniformMatrix4fv(lp->mvp, 1, GL_FALSE, u->mvp);
+    gl->UniformMatrix4fv(lp->model, 1, GL_FALSE, u->model);
+    gl->Uniform3f(lp->eye, u->eye[0], u->eye[1], u->eye[2]);
+    gl->Uniform3f(lp->light, u->light[0], u->light[1], u->light[2]);
+    gl->Uniform4f(lp->tint, u->tint[0], u->tint[1], u->tint[2], u->tint[3]);
+    gl->Uniform4f(lp->mix, u->mix[0], u->mix[1], u->mix[2], u->mix[3]);
+    gl->Uniform1i(lp->two_sided, u->two_sided);
+    gl->Uniform1i(lp->tex, 0);
+    gl->Uniform3f(lp->fog_color, sky_horizon[0], sky_horizon[1], sky_horizon[2]);
+    gl->Uniform1f(lp->fog_density, fog_density);
+}
+
+static void use_mode(render_scene *s, scene_mode m)
+{
+    if (s->mode == m && s->mode_bound) return;
+    s->mode = m;
+    s->mode_bound = true;
+    s->gl->UseProgram(s->lit[m].prog);
+    send_uniforms(s);
+}
+
+/* Sets the model and model-view-projection matrices. */
 static void set_model(render_scene *s, const render_view *v, const m3d_mat4 *model)
 {
-    float f[16];
     m3d_mat4 mvp = m3d_mul(&v->view_proj, model);
-    m3d_to_float(&mvp, f);
-    s->gl->UniformMatrix4fv(s->u_lit.mvp, 1, GL_FALSE, f);
-    m3d_to_float(model, f);
-    s->gl->UniformMatrix4fv(s->u_lit.model, 1, GL_FALSE, f);
+    m3d_to_float(&mvp, s->u.mvp);
+    m3d_to_float(model, s->u.model);
+    s->gl->UniformMatrix4fv(s->lit[s->mode].mvp, 1, GL_FALSE, s->u.mvp);
+    s->gl->UniformMatrix4fv(s->lit[s->mode].model, 1, GL_FALSE, s->u.model);
+}
+
+static void set_two_sided(render_scene *s, bool two)
+{
+    s->u.two_sided = two;
+    s->gl->Uniform1i(s->lit[s->mode].two_sided, two);
+}
+
+static void set_mix(render_scene *s, float r, float g, float b, float a)
+{
+    s->u.mix[0] = r;
+    s->u.mix[1] = g;
+    s->u.mix[2] = b;
+    s->u.mix[3] = a;
+    s->gl->Uniform4f(s->lit[s->mode].mix, s->u.mix[0], s->u.mix[1], s->u.mix[2], s->u.mix[3]);
 }
 
 static void draw_mesh(render_scene *s, const scene_gpu_mesh *g)
@@ -522,17 +582,21 @@ static void draw_heli(render_scene *s, const render_view *v, const render_pose *
             gl->Enable(GL_CULL_FACE);
         else
             gl->Disable(GL_CULL_FACE);
-        gl->Uniform1i(s->u_lit.two_sided, i != 0);
+        set_two_sided(s, i != 0);
         set_model(s, v, &m);
         draw_mesh(s, meshes[i]);
     }
     gl->Disable(GL_CULL_FACE);
-    gl->Uniform1i(s->u_lit.two_sided, 0);
+    set_two_sided(s, false);
 }
 
 static void set_tint(render_scene *s, float r, float g, float b, float a)
 {
-    s->gl->Uniform4f(s->u_lit.tint, r, g, b, a);
+    s->u.tint[0] = r;
+    s->u.tint[1] = g;
+    s->u.tint[2] = b;
+    s->u.tint[3] = a;
+    s->gl->Uniform4f(s->lit[s->mode].tint, s->u.tint[0], s->u.tint[1], s->u.tint[2], s->u.tint[3]);
 }
 
 void render_scene_draw(render_scene *s, const render_def *def, const render_frame *f,
@@ -557,7 +621,7 @@ void render_scene_draw(render_scene *s, const render_def *def, const render_fram
     if (!s->scratch.failed) upload(gl, &s->dyn, &s->scratch, GL_STREAM_DRAW);
     if (!s->scratch_decals.failed) upload(gl, &s->dyn_decals, &s->scratch_decals, GL_STREAM_DRAW);
 
-    gl->BindFramebuffer(GL_FRAMEBUFFER, s->fbo_draw);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, s->target);
     gl->Viewport(0, 0, s->width, s->height);
     gl->FrontFace(s->flip_y ? GL_CW : GL_CCW);
     gl->CullFace(GL_BACK);
@@ -578,29 +642,24 @@ void render_scene_draw(render_scene *s, const render_def *def, const render_fram
 
     /* Lit program state. */
     m3d_vec3 sun = m3d_normalize(m3d_v3(sun_dir[0], sun_dir[1], sun_dir[2]));
-    gl->UseProgram(s->prog_lit);
-    gl->Uniform3f(s->u_lit.eye, (float)v->eye.x, (float)v->eye.y, (float)v->eye.z);
-    gl->Uniform3f(s->u_lit.light, (float)sun.x, (float)sun.y, (float)sun.z);
-    gl->Uniform3f(s->u_lit.fog_color, sky_horizon[0], sky_horizon[1], sky_horizon[2]);
-    gl->Uniform1f(s->u_lit.fog_density, fog_density);
-    gl->Uniform1i(s->u_lit.tex, 0);
+    s->u = (scene_uniforms){.eye = {(float)v->eye.x, (float)v->eye.y, (float)v->eye.z},
+                            .light = {(float)sun.x, (float)sun.y, (float)sun.z},
+                            .tint = {1, 1, 1, 1}};
+    s->mode_bound = false;
     gl->ActiveTexture(GL_TEXTURE0);
-    set_tint(s, 1, 1, 1, 1);
-    gl->Uniform4f(s->u_lit.mix, 0, 0, 0, 0);
-    gl->Uniform1i(s->u_lit.two_sided, 0);
 
     /* Opaque, nearest first so that early depth rejects what they hide: helicopter, trails,
      * objects, then the strip (offset towards the eye) and the ground under it. */
-    gl->Uniform1i(s->u_lit.mode, MODE_LIT);
+    use_mode(s, MODE_LIT);
     draw_heli(s, v, &f->heli, NULL, true);
-    gl->Uniform1i(s->u_lit.two_sided, 1);
+    set_two_sided(s, true);
     set_model(s, v, &ident);
     draw_mesh(s, &s->dyn);
-    gl->Uniform1i(s->u_lit.two_sided, 0);
+    set_two_sided(s, false);
     gl->Enable(GL_CULL_FACE);
     draw_objects(s, v);
     gl->BindTexture(GL_TEXTURE_2D, s->tex_detail);
-    gl->Uniform1i(s->u_lit.mode, MODE_LIT_TEX);
+    use_mode(s, MODE_LIT_TEX);
     gl->Enable(GL_POLYGON_OFFSET_FILL);
     gl->PolygonOffset(-1.0f, -1.0f);
     draw_mesh(s, &s->strip);
@@ -615,7 +674,7 @@ void render_scene_draw(render_scene *s, const render_def *def, const render_fram
     gl->Enable(GL_POLYGON_OFFSET_FILL);
     gl->PolygonOffset(-2.0f, -2.0f);
     gl->BindTexture(GL_TEXTURE_2D, s->tex_atlas);
-    gl->Uniform1i(s->u_lit.mode, MODE_DECAL);
+    use_mode(s, MODE_DECAL);
     set_model(s, v, &ident);
     draw_mesh(s, &s->decals);
     draw_mesh(s, &s->dyn_decals);
@@ -632,7 +691,7 @@ void render_scene_draw(render_scene *s, const render_def *def, const render_fram
         gl->Enable(GL_STENCIL_TEST);
         gl->StencilFunc(GL_EQUAL, 0, 0xff);
         gl->StencilOp(GL_KEEP, GL_KEEP, GL_INCR);
-        gl->Uniform1i(s->u_lit.mode, MODE_FLAT);
+        use_mode(s, MODE_FLAT);
         set_tint(s, 0.0f, 0.0f, 0.0f, 0.40f);
         draw_heli(s, v, &f->heli, &S, false);
         gl->Disable(GL_STENCIL_TEST);
@@ -647,35 +706,38 @@ void render_scene_draw(render_scene *s, const render_def *def, const render_fram
         m3d_mat4 t = m3d_translate(v->eye.x, v->eye.y, v->eye.z);
         m3d_mat4 sc = m3d_scale4(SKY_RADIUS_M, SKY_RADIUS_M, SKY_RADIUS_M);
         m3d_mat4 m = m3d_mul(&t, &sc);
-        gl->Uniform1i(s->u_lit.mode, MODE_COLOR);
+        use_mode(s, MODE_COLOR);
         set_model(s, v, &m);
         draw_mesh(s, &s->sky);
     }
 
     /* Translucent: the rotor disc, then the ghost. */
     gl->Enable(GL_BLEND);
-    gl->Uniform1i(s->u_lit.mode, MODE_LIT);
+    use_mode(s, MODE_LIT);
     {
         m3d_mat4 m = render_rotor_matrix(&s->geom, &f->heli);
         set_model(s, v, &m);
-        gl->Uniform1i(s->u_lit.two_sided, 1);
+        set_two_sided(s, true);
         draw_mesh(s, &s->disc);
-        gl->Uniform1i(s->u_lit.two_sided, 0);
+        set_two_sided(s, false);
     }
     if (def->ghost && f->ghost_visible) {
-        /* Depth prepass so that one layer of the ghost blends, not all its overlaps. */
+        /* Depth prepass so that one layer of the ghost blends, not all its overlaps; its
+         * fragments need no colour (gl_Position is invariant across the programs). */
+        use_mode(s, MODE_FLAT);
         gl->ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         gl->DepthMask(GL_TRUE);
         gl->DepthFunc(GL_LESS);
         draw_heli(s, v, &f->ghost, NULL, true);
         gl->ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        use_mode(s, MODE_LIT);
         gl->DepthMask(GL_FALSE);
         gl->DepthFunc(GL_LEQUAL);
         /* Pale blue-white, keeping half of the shading so that its shape still reads. */
         set_tint(s, 1.0f, 1.0f, 1.0f, (float)def->ghost_alpha);
-        gl->Uniform4f(s->u_lit.mix, 0.78f, 0.92f, 1.0f, 0.5f);
+        set_mix(s, 0.78f, 0.92f, 1.0f, 0.5f);
         draw_heli(s, v, &f->ghost, NULL, true);
-        gl->Uniform4f(s->u_lit.mix, 0, 0, 0, 0);
+        set_mix(s, 0, 0, 0, 0);
         set_tint(s, 1, 1, 1, 1);
     }
     gl->Disable(GL_BLEND);
@@ -688,7 +750,7 @@ void render_scene_overlay(render_scene *s, const uint8_t *bgra, int stride_bytes
                           const render_rect *rects, int n)
 {
     const render_gl *gl = s->gl;
-    gl->BindFramebuffer(GL_FRAMEBUFFER, s->fbo_draw);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, s->target);
     gl->ActiveTexture(GL_TEXTURE0);
     gl->BindTexture(GL_TEXTURE_2D, s->tex_hud);
     gl->PixelStorei(GL_UNPACK_ROW_LENGTH, stride_bytes / 4);
@@ -725,7 +787,7 @@ void render_scene_overlay(render_scene *s, const uint8_t *bgra, int stride_bytes
 void render_scene_resolve(render_scene *s, bool to_window, int window_w, int window_h)
 {
     const render_gl *gl = s->gl;
-    if (!to_window && s->samples <= 1) return;
+    if ((!to_window && s->samples <= 1) || s->target == 0) return;
     gl->BindFramebuffer(GL_READ_FRAMEBUFFER, s->fbo_draw);
     gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, to_window ? 0 : s->fbo_read);
     if (to_window && (window_w != s->width || window_h != s->height) && window_w > 0 &&
@@ -749,7 +811,7 @@ void render_scene_resolve(render_scene *s, bool to_window, int window_w, int win
 void render_scene_clear(render_scene *s, float r, float g, float b)
 {
     const render_gl *gl = s->gl;
-    gl->BindFramebuffer(GL_FRAMEBUFFER, s->fbo_draw);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, s->target);
     gl->ClearColor(r, g, b, 1.0f);
     gl->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl->BindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -758,7 +820,9 @@ void render_scene_clear(render_scene *s, float r, float g, float b)
 void render_scene_read(render_scene *s, uint8_t *bgra, int stride_bytes)
 {
     const render_gl *gl = s->gl;
-    gl->BindFramebuffer(GL_READ_FRAMEBUFFER, s->samples > 1 ? s->fbo_read : s->fbo_draw);
+    gl->BindFramebuffer(GL_READ_FRAMEBUFFER, s->target == 0   ? 0
+                                             : s->samples > 1 ? s->fbo_read
+                                                              : s->fbo_draw);
     gl->PixelStorei(GL_PACK_ALIGNMENT, 4);
     gl->PixelStorei(GL_PACK_ROW_LENGTH, stride_bytes / 4);
     gl->ReadPixels(0, 0, s->width, s->height, GL_BGRA, GL_UNSIGNED_BYTE, bgra);

@@ -922,6 +922,7 @@ static int open_window(fly_ctx *c)
     c->rdef.vsync = d->clock == FLY_CLOCK_REAL;
     c->rdef.fullscreen = d->fullscreen;
     c->rdef.hv_inset = c->hv_inset;
+    c->rdef.window_readback = d->screenshot_path != NULL; /* taken after the last swap */
     c->r = render_create(&c->rdef, &c->sc->heli, c->msg, sizeof c->msg);
     if (!c->r) {
         fprintf(stderr,

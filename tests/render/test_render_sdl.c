@@ -17,6 +17,7 @@
 
 #include <dlfcn.h>
 #include <stdlib.h>
+#include <string.h>
 
 static heli_params s58;
 
@@ -38,7 +39,9 @@ static double diff_fraction(const uint8_t *a, int sa, const uint8_t *b, int sb, 
 
 static bool skipped;
 
-TEST(osmesa_and_sdl_side_by_side)
+/* The window draws straight into its framebuffer (readable until the swap), or with readback
+ * through its FBO and a blit (readable after it). */
+static void side_by_side(bool readback)
 {
     const int w = 640, h = 360;
     render_def d;
@@ -47,6 +50,7 @@ TEST(osmesa_and_sdl_side_by_side)
     d.height_px = h;
     char err[512] = "";
     d.backend = RENDER_BACKEND_SDL;
+    d.window_readback = readback;
     d.window_title = "autorot test_render_sdl";
     render_ctx *win = render_create(&d, &s58, err, sizeof err);
     if (!win) {
@@ -73,10 +77,19 @@ TEST(osmesa_and_sdl_side_by_side)
     for (int i = 0; i < 3 && off && img_win && img_off; i++) {
         render_synth_frame(&pilot, &ghost, 15.0 + i, &f);
         CHECK_MSG(render_draw(win, &f) == 0, "window: %s", render_error(win));
-        CHECK_MSG(render_present(win) == 0, "present: %s", render_error(win));
-        CHECK_MSG(render_draw(off, &f) == 0, "osmesa: %s", render_error(off));
         int sw = 0, so = 0;
-        const uint8_t *pw = render_pixels(win, &sw), *po = render_pixels(off, &so);
+        const uint8_t *pw = readback ? NULL : render_pixels(win, &sw);
+        CHECK_MSG(render_present(win) == 0, "present: %s", render_error(win));
+        if (readback) {
+            pw = render_pixels(win, &sw);
+        } else {
+            /* Gone with the swap, and said so. */
+            CHECK(render_pixels(win, NULL) == NULL);
+            CHECK(strstr(render_error(win), "gone once presented") != NULL);
+        }
+        CHECK_MSG(pw, "window pixels: %s", render_error(win));
+        CHECK_MSG(render_draw(off, &f) == 0, "osmesa: %s", render_error(off));
+        const uint8_t *po = render_pixels(off, &so);
         CHECK(pw && po);
         if (!pw || !po) break;
         for (int y = 0; y < h; y++) {
@@ -84,8 +97,8 @@ TEST(osmesa_and_sdl_side_by_side)
             memcpy(img_off + (size_t)y * w * 4, po + (size_t)y * so, (size_t)w * 4);
         }
         double frac = diff_fraction(img_win, 4 * w, img_off, 4 * w, w, h, 8);
-        CHECK_MSG(frac <= 0.01, "frame %d: window and OSMesa differ in %.2f %% of pixels", i,
-                  100.0 * frac);
+        CHECK_MSG(frac <= 0.01, "frame %d (%s): window and OSMesa differ in %.2f %% of pixels", i,
+                  readback ? "through the FBO" : "straight into the window", 100.0 * frac);
         if (frac > 0.01 && getenv("AUTOROT_BINARY_DIR")) {
             char path[1024];
             snprintf(path, sizeof path, "%s/tests/render/sdl_window_%d.png",
@@ -104,6 +117,16 @@ TEST(osmesa_and_sdl_side_by_side)
     render_destroy(win);
 }
 
+TEST(osmesa_and_sdl_side_by_side)
+{
+    side_by_side(false);
+}
+
+TEST(window_readback_keeps_the_frame_after_the_swap)
+{
+    if (!skipped) side_by_side(true);
+}
+
 int main(void)
 {
     /* SDL unloads the GL driver at SDL_Quit; keep Mesa's GLX driver mapped so that the leak
@@ -113,6 +136,7 @@ int main(void)
     for (int i = 0; i < 2; i++) (void)dlopen(drivers[i], RTLD_NOW | RTLD_NODELETE);
     heli_params_s58(&s58);
     RUN(osmesa_and_sdl_side_by_side);
+    RUN(window_readback_keeps_the_frame_after_the_swap);
     if (skipped) printf("1 skipped\n");
     return TESTKIT_DONE();
 }
