@@ -10,6 +10,9 @@
 #include "app/view/flight_view.h"
 #include "sim/model/units.h"
 
+/* The gauge's age in 1 ms bins; the last bin takes all older. */
+#define AGE_BINS 2000
+
 struct live_ghost {
     const scenario *sc;
     planner *p;
@@ -22,6 +25,7 @@ struct live_ghost {
     double *es_t, *es_e; /* E*(t): one per solved plan */
     int n_es, cap_es;
     live_ghost_stats st;
+    int age_hist[AGE_BINS], age_n;
 };
 
 static void stats_clear(live_ghost_stats *s)
@@ -30,6 +34,21 @@ static void stats_clear(live_ghost_stats *s)
     s->e_star_first = s->e_star_first_time_s = NAN;
     s->e_star_at_first_input = s->e_star_first_input_time_s = NAN;
     s->e_star_min = s->e_star_max = s->e_star_last = s->lost_e_star = NAN;
+}
+
+/* The gauge's age (the shown plan's: now minus its state's time) at quantile q over the steps
+ * with a solved plan: the upper edge of the bin where the count reaches q of all (s; NaN:
+ * none). */
+static double age_quantile(const live_ghost *g, double q)
+{
+    if (g->age_n == 0) return NAN;
+    const double want = q * g->age_n;
+    long sum = 0;
+    for (int k = 0; k < AGE_BINS; k++) {
+        sum += g->age_hist[k];
+        if ((double)sum >= want) return 1e-3 * (k + 1);
+    }
+    return 1e-3 * AGE_BINS;
 }
 
 live_ghost *live_ghost_create(const scenario *sc, planner_mode mode, char *err, size_t err_size)
@@ -71,6 +90,8 @@ void live_ghost_reset(live_ghost *g)
     g->next_post_s = 0.0;
     g->n_rec = g->n_es = 0;
     stats_clear(&g->st);
+    memset(g->age_hist, 0, sizeof g->age_hist);
+    g->age_n = 0;
 }
 
 planner *live_ghost_planner(live_ghost *g)
@@ -224,6 +245,12 @@ int live_ghost_after_step(live_ghost *g, const session *s)
     bool failed;
     flight_view_gauge_from_plan(pl, true, &gs, &e, &failed);
     const bool unknown = gs == RENDER_GAUGE_UNKNOWN;
+    if (pl->has_trajectory && pl->status != REPLAN_TOO_SHORT) {
+        /* As bench/planner counts it: a too-short state keeps the last plan, which ages. */
+        const int k = (int)fmin(1e3 * fmax(pl->age_s, 0.0), AGE_BINS - 1);
+        g->age_hist[k]++;
+        g->age_n++;
+    }
     if (pl->seq) {
         if (unknown) {
             g->st.unknown_s += g->sc->physics_step_s;
@@ -297,6 +324,8 @@ void live_ghost_summary_add(const live_ghost *g, json_t *o)
     json_object_set_new(o, "live_ghost_iterations_max", json_integer(s->iterations_max));
     json_object_set_new(o, "live_ghost_unknown_s", output_real(s->unknown_s));
     json_object_set_new(o, "live_ghost_unknown_spans", json_integer(s->unknown_spans));
+    json_object_set_new(o, "live_ghost_age_p50_s", output_real(age_quantile(g, 0.5)));
+    json_object_set_new(o, "live_ghost_age_p99_s", output_real(age_quantile(g, 0.99)));
     json_object_set_new(o, "e_star_first", output_real(s->e_star_first));
     json_object_set_new(o, "e_star_first_time_since_failure_s",
                         output_real(s->e_star_first_time_s));

@@ -244,11 +244,16 @@ int main(int argc, char **argv)
     else
         printf("  sound: none (%s)\n", a->no_device);
     const json_t *lf = scene_r.last_flight;
-    printf("  live ghost: %lld plans (%lld failed), %.1f iterations a plan, gauge unknown %.2f s\n",
+    printf("  live ghost (the last round's flight): %lld plans (%lld failed), %.1f iterations a "
+           "plan, gauge unknown %.2f s, gauge age p50 %.3f s, p99 %.3f s   budget 0.3 s: %s\n",
            (long long)json_integer_value(json_object_get(lf, "live_ghost_plans")),
            (long long)json_integer_value(json_object_get(lf, "live_ghost_plans_failed")),
            json_number_value(json_object_get(lf, "live_ghost_iterations_per_plan")),
-           json_number_value(json_object_get(lf, "live_ghost_unknown_s")));
+           json_number_value(json_object_get(lf, "live_ghost_unknown_s")),
+           json_number_value(json_object_get(lf, "live_ghost_age_p50_s")),
+           json_number_value(json_object_get(lf, "live_ghost_age_p99_s")),
+           json_number_value(json_object_get(lf, "live_ghost_age_p99_s")) <= 0.3 ? "met"
+                                                                                 : "MISSED");
     printf("  without the live ghost: frame p50 %.2f ms, p99 %.2f ms\n", without50, without99);
     printf("  frame time p99 with the planner %.2f ms = %.2fx without   budget 1.10x: %s\n", with99,
            with99 / without99, with99 <= 1.10 * without99 ? "met" : "MISSED");

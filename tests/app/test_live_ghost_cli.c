@@ -127,6 +127,10 @@ TEST(two_replays_and_a_sim_the_same)
     CHECK(num(j1, "live_ghost_plans_failed") == 0);
     CHECK(num(j1, "live_ghost_iterations_per_plan") < 10);
     CHECK(num(j1, "live_ghost_unknown_s") == 0);
+    /* Each plan shown 0.1 s after its state and replaced 0.1 s later: the gauge's age runs
+     * from 0.1 to 0.2 s, evenly (to the histogram's millisecond). */
+    CHECK_NEAR(num(j1, "live_ghost_age_p50_s"), 0.15, 0.002);
+    CHECK_NEAR(num(j1, "live_ghost_age_p99_s"), 0.2, 0.002);
     CHECK_NEAR(num(j1, "e_star_at_first_input"), 0.29, 0.02);
     CHECK_NEAR(num(j1, "e_star_first_input_time_since_failure_s"), 0.5, 1e-9);
     CHECK(num(j1, "e_star_max") < 1.0);
