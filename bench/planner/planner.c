@@ -17,7 +17,8 @@
  * run it on a quiet machine (wall-clock figures). The plans are on the live ghost's 60
  * intervals (app/view/live_ghost.h); `bench_planner 100` plans on the optimal pilot's 100 (E*
  * within 1 % of each other, each iteration about 40 % dearer). The solver thread runs at the
- * planner's default nice value (0), as in the window.
+ * planner's default nice value (10), as in the window; on a quiet machine it makes no
+ * difference here.
  */
 #define _POSIX_C_SOURCE 200809L /* nanosleep */
 #include <math.h>

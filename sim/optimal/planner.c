@@ -50,7 +50,7 @@ void planner_def_default(planner_def *d)
     replan_def_default(&d->replan);
     d->mode = PLANNER_ASYNC;
     d->max_age_s = 0.5;
-    d->thread_nice = 0;
+    d->thread_nice = 10;
     d->replan_every_s = 0.1;
     d->latency_s = 0.1;
 }

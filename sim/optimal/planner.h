@@ -65,10 +65,11 @@ typedef struct planner_def {
     replan_def replan;     /* the landing problem (replan_def_from_scenario's) */
     planner_mode mode;     /* default PLANNER_ASYNC */
     double max_age_s;      /* a plan whose state is older than this is stale (default 0.5 s) */
-    int thread_nice;       /* ASYNC, Linux: the solver thread's nice value, 0 to 19 (default 0:
-                              on two cores with llvmpipe, 10 left the window's frame time where
-                              0 did, within the runs' spread, and the gauge unknown for up to
-                              1.4 s of a flight; 19 starved the plans: bench/fly) */
+    int thread_nice;       /* ASYNC, Linux: the solver thread's nice value, 0 to 19 (default 10:
+                              on two cores with llvmpipe the window's frame time p99 with the
+                              planner was 1.05-1.08x its figure without, against 1.12-1.17x at
+                              0; unlike SCHED_IDLE or 19, 10 still gets a share of a machine
+                              that other programs keep busy: bench/fly) */
     double replan_every_s; /* DETERMINISTIC: re-plan at multiples of this (default 0.1 s) */
     double latency_s;      /* DETERMINISTIC: a plan is shown this long after its state
                               (default 0.1 s, about a re-plan's latency on two cores) */

@@ -1,15 +1,21 @@
 /* test_planner: the live ghost's planner (sim/optimal/planner.h), built with ThreadSanitizer in
  * scripts/test (the "threads" label): the solver thread publishes the newest state's plans
  * while the owner posts and takes them; failed, bad and old plans are marked stale and keep the
- * last good trajectory; the deterministic mode gives the same plans bit for bit on two runs.
+ * last good trajectory; the deterministic mode gives the same plans bit for bit on two runs;
+ * the solver thread alone runs at the planner's nice value.
  * The landing problems run at 40 intervals (TSan slows the solver about tenfold). */
 #define _POSIX_C_SOURCE 200809L /* nanosleep */
 #include "testkit.h"
 
 #include "optimal/optimal_testkit.h"
 
+#include <dirent.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
+
+#include <sys/resource.h>
 
 #include "input/pilots.h"
 #include "sim/files/hash.h"
@@ -250,6 +256,60 @@ TEST(deterministic_runs_give_the_same_plans)
     CHECK(a == b && solved[0] == solved[1] && shown[0] == shown[1]);
 }
 
+/* How many of this process's threads run at nice value n (Linux: /proc/self/task/<tid>/stat,
+ * whose 19th field is the nice value; -1 without /proc). */
+static int threads_at_nice(int n)
+{
+    DIR *d = opendir("/proc/self/task");
+    if (!d) return -1;
+    int count = 0;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        if (e->d_name[0] == '.') continue;
+        char path[300], line[1024];
+        snprintf(path, sizeof path, "/proc/self/task/%s/stat", e->d_name);
+        FILE *f = fopen(path, "r");
+        if (!f) continue;
+        const bool got = fgets(line, sizeof line, f) != NULL;
+        fclose(f);
+        const char *p = got ? strrchr(line, ')') : NULL; /* the name may hold spaces */
+        if (!p) continue;
+        int field = 2, nice = 0;
+        for (const char *tok = strtok(line + (p - line) + 1, " "); tok; tok = strtok(NULL, " "))
+            if (++field == 19) {
+                nice = atoi(tok);
+                break;
+            }
+        count += field == 19 && nice == n;
+    }
+    closedir(d);
+    return count;
+}
+
+TEST(the_solver_thread_alone_runs_at_its_nice_value)
+{
+    /* The default (10) lowers the solver thread's priority so that the window's frames come
+     * first (bench/fly); the owner's thread keeps its own. */
+    planner_def d;
+    planner_setup(&d, fx.sc, PLANNER_ASYNC);
+    CHECK(d.thread_nice == 10);
+    const int before = threads_at_nice(10);
+    if (before < 0 || getpriority(PRIO_PROCESS, 0) != 0) {
+        printf("     skipped: no /proc/self/task, or the test itself not at nice 0\n");
+        return;
+    }
+    planner *p = make(&d);
+    if (!p) return;
+    const replan_state *st = &fx.fl.st[0];
+    planner_post(p, st);
+    const planner_plan *pl = wait_for(p, st->time_since_failure_s, st->time_since_failure_s);
+    CHECK(pl->seq > 0);
+    CHECK_MSG(threads_at_nice(10) == before + 1,
+              "%d threads at nice 10 with the planner, %d before", threads_at_nice(10), before);
+    planner_destroy(p);
+    CHECK(threads_at_nice(10) == before);
+}
+
 int main(void)
 {
     CHECK(world_system_init() == 0);
@@ -259,6 +319,7 @@ int main(void)
     RUN(async_publishes_the_newest_states_plans);
     RUN(failed_bad_and_old_plans_are_stale);
     RUN(deterministic_runs_give_the_same_plans);
+    RUN(the_solver_thread_alone_runs_at_its_nice_value);
     free(fx.fl.st);
     free(fx.sc);
     world_system_close();
