@@ -63,6 +63,7 @@ live_ghost *live_ghost_create(const scenario *sc, planner_mode mode, char *err, 
     planner_def_from_scenario(&d, sc);
     d.mode = mode;
     d.replan.ocp.intervals = LIVE_GHOST_INTERVALS;
+    replan_def_gauge(&d.replan);
     g->p = planner_create(&d, err, err_size);
     if (!g->p) {
         free(g);

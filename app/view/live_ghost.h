@@ -19,11 +19,12 @@
  * first of them above 1 (the state then from the record above), or never.
  *
  * The gauge's problem is the planner's (replan_def_from_scenario) on LIVE_GHOST_INTERVALS
- * intervals, in both modes, so that the window and a headless replay give the same E* for the
- * same state: 60 rather than the optimal pilot's 100, E* within 1 % of it and each iteration
- * about 40 % cheaper, which the window's frames feel on two cores with llvmpipe (before the
- * scene got cheaper, 1.15-1.21x the frame time p99 without the planner on 60 against 1.28x on
- * 100: docs/model-notes.md; bench/planner measures both meshes).
+ * intervals with the gauge's acceptable stop for warm re-plans (replan_def_gauge), in both modes,
+ * so that the window and a headless replay give the same E* for the same state: 60 rather than the
+ * optimal pilot's 100, E* within 1 % of it and each iteration about 40 % cheaper, which the
+ * window's frames feel on two cores with llvmpipe (before the scene got cheaper, 1.15-1.21x the
+ * frame time p99 without the planner on 60 against 1.28x on 100: docs/model-notes.md; bench/planner
+ * measures both meshes).
  *
  * Units SI and radians; times are seconds since the failure. The live ghost owns its planner
  * and records; the scenario must outlive it. Used from the flight loop's thread only.

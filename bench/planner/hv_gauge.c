@@ -105,6 +105,7 @@ int main(int argc, char **argv)
     rd.ocp.wheel_clearance = false;
     rd.ocp.threads = 1;
     rd.ocp.intervals = intervals;
+    replan_def_gauge(&rd);
     char err[256];
     replan *r = replan_create(&rd, err, sizeof err);
     landing *l = landing_create(&hd.landing, err, sizeof err);

@@ -158,6 +158,7 @@ static double floor_replan_s(const scenario *sc, int intervals)
     planner_def_from_scenario(&pd, sc);
     d = pd.replan;
     d.ocp.intervals = intervals;
+    replan_def_gauge(&d); /* the live ghost's, as in the window */
     char err[256];
     replan *r = replan_create(&d, err, sizeof err);
     if (!r) {
@@ -253,6 +254,7 @@ int main(int argc, char **argv)
             planner_def d;
             planner_def_from_scenario(&d, &sc[i]);
             d.replan.ocp.intervals = intervals;
+            replan_def_gauge(&d.replan); /* the live ghost's, as in the window */
             d.mode = mode ? PLANNER_DETERMINISTIC : PLANNER_ASYNC;
             char err[256];
             planner *p = planner_create(&d, err, sizeof err);

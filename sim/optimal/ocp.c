@@ -982,6 +982,13 @@ void ocp_set_max_iterations(ocp *o, int max_iterations)
     o->max_iterations = max_iterations > 0 ? max_iterations : o->def.max_iterations;
 }
 
+void ocp_set_acceptable(ocp *o, int iterations, double tol, double constr_viol_tol)
+{
+    o->acceptable_iterations = iterations > 0 ? iterations : 0;
+    o->acceptable_tol = tol;
+    o->acceptable_constr_viol_tol = constr_viol_tol;
+}
+
 /* The bounds for the next solve: the limits, relaxed where the start lies outside them
  * (ocp_set_recovery); IPOPT's problem made again when they differ from its own. Returns 0 or
  * -1 (IPOPT could not make the problem). */
@@ -1087,6 +1094,12 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
         o->mu = 0.1;
     }
     AddIpoptIntOption(o->prob, "max_iter", o->max_iterations);
+    /* IPOPT keeps an option from solve to solve: each solve sets its own. */
+    const bool acc = start == OCP_REPLAN && o->acceptable_iterations > 0;
+    AddIpoptIntOption(o->prob, "acceptable_iter", acc ? o->acceptable_iterations : 15);
+    AddIpoptNumOption(o->prob, "acceptable_tol", acc ? o->acceptable_tol : 1e-5);
+    AddIpoptNumOption(o->prob, "acceptable_constr_viol_tol",
+                      acc ? o->acceptable_constr_viol_tol : 1e-2);
     o->iterations = 0;
     o->have_vals = o->have_jac = false;
     const double t0 = clock_monotonic_s();

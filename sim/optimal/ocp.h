@@ -175,6 +175,14 @@ void ocp_set_recovery(ocp *o, double recovery_s);
 /* The next solves' iteration limit (0: the definition's). */
 void ocp_set_max_iterations(ocp *o, int max_iterations);
 
+/* For the next OCP_REPLAN solves: stop at IPOPT's acceptable point once iterations iterates in a
+ * row have the scaled NLP error under tol and the constraints' violation under
+ * constr_viol_tol (OCP_ACCEPTABLE). Some re-plans from a flat optimum creep along it with the
+ * dual infeasibility a few times the tolerance until the iteration limit (docs/model-notes.md,
+ * "The planner"). 0 iterations: off (IPOPT's 15 iterations at the ocp's 1e-5, which a solve
+ * to 1e-4 never uses). Cold and OCP_WARM solves always have it off. */
+void ocp_set_acceptable(ocp *o, int iterations, double tol, double constr_viol_tol);
+
 /* Where a solve starts. Both warm starts take the last solution and all its multipliers (and
  * fall back to cold without one); they differ in the barrier they restart IPOPT with. */
 typedef enum ocp_start {

@@ -126,8 +126,11 @@ struct ocp {
     double *yl, *yu, *gl, *gu;     /* the bounds IPOPT's problem was made with */
     double *yl0, *yu0, *gl0, *gu0; /* the limits (ocp_bounds), before any recovery */
     int max_iterations;            /* the next solve's (ocp_set_max_iterations) */
-    double recovery_s;             /* ocp_set_recovery's; 0: none */
-    bool relaxed;                  /* IPOPT's problem has relaxed bounds now */
+    int acceptable_iterations;     /* OCP_REPLAN solves' acceptable stop (ocp_set_acceptable; 0:
+                                      IPOPT's 15 and the ocp's 1e-5, as for every other solve) */
+    double acceptable_tol, acceptable_constr_viol_tol;
+    double recovery_s; /* ocp_set_recovery's; 0: none */
+    bool relaxed;      /* IPOPT's problem has relaxed bounds now */
     int *jrow, *jcol;
     int nnz_h;
     int *hrow, *hcol;

@@ -35,8 +35,18 @@ void replan_def_default(replan_def *d)
     d->retry_cold = true;
     d->recovery_s = 1.5;
     d->max_iterations_warm = 60;
+    d->acceptable_iterations_warm = 0;
+    d->acceptable_tol_warm = 1e-3;
+    d->acceptable_constr_viol_tol_warm = 1e-3;
     d->ocp.tolerance = 1e-4;
     d->ocp.max_iterations = 300;
+}
+
+void replan_def_gauge(replan_def *d)
+{
+    d->acceptable_iterations_warm = 5;
+    d->acceptable_tol_warm = 1e-3;
+    d->acceptable_constr_viol_tol_warm = 1e-3;
 }
 
 void replan_def_from_scenario(replan_def *d, const scenario *sc)
@@ -99,6 +109,15 @@ replan *replan_create(const replan_def *def, char *err, size_t err_size)
                  "max_iterations_warm %d at least 1",
                  def->height_min_m, def->time_to_go_min_s, def->recovery_s,
                  def->max_iterations_warm);
+        return NULL;
+    }
+    if (def->acceptable_iterations_warm < 0 || !(def->acceptable_tol_warm > 0.0) ||
+        !(def->acceptable_constr_viol_tol_warm > 0.0)) {
+        snprintf(err, err_size,
+                 "acceptable_iterations_warm %d must be 0 or more, acceptable_tol_warm %g and "
+                 "acceptable_constr_viol_tol_warm %g positive",
+                 def->acceptable_iterations_warm, def->acceptable_tol_warm,
+                 def->acceptable_constr_viol_tol_warm);
         return NULL;
     }
     replan *r = calloc(1, sizeof *r);
@@ -247,6 +266,8 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
         }
         ocp_set_start(r->o, t_b, x0, c);
         ocp_set_max_iterations(r->o, warm ? r->def.max_iterations_warm : 0);
+        ocp_set_acceptable(r->o, warm ? r->def.acceptable_iterations_warm : 0,
+                           r->def.acceptable_tol_warm, r->def.acceptable_constr_viol_tol_warm);
         os = ocp_solve(r->o, warm ? OCP_REPLAN : OCP_COLD, &res->ocp);
         res->iterations += res->ocp.iterations;
         res->solve_time_s += res->ocp.solve_time_s;

@@ -54,6 +54,11 @@ typedef struct replan_def {
                                 (ocp_set_recovery; default 1.5 s, 0: none) */
     int max_iterations_warm; /* a warm re-plan's iteration limit (default 60; the cold solve's
                                 is ocp.max_iterations, default 300 here) */
+    int acceptable_iterations_warm; /* a warm re-plan stops at IPOPT's acceptable point after
+                                       this many acceptable iterates in a row (ocp_set_acceptable;
+                                       default 0: off; the gauge's: replan_def_gauge) */
+    double acceptable_tol_warm;     /* that point's scaled NLP error (default 1e-3) */
+    double acceptable_constr_viol_tol_warm; /* and constraint violation (default 1e-3) */
 } replan_def;
 
 /* ocp_def_default but tolerance 1e-4 and 300 iterations, 1 m, 1 s, retry cold, 1.5 s
@@ -68,6 +73,15 @@ void replan_def_default(replan_def *d);
  * on one thread (threads = 1: the planner's thread is the solver's). Fills d from
  * replan_def_default. */
 void replan_def_from_scenario(replan_def *d, const scenario *sc);
+
+/* The survivability gauge's setting of d (the live ghost, and bench_planner as the window's):
+ * a warm re-plan stops at an acceptable point after 5 acceptable iterates in a row, at 1e-3
+ * (ten times the tolerance) and a constraint violation of 1e-3. Over a flight-test pilot's
+ * flight of the default scenario, in the window's chain of re-plans, it stops the one warm
+ * re-plan that crept to the 60-iteration limit (5 iterations instead of 60 and a cold 39, E*
+ * 0.5 % off the cold solve's), and changes no other plan's E* in the fourth figure. The optimal
+ * pilot keeps its re-plans converged (its landings were tuned so). */
+void replan_def_gauge(replan_def *d);
 
 /* The helicopter now. */
 typedef struct replan_state {

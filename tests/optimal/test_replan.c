@@ -1,7 +1,8 @@
 /* test_replan: the landing problem from a state in flight (sim/optimal/replan.h): from the
  * failure it is the ghost; from a state later in the flight the warm re-plan (the previous
  * plan shifted in time) and a cold solve find the same E*; a state outside the limits recovers
- * to them; too short a horizon, a failed solve and a bad state are statuses with messages. */
+ * to them; too short a horizon, a failed solve and a bad state are statuses with messages; the
+ * gauge's chain of warm re-plans stops at an acceptable point on a flat optimum. */
 #include "testkit.h"
 
 #include "optimal/optimal_testkit.h"
@@ -10,6 +11,7 @@
 
 #include "input/pilots.h"
 #include "sim/model/units.h"
+#include "sim/optimal/planner.h"
 #include "sim/optimal/replan.h"
 #include "sim/optimal/scenario_optimal.h"
 #include "sim/world/session.h"
@@ -259,6 +261,73 @@ TEST(too_short_failed_and_bad_states_are_statuses)
     CHECK(strstr(err, "replan_def_default") != NULL);
 }
 
+TEST(the_gauges_warm_replans_stop_on_a_flat_optimum)
+{
+    /* The window's chain of re-plans over the flight-test pilot's flight of the default
+     * scenario, on the live ghost's 60 intervals: the failure's state cold, then every 0.1 s
+     * of flight from 0.2 s (the window's first, cold plan outlasts the 0.1 s state), to 5.4 s.
+     * Its warm re-plan of the 5.3 s state crept along a flat optimum (the dual infeasibility a
+     * few times the tolerance) to the 60-iteration limit and was solved again cold, 99
+     * iterations in all; the gauge's acceptable stop ends it within a few, E* within 1 % of a
+     * cold solve of the same state (the gauge's own resolution: 60 intervals against 100). */
+    planner_def pd;
+    planner_def_from_scenario(&pd, fx.sc);
+    replan_def d = pd.replan;
+    d.ocp.intervals = 60;
+    replan_def_gauge(&d);
+    replan *r = make(&d);
+    pilot pl;
+    session *s = tk_flight_test_session(fx.sc, &pl, 3.0);
+    if (!r || !s) {
+        CHECK(r && s);
+        if (s) session_destroy(s), pilot_destroy(&pl);
+        replan_destroy(r);
+        return;
+    }
+    int plans = 0, worst = 0;
+    double worst_t = 0.0, next = 0.0, e_53 = NAN;
+    replan_state st_53 = {0};
+    bool first = true;
+    while (session_step(s) == SESSION_RUNNING) {
+        replan_state st;
+        if (replan_state_from_snapshot(session_snapshot(s), fx.sc->pilot_delay_s, &st)) continue;
+        const double t = st.time_since_failure_s;
+        if (t > 5.45) break;
+        if (!first && t < next - 1e-9) continue;
+        next = (floor(t / 0.1 + 1e-9) + 1.0) * 0.1;
+        if (!first && t < 0.15) continue;
+        replan_result res;
+        replan_solve(r, &st, &res);
+        CHECK_MSG(res.status == REPLAN_OK, "t %.1f s: %s", t, res.message);
+        if (!first && res.iterations > worst) {
+            worst = res.iterations;
+            worst_t = t;
+        }
+        if (fabs(t - 5.3) < 1e-6) {
+            e_53 = res.e_star;
+            st_53 = st;
+        }
+        plans++;
+        first = false;
+        replan_result_free(&res);
+    }
+    session_destroy(s);
+    pilot_destroy(&pl);
+    replan_destroy(r);
+    replan *c = make(&d);
+    replan_result cold = {0};
+    if (c) replan_solve(c, &st_53, &cold);
+    printf("chain: %d plans, the worst warm re-plan %d iterations (at %.1f s); E* at 5.3 s %.4f "
+           "warm, %.4f cold (%d iterations)\n",
+           plans, worst, worst_t, e_53, cold.e_star, cold.iterations);
+    CHECK(plans == 54);
+    CHECK(worst <= 30);
+    CHECK(cold.status == REPLAN_OK && !cold.warm);
+    CHECK_NEAR(e_53, cold.e_star, 0.01 * cold.e_star);
+    replan_result_free(&cold);
+    replan_destroy(c);
+}
+
 int main(void)
 {
     CHECK(world_system_init() == 0);
@@ -274,6 +343,7 @@ int main(void)
     RUN(in_the_delay_the_plan_starts_at_its_end);
     RUN(a_state_past_its_limits_recovers_to_them);
     RUN(too_short_failed_and_bad_states_are_statuses);
+    RUN(the_gauges_warm_replans_stop_on_a_flat_optimum);
     scenario_optimal_free(&fx.ghost);
     free(fx.sc);
     world_system_close();
