@@ -11,7 +11,8 @@
  * plan 0.1 s later, so that the same flight gives the same plans, gauge, frames and telemetry
  * on any machine; PLANNER_ASYNC (the window) posts to the planner's thread at the same
  * instants (a state every 0.1 s of flight, not every step: the solver thread idles between
- * solves) and never waits.
+ * solves), refreshes the posted state at every step while the solver is still busy with an
+ * earlier one (so that it plans from the newest state when it is free), and never waits.
  *
  * live_ghost_latest is the one way to the plan: it takes the planner's newest at a time since
  * the failure and counts each new plan once (its status, E*, iterations) for the summary. The

@@ -2,9 +2,9 @@
  *
  * The flight-test pilot flies scenarios/default.json and scenarios/hover-600ft.json in real
  * time (the session's 1 ms steps paced by the wall clock, as the window's loop does), posting
- * the state at every 0.1 s of flight after the failure to an async planner, as the window's
- * live ghost does (app/view/live_ghost.h; `--every-step`: every step's state, the newest
- * winning), (sim/optimal/planner.h) and taking its
+ * the state at every 0.1 s of flight after the failure to an async planner (sim/optimal/planner.h),
+ * and at every step while the solver has not yet taken it, as the window's live ghost does
+ * (app/view/live_ghost.h; `--every-step`: every step's state, the newest winning), and taking its
  * latest plan at 60 frames a second. Printed per flight and in all: plan latency (the solver's
  * wall time per plan; the state it solves was posted less than a millisecond before it began)
  * p50 and p99, the gauge's age (flight time now minus the shown plan's state's time) p50 and
@@ -87,6 +87,7 @@ static int flight(const scenario *sc, planner *p, bool realtime, bool every_step
     long steps = 0;
     uint64_t seen = 0;
     double next_post = 0.0;
+    bool refreshing = false;
     session_status st = SESSION_RUNNING;
     while (st == SESSION_RUNNING) {
         st = session_step(s);
@@ -101,6 +102,12 @@ static int flight(const scenario *sc, planner *p, bool realtime, bool every_step
                 if (every_step || t >= next_post - 1e-9) {
                     planner_post(p, &rs);
                     next_post = (floor(t / every + 1e-9) + 1.0) * every;
+                    refreshing = true;
+                } else if (refreshing) { /* as the live ghost: the newest while it is busy */
+                    if (planner_mail_waiting(p))
+                        planner_post(p, &rs);
+                    else
+                        refreshing = false;
                 }
             } else {
                 const planner_def *d = planner_get_def(p);

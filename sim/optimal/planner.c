@@ -240,6 +240,15 @@ void planner_destroy(planner *p)
     free(p);
 }
 
+bool planner_mail_waiting(planner *p)
+{
+    if (p->def.mode != PLANNER_ASYNC) return false;
+    pthread_mutex_lock(&p->lock);
+    const bool waiting = p->has_mail;
+    pthread_mutex_unlock(&p->lock);
+    return waiting;
+}
+
 int planner_post(planner *p, const replan_state *st)
 {
     if (p->def.mode == PLANNER_ASYNC) {

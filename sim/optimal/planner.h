@@ -109,6 +109,11 @@ void planner_destroy(planner *p);
  * solves now and returns 1; else returns 0. */
 int planner_post(planner *p, const replan_state *st);
 
+/* ASYNC: whether the mailbox still holds a state the solver has not taken (it is busy with an
+ * earlier one); a caller that posts at instants refreshes it meanwhile with newer states, so that
+ * the solver, once free, plans from the newest. DETERMINISTIC: false. */
+bool planner_mail_waiting(planner *p);
+
 /* The newest plan visible at flight time now_s (seconds since the failure), its age and
  * staleness for now_s. Never NULL (seq 0 before the first plan). Owned by the planner. */
 const planner_plan *planner_latest(planner *p, double now_s);
