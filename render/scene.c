@@ -511,13 +511,19 @@ static void set_two_sided(render_scene *s, bool two)
     s->gl->Uniform1i(s->lit[s->mode].two_sided, two);
 }
 
+/* A vec4 uniform: kept in v (for the next program) and sent to the current one at loc. */
+static void set_vec4(render_scene *s, float v[4], GLint loc, float r, float g, float b, float a)
+{
+    v[0] = r;
+    v[1] = g;
+    v[2] = b;
+    v[3] = a;
+    s->gl->Uniform4f(loc, r, g, b, a);
+}
+
 static void set_mix(render_scene *s, float r, float g, float b, float a)
 {
-    s->u.mix[0] = r;
-    s->u.mix[1] = g;
-    s->u.mix[2] = b;
-    s->u.mix[3] = a;
-    s->gl->Uniform4f(s->lit[s->mode].mix, s->u.mix[0], s->u.mix[1], s->u.mix[2], s->u.mix[3]);
+    set_vec4(s, s->u.mix, s->lit[s->mode].mix, r, g, b, a);
 }
 
 static void draw_mesh(render_scene *s, const scene_gpu_mesh *g)
@@ -592,11 +598,7 @@ static void draw_heli(render_scene *s, const render_view *v, const render_pose *
 
 static void set_tint(render_scene *s, float r, float g, float b, float a)
 {
-    s->u.tint[0] = r;
-    s->u.tint[1] = g;
-    s->u.tint[2] = b;
-    s->u.tint[3] = a;
-    s->gl->Uniform4f(s->lit[s->mode].tint, s->u.tint[0], s->u.tint[1], s->u.tint[2], s->u.tint[3]);
+    set_vec4(s, s->u.tint, s->lit[s->mode].tint, r, g, b, a);
 }
 
 void render_scene_draw(render_scene *s, const render_def *def, const render_frame *f,
