@@ -98,15 +98,14 @@ render_backend *render_backend_sdl_create(int width, int height, const char *tit
         s->window = SDL_CreateWindow(
             title ? title : "autorot", SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, width,
             height, SDL_WINDOW_OPENGL | (fullscreen ? SDL_WINDOW_FULLSCREEN_DESKTOP : 0));
-        if (!s->window) {
-            if (err) snprintf(err, err_size, "sdl: SDL_CreateWindow: %s", SDL_GetError());
-            sdl_destroy(&s->base);
-            return NULL;
-        }
-        s->gl = SDL_GL_CreateContext(s->window);
+        /* X11 picks the window's visual from the attributes: without a match, the window
+         * itself fails. */
+        if (s->window) s->gl = SDL_GL_CreateContext(s->window);
     }
     if (!s->gl) {
-        if (err) snprintf(err, err_size, "sdl: SDL_GL_CreateContext: %s", SDL_GetError());
+        if (err)
+            snprintf(err, err_size, "sdl: %s: %s",
+                     s->window ? "SDL_GL_CreateContext" : "SDL_CreateWindow", SDL_GetError());
         sdl_destroy(&s->base);
         return NULL;
     }
