@@ -192,6 +192,27 @@ static const char *pose_bad_field(const render_pose *p)
     return NULL;
 }
 
+int render_set_helicopter(render_ctx *ctx, const heli_params *heli)
+{
+    assert(ctx && heli);
+    const char *bad = heli_params_check(heli);
+    if (bad) {
+        snprintf(ctx->error, sizeof ctx->error, "render: helicopter parameter %s out of range",
+                 bad);
+        return -1;
+    }
+    if (ctx->backend->make_current(ctx->backend) != 0) {
+        snprintf(ctx->error, sizeof ctx->error, "render: %s", ctx->backend->error);
+        return -1;
+    }
+    if (render_scene_set_heli(&ctx->scene, heli) != 0) {
+        snprintf(ctx->error, sizeof ctx->error, "render: out of memory for the helicopter");
+        return -1;
+    }
+    ctx->heli = *heli;
+    return gl_check(ctx, "making the helicopter's meshes");
+}
+
 int render_draw(render_ctx *ctx, const render_frame *f)
 {
     assert(ctx && f);

@@ -222,6 +222,11 @@ render_ctx *render_create(const render_def *def, const heli_params *heli, char *
                           size_t err_size);
 void render_destroy(render_ctx *ctx);
 
+/* Rebuilds the helicopter's meshes and geometry for heli (copied): the window's next scenario
+ * may fly another helicopter file. Returns 0, or -1 with render_error() set (a parameter out of
+ * range, a GL error); the old helicopter stays then. */
+int render_set_helicopter(render_ctx *ctx, const heli_params *heli);
+
 /* Draws one frame (scene, then HUD). Returns 0, or -1 with render_error() set: a GL error, or
  * a non-finite pose or time (non-finite trail points are skipped, HUD values shown "---"). */
 int render_draw(render_ctx *ctx, const render_frame *frame);

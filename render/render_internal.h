@@ -84,6 +84,9 @@ typedef struct render_scene {
 int render_scene_init(render_scene *s, const render_gl *gl, const heli_params *hp, int width,
                       int height, int samples, bool flip_y, char *err, size_t err_size);
 void render_scene_free(render_scene *s);
+/* Replaces the helicopter's meshes and geometry with hp's. Returns 0 or -1 (out of memory; the
+ * old ones stay). */
+int render_scene_set_heli(render_scene *s, const heli_params *hp);
 /* Draws the 3D scene of frame into the scene's framebuffer. */
 void render_scene_draw(render_scene *s, const render_def *def, const render_frame *f,
                        const render_view *v);

@@ -444,6 +444,25 @@ int render_scene_init(render_scene *s, const render_gl *gl, const heli_params *h
     return 0;
 }
 
+int render_scene_set_heli(render_scene *s, const heli_params *hp)
+{
+    mesh body, rotor, tail, disc;
+    mesh *all[] = {&body, &rotor, &tail, &disc};
+    for (size_t i = 0; i < 4; i++) mesh_init(all[i]);
+    render_heli_geom geom;
+    const int rc = render_heli_build(hp, &body, &rotor, &tail, &disc, &geom);
+    if (rc == 0) {
+        /* The same buffers, their data replaced. */
+        upload(s->gl, &s->body, &body, GL_STATIC_DRAW);
+        upload(s->gl, &s->rotor, &rotor, GL_STATIC_DRAW);
+        upload(s->gl, &s->tail, &tail, GL_STATIC_DRAW);
+        upload(s->gl, &s->disc, &disc, GL_STATIC_DRAW);
+        s->geom = geom;
+    }
+    for (size_t i = 0; i < 4; i++) mesh_free(all[i]);
+    return rc;
+}
+
 void render_scene_free(render_scene *s)
 {
     const render_gl *gl = s->gl;

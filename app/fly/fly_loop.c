@@ -447,6 +447,11 @@ static int load_scenario(fly_ctx *c, int k)
     free(c->sc);
     c->sc = sc;
     c->cur = k;
+    /* The next scenario may fly another helicopter file: its meshes. */
+    if (c->r && render_set_helicopter(c->r, &sc->heli)) {
+        fprintf(stderr, "autorot fly: %s\n", render_error(c->r));
+        return -1;
+    }
     if (c->d->live_ghost) {
         c->lg = live_ghost_create(
             sc, c->d->clock == FLY_CLOCK_STEPS ? PLANNER_DETERMINISTIC : PLANNER_ASYNC, c->msg,

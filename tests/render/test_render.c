@@ -566,6 +566,51 @@ TEST(cameras_differ_and_show_something)
     flight_free(&fl);
 }
 
+TEST(another_helicopter_rebuilds_its_meshes)
+{
+    /* A context told of a helicopter with a 30 % larger rotor draws what a context made with it
+     * draws, and not what it drew before; a bad one is refused and changes nothing. */
+    const int w = 320, h = 180;
+    flight fl;
+    flight_make(&fl);
+    heli_params big = s58;
+    big.rotor_radius_m *= 1.3;
+    render_def d;
+    render_def_default(&d);
+    d.width_px = w;
+    d.height_px = h;
+    d.hud = false;
+    char err[512] = "";
+    render_ctx *a = make_ctx(w, h, false, true), *b = render_create(&d, &big, err, sizeof err);
+    CHECK_MSG(b != NULL, "render_create: %s", err);
+    uint8_t *img[3] = {malloc((size_t)w * h * 4), malloc((size_t)w * h * 4),
+                       malloc((size_t)w * h * 4)};
+    render_frame f;
+    render_synth_frame(&fl.pilot, &fl.ghost, 12.0, &f);
+    int stride = 0;
+    const uint8_t *px;
+    if (a && b && img[0] && img[1] && img[2]) {
+        if ((px = draw(a, &f, &stride))) memcpy(img[0], px, (size_t)w * h * 4);
+        CHECK(render_set_helicopter(a, &big) == 0);
+        if ((px = draw(a, &f, &stride))) memcpy(img[1], px, (size_t)w * h * 4);
+        if ((px = draw(b, &f, &stride))) memcpy(img[2], px, (size_t)w * h * 4);
+        CHECK_MSG(diff_fraction(img[1], 4 * w, img[2], 4 * w, w, h, 8) == 0.0,
+                  "the rebuilt helicopter differs from a new context's");
+        CHECK_MSG(diff_fraction(img[0], 4 * w, img[1], 4 * w, w, h, 8) > 0.001,
+                  "the larger rotor changed nothing");
+        heli_params bad = big;
+        bad.rotor_radius_m = -1.0;
+        CHECK(render_set_helicopter(a, &bad) == -1);
+        CHECK(strstr(render_error(a), "rotor_radius_m") != NULL);
+        if ((px = draw(a, &f, &stride)))
+            CHECK(diff_fraction(px, stride, img[2], 4 * w, w, h, 8) == 0.0);
+    }
+    for (int i = 0; i < 3; i++) free(img[i]);
+    render_destroy(a);
+    render_destroy(b);
+    flight_free(&fl);
+}
+
 TEST(hud_overlay_gl_matches_cpu)
 {
     /* The window's way (cairo overlay uploaded and blended in GL) and the headless way (cairo
@@ -639,12 +684,14 @@ TEST(notices_and_pictures)
             long changed_panel = 0, changed_top = 0;
             for (int y = 0; y < h; y++)
                 for (int x = 0; x < w; x++) {
-                    const uint8_t *p = a + (size_t)y * sg + 4 * x, *q = plain + (size_t)y * 4 * w + 4 * x;
+                    const uint8_t *p = a + (size_t)y * sg + 4 * x,
+                                  *q = plain + (size_t)y * 4 * w + 4 * x;
                     const bool diff = abs(p[0] - q[0]) + abs(p[1] - q[1]) + abs(p[2] - q[2]) > 24;
                     if (x < 0.6 * 620 && y > h - 0.6 * 90) changed_panel += diff;
                     if (y < h / 2) changed_top += diff;
                 }
-            CHECK_MSG(changed_panel > 2000, "%ld pixels of the notice panel changed", changed_panel);
+            CHECK_MSG(changed_panel > 2000, "%ld pixels of the notice panel changed",
+                      changed_panel);
             CHECK_MSG(changed_top == 0, "%ld pixels above changed", changed_top);
         }
         /* A picture: a gradient, exactly. */
@@ -772,6 +819,7 @@ int main(void)
     RUN(hud_shows_its_values);
     RUN(identical_png_bytes_on_a_second_run);
     RUN(cameras_differ_and_show_something);
+    RUN(another_helicopter_rebuilds_its_meshes);
     RUN(hud_overlay_gl_matches_cpu);
     RUN(side_camera_keeps_the_ground_below_in_view);
     RUN(notices_and_pictures);
