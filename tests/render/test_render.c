@@ -43,7 +43,7 @@ static const char *env_or(const char *name, const char *fallback)
     return v && v[0] ? v : fallback;
 }
 
-static render_ctx *make_ctx(int w, int h, bool hud, bool ghost)
+static render_ctx *make_ctx_for(const heli_params *p, int w, int h, bool hud, bool ghost)
 {
     render_def d;
     render_def_default(&d);
@@ -52,9 +52,14 @@ static render_ctx *make_ctx(int w, int h, bool hud, bool ghost)
     d.hud = hud;
     d.ghost = ghost;
     char err[512] = "";
-    render_ctx *c = render_create(&d, &s58, err, sizeof err);
+    render_ctx *c = render_create(&d, p, err, sizeof err);
     CHECK_MSG(c != NULL, "render_create: %s", err);
     return c;
+}
+
+static render_ctx *make_ctx(int w, int h, bool hud, bool ghost)
+{
+    return make_ctx_for(&s58, w, h, hud, ghost);
 }
 
 /* The fixed synthetic state of the golden frames: the flare, 17.5 s after the failure. */
@@ -575,14 +580,7 @@ TEST(another_helicopter_rebuilds_its_meshes)
     flight_make(&fl);
     heli_params big = s58;
     big.rotor_radius_m *= 1.3;
-    render_def d;
-    render_def_default(&d);
-    d.width_px = w;
-    d.height_px = h;
-    d.hud = false;
-    char err[512] = "";
-    render_ctx *a = make_ctx(w, h, false, true), *b = render_create(&d, &big, err, sizeof err);
-    CHECK_MSG(b != NULL, "render_create: %s", err);
+    render_ctx *a = make_ctx(w, h, false, true), *b = make_ctx_for(&big, w, h, false, true);
     uint8_t *img[3] = {malloc((size_t)w * h * 4), malloc((size_t)w * h * 4),
                        malloc((size_t)w * h * 4)};
     render_frame f;
