@@ -167,7 +167,6 @@ static void hud_to_surface(render_ctx *ctx, const render_frame *f, const render_
     cairo_surface_flush(ctx->hud_surface);
 }
 
-/* Names the first non-finite field of a pose, or NULL. */
 /* Straight into the window when it can take the frame as it is (its size, its own depth and
  * stencil, no multisampling), else into the FBO, resolved or blitted after. Chosen at each
  * frame: a full-screen window's drawable may differ from the frame's size. */
@@ -181,6 +180,7 @@ static void choose_target(render_ctx *ctx)
     ctx->presented = false;
 }
 
+/* Names the first non-finite field of a pose, or NULL. */
 static const char *pose_bad_field(const render_pose *p)
 {
     if (!isfinite(p->x_m)) return "x_m";

@@ -397,21 +397,17 @@ int render_scene_init(render_scene *s, const render_gl *gl, const heli_params *h
     s->u_hud.flip = gl->GetUniformLocation(s->prog_hud, "u_flip");
 
     /* Geometry. */
-    mesh ground, strip, objects, decals, body, rotor, tail, disc, sky;
-    mesh *all[] = {&ground, &strip, &objects, &decals, &body, &rotor, &tail, &disc, &sky};
+    mesh ground, strip, objects, decals, sky;
+    mesh *all[] = {&ground, &strip, &objects, &decals, &sky};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) mesh_init(all[i]);
     build_sky(&sky);
     int rc = sky.failed ? -1 : render_world_build(&ground, &strip, &objects, &s->chunks, &decals);
-    if (rc == 0) rc = render_heli_build(hp, &body, &rotor, &tail, &disc, &s->geom);
+    if (rc == 0) rc = render_scene_set_heli(s, hp);
     if (rc == 0) {
         upload(gl, &s->ground, &ground, GL_STATIC_DRAW);
         upload(gl, &s->strip, &strip, GL_STATIC_DRAW);
         upload(gl, &s->objects, &objects, GL_STATIC_DRAW);
         upload(gl, &s->decals, &decals, GL_STATIC_DRAW);
-        upload(gl, &s->body, &body, GL_STATIC_DRAW);
-        upload(gl, &s->rotor, &rotor, GL_STATIC_DRAW);
-        upload(gl, &s->tail, &tail, GL_STATIC_DRAW);
-        upload(gl, &s->disc, &disc, GL_STATIC_DRAW);
         upload(gl, &s->sky, &sky, GL_STATIC_DRAW);
         upload(gl, &s->dyn, &s->scratch, GL_STREAM_DRAW);
         upload(gl, &s->dyn_decals, &s->scratch_decals, GL_STREAM_DRAW);

@@ -19,8 +19,6 @@ struct live_ghost {
     telemetry_file *sink;
     uint64_t seen_seq; /* the newest plan counted */
     bool last_unknown, any_plan;
-    double next_post_s;    /* ASYNC: the next re-plan instant */
-    bool refreshing;       /* ASYNC: the instant's state not yet taken: posting newer ones */
     live_ghost_point *rec; /* one per step after the failure, before the touchdown */
     int n_rec, cap_rec;
     double *es_t, *es_e; /* E*(t): one per solved plan */
@@ -89,8 +87,6 @@ void live_ghost_reset(live_ghost *g)
     planner_reset(g->p);
     g->seen_seq = 0;
     g->last_unknown = g->any_plan = false;
-    g->next_post_s = 0.0;
-    g->refreshing = false;
     g->n_rec = g->n_es = 0;
     stats_clear(&g->st);
     memset(g->age_hist, 0, sizeof g->age_hist);
@@ -232,22 +228,7 @@ int live_ghost_after_step(live_ghost *g, const session *s)
      * flight), not at every step: the solver thread then idles between solves (a re-plan takes
      * some 30 ms) instead of taking a core from the window's drawing, and a plan's age is its
      * solve's latency plus a frame. */
-    const planner_def *pd = planner_get_def(g->p);
-    if (pd->mode == PLANNER_DETERMINISTIC) {
-        planner_post(g->p, &st);
-    } else if (st.time_since_failure_s >= g->next_post_s - 1e-9) {
-        planner_post(g->p, &st);
-        g->next_post_s =
-            (floor(st.time_since_failure_s / pd->replan_every_s + 1e-9) + 1.0) * pd->replan_every_s;
-        g->refreshing = true;
-    } else if (g->refreshing) {
-        /* The solver is still busy with an earlier state: the one it takes next is the newest
-         * (up to 0.1 s younger than the instant's), with no more solves than before. */
-        if (planner_mail_waiting(g->p))
-            planner_post(g->p, &st);
-        else
-            g->refreshing = false;
-    }
+    planner_offer(g->p, &st);
     /* The gauge this step shows: unknown time counts from the first plan on (before it the
      * ghost is only being planned: the first plan's latency). */
     const planner_plan *pl = live_ghost_latest(g, st.time_since_failure_s);

@@ -16,6 +16,11 @@ void series_push(series *s, double v)
     s->v[s->n++] = v;
 }
 
+void series_append(series *dst, const series *src)
+{
+    for (long k = 0; k < src->n; k++) series_push(dst, src->v[k]);
+}
+
 static int cmp(const void *a, const void *b)
 {
     const double x = *(const double *)a, y = *(const double *)b;

@@ -2,9 +2,10 @@
  *
  * The flight-test pilot flies scenarios/default.json and scenarios/hover-600ft.json in real
  * time (the session's 1 ms steps paced by the wall clock, as the window's loop does), posting
- * the state at every 0.1 s of flight after the failure to an async planner (sim/optimal/planner.h),
- * and at every step while the solver has not yet taken it, as the window's live ghost does
- * (app/view/live_ghost.h; `--every-step`: every step's state, the newest winning), and taking its
+ * the state at every 0.1 s of flight after the failure to an async planner, refreshed at every
+ * step while the solver has not yet taken it (planner_offer, sim/optimal/planner.h), as the
+ * window's live ghost does (app/view/live_ghost.h; `--every-step`: every step's state, the
+ * newest winning), and taking its
  * latest plan at 60 frames a second. Printed per flight and in all: plan latency (the solver's
  * wall time per plan; the state it solves was posted less than a millisecond before it began)
  * p50 and p99, the gauge's age (flight time now minus the shown plan's state's time) p50 and
@@ -86,8 +87,6 @@ static int flight(const scenario *sc, planner *p, bool realtime, bool every_step
     double next_frame = 0.0;
     long steps = 0;
     uint64_t seen = 0;
-    double next_post = 0.0;
-    bool refreshing = false;
     session_status st = SESSION_RUNNING;
     while (st == SESSION_RUNNING) {
         st = session_step(s);
@@ -97,18 +96,10 @@ static int flight(const scenario *sc, planner *p, bool realtime, bool every_step
         const bool failed = replan_state_from_snapshot(sn, sc->pilot_delay_s, &rs) == 0;
         if (failed) {
             if (realtime) {
-                const double every = planner_get_def(p)->replan_every_s,
-                             t = rs.time_since_failure_s;
-                if (every_step || t >= next_post - 1e-9) {
+                if (every_step)
                     planner_post(p, &rs);
-                    next_post = (floor(t / every + 1e-9) + 1.0) * every;
-                    refreshing = true;
-                } else if (refreshing) { /* as the live ghost: the newest while it is busy */
-                    if (planner_mail_waiting(p))
-                        planner_post(p, &rs);
-                    else
-                        refreshing = false;
-                }
+                else
+                    planner_offer(p, &rs); /* as the live ghost does */
             } else {
                 const planner_def *d = planner_get_def(p);
                 if (planner_post(p, &rs)) {
@@ -273,12 +264,10 @@ int main(int argc, char **argv)
             planner_destroy(p);
         }
         report(names[i], &each[i], floor_s);
-        for (int k = 0; k < each[i].latency_s.n; k++)
-            series_push(&all.latency_s, each[i].latency_s.v[k]);
-        for (int k = 0; k < each[i].age_s.n; k++) series_push(&all.age_s, each[i].age_s.v[k]);
-        for (int k = 0; k < each[i].cpu_s.n; k++) series_push(&all.cpu_s, each[i].cpu_s.v[k]);
-        for (int k = 0; k < each[i].iterations.n; k++)
-            series_push(&all.iterations, each[i].iterations.v[k]);
+        series_append(&all.latency_s, &each[i].latency_s);
+        series_append(&all.age_s, &each[i].age_s);
+        series_append(&all.cpu_s, &each[i].cpu_s);
+        series_append(&all.iterations, &each[i].iterations);
         all.plans += each[i].plans;
         all.failed += each[i].failed;
         all.too_short += each[i].too_short;

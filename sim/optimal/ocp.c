@@ -603,7 +603,7 @@ static int ocp_make_ipopt(ocp *o)
      * instead of 37 s), the same iterations; the H-V diagram 7.1 s instead of 9.3 s. */
     AddIpoptStrOption(o->prob, "perturb_always_cd", "yes");
     AddIpoptNumOption(o->prob, "tol", def->tolerance);
-    AddIpoptNumOption(o->prob, "acceptable_tol", 1e-5);
+    /* The acceptable stop: ocp_solve sets it for each solve. */
     AddIpoptNumOption(o->prob, "max_cpu_time", def->max_cpu_s);
     if (def->output_file[0]) {
         OpenIpoptOutputFile(o->prob, o->def.output_file,
@@ -1054,6 +1054,9 @@ static int ocp_apply_recovery(ocp *o)
     return rc;
 }
 
+/* The acceptable level of every solve without ocp_set_acceptable's stop. */
+#define OCP_ACCEPTABLE_TOL 1e-5
+
 ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
 {
     memset(res, 0, sizeof *res);
@@ -1094,10 +1097,11 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
         o->mu = 0.1;
     }
     AddIpoptIntOption(o->prob, "max_iter", o->max_iterations);
-    /* IPOPT keeps an option from solve to solve: each solve sets its own. */
+    /* IPOPT keeps an option from solve to solve: each solve sets its own. Off: IPOPT's own
+     * 15 iterations and 1e-2 violation, at 1e-5. */
     const bool acc = start == OCP_REPLAN && o->acceptable_iterations > 0;
     AddIpoptIntOption(o->prob, "acceptable_iter", acc ? o->acceptable_iterations : 15);
-    AddIpoptNumOption(o->prob, "acceptable_tol", acc ? o->acceptable_tol : 1e-5);
+    AddIpoptNumOption(o->prob, "acceptable_tol", acc ? o->acceptable_tol : OCP_ACCEPTABLE_TOL);
     AddIpoptNumOption(o->prob, "acceptable_constr_viol_tol",
                       acc ? o->acceptable_constr_viol_tol : 1e-2);
     o->iterations = 0;

@@ -36,8 +36,11 @@ struct planner {
     bool started, quit, has_mail;
     replan_state mail;
     uint64_t gen, mail_gen; /* planner_reset's count: a solve of an older flight is dropped */
-    /* DETERMINISTIC: the next re-plan instant and the plans solved but not yet shown. */
+    /* The owner's: the next re-plan instant (planner_post in DETERMINISTIC, planner_offer in
+     * ASYNC); ASYNC: the instant's state still in the mailbox, refreshed by planner_offer. */
     double next_instant_s;
+    bool refreshing;
+    /* DETERMINISTIC: the plans solved but not yet shown. */
     int n_pending;
     planner_plan pending[PLANNER_PENDING_MAX];
     double visible_at_s[PLANNER_PENDING_MAX];
@@ -240,13 +243,12 @@ void planner_destroy(planner *p)
     free(p);
 }
 
-bool planner_mail_waiting(planner *p)
+/* The re-plan instant after time t (instants are multiples of replan_every_s; a state that
+ * arrives late skips the instants it missed). */
+static double instant_after(const planner *p, double t)
 {
-    if (p->def.mode != PLANNER_ASYNC) return false;
-    pthread_mutex_lock(&p->lock);
-    const bool waiting = p->has_mail;
-    pthread_mutex_unlock(&p->lock);
-    return waiting;
+    const double every = p->def.replan_every_s;
+    return (floor(t / every + 1e-9) + 1.0) * every;
 }
 
 int planner_post(planner *p, const replan_state *st)
@@ -262,10 +264,7 @@ int planner_post(planner *p, const replan_state *st)
     }
     const double t = st->time_since_failure_s;
     if (!(t >= p->next_instant_s - 1e-9)) return 0;
-    /* The next instant after this one (instants are multiples of replan_every_s; a state that
-     * arrives late skips the instants it missed). */
-    const double every = p->def.replan_every_s;
-    p->next_instant_s = (floor(t / every + 1e-9) + 1.0) * every;
+    p->next_instant_s = instant_after(p, t);
     if (p->n_pending == PLANNER_PENDING_MAX) return 0; /* cannot happen: latency is bounded */
     planner_plan *pl = &p->pending[p->n_pending];
     planner_solve(p, st, pl);
@@ -315,6 +314,25 @@ const planner_plan *planner_latest(planner *p, double now_s)
     return pl;
 }
 
+int planner_offer(planner *p, const replan_state *st)
+{
+    if (p->def.mode != PLANNER_ASYNC) return planner_post(p, st);
+    const double t = st->time_since_failure_s;
+    if (t >= p->next_instant_s - 1e-9) {
+        p->next_instant_s = instant_after(p, t);
+        p->refreshing = true;
+        return planner_post(p, st);
+    }
+    if (!p->refreshing) return 0;
+    pthread_mutex_lock(&p->lock);
+    if (p->has_mail)
+        p->mail = *st; /* the same flight's mail: its generation stands */
+    else
+        p->refreshing = false; /* taken: the solver is on it */
+    pthread_mutex_unlock(&p->lock);
+    return 0;
+}
+
 void planner_reset(planner *p)
 {
     if (p->def.mode == PLANNER_ASYNC) {
@@ -323,6 +341,8 @@ void planner_reset(planner *p)
         p->has_mail = false;
         p->ready_fresh = false;
         pthread_mutex_unlock(&p->lock);
+        p->next_instant_s = 0.0;
+        p->refreshing = false;
     } else {
         replan_reset(p->r);
         planner_forget_good(p);

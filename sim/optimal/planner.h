@@ -109,10 +109,13 @@ void planner_destroy(planner *p);
  * solves now and returns 1; else returns 0. */
 int planner_post(planner *p, const replan_state *st);
 
-/* ASYNC: whether the mailbox still holds a state the solver has not taken (it is busy with an
- * earlier one); a caller that posts at instants refreshes it meanwhile with newer states, so that
- * the solver, once free, plans from the newest. DETERMINISTIC: false. */
-bool planner_mail_waiting(planner *p);
+/* Offers the state now, to be planned at the re-plan instants only (every replan_every_s of
+ * flight): DETERMINISTIC, planner_post. ASYNC: a state at or past the next instant is posted;
+ * until the solver takes it (it is busy with an earlier one), each later state offered replaces
+ * it, so that the solver, once free, plans from the newest; then nothing until the next
+ * instant. So the solver idles between solves (a state every step would keep it busy) and
+ * makes no more solves than there are instants. Returns planner_post's value, or 0. */
+int planner_offer(planner *p, const replan_state *st);
 
 /* The newest plan visible at flight time now_s (seconds since the failure), its age and
  * staleness for now_s. Never NULL (seq 0 before the first plan). Owned by the planner. */

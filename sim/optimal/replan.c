@@ -44,9 +44,7 @@ void replan_def_default(replan_def *d)
 
 void replan_def_gauge(replan_def *d)
 {
-    d->acceptable_iterations_warm = 5;
-    d->acceptable_tol_warm = 1e-3;
-    d->acceptable_constr_viol_tol_warm = 1e-3;
+    d->acceptable_iterations_warm = 5; /* at the default levels, 1e-3 and 1e-3 */
 }
 
 void replan_def_from_scenario(replan_def *d, const scenario *sc)
@@ -135,6 +133,9 @@ replan *replan_create(const replan_def *def, char *err, size_t err_size)
     }
     r->m = &ocp_get_def(r->o)->model;
     ocp_set_recovery(r->o, def->recovery_s);
+    /* The ocp applies it to OCP_REPLAN solves only: the warm re-plans. */
+    ocp_set_acceptable(r->o, def->acceptable_iterations_warm, def->acceptable_tol_warm,
+                       def->acceptable_constr_viol_tol_warm);
     r->have_glide = landing_glide_trim(&def->ocp.model, &r->glide) == 0;
     return r;
 }
@@ -266,8 +267,6 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
         }
         ocp_set_start(r->o, t_b, x0, c);
         ocp_set_max_iterations(r->o, warm ? r->def.max_iterations_warm : 0);
-        ocp_set_acceptable(r->o, warm ? r->def.acceptable_iterations_warm : 0,
-                           r->def.acceptable_tol_warm, r->def.acceptable_constr_viol_tol_warm);
         os = ocp_solve(r->o, warm ? OCP_REPLAN : OCP_COLD, &res->ocp);
         res->iterations += res->ocp.iterations;
         res->solve_time_s += res->ocp.solve_time_s;

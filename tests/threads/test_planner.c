@@ -1,9 +1,10 @@
 /* test_planner: the live ghost's planner (sim/optimal/planner.h), built with ThreadSanitizer in
  * scripts/test (the "threads" label): the solver thread publishes the newest state's plans
  * while the owner posts and takes them; failed, bad and old plans are marked stale and keep the
- * last good trajectory; the deterministic mode gives the same plans bit for bit on two runs;
- * the solver thread alone runs at the planner's nice value.
- * The landing problems run at 40 intervals (TSan slows the solver about tenfold). */
+ * last good trajectory; offered states are planned at the re-plan instants, from the newest
+ * state offered while the solver was busy; the deterministic mode gives the same plans bit for bit
+ * on two runs; the solver thread alone runs at the planner's nice value. The landing problems run
+ * at 40 intervals (TSan slows the solver about tenfold). */
 #define _POSIX_C_SOURCE 200809L /* nanosleep */
 #include "testkit.h"
 
@@ -156,6 +157,47 @@ TEST(async_publishes_the_newest_states_plans)
     CHECK(plans >= waited && ok >= waited);
     CHECK(bad_order == 0);
     CHECK(worst_e < 1.0); /* the default scenario keeps a safe landing all along */
+    planner_destroy(p);
+}
+
+/* The flight's first state at or after t since the failure. */
+static const replan_state *state_at(double t)
+{
+    for (int i = 0; i < fx.fl.n; i++)
+        if (fx.fl.st[i].time_since_failure_s >= t - 1e-9) return &fx.fl.st[i];
+    return &fx.fl.st[fx.fl.n - 1];
+}
+
+TEST(offered_states_are_planned_at_instants_from_the_newest)
+{
+    /* The failure's state starts a cold solve. While it runs, the 0.1 s instant's state is
+     * posted and the 0.15 s state, offered next, replaces it: the next plan is the 0.15 s
+     * state's, and the instant's is never solved (a cold solve outlasts three offers). With the
+     * solver idle, a state between instants is not posted at all, and the next instant's is. */
+    planner_def d;
+    planner_setup(&d, fx.sc, PLANNER_ASYNC);
+    planner *p = make(&d);
+    if (!p) return;
+    const replan_state *s0 = state_at(0.0), *s1 = state_at(0.1), *s15 = state_at(0.15),
+                       *s17 = state_at(0.17), *s2 = state_at(0.2);
+    planner_offer(p, s0);
+    planner_offer(p, s1);
+    planner_offer(p, s15);
+    const double t15 = s15->time_since_failure_s;
+    const planner_plan *pl = wait_for(p, t15, t15);
+    CHECK_NEAR(pl->solved_time_s, t15, 1e-12);
+    /* The failure's state (unless the 0.1 s one replaced it before the solver woke) and the
+     * 0.15 s state's: the 0.1 s state's would make a third. */
+    const uint64_t seq = pl->seq;
+    CHECK(seq == 1 || seq == 2);
+    planner_offer(p, s17);
+    sleep_ms(100.0);
+    CHECK(planner_latest(p, s17->time_since_failure_s)->seq == seq);
+    planner_offer(p, s2);
+    const double t2 = s2->time_since_failure_s;
+    pl = wait_for(p, t2, t2);
+    CHECK_NEAR(pl->solved_time_s, t2, 1e-12);
+    CHECK(pl->seq == seq + 1);
     planner_destroy(p);
 }
 
@@ -317,6 +359,7 @@ int main(void)
     if (!fx.sc) return TESTKIT_DONE();
     CHECK(fly(fx.sc, 3.0, &fx.fl));
     RUN(async_publishes_the_newest_states_plans);
+    RUN(offered_states_are_planned_at_instants_from_the_newest);
     RUN(failed_bad_and_old_plans_are_stale);
     RUN(deterministic_runs_give_the_same_plans);
     RUN(the_solver_thread_alone_runs_at_its_nice_value);
