@@ -137,6 +137,22 @@ double live_ghost_x_at(const live_ghost *g, double t)
     return p ? p->x_m : NAN;
 }
 
+/* The safe landing lost at the plan of state time t (its E* e, or lower bound). */
+static void mark_lost(live_ghost *g, double e, double t, bool first_plan)
+{
+    live_ghost_stats *s = &g->st;
+    s->lost = true;
+    s->lost_at_first_plan = first_plan;
+    s->lost_e_star = e;
+    const live_ghost_point *p = record_at(g, t);
+    if (p) {
+        s->lost_at = *p;
+        s->lost_at.t_s = t;
+    } else {
+        s->lost_at = (live_ghost_point){t, NAN, NAN, NAN, NAN, NAN};
+    }
+}
+
 /* A new plan: its status and, solved, its E* into the statistics and E*(t). */
 static void count_plan(live_ghost *g, const planner_plan *pl)
 {
@@ -153,6 +169,10 @@ static void count_plan(live_ghost *g, const planner_plan *pl)
         return;
     case REPLAN_FAILED:
         s->failed++;
+        return;
+    case REPLAN_LOST: /* a lower bound: the loss, not E*(t) */
+        s->lost_certified++;
+        if (!s->lost) mark_lost(g, pl->e_star, pl->state_time_s, s->ok + s->lost_certified == 1);
         return;
     case REPLAN_BAD_STATE:
     default:
@@ -184,18 +204,7 @@ static void count_plan(live_ghost *g, const planner_plan *pl)
     s->e_star_min = isfinite(s->e_star_min) ? fmin(s->e_star_min, e) : e;
     s->e_star_max = isfinite(s->e_star_max) ? fmax(s->e_star_max, e) : e;
     s->e_star_last = e;
-    if (!s->lost && e > 1.0) {
-        s->lost = true;
-        s->lost_at_first_plan = s->ok == 1;
-        s->lost_e_star = e;
-        const live_ghost_point *p = record_at(g, t);
-        if (p) {
-            s->lost_at = *p;
-            s->lost_at.t_s = t;
-        } else {
-            s->lost_at = (live_ghost_point){t, NAN, NAN, NAN, NAN, NAN};
-        }
-    }
+    if (!s->lost && e > 1.0) mark_lost(g, e, t, s->ok + s->lost_certified == 1);
 }
 
 const planner_plan *live_ghost_latest(live_ghost *g, double t)
@@ -311,6 +320,7 @@ void live_ghost_summary_add(const live_ghost *g, json_t *o)
     json_object_set_new(o, "live_ghost_plans_too_short", json_integer(s->too_short));
     json_object_set_new(o, "live_ghost_plans_failed", json_integer(s->failed));
     json_object_set_new(o, "live_ghost_plans_bad_state", json_integer(s->bad_state));
+    json_object_set_new(o, "live_ghost_plans_lost", json_integer(s->lost_certified));
     json_object_set_new(o, "live_ghost_iterations_per_plan",
                         output_real(s->plans ? (double)s->iterations_total / s->plans : NAN));
     json_object_set_new(o, "live_ghost_iterations_max", json_integer(s->iterations_max));

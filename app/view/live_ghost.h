@@ -57,6 +57,7 @@ typedef struct live_ghost_point {
 typedef struct live_ghost_stats {
     int plans;                            /* plans shown (each new one seen by live_ghost_latest) */
     int ok, too_short, failed, bad_state; /* their statuses */
+    int lost_certified; /* REPLAN_LOST: no safe landing by the height-rate bound, unsolved */
     int iterations_total, iterations_max;
     double unknown_s;    /* flight time after the failure, before the touchdown, gauge unknown */
     int unknown_spans;   /* how many times it turned unknown after the first plan */
@@ -66,7 +67,7 @@ typedef struct live_ghost_stats {
     double e_star_first_input_time_s;
     double e_star_min, e_star_max; /* over the solved plans (NaN: none) */
     double e_star_last;            /* the last solved plan's */
-    bool lost;                     /* the safe landing was lost (E* > 1) */
+    bool lost;                     /* the safe landing was lost (E* > 1, or a REPLAN_LOST) */
     bool lost_at_first_plan;       /* already at the first plan: none from the failure on */
     live_ghost_point lost_at;      /* the helicopter then (lost) */
     double lost_e_star;            /* the E* then */
@@ -100,7 +101,8 @@ void live_ghost_row(void *ctx, const telemetry_row *r);
 
 const live_ghost_stats *live_ghost_get_stats(const live_ghost *g);
 /* E*(t): each solved plan's E* (e_star) at its state's time (t_s), in time order; returns how
- * many. Valid until the next live_ghost_latest, reset or destroy. */
+ * many (REPLAN_LOST's lower bounds are not in it). Valid until the next live_ghost_latest,
+ * reset or destroy. */
 int live_ghost_e_series(const live_ghost *g, const double **t_s, const double **e_star);
 /* The debrief's words for the loss: "safe landing lost 6.6 s after the failure, at 45 ft and
  * 66 kt (collective 3.0 deg, cyclic 1.0 deg)", "no safe landing from the failure on", "a safe

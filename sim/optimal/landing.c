@@ -94,8 +94,14 @@ static void landing_store(trajectory *t, int i, double time, const model_state *
     }
 }
 
-int landing_hold(const model *m, const model_state *s0, const double c[2], const model_guess *g0,
-                 double t0_s, double duration_s, trajectory *traj, char *msg, size_t msg_size)
+/* Flight from s0 with the controls c0, the collective rising at collective_rate_rad_s (0: held)
+ * up to its stop, for duration_s or, with a finite thrust_min_n, until the thrust reaches it
+ * (checked after every step); RK4 at 1 ms, sampled every 10 ms and at the last step. The
+ * controls at the end into c_end (may be NULL). */
+static int landing_fly(const model *m, const model_state *s0, const double c0[2],
+                       double collective_rate_rad_s, const model_guess *g0, double t0_s,
+                       double duration_s, double thrust_min_n, trajectory *traj, double c_end[2],
+                       char *msg, size_t msg_size)
 {
     const double dt = 1e-3;
     const int steps = (int)lround(duration_s / dt), every = 10;
@@ -112,26 +118,59 @@ int landing_hold(const model *m, const model_state *s0, const double c[2], const
     model_state ds;
     model_eval e;
     const double omr = m->p.rotor_radius_m;
+    double c[2] = {c0[0], c0[1]};
     model_deriv(m, &s, c, 0.0, &g, &ds, &e);
     landing_store(traj, 0, t0_s, &s, c, &e, s.omega_rad_s * omr);
+    const bool until_thrust = isfinite(thrust_min_n);
     int k = 1;
     for (int i = 1; i <= steps; i++) {
         if (model_rk4_step(m, &s, c, 0.0, dt, &g) != MODEL_OK) {
-            snprintf(msg, msg_size, "the rotor model failed during the pilot's delay");
+            snprintf(msg, msg_size, "the rotor model failed %s",
+                     until_thrust ? "while the rotor was reloaded" : "during the pilot's delay");
             trajectory_free(traj);
             return -1;
         }
-        if ((i % every == 0 || i == steps) && k < traj->n) {
+        if (collective_rate_rad_s > 0.0)
+            c[0] = fmin(c[0] + collective_rate_rad_s * dt, m->p.collective_max_rad);
+        bool last = i == steps;
+        if (until_thrust && !last) {
+            model_guess gg = g;
+            last =
+                model_deriv(m, &s, c, 0.0, &gg, &ds, &e) == MODEL_OK && e.thrust_n >= thrust_min_n;
+        }
+        if ((i % every == 0 || last) && k < traj->n) {
             model_deriv(m, &s, c, 0.0, &g, &ds, &e);
             landing_store(traj, k++, t0_s + i * dt, &s, c, &e, s.omega_rad_s * omr);
         }
+        if (last) break;
     }
-    if (n < 2) { /* no delay: two identical samples keep the trajectory well formed */
+    if (until_thrust) traj->n = k; /* the samples flown */
+    if (k < 2) { /* no delay: two identical samples keep the trajectory well formed */
+        traj->n = 2;
         traj->t_s[1] = traj->t_s[0] + 1e-9;
         memcpy(traj->x + TRAJ_NX, traj->x, TRAJ_NX * sizeof *traj->x);
         memcpy(traj->u + 2, traj->u, 2 * sizeof *traj->u);
     }
+    if (c_end) memcpy(c_end, c, 2 * sizeof *c);
     return 0;
+}
+
+int landing_hold(const model *m, const model_state *s0, const double c[2], const model_guess *g0,
+                 double t0_s, double duration_s, trajectory *traj, char *msg, size_t msg_size)
+{
+    return landing_fly(m, s0, c, 0.0, g0, t0_s, duration_s, NAN, traj, NULL, msg, msg_size);
+}
+
+int landing_reload(const model *m, const model_state *s0, const double c[2], const model_guess *g0,
+                   double t0_s, double thrust_min_n, double max_s, trajectory *traj,
+                   double c_end[2], char *msg, size_t msg_size)
+{
+    const heli_params *p = &m->p;
+    /* Unlimited (the paper's form): the lever's full travel in half a second, the S-58's. */
+    const double rate = p->collective_rate_max_rad_s > 0.0
+                            ? p->collective_rate_max_rad_s
+                            : 2.0 * (p->collective_max_rad - p->collective_min_rad);
+    return landing_fly(m, s0, c, rate, g0, t0_s, max_s, thrust_min_n, traj, c_end, msg, msg_size);
 }
 
 int landing_phase_a(const model *m, double speed_mps, double flight_path_rad, double delay_s,

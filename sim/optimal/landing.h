@@ -66,6 +66,16 @@ int landing_phase_a(const model *m, double speed_mps, double flight_path_rad, do
 int landing_hold(const model *m, const model_state *s0, const double c[2], const model_guess *g0,
                  double t0_s, double duration_s, trajectory *traj, char *msg, size_t msg_size);
 
+/* The shortest reload of an unloaded rotor (thrust at or below zero, which the landing problem's
+ * inflow does not take: its induced velocity keeps the sign of positive thrust): from s0 (t0_s
+ * since the failure) the collective rises at the helicopter's rate limit (unlimited: its full
+ * travel in half a second), the cyclic held, until the thrust reaches thrust_min_n or max_s
+ * have passed; RK4 at 1 ms, sampled every 10 ms and at the end into traj (allocated), the
+ * controls then into c_end. Returns 0 or -1 with msg. */
+int landing_reload(const model *m, const model_state *s0, const double c[2], const model_guess *g0,
+                   double t0_s, double thrust_min_n, double max_s, trajectory *traj,
+                   double c_end[2], char *msg, size_t msg_size);
+
 /* The cold-start guess for phase B from s0 (t0_s since the failure; s0.z_m the height lost so
  * far, h0_m at the touchdown): a glide governed at the autorotation trim glide (NULL: a fixed
  * 4.5 deg collective), a cyclic flare below 25 m and a collective pull below 8 m, flown with

@@ -129,6 +129,48 @@ const char *ocp_status_name(ocp_status s)
     return "unknown";
 }
 
+double ocp_limit_tolerance(const heli_params *p, ocp_limit k)
+{
+    const double deg = 0.017453292519943295; /* pi / 180 */
+    switch (k) {
+    case OCP_LIMIT_BLADE_AOA:
+        return 2.0 * deg;
+    case OCP_LIMIT_LOAD:
+        return 0.1;
+    case OCP_LIMIT_ROTOR: { /* 75 % against the touchdown's 70 % for the S-58 */
+        const double d = p->rotor_speed_min_ratio - p->touchdown_rotor_min_ratio;
+        return (d > 0.01 ? d : 0.05) * p->rotor_speed_rad_s;
+    }
+    case OCP_LIMIT_PITCH_DOWN:
+    case OCP_LIMIT_PITCH_UP:
+        return 5.0 * deg;
+    case OCP_LIMIT_WHEEL:
+        return 0.25;
+    case OCP_LIMIT_TOUCHDOWN_NOSE_DOWN: /* beyond -5 deg the S-58 noses over */
+        return p->touchdown_pitch_min_rad < -0.1 * deg ? -p->touchdown_pitch_min_rad : 5.0 * deg;
+    case OCP_LIMIT_TOUCHDOWN_NOSE_UP: /* beyond 12 deg its tail strikes */
+        return p->touchdown_pitch_max_rad > 0.1 * deg ? p->touchdown_pitch_max_rad : 5.0 * deg;
+    case OCP_LIMITS:
+        break;
+    }
+    return 1.0;
+}
+
+const char *ocp_limit_name(ocp_limit k)
+{
+    static const char *const names[OCP_LIMITS] = {
+        [OCP_LIMIT_BLADE_AOA] = "blade angle of attack",
+        [OCP_LIMIT_LOAD] = "load factor",
+        [OCP_LIMIT_ROTOR] = "rotor speed",
+        [OCP_LIMIT_PITCH_DOWN] = "nose-down pitch",
+        [OCP_LIMIT_PITCH_UP] = "nose-up pitch",
+        [OCP_LIMIT_WHEEL] = "a wheel below the ground",
+        [OCP_LIMIT_TOUCHDOWN_NOSE_DOWN] = "touchdown nose down",
+        [OCP_LIMIT_TOUCHDOWN_NOSE_UP] = "touchdown nose up",
+    };
+    return k >= 0 && k < OCP_LIMITS ? names[k] : "unknown";
+}
+
 const ocp_def *ocp_get_def(const ocp *o)
 {
     return &o->def;
@@ -211,12 +253,24 @@ static double ocp_smoothing(const ocp *o, const double *y)
     return rho * sum / T;
 }
 
+/* The elastic form's costs: each excess over its tolerance (its variable) y, as y + q y^2 (see
+ * OCP_ELASTIC_QUAD), summed. */
+static double ocp_limits_cost(const ocp *o, const double *y)
+{
+    double c = 0.0;
+    for (int k = 0; k < o->n_elastic; k++) {
+        const double v = y[var_e(o, k)];
+        c += v + OCP_ELASTIC_QUAD * v * v;
+    }
+    return c;
+}
+
 static Bool cb_f(Index n, Number *y, Bool new_x, Number *obj, UserDataPtr ud)
 {
     ocp *o = ud;
     (void)n;
     ocp_new_x(o, new_x);
-    *obj = ocp_ellipse(o, y) + ocp_smoothing(o, y);
+    *obj = ocp_ellipse(o, y) + ocp_smoothing(o, y) + ocp_limits_cost(o, y);
     return TRUE;
 }
 
@@ -231,6 +285,8 @@ static Bool cb_grad_f(Index n, Number *y, Bool new_x, Number *grad, UserDataPtr 
     const double us = o->def.u_limit_mps, ws = o->def.w_limit_mps;
     grad[var_x(o, jn, NODE_U)] = 2.0 * u / (us * us) * o->sx[NODE_U];
     grad[var_x(o, jn, NODE_W)] = 2.0 * w / (ws * ws) * o->sx[NODE_W];
+    for (int k = 0; k < o->n_elastic; k++)
+        grad[var_e(o, k)] = 1.0 + 2.0 * OCP_ELASTIC_QUAD * y[var_e(o, k)];
     double rel[NODE_NU];
     const double rho = ocp_smoothing_weights(o, rel);
     if (rho > 0.0) {
@@ -449,6 +505,14 @@ static bool ocp_hessian(ocp *o, const double *y, double obj_factor, const double
         if (vals) vals[e] = tt_val;
         e++;
     }
+    for (int k = 0; k < o->n_elastic; k++) { /* the elastic costs' own curvature */
+        if (rows) {
+            rows[e] = var_e(o, k);
+            cols[e] = var_e(o, k);
+        }
+        if (vals) vals[e] = obj_factor * 2.0 * OCP_ELASTIC_QUAD;
+        e++;
+    }
     free(w);
     free(tw);
     o->nnz_h = e;
@@ -509,12 +573,17 @@ static void ocp_bounds(ocp *o)
         }
         lo[io] = p->rotor_speed_min_ratio * p->rotor_speed_rad_s;
         hi[io] = p->rotor_speed_max_ratio * p->rotor_speed_rad_s;
+        if (o->n_elastic) { /* the limits are rows; these bounds keep the model's envelope */
+            lo[io] = OCP_ELASTIC_ROTOR_FLOOR * p->rotor_speed_rad_s;
+            lo[NODE_PITCH] = -OCP_ELASTIC_PITCH_RAD;
+            hi[NODE_PITCH] = OCP_ELASTIC_PITCH_RAD;
+        }
         if (j == 0) /* fixed by the start constraints instead */
             for (int c = 0; c < nx; c++) lo[c] = -OCP_INF, hi[c] = OCP_INF;
         if (j == o->M - 1) {
             lo[NODE_Z] = hi[NODE_Z] = 0.0; /* the touchdown, z(t_f) = h0 */
             lo[NODE_U] = 0.0;
-            if (rigid) lo[NODE_PITCH] = hi[NODE_PITCH] = 0.0;
+            if (rigid && !o->n_elastic) lo[NODE_PITCH] = hi[NODE_PITCH] = 0.0;
         }
         for (int c = 0; c < nx; c++) {
             o->yl[var_x(o, j, c)] = lo[c] <= -OCP_INF ? -OCP_INF : lo[c] / o->sx[c];
@@ -546,6 +615,10 @@ static void ocp_bounds(ocp *o)
             o->yu[var_u(o, j, 1)] = phi / OCP_SCALE_U;
         }
     }
+    for (int k = 0; k < o->n_elastic; k++) { /* the wheels' only with their rows */
+        o->yl[var_e(o, k)] = 0.0;
+        o->yu[var_e(o, k)] = k == OCP_LIMIT_WHEEL && !o->def.wheel_clearance ? 0.0 : OCP_INF;
+    }
     ocp_rows_bounds(o);
 }
 
@@ -553,6 +626,7 @@ static void ocp_free_arrays(ocp *o)
 {
     free(o->y);
     free(o->mult_g);
+    free(o->ck);
     free(o->mult_l);
     free(o->mult_u);
     free(o->g);
@@ -678,7 +752,11 @@ ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
     o->nb = o->nx + NODE_NU + (o->v_var ? 1 : 0);
     o->N = def->intervals;
     o->M = def->method == OCP_HERMITE_SIMPSON ? 2 * o->N + 1 : o->N + 1;
-    o->n = 1 + o->M * o->nb;
+    if (def->elastic && m->opts.dyn == MODEL_DYN_RIGID) {
+        o->n_elastic = OCP_LIMITS;
+        for (int k = 0; k < OCP_LIMITS; k++) o->tol[k] = ocp_limit_tolerance(&m->p, k);
+    }
+    o->n = 1 + o->M * o->nb + o->n_elastic;
     o->m = ocp_rows_build(o);
     const double scales[6] = {OCP_SCALE_Z, 20.0, 10.0, 0.3, 0.3, m->p.rotor_speed_rad_s};
     o->h0 = def->height_loss_m;
@@ -704,6 +782,7 @@ ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
     o->yl = calloc(n, sizeof *o->yl);
     o->yu = calloc(n, sizeof *o->yu);
     o->mult_g = calloc(mm, sizeof *o->mult_g);
+    o->ck = calloc(3 * n + mm, sizeof *o->ck);
     o->g = calloc(mm, sizeof *o->g);
     o->gl = calloc(mm, sizeof *o->gl);
     o->gu = calloc(mm, sizeof *o->gu);
@@ -715,9 +794,9 @@ ocp *ocp_create(const ocp_def *def, char *err, size_t err_size)
     o->guess = calloc((size_t)o->M, sizeof *o->guess);
     o->hess = calloc((size_t)o->M, sizeof *o->hess);
     o->blk = calloc((size_t)o->M, sizeof *o->blk);
-    if (!o->y || !o->mult_l || !o->mult_u || !o->yl || !o->yu || !o->mult_g || !o->g || !o->gl ||
-        !o->gu || !o->yl0 || !o->yu0 || !o->gl0 || !o->gu0 || !o->nodes || !o->guess || !o->hess ||
-        !o->blk) {
+    if (!o->y || !o->ck || !o->mult_l || !o->mult_u || !o->yl || !o->yu || !o->mult_g || !o->g ||
+        !o->gl || !o->gu || !o->yl0 || !o->yu0 || !o->gl0 || !o->gu0 || !o->nodes || !o->guess ||
+        !o->hess || !o->blk) {
         ocp_free_arrays(o);
         free(o);
         snprintf(err, err_size, "out of memory");
@@ -826,6 +905,7 @@ int ocp_set_guess(ocp *o, const trajectory *tr)
             o->y[var_v(o, j)] = fmin(fmax(v / OCP_SCALE_V, o->yl[var_v(o, j)]), o->yu[var_v(o, j)]);
         }
     }
+    for (int k = 0; k < o->n_elastic; k++) o->y[var_e(o, k)] = 0.0;
     memset(o->mult_g, 0, (size_t)o->m * sizeof *o->mult_g);
     memset(o->mult_l, 0, (size_t)o->n * sizeof *o->mult_l);
     memset(o->mult_u, 0, (size_t)o->n * sizeof *o->mult_u);
@@ -882,11 +962,13 @@ int ocp_shift(ocp *o, double t_start_s)
     /* The node variables and their bound multipliers (nb per node after the duration), then
      * the rows' multipliers, each read linearly at the same time since the failure; then the
      * induced velocity made consistent with each node's state and controls (read linearly,
-     * its residual rows started 1e-2 off). */
+     * its residual rows started 1e-2 off). The elastic form's excesses (after the nodes) stay:
+     * they are the whole remaining flight's. */
     double *per_var[3] = {o->y, o->mult_l, o->mult_u};
+    const size_t node_vars = (size_t)o->M * (size_t)o->nb;
     for (int a = 0; a < 3; a++) {
         ocp_resample(taus, o->M, o->nb, o->nb, per_var[a] + 1, tmp + 1, shift_tau, &sm);
-        memcpy(per_var[a] + 1, tmp + 1, (n - 1) * sizeof *tmp);
+        memcpy(per_var[a] + 1, tmp + 1, node_vars * sizeof *tmp);
     }
     o->y[var_t()] = T_new / OCP_SCALE_T;
     if (o->v_var) ocp_consistent_inflow(o);
@@ -977,6 +1059,37 @@ void ocp_set_recovery(ocp *o, double recovery_s)
     o->recovery_s = recovery_s > 0.0 ? recovery_s : 0.0;
 }
 
+void ocp_checkpoint(ocp *o)
+{
+    const size_t n = (size_t)o->n, m = (size_t)o->m;
+    memcpy(o->ck, o->y, n * sizeof *o->ck);
+    memcpy(o->ck + n, o->mult_l, n * sizeof *o->ck);
+    memcpy(o->ck + 2 * n, o->mult_u, n * sizeof *o->ck);
+    memcpy(o->ck + 3 * n, o->mult_g, m * sizeof *o->ck);
+    o->ck_t_start = o->t_start;
+    o->ck_solution = o->have_solution;
+    o->ck_have = true;
+}
+
+int ocp_restore(ocp *o)
+{
+    if (!o->ck_have) return -1;
+    const size_t n = (size_t)o->n, m = (size_t)o->m;
+    memcpy(o->y, o->ck, n * sizeof *o->ck);
+    memcpy(o->mult_l, o->ck + n, n * sizeof *o->ck);
+    memcpy(o->mult_u, o->ck + 2 * n, n * sizeof *o->ck);
+    memcpy(o->mult_g, o->ck + 3 * n, m * sizeof *o->ck);
+    o->t_start = o->ck_t_start;
+    o->have_solution = o->ck_solution;
+    o->have_vals = o->have_jac = false;
+    return 0;
+}
+
+void ocp_set_blend_start(ocp *o, bool on)
+{
+    o->blend_start = on;
+}
+
 void ocp_set_max_iterations(ocp *o, int max_iterations)
 {
     o->max_iterations = max_iterations > 0 ? max_iterations : o->def.max_iterations;
@@ -1027,6 +1140,24 @@ static int ocp_apply_recovery(ocp *o)
                                  (om + fmin(dom, 0.0) * OCP_RECOVERY_HOLD_S));
         hi_e[io] = fmax(0.0, om + fmax(dom, 0.0) * OCP_RECOVERY_HOLD_S -
                                  (p->rotor_speed_max_ratio * om0 - OCP_RECOVERY_OMEGA * om0));
+        /* The path rows: blade angle of attack and load factor; in the elastic form the pitch
+         * attitude's and the rotor speed's floor are rows too, and their variables' bounds (the
+         * model's envelope) are relaxed only by what the start exceeds of those. */
+        const double n0 = 1.0 - ne.out[NODE_OUT_DW] / HELI_G_MPS2;
+        ocp_recovery rc = {
+            .weight = w,
+            .alpha_excess_rad =
+                fmax(0.0, ne.out[NODE_OUT_ALPHA_E] - p->blade_aoa_max_rad + OCP_RECOVERY_ALPHA_RAD),
+            .load_excess = fmax(0.0, n0 - p->load_factor_max + OCP_RECOVERY_LOAD)};
+        if (o->n_elastic) {
+            rc.pitch_down_excess_rad = lo_e[NODE_PITCH];
+            rc.pitch_up_excess_rad = hi_e[NODE_PITCH];
+            rc.rotor_excess_rad_s = lo_e[io];
+            const double pb = OCP_ELASTIC_PITCH_RAD, fb = OCP_ELASTIC_ROTOR_FLOOR * om0;
+            lo_e[NODE_PITCH] = fmax(0.0, lo_e[NODE_PITCH] - (pb + p->pitch_min_rad));
+            hi_e[NODE_PITCH] = fmax(0.0, hi_e[NODE_PITCH] - (pb - p->pitch_max_rad));
+            lo_e[io] = fmax(0.0, lo_e[io] - (p->rotor_speed_min_ratio * om0 - fb));
+        }
         for (int c = 0; c < o->nx; c++) {
             if (lo_e[c] <= 0.0 && hi_e[c] <= 0.0) continue;
             relax = true;
@@ -1035,14 +1166,8 @@ static int ocp_apply_recovery(ocp *o)
                 o->yu[var_x(o, j, c)] += hi_e[c] * w[j] / o->sx[c];
             }
         }
-        /* The path rows: blade angle of attack and load factor. */
-        const double n0 = 1.0 - ne.out[NODE_OUT_DW] / HELI_G_MPS2;
-        const ocp_recovery rc = {
-            .weight = w,
-            .alpha_excess_rad =
-                fmax(0.0, ne.out[NODE_OUT_ALPHA_E] - p->blade_aoa_max_rad + OCP_RECOVERY_ALPHA_RAD),
-            .load_excess = fmax(0.0, n0 - p->load_factor_max + OCP_RECOVERY_LOAD)};
-        if (rc.alpha_excess_rad > 0.0 || rc.load_excess > 0.0) {
+        if (rc.alpha_excess_rad > 0.0 || rc.load_excess > 0.0 || rc.pitch_down_excess_rad > 0.0 ||
+            rc.pitch_up_excess_rad > 0.0 || rc.rotor_excess_rad_s > 0.0) {
             relax = true;
             ocp_rows_recover(o, &rc, o->gl, o->gu);
         }
@@ -1052,6 +1177,49 @@ static int ocp_apply_recovery(ocp *o)
     if (relax || o->relaxed) rc = ocp_make_ipopt(o);
     o->relaxed = relax;
     return rc;
+}
+
+/* A warm re-plan's point made to start where the helicopter is: the shifted plan's node 0 is
+ * the plan's state and controls at the new start's time, and the pilot has flown otherwise (a
+ * dive against the plan's recovery: the lever 3 deg and the stick 3 deg from the plan's, the
+ * sink 0.5 m/s), which left IPOPT at its re-plan barrier with a start 0.28 (scaled) infeasible
+ * and 60 iterations of short steps. The difference at node 0 is added to the plan and fades
+ * linearly, each control's at half its rate limit (so the rate rows still hold where the plan
+ * kept them with that margin), each state's over the longest of those (at least 0.2 s). */
+#define OCP_BLEND_MIN_S 0.2
+
+static void ocp_blend_start(ocp *o)
+{
+    const double T = OCP_SCALE_T * o->y[var_t()];
+    double fade[NODE_NU], fade_x = OCP_BLEND_MIN_S, du[NODE_NU];
+    for (int k = 0; k < NODE_NU; k++) {
+        du[k] = 0.0;
+        fade[k] = 0.0;
+        const double rate = o->def.control_rate_max_rad_s[k];
+        if (!(rate > 0.0) || (k == MODEL_COLLECTIVE && o->def.n_prescribed > 0)) continue;
+        du[k] = o->u_start[k] - OCP_SCALE_U * o->y[var_u(o, 0, k)];
+        fade[k] = fmax(fabs(du[k]) / (0.5 * rate), 1e-9);
+        fade_x = fmax(fade_x, fade[k]);
+    }
+    double dx[NODE_NX_MAX];
+    for (int c = 0; c < o->nx; c++)
+        dx[c] = (o->x_start[c] - ocp_xoff(o, c)) / o->sx[c] - o->y[var_x(o, 0, c)];
+    for (int j = 0; j < o->M; j++) {
+        const double t = node_tau(o, j) * T;
+        if (t >= fade_x) break;
+        for (int c = 0; c < o->nx; c++) {
+            const int i = var_x(o, j, c);
+            o->y[i] = fmin(fmax(o->y[i] + dx[c] * (1.0 - t / fade_x), o->yl[i]), o->yu[i]);
+        }
+        for (int k = 0; k < NODE_NU; k++) {
+            if (!(t < fade[k])) continue;
+            const int i = var_u(o, j, k);
+            o->y[i] =
+                fmin(fmax(o->y[i] + du[k] / OCP_SCALE_U * (1.0 - t / fade[k]), o->yl[i]), o->yu[i]);
+        }
+    }
+    if (o->v_var) ocp_consistent_inflow(o);
+    o->have_vals = o->have_jac = false;
 }
 
 /* The acceptable level of every solve without ocp_set_acceptable's stop. */
@@ -1075,6 +1243,14 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
         return res->status;
     }
     if (!o->have_solution) start = OCP_COLD;
+    if (start == OCP_REPLAN && o->blend_start) ocp_blend_start(o);
+    /* The elastic form starts with each limit's excess what the starting point needs, so that
+     * its rows hold there (a cold guess flown from a dive exceeds several; the shifted plan of a
+     * warm start, a little where the state has left it). */
+    double need[OCP_LIMITS];
+    if (o->n_elastic && ocp_rows_excess_needed(o, o->y, need) == 0)
+        for (int k = 0; k < o->n_elastic; k++)
+            o->y[var_e(o, k)] = fmax(o->y[var_e(o, k)], need[k] / o->tol[k]);
     AddIpoptStrOption(o->prob, "warm_start_init_point", start != OCP_COLD ? "yes" : "no");
     if (start == OCP_REPLAN) {
         /* Measured on the default landing at 100 intervals, re-planned 1 kt or 10 ft at a time:
@@ -1113,7 +1289,10 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
     res->ipopt_status = st;
     res->iterations = o->iterations;
     res->status = ocp_map_status(st);
-    res->objective = ocp_ellipse(o, o->y); /* E alone, without the smoothing term */
+    /* E alone, without the smoothing term; the elastic form's E* adds the limits' costs. */
+    res->ellipse = ocp_ellipse(o, o->y);
+    res->objective = res->ellipse + ocp_limits_cost(o, o->y);
+    for (int k = 0; k < o->n_elastic; k++) res->excess[k] = ocp_excess(o, o->y, k);
     (void)obj;
     snprintf(res->message, sizeof res->message, "IPOPT: %s after %d iterations",
              ipopt_status_text(st), o->iterations);

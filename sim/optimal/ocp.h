@@ -54,6 +54,21 @@ typedef enum ocp_status {
     OCP_BAD_DEFINITION,     /* a definition outside its range */
 } ocp_status;
 
+/* [C] The limits an elastic problem (ocp_def.elastic) may exceed, each at a cost of its excess
+ * in tolerances (ocp_limit_tolerance): the excess is the most the landing exceeds the limit by
+ * anywhere (beyond what a start outside it is given, ocp_set_recovery). */
+typedef enum ocp_limit {
+    OCP_LIMIT_BLADE_AOA = 0,       /* alpha_e above blade_aoa_max (rad) */
+    OCP_LIMIT_LOAD,                /* load factor above load_factor_max */
+    OCP_LIMIT_ROTOR,               /* rotor speed below rotor_speed_min (rad/s) */
+    OCP_LIMIT_PITCH_DOWN,          /* pitch attitude below pitch_min (rad) */
+    OCP_LIMIT_PITCH_UP,            /* above pitch_max (rad) */
+    OCP_LIMIT_WHEEL,               /* a wheel below the ground before the touchdown (m) */
+    OCP_LIMIT_TOUCHDOWN_NOSE_DOWN, /* the touchdown's pitch below 0 (rad) */
+    OCP_LIMIT_TOUCHDOWN_NOSE_UP,   /* above 0 (rad) */
+    OCP_LIMITS
+} ocp_limit;
+
 /* Fill with ocp_def_default, then change fields (sim/model/def_stamp.h): a zero is not a
  * default here (method 0 is Hermite-Simpson, smoothing 0 none), and ocp_create refuses a
  * definition that ocp_def_default did not fill. */
@@ -103,6 +118,17 @@ typedef struct ocp_def {
      * barrier's first four values (0.1 to 1.8e-4) convexified, the warm starts' 1e-4 and
      * below exact. See ocp.c for why and what it measured. */
     double convexify_mu;
+    /* [C] The elastic form (the survivability gauge's, replan_def_gauge): the path limits of
+     * Eq. 22 (blade angle of attack, load factor, pitch attitude, rotor speed's floor), the
+     * wheels' clearance and the touchdown's pitch may be exceeded, each at a cost y + y^2/4 of
+     * its excess y in tolerances (ocp_limit), added to E: the problem then has a solution
+     * from any state, and its E* = E + the costs. Where the limits can be kept, E* is the
+     * strict problem's (an exact penalty: a limit is exceeded only where keeping it would
+     * raise E by more than the cost); E* <= 1 only if a landing with E <= 1 exists whose
+     * excesses are each under their tolerance; E* > 1 certifies that no landing within the
+     * limits has E <= 1 (docs/model-notes.md, "The elastic landing problem"). Rigid dynamics
+     * only (the point mass ignores it). Default false. */
+    bool elastic;
     int threads; /* threads for the per-node derivatives and Hessian blocks, 1 to 8
                     (default 2, the budget's two cores; IPOPT itself and MUMPS stay
                     sequential); 1 where processes already share the cores */
@@ -130,8 +156,10 @@ typedef struct ocp_result {
     int ipopt_status; /* IPOPT's ApplicationReturnStatus */
     int iterations;
     double solve_time_s;
-    double objective;        /* E at the touchdown */
-    double touchdown_time_s; /* since the failure */
+    double objective;          /* E at the touchdown; elastic: E plus the limits' costs */
+    double ellipse;            /* E at the touchdown alone */
+    double excess[OCP_LIMITS]; /* elastic: each limit's excess (ocp_limit's units), else 0 */
+    double touchdown_time_s;   /* since the failure */
     double touchdown_u_mps, touchdown_w_mps;
     double max_constraint_violation; /* scaled, at the returned point */
 } ocp_result;
@@ -172,6 +200,18 @@ int ocp_shift(ocp *o, double t_start_s);
  * the solution and multipliers are kept. */
 void ocp_set_recovery(ocp *o, double recovery_s);
 
+/* From the next OCP_REPLAN solve on: the shifted plan's node 0 is made the start (its state and
+ * controls), the difference fading over the first part of the plan (ocp.c says how), so that
+ * a pilot who has flown otherwise than the plan (a dive against its recovery) does not leave the
+ * re-plan's barrier with an infeasible start. Default off. */
+void ocp_set_blend_start(ocp *o, bool on);
+
+/* A copy of the point now (the last solution, or whatever the last solve left), its
+ * multipliers and start, which ocp_restore puts back (-1: no copy): a re-plan whose warm and
+ * cold solves both failed can start once more from the plan it had. */
+void ocp_checkpoint(ocp *o);
+int ocp_restore(ocp *o);
+
 /* The next solves' iteration limit (0: the definition's). */
 void ocp_set_max_iterations(ocp *o, int max_iterations);
 
@@ -202,6 +242,15 @@ int ocp_solution(const ocp *o, trajectory *out);
 bool ocp_has_solution(const ocp *o);
 
 const char *ocp_status_name(ocp_status s);
+
+/* An elastic limit's tolerance for p (ocp_limit's units): an excess of y tolerances costs
+ * y + y^2/4 in E*. The touchdown's pitch: the grading's nose-over and tail-strike limits; the
+ * rotor speed: the margin between the optimizer's floor and the grading's crash floor; the
+ * blade angle of attack 2 deg, the load factor 0.25, the pitch attitude 5 deg, a wheel
+ * 0.25 m. */
+double ocp_limit_tolerance(const heli_params *p, ocp_limit k);
+/* "blade angle of attack", "rotor speed", ...: the words of a plan's message. */
+const char *ocp_limit_name(ocp_limit k);
 /* Process-wide, for main() only (a library must not change its host's allocator): MUMPS frees
  * its workspace and allocates it again at every factorisation, and glibc's malloc by default
  * gives the freed top of the heap back to the system, so that every factorisation faults its

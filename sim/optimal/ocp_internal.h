@@ -3,7 +3,8 @@
  *
  * Variables: the duration T (scaled by OCP_SCALE_T) first, then per node (mesh points, and
  * Hermite-Simpson's midpoints) nb variables: the nx states, the two controls and, for the
- * modified aerodynamics, the induced velocity. Constraint rows come in blocks (ocp_block), one
+ * modified aerodynamics, the induced velocity; last, in the elastic form, one variable per
+ * limit (ocp_limit): its excess over its tolerance. Constraint rows come in blocks (ocp_block), one
  * per kind of constraint, in a table built once by ocp_rows_build; every callback walks that
  * table, so adding a kind of constraint touches ocp_rows.c alone (its functions and one line
  * of its table).
@@ -26,7 +27,19 @@
 #define OCP_SCALE_V     0.05  /* induced velocity over Omega R: about the hover value */
 #define OCP_V_MIN       1e-4  /* v >= 0 keeps C1 = 1/2's sqrt(v vbar) real; its slope needs v > 0 */
 #define OCP_BLK         (NODE_NIN + 1) /* a node's variables and the duration */
-#define OCP_MAX_BLOCKS  8
+/* The elastic form's hard bounds on the states whose limits are its rows: the simulation's own
+ * envelope (sim/world: 25 % rotor speed, 75 deg of pitch) with a margin. */
+#define OCP_ELASTIC_ROTOR_FLOOR 0.3
+/* The elastic form's cost of an excess y (in tolerances) is y + q y^2: linear at 0 (an exact
+ * penalty: where the limits can be kept, the strict problem's optimum), and with curvature of
+ * its own, which the excess variables (linear in every row) otherwise lack. Over the shipped
+ * scenarios' hard flights (the lever held, a late flare, a dive) q = 0.25 took fewer iterations
+ * than 0 (the flight-test pilot's 4.9 a plan against 5.2, p99 33 against 56) and the hopeless
+ * states' re-plans kept to the model's sane regimes (with q = 0 a low hover's plan let the rotor
+ * down to 41 %). */
+#define OCP_ELASTIC_QUAD      0.25
+#define OCP_ELASTIC_PITCH_RAD 1.22 /* 70 deg */
+#define OCP_MAX_BLOCKS        12
 
 /* The Jacobian's triplets as a block emits them: structure (rows, cols) and/or values, or
  * neither (counting); e counts the entries. */
@@ -53,6 +66,8 @@ typedef struct ocp_recovery {
     const double *weight;    /* per node */
     double alpha_excess_rad; /* blade angle of attack beyond its limit, margin included */
     double load_excess;      /* load factor beyond its limit, margin included */
+    /* The elastic form's rows of the state limits (else the variables' bounds carry them). */
+    double pitch_down_excess_rad, pitch_up_excess_rad, rotor_excess_rad_s;
 } ocp_recovery;
 
 /* How a block's rows are laid out in time, for moving its multipliers with a shifted solution
@@ -88,6 +103,11 @@ typedef struct ocp_block_ops {
                                const double *lambda, double *tt);
     bool control_duration; /* writes hw->rate_t */
     void (*layout)(const ocp *o, const ocp_block *b, ocp_row_layout *l);
+    /* The elastic form: the excess of each limit (ocp_limit's units) its rows need at values g
+     * computed with every excess 0, into need[] (the largest of need and its own); NULL: no
+     * elastic limit. */
+    void (*excess)(const ocp *o, const ocp_block *b, const double *g, const double *gl,
+                   const double *gu, double need[OCP_LIMITS]);
     /* Relaxes the rows' limits (gl, gu hold the unrelaxed ones) for a start outside them; NULL:
      * the block's limits never bind at the start. */
     void (*recover)(const ocp *o, const ocp_block *b, const ocp_recovery *rc, double *gl,
@@ -103,13 +123,16 @@ struct ocp_block {
 
 struct ocp {
     ocp_def def;
-    int nx;     /* states per node */
-    int nb;     /* variables per node: nx + 2, and v for the modified model */
-    bool v_var; /* the induced velocity is an NLP variable (modified aerodynamics) */
-    int N;      /* intervals */
-    int M;      /* nodes: N + 1, or 2N + 1 with midpoints */
-    int n, m;   /* NLP variables and constraints */
-    int nnz;    /* Jacobian nonzeros */
+    int nx;                 /* states per node */
+    int nb;                 /* variables per node: nx + 2, and v for the modified model */
+    bool v_var;             /* the induced velocity is an NLP variable (modified aerodynamics) */
+    int N;                  /* intervals */
+    int M;                  /* nodes: N + 1, or 2N + 1 with midpoints */
+    int n, m;               /* NLP variables and constraints */
+    int nnz;                /* Jacobian nonzeros */
+    int n_elastic;          /* the elastic form: OCP_LIMITS variables after the nodes' (var_e),
+                               each a limit's excess over its tolerance; else 0 */
+    double tol[OCP_LIMITS]; /* their tolerances (ocp_limit_tolerance) */
     ocp_block blocks[OCP_MAX_BLOCKS]; /* the constraint rows, in row order (ocp_rows_build) */
     int n_blocks;
     double u_start[NODE_NU];
@@ -137,6 +160,11 @@ struct ocp {
     int *hdiag, *htcol; /* Hessian entry of (v, v) and of (v, T) for each variable v */
     double presc_slope[OCP_PRESCRIBED_MAX]; /* the prescribed curve's slopes at its samples */
     bool have_solution;
+    /* ocp_checkpoint's copy of the point, its multipliers and start (y, then the multipliers
+     * of the rows and of both bounds), and whether it holds one. */
+    double *ck;
+    double ck_t_start;
+    bool ck_have, ck_solution;
     /* Node caches for the current point. */
     node_eval *nodes;
     model_guess *guess;
@@ -147,6 +175,7 @@ struct ocp {
     int iterations;
     double mu; /* IPOPT's barrier at the last iteration reported (the solve's start: mu_init) */
     IpoptProblem prob;
+    bool blend_start; /* ocp_set_blend_start */
 };
 
 /* ---- indices and scaling ---- */
@@ -166,6 +195,18 @@ static inline int var_u(const ocp *o, int j, int k)
 static inline int var_v(const ocp *o, int j)
 {
     return 1 + j * o->nb + o->nx + NODE_NU;
+}
+
+/* The elastic form's excess of limit k over its tolerance (ocp_def.elastic). */
+static inline int var_e(const ocp *o, int k)
+{
+    return 1 + o->M * o->nb + k;
+}
+
+/* The elastic form's excess of limit k at y, in its units (0 without the elastic form). */
+static inline double ocp_excess(const ocp *o, const double *y, int k)
+{
+    return o->n_elastic ? o->tol[k] * y[var_e(o, k)] : 0.0;
 }
 
 /* A node variable's column in node_eval.jac and its scale. */
@@ -247,6 +288,10 @@ void ocp_resample(const double *taus, int positions, int lanes, int stride, cons
 /* The constraint multipliers old moved in time into out (every block's layout). */
 void ocp_rows_resample(const ocp *o, const double *old, double *out, ocp_tau_map map, void *ctx);
 void ocp_rows_recover(const ocp *o, const ocp_recovery *rc, double *gl, double *gu);
+/* The elastic form: each limit's excess that the point y (its excesses ignored) needs, into
+ * need[] (ocp_limit's units). Evaluates the nodes at y (values only). Returns 0, or -1 when the
+ * model cannot be evaluated there. */
+int ocp_rows_excess_needed(ocp *o, const double *y, double need[OCP_LIMITS]);
 /* Mesh interval i's midpoint, as a fraction of the duration. */
 double ocp_interval_mid_tau(const ocp *o, int i);
 

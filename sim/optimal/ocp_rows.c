@@ -2,8 +2,10 @@
  *
  * In row order: the start (the state at the end of the delay), the collocation defects, the
  * path constraints of Eq. 22 (blade angle of attack, load factor), the wheels' clearance [C],
- * the induced-flow residual (modified aerodynamics), the prescribed collective (Fig. 11) and
- * the control rates [C], one block per limited control. Each kind is a set of functions and one
+ * the induced-flow residual (modified aerodynamics), the prescribed collective (Fig. 11), the
+ * control rates [C], one block per limited control, and in the elastic form [C] the rotor
+ * speed's floor, the pitch attitude and the touchdown's pitch (the variables' bounds
+ * otherwise), each limit with its excess variable. Each kind is a set of functions and one
  * line of the table below; ocp_rows_build lays the blocks present in a problem out once, and
  * every callback walks them. A new kind of constraint: its functions and a table line here,
  * nothing in ocp.c.
@@ -59,7 +61,6 @@ static int defect_count(const ocp *o, int k)
     (void)k;
     return o->N * colloc_rows(ocp_method_of(o)) * o->nx;
 }
-
 
 static void defect_values(const ocp *o, const ocp_block *b, const double *y, double *g)
 {
@@ -156,12 +157,14 @@ static void path_bounds(const ocp *o, const ocp_block *b, double *gl, double *gu
     }
 }
 
+/* The elastic form: alpha_e - excess <= alpha_max, and n - excess <= n_max, i.e. dw/g + excess
+ * >= 1 - n_max (each excess the same at every node: the most the landing exceeds the limit). */
 static void path_values(const ocp *o, const ocp_block *b, const double *y, double *g)
 {
-    (void)y;
+    const double ea = ocp_excess(o, y, OCP_LIMIT_BLADE_AOA), en = ocp_excess(o, y, OCP_LIMIT_LOAD);
     for (int j = 0; j < o->M; j++) {
-        g[b->row + 2 * j] = o->nodes[j].out[NODE_OUT_ALPHA_E] / OCP_SCALE_ALPHA;
-        g[b->row + 2 * j + 1] = o->nodes[j].out[NODE_OUT_DW] / HELI_G_MPS2;
+        g[b->row + 2 * j] = (o->nodes[j].out[NODE_OUT_ALPHA_E] - ea) / OCP_SCALE_ALPHA;
+        g[b->row + 2 * j + 1] = o->nodes[j].out[NODE_OUT_DW] / HELI_G_MPS2 + en;
     }
 }
 
@@ -176,6 +179,11 @@ static void path_jacobian(const ocp *o, const ocp_block *b, const double *y, ocp
                 double v = 0.0;
                 if (J->vals) v = o->nodes[j].jac[out][ocp_hcol(o, bb)] * ocp_vscale(o, bb) / sc;
                 jac_put(J, b->row + 2 * j + p, 1 + j * o->nb + bb, v);
+            }
+            if (o->n_elastic) {
+                const int k = p == 0 ? OCP_LIMIT_BLADE_AOA : OCP_LIMIT_LOAD;
+                jac_put(J, b->row + 2 * j + p, var_e(o, k),
+                        p == 0 ? -o->tol[k] / OCP_SCALE_ALPHA : o->tol[k]);
             }
         }
 }
@@ -242,14 +250,16 @@ static void wheel_bounds(const ocp *o, const ocp_block *b, double *gl, double *g
     }
 }
 
+/* The elastic form: a wheel may be its excess below the ground. */
 static void wheel_values(const ocp *o, const ocp_block *b, const double *y, double *g)
 {
+    const double ew = ocp_excess(o, y, OCP_LIMIT_WHEEL) / OCP_SCALE_Z;
     for (int j = 0; j < o->M - 1; j++)
         for (int k = 0; k < 2; k++) {
             int pv;
             const double th = ocp_pitch(o, y, j, &pv);
             g[b->row + 2 * j + k] =
-                y[var_x(o, j, NODE_Z)] + ocp_wheel(o, k, th, NULL, NULL) / OCP_SCALE_Z;
+                y[var_x(o, j, NODE_Z)] + ocp_wheel(o, k, th, NULL, NULL) / OCP_SCALE_Z - ew;
         }
 }
 
@@ -269,6 +279,9 @@ static void wheel_jacobian(const ocp *o, const ocp_block *b, const double *y, oc
                 o->def.model.opts.dyn == MODEL_DYN_RIGID ? o->sx[NODE_PITCH] : OCP_SCALE_U;
             jac_put(J, b->row + 2 * j + k, var_x(o, j, NODE_Z), 1.0);
             jac_put(J, b->row + 2 * j + k, pv, d1 * sp / OCP_SCALE_Z);
+            if (o->n_elastic)
+                jac_put(J, b->row + 2 * j + k, var_e(o, OCP_LIMIT_WHEEL),
+                        -o->tol[OCP_LIMIT_WHEEL] / OCP_SCALE_Z);
         }
 }
 
@@ -295,7 +308,6 @@ static int resid_count(const ocp *o, int k)
     (void)k;
     return o->v_var ? o->M : 0;
 }
-
 
 static void resid_values(const ocp *o, const ocp_block *b, const double *y, double *g)
 {
@@ -374,7 +386,6 @@ static int presc_count(const ocp *o, int k)
     (void)k;
     return o->def.n_prescribed > 0 ? o->M : 0;
 }
-
 
 static void presc_values(const ocp *o, const ocp_block *b, const double *y, double *g)
 {
@@ -529,6 +540,196 @@ static void rate_weights(const ocp *o, const ocp_block *b, const double *y, cons
     }
 }
 
+/* ---- the elastic form's state limits: the rotor speed's floor, the pitch attitude, the
+ * touchdown's pitch (ocp_def.elastic; otherwise the variables' bounds) ---- */
+
+static int rotor_count(const ocp *o, int k)
+{
+    (void)k;
+    return o->n_elastic ? o->M : 0;
+}
+
+static int rotor_var(const ocp *o, int j)
+{
+    return var_x(o, j, node_index(&o->def.model, NODE_OMEGA));
+}
+
+/* Omega_j + excess >= Omega_min at every node (the start's row: what a start below it is given,
+ * ocp_set_recovery, keeps it). */
+static void rotor_bounds(const ocp *o, const ocp_block *b, double *gl, double *gu)
+{
+    const heli_params *p = &o->def.model.p;
+    const double s = o->sx[node_index(&o->def.model, NODE_OMEGA)];
+    for (int j = 0; j < o->M; j++) {
+        gl[b->row + j] = p->rotor_speed_min_ratio * p->rotor_speed_rad_s / s;
+        gu[b->row + j] = OCP_INF;
+    }
+}
+
+static void rotor_values(const ocp *o, const ocp_block *b, const double *y, double *g)
+{
+    const double s = o->sx[node_index(&o->def.model, NODE_OMEGA)];
+    const double e = ocp_excess(o, y, OCP_LIMIT_ROTOR) / s;
+    for (int j = 0; j < o->M; j++) g[b->row + j] = y[rotor_var(o, j)] + e;
+}
+
+static void rotor_jacobian(const ocp *o, const ocp_block *b, const double *y, ocp_jac *J)
+{
+    (void)y;
+    const double s = o->sx[node_index(&o->def.model, NODE_OMEGA)];
+    for (int j = 0; j < o->M; j++) {
+        jac_put(J, b->row + j, rotor_var(o, j), 1.0);
+        jac_put(J, b->row + j, var_e(o, OCP_LIMIT_ROTOR), o->tol[OCP_LIMIT_ROTOR] / s);
+    }
+}
+
+static void rotor_recover(const ocp *o, const ocp_block *b, const ocp_recovery *rc, double *gl,
+                          double *gu)
+{
+    (void)gu;
+    const double s = o->sx[node_index(&o->def.model, NODE_OMEGA)];
+    for (int j = 0; j < o->M; j++) gl[b->row + j] -= rc->rotor_excess_rad_s * rc->weight[j] / s;
+}
+
+static int pitch_count(const ocp *o, int k)
+{
+    (void)k;
+    return o->n_elastic ? 2 * o->M : 0;
+}
+
+/* Theta_j + excess_down >= Theta_min and Theta_j - excess_up <= Theta_max at every node. */
+static void pitch_bounds(const ocp *o, const ocp_block *b, double *gl, double *gu)
+{
+    const heli_params *p = &o->def.model.p;
+    const double s = o->sx[NODE_PITCH];
+    for (int j = 0; j < o->M; j++) {
+        gl[b->row + 2 * j] = p->pitch_min_rad / s;
+        gu[b->row + 2 * j] = OCP_INF;
+        gl[b->row + 2 * j + 1] = -OCP_INF;
+        gu[b->row + 2 * j + 1] = p->pitch_max_rad / s;
+    }
+}
+
+static void pitch_values(const ocp *o, const ocp_block *b, const double *y, double *g)
+{
+    const double s = o->sx[NODE_PITCH];
+    const double ed = ocp_excess(o, y, OCP_LIMIT_PITCH_DOWN) / s,
+                 eu = ocp_excess(o, y, OCP_LIMIT_PITCH_UP) / s;
+    for (int j = 0; j < o->M; j++) {
+        const double th = y[var_x(o, j, NODE_PITCH)];
+        g[b->row + 2 * j] = th + ed;
+        g[b->row + 2 * j + 1] = th - eu;
+    }
+}
+
+static void pitch_jacobian(const ocp *o, const ocp_block *b, const double *y, ocp_jac *J)
+{
+    (void)y;
+    const double s = o->sx[NODE_PITCH];
+    for (int j = 0; j < o->M; j++) {
+        jac_put(J, b->row + 2 * j, var_x(o, j, NODE_PITCH), 1.0);
+        jac_put(J, b->row + 2 * j, var_e(o, OCP_LIMIT_PITCH_DOWN),
+                o->tol[OCP_LIMIT_PITCH_DOWN] / s);
+        jac_put(J, b->row + 2 * j + 1, var_x(o, j, NODE_PITCH), 1.0);
+        jac_put(J, b->row + 2 * j + 1, var_e(o, OCP_LIMIT_PITCH_UP),
+                -o->tol[OCP_LIMIT_PITCH_UP] / s);
+    }
+}
+
+static void pitch_recover(const ocp *o, const ocp_block *b, const ocp_recovery *rc, double *gl,
+                          double *gu)
+{
+    const double s = o->sx[NODE_PITCH];
+    for (int j = 0; j < o->M; j++) {
+        gl[b->row + 2 * j] -= rc->pitch_down_excess_rad * rc->weight[j] / s;
+        gu[b->row + 2 * j + 1] += rc->pitch_up_excess_rad * rc->weight[j] / s;
+    }
+}
+
+static int touchdown_count(const ocp *o, int k)
+{
+    (void)k;
+    return o->n_elastic ? 1 : 0;
+}
+
+/* Theta(t_f) = excess_up - excess_down: the strict form's Theta(t_f) = 0 where it can be. */
+static void touchdown_values(const ocp *o, const ocp_block *b, const double *y, double *g)
+{
+    g[b->row] =
+        y[var_x(o, o->M - 1, NODE_PITCH)] + (ocp_excess(o, y, OCP_LIMIT_TOUCHDOWN_NOSE_DOWN) -
+                                             ocp_excess(o, y, OCP_LIMIT_TOUCHDOWN_NOSE_UP)) /
+                                                o->sx[NODE_PITCH];
+}
+
+static void touchdown_jacobian(const ocp *o, const ocp_block *b, const double *y, ocp_jac *J)
+{
+    (void)y;
+    const double s = o->sx[NODE_PITCH];
+    jac_put(J, b->row, var_x(o, o->M - 1, NODE_PITCH), 1.0);
+    jac_put(J, b->row, var_e(o, OCP_LIMIT_TOUCHDOWN_NOSE_DOWN),
+            o->tol[OCP_LIMIT_TOUCHDOWN_NOSE_DOWN] / s);
+    jac_put(J, b->row, var_e(o, OCP_LIMIT_TOUCHDOWN_NOSE_UP),
+            -o->tol[OCP_LIMIT_TOUCHDOWN_NOSE_UP] / s);
+}
+
+/* ---- the elastic form's excesses a point needs (ocp_rows_excess_needed) ---- */
+
+/* The most rows [first, first + count) (every stride-th) exceed their upper (upper true) or
+ * lower bound, times scale. */
+static double rows_over(const double *g, const double *gl, const double *gu, int first, int count,
+                        int stride, bool upper, double scale)
+{
+    double e = 0.0;
+    for (int r = first; r < first + count * stride; r += stride)
+        e = fmax(e, (upper ? g[r] - gu[r] : gl[r] - g[r]) * scale);
+    return e;
+}
+
+static void path_excess(const ocp *o, const ocp_block *b, const double *g, const double *gl,
+                        const double *gu, double need[OCP_LIMITS])
+{
+    need[OCP_LIMIT_BLADE_AOA] = fmax(need[OCP_LIMIT_BLADE_AOA],
+                                     rows_over(g, gl, gu, b->row, o->M, 2, true, OCP_SCALE_ALPHA));
+    need[OCP_LIMIT_LOAD] =
+        fmax(need[OCP_LIMIT_LOAD], rows_over(g, gl, gu, b->row + 1, o->M, 2, false, 1.0));
+}
+
+static void wheel_excess(const ocp *o, const ocp_block *b, const double *g, const double *gl,
+                         const double *gu, double need[OCP_LIMITS])
+{
+    need[OCP_LIMIT_WHEEL] =
+        fmax(need[OCP_LIMIT_WHEEL], rows_over(g, gl, gu, b->row, b->n, 1, true, OCP_SCALE_Z));
+    (void)o;
+}
+
+static void rotor_excess(const ocp *o, const ocp_block *b, const double *g, const double *gl,
+                         const double *gu, double need[OCP_LIMITS])
+{
+    const double s = o->sx[node_index(&o->def.model, NODE_OMEGA)];
+    need[OCP_LIMIT_ROTOR] =
+        fmax(need[OCP_LIMIT_ROTOR], rows_over(g, gl, gu, b->row, o->M, 1, false, s));
+}
+
+static void pitch_excess(const ocp *o, const ocp_block *b, const double *g, const double *gl,
+                         const double *gu, double need[OCP_LIMITS])
+{
+    const double s = o->sx[NODE_PITCH];
+    need[OCP_LIMIT_PITCH_DOWN] =
+        fmax(need[OCP_LIMIT_PITCH_DOWN], rows_over(g, gl, gu, b->row, o->M, 2, false, s));
+    need[OCP_LIMIT_PITCH_UP] =
+        fmax(need[OCP_LIMIT_PITCH_UP], rows_over(g, gl, gu, b->row + 1, o->M, 2, true, s));
+}
+
+static void touchdown_excess(const ocp *o, const ocp_block *b, const double *g, const double *gl,
+                             const double *gu, double need[OCP_LIMITS])
+{
+    (void)gl;
+    (void)gu;
+    const double th = g[b->row] * o->sx[NODE_PITCH]; /* Theta(t_f) - 0 */
+    need[OCP_LIMIT_TOUCHDOWN_NOSE_DOWN] = fmax(need[OCP_LIMIT_TOUCHDOWN_NOSE_DOWN], -th);
+    need[OCP_LIMIT_TOUCHDOWN_NOSE_UP] = fmax(need[OCP_LIMIT_TOUCHDOWN_NOSE_UP], th);
+}
+
 /* ---- the rows' layouts in time (ocp_shift) ---- */
 
 static void start_layout(const ocp *o, const ocp_block *b, ocp_row_layout *l)
@@ -555,6 +756,12 @@ static void per_node_layout(const ocp *o, const ocp_block *b, ocp_row_layout *l)
 {
     (void)b;
     *l = (ocp_row_layout){.positions = o->M, .lanes = 1, .at_nodes = true};
+}
+static void touchdown_layout(const ocp *o, const ocp_block *b, ocp_row_layout *l)
+{
+    (void)o;
+    (void)b;
+    *l = (ocp_row_layout){.fixed = 1};
 }
 /* The start, then per interval its slope rows (Hermite-Simpson: the start's and the end's). */
 static void rate_layout(const ocp *o, const ocp_block *b, ocp_row_layout *l)
@@ -591,6 +798,7 @@ static const ocp_block_ops path_ops = {
     .jacobian = path_jacobian,
     .weights = path_weights,
     .layout = path_layout,
+    .excess = path_excess,
     .recover = path_recover,
 };
 static const ocp_block_ops wheel_ops = {
@@ -601,6 +809,7 @@ static const ocp_block_ops wheel_ops = {
     .jacobian = wheel_jacobian,
     .node_curvature = wheel_node_curvature,
     .layout = wheel_layout,
+    .excess = wheel_excess,
 };
 static const ocp_block_ops resid_ops = {
     .name = "induced-flow residual",
@@ -631,7 +840,38 @@ static const ocp_block_ops rate_ops = {
     .layout = rate_layout,
 };
 
-/* Every kind, in row order (k: the control of a per-control kind). */
+static const ocp_block_ops rotor_ops = {
+    .name = "rotor speed floor",
+    .count = rotor_count,
+    .bounds = rotor_bounds,
+    .values = rotor_values,
+    .jacobian = rotor_jacobian,
+    .layout = per_node_layout,
+    .excess = rotor_excess,
+    .recover = rotor_recover,
+};
+static const ocp_block_ops pitch_ops = {
+    .name = "pitch attitude",
+    .count = pitch_count,
+    .bounds = pitch_bounds,
+    .values = pitch_values,
+    .jacobian = pitch_jacobian,
+    .layout = path_layout,
+    .excess = pitch_excess,
+    .recover = pitch_recover,
+};
+static const ocp_block_ops touchdown_ops = {
+    .name = "touchdown pitch",
+    .count = touchdown_count,
+    .bounds = equality_bounds,
+    .values = touchdown_values,
+    .jacobian = touchdown_jacobian,
+    .layout = touchdown_layout,
+    .excess = touchdown_excess,
+};
+
+/* Every kind, in row order (k: the control of a per-control kind). The elastic form's come
+ * last, so that the strict problem's rows are laid out as they always were. */
 static const struct {
     const ocp_block_ops *ops;
     int k;
@@ -644,6 +884,9 @@ static const struct {
     {&presc_ops, 0},
     {&rate_ops, MODEL_COLLECTIVE},
     {&rate_ops, MODEL_CYCLIC},
+    {&rotor_ops, 0},
+    {&pitch_ops, 0},
+    {&touchdown_ops, 0},
 };
 _Static_assert(sizeof ocp_row_kinds / sizeof ocp_row_kinds[0] <= OCP_MAX_BLOCKS,
                "OCP_MAX_BLOCKS holds every kind");
@@ -757,4 +1000,36 @@ void ocp_rows_recover(const ocp *o, const ocp_recovery *rc, double *gl, double *
 {
     for (int i = 0; i < o->n_blocks; i++)
         if (o->blocks[i].ops->recover) o->blocks[i].ops->recover(o, &o->blocks[i], rc, gl, gu);
+}
+
+int ocp_rows_excess_needed(ocp *o, const double *y, double need[OCP_LIMITS])
+{
+    for (int k = 0; k < OCP_LIMITS; k++) need[k] = 0.0;
+    if (!o->n_elastic) return 0;
+    double *yz = malloc((size_t)o->n * sizeof *yz), *g = malloc((size_t)o->m * sizeof *g);
+    int rc = -1;
+    if (yz && g) {
+        memcpy(yz, y, (size_t)o->n * sizeof *yz);
+        for (int k = 0; k < o->n_elastic; k++) yz[var_e(o, k)] = 0.0;
+        bool ok = true;
+        for (int j = 0; j < o->M && ok; j++) {
+            double x[NODE_NX_MAX], u[NODE_NU];
+            ocp_unscale(o, yz, j, x, u);
+            ok = (o->v_var
+                      ? node_evaluate_v(&o->def.model, x, u, ocp_v(o, yz, j), false, &o->nodes[j])
+                      : node_evaluate(&o->def.model, x, u, false, &o->guess[j], &o->nodes[j])) ==
+                 MODEL_OK;
+        }
+        if (ok) {
+            ocp_rows_values(o, yz, g);
+            for (int i = 0; i < o->n_blocks; i++)
+                if (o->blocks[i].ops->excess)
+                    o->blocks[i].ops->excess(o, &o->blocks[i], g, o->gl, o->gu, need);
+            rc = 0;
+        }
+    }
+    o->have_vals = o->have_jac = false; /* the caches now hold yz's evaluation */
+    free(yz);
+    free(g);
+    return rc;
 }

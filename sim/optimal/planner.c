@@ -53,6 +53,15 @@ void planner_def_default(planner_def *d)
     replan_def_default(&d->replan);
     d->mode = PLANNER_ASYNC;
     d->max_age_s = 0.5;
+    /* Why a lost verdict lasts longer: by the principle of optimality, from a state with no safe
+     * landing a flight that keeps within the limits reaches only states with none (any safe
+     * landing from where it arrives, joined to the way it came, would be one from where it
+     * started), so "no safe landing" stays true while the next plan is on its way; only a flight
+     * beyond the limits (a pull past the load factor limit, a pitch beyond the attitude limits)
+     * could find one again, which that plan shows. The re-plans of a hopeless state take the
+     * longest (60 to 250 iterations, a cold solve at each change of the optimum's character:
+     * docs/model-notes.md), 2 s covers them on the window's shared processor. */
+    d->max_age_lost_s = 2.0;
     d->thread_nice = 10;
     d->replan_every_s = 0.1;
     d->latency_s = 0.1;
@@ -87,7 +96,7 @@ static void planner_forget_good(planner *p)
  * from before otherwise. */
 static void planner_fill(planner *p, replan_result *res, planner_plan *pl)
 {
-    if (res->status == REPLAN_OK) {
+    if (res->status == REPLAN_OK || res->status == REPLAN_LOST) {
         trajectory_free(&p->good_traj);
         p->good_traj = res->traj; /* taken over */
         memset(&res->traj, 0, sizeof res->traj);
@@ -177,8 +186,9 @@ planner *planner_create(const planner_def *def, char *err, size_t err_size)
         snprintf(err, err_size, "thread_nice %d out of range (0 to 19)", def->thread_nice);
         return NULL;
     }
-    if (!(def->max_age_s > 0.0)) {
-        snprintf(err, err_size, "max_age_s %g must be positive", def->max_age_s);
+    if (!(def->max_age_s > 0.0) || !(def->max_age_lost_s >= def->max_age_s)) {
+        snprintf(err, err_size, "max_age_s %g must be positive, max_age_lost_s %g at least that",
+                 def->max_age_s, def->max_age_lost_s);
         return NULL;
     }
     if (def->mode == PLANNER_DETERMINISTIC &&
@@ -309,8 +319,9 @@ const planner_plan *planner_latest(planner *p, double now_s)
     }
     planner_plan *pl = p->front;
     pl->age_s = pl->seq ? now_s - pl->state_time_s : 0.0;
+    const double max_age = pl->e_star > 1.0 ? p->def.max_age_lost_s : p->def.max_age_s;
     pl->stale = pl->seq == 0 || !pl->has_trajectory || pl->status == REPLAN_FAILED ||
-                pl->status == REPLAN_BAD_STATE || pl->age_s > p->def.max_age_s;
+                pl->status == REPLAN_BAD_STATE || pl->age_s > max_age;
     return pl;
 }
 

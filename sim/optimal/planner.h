@@ -5,10 +5,12 @@
  * means a safe landing still exists), its state's time, its age, the solve's status and
  * iterations, and the trajectory the ghost flies from that state. A solve that fails (or a
  * state that cannot be planned) is published as such: the plan keeps the last good trajectory
- * and E* but is marked stale, as is a plan older than max_age_s. REPLAN_TOO_SHORT (the last
- * second of the flare) keeps the last good plan too, without marking it stale: only its age
- * does. Times are flight seconds since the failure; the plan's heights are height_ref_m - z and
- * its distances are from its state's position (replan.h).
+ * and E* but is marked stale, as is a plan older than max_age_s (max_age_lost_s for one that
+ * found no safe landing). REPLAN_TOO_SHORT (the last second of the flare) keeps the last good
+ * plan too, without marking it stale: only its age does. REPLAN_LOST (no safe landing,
+ * certified without a solve) is a good plan whose E* is a lower bound. Times are flight seconds
+ * since the failure; the plan's heights are height_ref_m - z and its distances are from its state's
+ * position (replan.h).
  *
  * Two modes:
  * - PLANNER_ASYNC (the window): a solver thread of the planner's own owns the replan; the
@@ -65,6 +67,8 @@ typedef struct planner_def {
     replan_def replan;     /* the landing problem (replan_def_from_scenario's) */
     planner_mode mode;     /* default PLANNER_ASYNC */
     double max_age_s;      /* a plan whose state is older than this is stale (default 0.5 s) */
+    double max_age_lost_s; /* a plan that found no safe landing (E* > 1) stays current up to
+                              this old (default 2 s, at least max_age_s): see planner.c */
     int thread_nice;       /* ASYNC, Linux: the solver thread's nice value, 0 to 19 (default 10:
                               on two cores with llvmpipe the window's frame time p99 with the
                               planner was 1.05-1.08x its figure without, against 1.12-1.17x at

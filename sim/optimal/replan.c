@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sim/model/units.h"
 #include "sim/optimal/landing.h"
 #include "sim/optimal/node.h"
 #include "sim/optimal/scenario_optimal.h"
@@ -19,6 +20,7 @@ struct replan {
     bool have_ref;     /* height_ref is set (the first solve since create or reset) */
     double height_ref; /* z = height_ref - h */
     bool have_plan;    /* the ocp holds a converged plan to shift */
+    double last_e;     /* the last plan's E* (-1: none since create or reset) */
     double plan_end_s; /* its touchdown time since the failure */
 };
 
@@ -45,6 +47,11 @@ void replan_def_default(replan_def *d)
 void replan_def_gauge(replan_def *d)
 {
     d->acceptable_iterations_warm = 5; /* at the default levels, 1e-3 and 1e-3 */
+    d->ocp.elastic = true;
+    d->blend_start = true;
+    d->max_iterations_lost = 25;
+    d->max_iterations_lost_cold = 120;
+    d->certify_lost = true;
 }
 
 void replan_def_from_scenario(replan_def *d, const scenario *sc)
@@ -73,6 +80,8 @@ const char *replan_status_name(replan_status s)
         return "failed";
     case REPLAN_BAD_STATE:
         return "bad_state";
+    case REPLAN_LOST:
+        return "lost";
     }
     return "unknown";
 }
@@ -109,6 +118,13 @@ replan *replan_create(const replan_def *def, char *err, size_t err_size)
                  def->max_iterations_warm);
         return NULL;
     }
+    if (def->max_iterations_lost < 0 || def->max_iterations_lost_cold < 0) {
+        snprintf(err, err_size,
+                 "max_iterations_lost %d and max_iterations_lost_cold %d must be 0 "
+                 "or more",
+                 def->max_iterations_lost, def->max_iterations_lost_cold);
+        return NULL;
+    }
     if (def->acceptable_iterations_warm < 0 || !(def->acceptable_tol_warm > 0.0) ||
         !(def->acceptable_constr_viol_tol_warm > 0.0)) {
         snprintf(err, err_size,
@@ -132,7 +148,9 @@ replan *replan_create(const replan_def *def, char *err, size_t err_size)
         return NULL;
     }
     r->m = &ocp_get_def(r->o)->model;
+    r->last_e = -1.0;
     ocp_set_recovery(r->o, def->recovery_s);
+    ocp_set_blend_start(r->o, def->blend_start);
     /* The ocp applies it to OCP_REPLAN solves only: the warm re-plans. */
     ocp_set_acceptable(r->o, def->acceptable_iterations_warm, def->acceptable_tol_warm,
                        def->acceptable_constr_viol_tol_warm);
@@ -150,6 +168,7 @@ void replan_destroy(replan *r)
 void replan_reset(replan *r)
 {
     r->have_ref = r->have_plan = false;
+    r->last_e = -1.0;
 }
 
 const replan_def *replan_get_def(const replan *r)
@@ -200,6 +219,141 @@ static int replan_cold_guess(replan *r, double t_b, const double *xb)
     return rc;
 }
 
+/* The lost regime's re-plans (replan_def.max_iterations_lost): once the last plan's E* is
+ * above this, clearly no safe landing; near 1, where the loss is decided, the re-plans keep
+ * their full iterations. */
+#define REPLAN_LOST_CLEAR 2.0
+
+/* A rotor unloaded at the end of the delay (thrust under REPLAN_RELOAD_THRUST of the weight: a
+ * pushover, a bunt) is first reloaded (landing_reload: the collective raised at its rate limit,
+ * the cyclic held, for at most REPLAN_RELOAD_MAX_S), since the landing problem's inflow takes
+ * positive thrust only (its induced velocity is bounded below by a small positive one); pa
+ * then ends where the reload does, with the controls then in c. Returns 0 (nothing to do, or
+ * reloaded), or -1 with msg. */
+#define REPLAN_RELOAD_THRUST 0.1
+#define REPLAN_RELOAD_MAX_S  1.0
+
+static int replan_reload(replan *r, trajectory *pa, double c[2], replan_result *res, char *msg,
+                         size_t msg_size)
+{
+    const double *xb = pa->x + (pa->n - 1) * TRAJ_NX;
+    const model_state sb = {.z_m = xb[TRAJ_Z],
+                            .u_mps = xb[TRAJ_U],
+                            .w_mps = xb[TRAJ_W],
+                            .pitch_rad = xb[TRAJ_PITCH],
+                            .q_rad_s = xb[TRAJ_Q],
+                            .omega_rad_s = xb[TRAJ_OMEGA]};
+    const double thrust_min = REPLAN_RELOAD_THRUST * r->m->p.mass_kg * HELI_G_MPS2;
+    model_guess g = {0};
+    model_state ds;
+    model_eval e;
+    if (model_deriv(r->m, &sb, c, 0.0, &g, &ds, &e) != MODEL_OK || e.thrust_n >= thrust_min)
+        return 0;
+    trajectory rl, joined;
+    if (landing_reload(r->m, &sb, c, &g, pa->t_s[pa->n - 1], thrust_min, REPLAN_RELOAD_MAX_S, &rl,
+                       c, msg, msg_size))
+        return -1;
+    res->reload_s = rl.t_s[rl.n - 1] - rl.t_s[0];
+    const int rc = trajectory_join(pa, &rl, &joined);
+    trajectory_free(&rl);
+    if (rc) {
+        snprintf(msg, msg_size, "out of memory");
+        return -1;
+    }
+    trajectory_free(pa);
+    *pa = joined;
+    return 0;
+}
+
+/* The lowest wheel's depth below its ground-contact level at zero pitch, over the attitudes
+ * the elastic problem allows (its hard bound, 70 deg either way): the c.g.'s reference can be
+ * at most the wheels' excess minus this below the ground before the touchdown. */
+static double replan_wheel_depth_min(const heli_params *p)
+{
+    const double gx[2] = {p->main_gear_x_m, p->tail_gear_x_m};
+    const double gz[2] = {p->main_gear_z_m, p->tail_gear_z_m};
+    const double gr[2] = {p->main_wheel_radius_m, p->tail_wheel_radius_m};
+    const double gh = fmax(gz[0] + gr[0], gz[1] + gr[1]);
+    double lo = HUGE_VAL;
+    for (int i = -140; i <= 140; i++) {
+        const double th = units_rad(0.5 * i);
+        double d = -HUGE_VAL;
+        for (int k = 0; k < 2; k++) d = fmax(d, -gx[k] * sin(th) + gz[k] * cos(th) + gr[k] - gh);
+        lo = fmin(lo, d);
+    }
+    return lo;
+}
+
+double replan_lost_bound(const replan_def *d, double h_m, double w_mps, double load_factor)
+{
+    const heli_params *p = &d->ocp.model.p;
+    if (!d->ocp.elastic || !(w_mps > 0.0) || !(h_m > 0.0) || !(load_factor <= p->load_factor_max))
+        return 0.0;
+    const double g = HELI_G_MPS2, w2 = w_mps * w_mps, ws = d->ocp.w_limit_mps;
+    const double tn = ocp_limit_tolerance(p, OCP_LIMIT_LOAD);
+    const double tw = ocp_limit_tolerance(p, OCP_LIMIT_WHEEL);
+    const double a0 = (p->load_factor_max - 1.0) * g;
+    const bool wheels = d->ocp.wheel_clearance; /* else the ground is a hard bound */
+    const double mw = wheels ? replan_wheel_depth_min(p) : 0.0;
+    /* Stopping the sink within the height it may fall, H = h + e_w - mw: the load factor's excess
+     * e_n(e_w) = w^2 / (2 g H) - (n_max - 1), convex in e_w; its cost with the wheels' is least
+     * at H = sqrt(w^2 tw / (2 g tn)) or at e_w = 0. */
+    double stop = HUGE_VAL;
+    const double ew_opt = wheels ? fmax(0.0, sqrt(w2 * tw / (2.0 * g * tn)) - h_m + mw) : 0.0;
+    const double ews[2] = {0.0, ew_opt};
+    for (int i = 0; i < 2; i++) {
+        const double H = h_m + ews[i] - mw;
+        if (!(H > 0.0)) continue;
+        const double en = fmax(0.0, w2 / (2.0 * g * H) - (p->load_factor_max - 1.0));
+        stop = fmin(stop, en / tn + ews[i] / tw);
+    }
+    /* Not stopping (no wheel excess: it buys nothing then): the touchdown sink, linear in e_n up
+     * to where stopping becomes possible, so least at an end. */
+    double touch = HUGE_VAL;
+    const double H0 = h_m - mw;
+    if (H0 > 0.0 && w2 > 2.0 * a0 * H0) {
+        const double eb = w2 / (2.0 * g * H0) - (p->load_factor_max - 1.0);
+        const double end[2] = {0.0, eb};
+        for (int i = 0; i < 2; i++) {
+            const double a = a0 + end[i] * g;
+            touch = fmin(touch, end[i] / tn + fmax(0.0, w2 - 2.0 * a * h_m) / (ws * ws));
+        }
+    }
+    const double b = fmin(stop, touch);
+    return isfinite(b) ? b : 0.0;
+}
+
+/* REPLAN_LOST: the height-rate bound's verdict from the state at the end of the delay (xb at
+ * t_b), with the cold guess's glide to the ground as the trajectory shown. */
+static replan_status replan_lost(replan *r, trajectory *pa, double t_b, const double *xb,
+                                 double bound, replan_result *res)
+{
+    const model_state s = {.z_m = xb[TRAJ_Z],
+                           .u_mps = xb[TRAJ_U],
+                           .w_mps = xb[TRAJ_W],
+                           .pitch_rad = xb[TRAJ_PITCH],
+                           .q_rad_s = xb[TRAJ_Q],
+                           .omega_rad_s = xb[TRAJ_OMEGA]};
+    trajectory glide;
+    if (landing_guess_flight(r->m, r->have_glide ? &r->glide : NULL, t_b, &s, r->height_ref,
+                             &glide)) {
+        trajectory_free(pa);
+        return replan_fail(res, REPLAN_FAILED, "no safe landing, and no glide could be flown");
+    }
+    const int rc = trajectory_join(pa, &glide, &res->traj);
+    trajectory_free(&glide);
+    trajectory_free(pa);
+    if (rc) return replan_fail(res, REPLAN_FAILED, "out of memory");
+    res->e_star = bound;
+    r->last_e = bound;
+    res->status = REPLAN_LOST;
+    snprintf(res->message, sizeof res->message,
+             "no safe landing: %.1f m/s of sink %.1f m above the ground cannot be stopped within "
+             "the load factor limit (E* at least %.2f, no solve)",
+             xb[TRAJ_W], r->height_ref - xb[TRAJ_Z], bound);
+    return REPLAN_LOST;
+}
+
 replan_status replan_solve(replan *r, const replan_state *st, replan_result *res)
 {
     memset(res, 0, sizeof *res);
@@ -232,12 +386,16 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
                             .pitch_rad = st->pitch_rad,
                             .q_rad_s = st->q_rad_s,
                             .omega_rad_s = st->omega_rad_s};
-    const double c[2] = {st->collective_rad, st->cyclic_rad};
+    double c[2] = {st->collective_rad, st->cyclic_rad};
     trajectory pa;
     char msg[256];
     if (landing_hold(r->m, &s0, c, NULL, st->time_since_failure_s, st->delay_remaining_s, &pa, msg,
                      sizeof msg))
         return replan_fail(res, REPLAN_BAD_STATE, msg);
+    if (replan_reload(r, &pa, c, res, msg, sizeof msg)) {
+        trajectory_free(&pa);
+        return replan_fail(res, REPLAN_BAD_STATE, msg);
+    }
     const double *xb = pa.x + (pa.n - 1) * TRAJ_NX;
     const double t_b = pa.t_s[pa.n - 1];
     const double h_b = r->height_ref - xb[TRAJ_Z];
@@ -253,26 +411,64 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
         trajectory_free(&pa);
         return replan_fail(res, REPLAN_TOO_SHORT, msg);
     }
+    if (r->def.certify_lost) {
+        const model_state sb = {.z_m = xb[TRAJ_Z],
+                                .u_mps = xb[TRAJ_U],
+                                .w_mps = xb[TRAJ_W],
+                                .pitch_rad = xb[TRAJ_PITCH],
+                                .q_rad_s = xb[TRAJ_Q],
+                                .omega_rad_s = xb[TRAJ_OMEGA]};
+        model_guess g = {0};
+        model_state ds;
+        model_eval e;
+        const double n = model_deriv(r->m, &sb, c, 0.0, &g, &ds, &e) == MODEL_OK
+                             ? 1.0 - e.dw / HELI_G_MPS2
+                             : HUGE_VAL;
+        const double bound = replan_lost_bound(&r->def, h_b, xb[TRAJ_W], n);
+        if (bound > 1.0) return replan_lost(r, &pa, t_b, xb, bound, res);
+    }
     double x0[NODE_NX_MAX];
     replan_x0(r->m, xb, x0);
-    /* Phase B: from the previous plan moved to t_b, else cold; a failed warm start once more
-     * cold. */
+    /* Phase B: from the previous plan moved to t_b, else cold. Once the last plan found no
+     * safe landing, the warm start has max_iterations_lost: from a state that keeps diverging
+     * from the plan (a dive into the ground) warm re-plans rarely converge, and the cold solve
+     * they fall back on is the answer. */
+    if (r->have_plan) ocp_checkpoint(r->o);
     bool warm = r->have_plan && ocp_shift(r->o, t_b) == 0;
     ocp_status os = OCP_MODEL_ERROR;
-    for (int attempt = 0; attempt < 2; attempt++) {
-        if (!warm && replan_cold_guess(r, t_b, xb)) {
-            snprintf(res->ocp.message, sizeof res->ocp.message, "no initial guess could be flown");
-            os = OCP_MODEL_ERROR;
+    /* The attempts, until one converges: warm (the shifted plan at the re-plan's barrier), the
+     * glide guess cold, and (retry_cold) the plan it had once more, shifted, at the
+     * continuation's barrier (OCP_WARM): in a state with no safe landing (a low hover with the
+     * lever held) the elastic problem's warm and cold solves both stopped now and then ("locally
+     * infeasible", or at their limits), where a restart from the plan of 0.1 s before at the
+     * larger barrier converged. */
+    enum { TRY_WARM, TRY_GLIDE, TRY_PLAN };
+    const bool lost = r->last_e > REPLAN_LOST_CLEAR;
+    for (int a = warm ? TRY_WARM : TRY_GLIDE; a <= TRY_PLAN; a++) {
+        if (a > TRY_WARM && !r->def.retry_cold && warm) break;
+        int cap = 0;
+        if (a == TRY_WARM) {
+            cap = lost && r->def.max_iterations_lost > 0 ? r->def.max_iterations_lost
+                                                         : r->def.max_iterations_warm;
+        } else if (a == TRY_GLIDE) {
+            if (replan_cold_guess(r, t_b, xb)) {
+                snprintf(res->ocp.message, sizeof res->ocp.message,
+                         "no initial guess could be flown");
+                os = OCP_MODEL_ERROR;
+                continue;
+            }
+            if (lost && r->have_plan) cap = r->def.max_iterations_lost_cold;
+        } else if (!(r->have_plan && ocp_restore(r->o) == 0 && ocp_shift(r->o, t_b) == 0)) {
             break;
         }
         ocp_set_start(r->o, t_b, x0, c);
-        ocp_set_max_iterations(r->o, warm ? r->def.max_iterations_warm : 0);
-        os = ocp_solve(r->o, warm ? OCP_REPLAN : OCP_COLD, &res->ocp);
+        ocp_set_max_iterations(r->o, cap);
+        const ocp_start how = a == TRY_WARM ? OCP_REPLAN : a == TRY_PLAN ? OCP_WARM : OCP_COLD;
+        os = ocp_solve(r->o, how, &res->ocp);
         res->iterations += res->ocp.iterations;
         res->solve_time_s += res->ocp.solve_time_s;
-        res->warm = warm;
-        if (os == OCP_SUCCESS || os == OCP_ACCEPTABLE || !warm || !r->def.retry_cold) break;
-        warm = false;
+        res->warm = a != TRY_GLIDE;
+        if (os == OCP_SUCCESS || os == OCP_ACCEPTABLE || !r->def.retry_cold) break;
     }
     r->have_plan = os == OCP_SUCCESS || os == OCP_ACCEPTABLE;
     if (!r->have_plan) {
@@ -289,6 +485,7 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
     trajectory_free(&pa);
     if (rc) return replan_fail(res, REPLAN_FAILED, "out of memory");
     res->e_star = res->ocp.objective;
+    r->last_e = res->e_star;
     res->status = REPLAN_OK;
     snprintf(res->message, sizeof res->message, "E* %.3f, %s, %d iterations", res->e_star,
              res->warm ? "warm" : "cold", res->iterations);

@@ -59,6 +59,16 @@ typedef struct replan_def {
                                        default 0: off; the gauge's: replan_def_gauge) */
     double acceptable_tol_warm;     /* that point's scaled NLP error (default 1e-3) */
     double acceptable_constr_viol_tol_warm; /* and constraint violation (default 1e-3) */
+    /* The survivability gauge's (replan_def_gauge; each off by default): */
+    bool blend_start;        /* a warm re-plan's shifted plan made to start where the helicopter
+                                is (ocp_set_blend_start) */
+    int max_iterations_lost; /* once the last plan found no safe landing (E* > 1), a warm
+                                re-plan's limit (0: max_iterations_warm) */
+    int max_iterations_lost_cold; /* and its cold retry's, when the plan it had is still to
+                                     be tried (0: ocp.max_iterations) */
+    bool certify_lost;            /* the height-rate bound first (replan_lost_bound): a state it
+                                     certifies has no safe landing is answered REPLAN_LOST without
+                                     a solve */
 } replan_def;
 
 /* ocp_def_default but tolerance 1e-4 and 300 iterations, 1 m, 1 s, retry cold, 1.5 s
@@ -83,6 +93,20 @@ void replan_def_from_scenario(replan_def *d, const scenario *sc);
  * pilot keeps its re-plans converged (its landings were tuned so). */
 void replan_def_gauge(replan_def *d);
 
+/* The height-rate bound: a lower bound on the elastic landing problem's E* (ocp_def.elastic)
+ * from a start h_m above the ground sinking at w_mps (down +), whose load factor is at most the
+ * limit n_max. The load factor n = 1 - (dw/dt)/g is the problem's own (Eq. 22b), so with n <=
+ * n_max + e_n the sink falls at most (n_max - 1 + e_n) g: a landing that has not stopped
+ * sinking before the ground (w^2 > 2 a H, H the height it may fall, the wheels' elastic excess
+ * e_w below the ground included) touches down at w^2 >= w0^2 - 2 a h, and one that stops needs
+ * e_n and e_w with w0^2 <= 2 a H. E* >= the least of e_n / tol_n + e_w / tol_w + (w_td / w_s)^2
+ * over both (ocp_limit_tolerance's tolerances): the cheapest way to stop the sink in the height
+ * left, or the touchdown sink when not. 0 when nothing can be said (climbing, or the start
+ * beyond the load factor limit, whose recovery relaxes it). It holds for the problem in
+ * continuous time; the collocated one, which keeps the load factor at its nodes, agrees to its
+ * mesh's accuracy. */
+double replan_lost_bound(const replan_def *d, double h_m, double w_mps, double load_factor);
+
 /* The helicopter now. */
 typedef struct replan_state {
     double time_since_failure_s;
@@ -101,6 +125,9 @@ typedef enum replan_status {
     REPLAN_TOO_SHORT, /* below the planning floor (message says which): keep the last plan */
     REPLAN_FAILED,    /* the solver did not converge (ocp holds its status and message) */
     REPLAN_BAD_STATE, /* a state that is not finite, or that the model cannot fly */
+    REPLAN_LOST,      /* no safe landing, certified without a solve (replan_def.certify_lost):
+                         e_star is a lower bound on E* (> 1); traj the cold guess's glide to
+                         the ground from the state, not an optimum */
 } replan_status;
 
 typedef struct replan_result {
@@ -113,6 +140,8 @@ typedef struct replan_result {
     double solve_time_s; /* likewise, the solver's wall time */
     bool warm;           /* the kept solve started from the shifted previous plan */
     double height_ref_m; /* the plan's heights are height_ref_m - z */
+    double reload_s;     /* how long the plan reloads an unloaded rotor before it is optimal
+                            (replan_solve; 0: the rotor was loaded) */
     trajectory traj;     /* REPLAN_OK: from the state's time (the delay held, then phase B) to
                             the touchdown; else empty. Owned: replan_result_free */
 } replan_result;
