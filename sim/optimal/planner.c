@@ -40,7 +40,8 @@ struct planner {
      * ASYNC); ASYNC: the instant's state still in the mailbox, refreshed by planner_offer. */
     double next_instant_s;
     bool refreshing;
-    /* DETERMINISTIC: the plans solved but not yet shown. */
+    double busy_until_s; /* EMULATED: the solver's end of its solve (flight time) */
+    /* DETERMINISTIC and EMULATED: the plans solved but not yet shown. */
     int n_pending;
     planner_plan pending[PLANNER_PENDING_MAX];
     double visible_at_s[PLANNER_PENDING_MAX];
@@ -65,6 +66,7 @@ void planner_def_default(planner_def *d)
     d->thread_nice = 10;
     d->replan_every_s = 0.1;
     d->latency_s = 0.1;
+    d->emulated_s_per_iteration = 0.0057;
 }
 
 void planner_def_from_scenario(planner_def *d, const scenario *sc)
@@ -178,8 +180,17 @@ planner *planner_create(const planner_def *def, char *err, size_t err_size)
         snprintf(err, err_size, "the planner_def was not filled by planner_def_default");
         return NULL;
     }
-    if (def->mode != PLANNER_ASYNC && def->mode != PLANNER_DETERMINISTIC) {
-        snprintf(err, err_size, "planner mode %d is neither async nor deterministic", def->mode);
+    if (def->mode != PLANNER_ASYNC && def->mode != PLANNER_DETERMINISTIC &&
+        def->mode != PLANNER_EMULATED) {
+        snprintf(err, err_size, "planner mode %d is not async, deterministic or emulated",
+                 def->mode);
+        return NULL;
+    }
+    if (def->mode == PLANNER_EMULATED &&
+        (!(def->emulated_s_per_iteration > 0.0) || !(def->replan_every_s >= 0.01))) {
+        snprintf(err, err_size,
+                 "emulated_s_per_iteration %g must be positive, replan_every_s %g at least 0.01 s",
+                 def->emulated_s_per_iteration, def->replan_every_s);
         return NULL;
     }
     if (def->thread_nice < 0 || def->thread_nice > 19) {
@@ -208,7 +219,7 @@ planner *planner_create(const planner_def *def, char *err, size_t err_size)
     p->def = *def;
     replan_def rd = def->replan;
     /* The same plans on any machine: the iteration limits bound the solves, not the clock. */
-    if (def->mode == PLANNER_DETERMINISTIC) rd.ocp.max_cpu_s = 1e9;
+    if (def->mode != PLANNER_ASYNC) rd.ocp.max_cpu_s = 1e9;
     p->r = replan_create(&rd, err, err_size);
     if (!p->r) {
         free(p);
@@ -261,8 +272,29 @@ static double instant_after(const planner *p, double t)
     return (floor(t / every + 1e-9) + 1.0) * every;
 }
 
+/* EMULATED: the solver, if free at st's time, takes the mailbox and solves it; its plan is
+ * shown, and the solver free again, its emulated time later. Returns 1 when it solved. */
+static int planner_emulate(planner *p, const replan_state *st)
+{
+    const double t = st->time_since_failure_s;
+    if (!p->has_mail || t < p->busy_until_s - 1e-9 || p->n_pending == PLANNER_PENDING_MAX) return 0;
+    p->has_mail = false;
+    planner_plan *pl = &p->pending[p->n_pending];
+    planner_solve(p, &p->mail, pl);
+    const double cost = fmax(1e-3, pl->iterations * p->def.emulated_s_per_iteration);
+    p->busy_until_s = t + cost;
+    p->visible_at_s[p->n_pending] = t + cost;
+    p->n_pending++;
+    return 1;
+}
+
 int planner_post(planner *p, const replan_state *st)
 {
+    if (p->def.mode == PLANNER_EMULATED) {
+        p->mail = *st;
+        p->has_mail = true;
+        return planner_emulate(p, st);
+    }
     if (p->def.mode == PLANNER_ASYNC) {
         pthread_mutex_lock(&p->lock);
         p->mail = *st;
@@ -327,6 +359,17 @@ const planner_plan *planner_latest(planner *p, double now_s)
 
 int planner_offer(planner *p, const replan_state *st)
 {
+    if (p->def.mode == PLANNER_EMULATED) { /* the ASYNC mailbox, on flight time */
+        const double t = st->time_since_failure_s;
+        if (t >= p->next_instant_s - 1e-9) {
+            p->next_instant_s = instant_after(p, t);
+            p->refreshing = true;
+            return planner_post(p, st);
+        }
+        if (p->refreshing && p->has_mail) p->mail = *st;
+        if (!p->has_mail) p->refreshing = false;
+        return planner_emulate(p, st);
+    }
     if (p->def.mode != PLANNER_ASYNC) return planner_post(p, st);
     const double t = st->time_since_failure_s;
     if (t >= p->next_instant_s - 1e-9) {
@@ -360,6 +403,8 @@ void planner_reset(planner *p)
         for (int i = 0; i < p->n_pending; i++) plan_clear(&p->pending[i]);
         p->n_pending = 0;
         p->next_instant_s = 0.0;
+        p->has_mail = p->refreshing = false;
+        p->busy_until_s = 0.0;
     }
     plan_clear(p->front);
 }

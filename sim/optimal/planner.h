@@ -12,7 +12,7 @@
  * since the failure; the plan's heights are height_ref_m - z and its distances are from its state's
  * position (replan.h).
  *
- * Two modes:
+ * Three modes:
  * - PLANNER_ASYNC (the window): a solver thread of the planner's own owns the replan; the
  *   flight loop posts every state it likes (planner_post: a mailbox of one, the newest state
  *   wins) and takes the newest plan between frames (planner_latest). Neither call waits for a
@@ -24,6 +24,7 @@
  *   solve had taken exactly that long. Nothing depends on the wall clock (the iteration limits
  *   bound the solves, not a time limit), so the same flight gives the same plans on any machine,
  *   bit for bit; only solve_time_s and solve_cpu_s differ.
+ * - PLANNER_EMULATED (benches): the ASYNC chain with the solver's time emulated (planner_mode).
  *
  * Threading contract: a planner is used from one thread, its owner's (the flight loop), which
  * calls every function below; in PLANNER_ASYNC the planner's own solver thread is the only
@@ -58,6 +59,12 @@
 typedef enum planner_mode {
     PLANNER_ASYNC = 0,     /* a solver thread; the newest state wins */
     PLANNER_DETERMINISTIC, /* solves at fixed flight times, shown a fixed time later */
+    PLANNER_EMULATED,      /* the window's ASYNC chain on flight time, for benches: no thread;
+                              offered states (planner_offer) go to a mailbox as in ASYNC, and a
+                              solve starts when the emulated solver is free, blocking in the
+                              caller, its plan shown emulated_s_per_iteration per iteration
+                              later, the solver busy until then: what the window's gauge would
+                              show on a processor of that speed, whatever the machine's load */
 } planner_mode;
 
 /* Fill with planner_def_default (or planner_def_from_scenario), then change fields
@@ -77,6 +84,9 @@ typedef struct planner_def {
     double replan_every_s; /* DETERMINISTIC: re-plan at multiples of this (default 0.1 s) */
     double latency_s;      /* DETERMINISTIC: a plan is shown this long after its state
                               (default 0.1 s, about a re-plan's latency on two cores) */
+    double emulated_s_per_iteration; /* EMULATED: a solve's time per IPOPT iteration (at
+                                        least 1 ms a solve; default 5.7 ms, the development
+                                        machine's quiet warm re-plan: 28.5 ms for 5) */
 } planner_def;
 
 void planner_def_default(planner_def *d);

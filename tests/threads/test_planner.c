@@ -3,8 +3,9 @@
  * while the owner posts and takes them; failed, bad and old plans are marked stale and keep the
  * last good trajectory; offered states are planned at the re-plan instants, from the newest
  * state offered while the solver was busy; the deterministic mode gives the same plans bit for bit
- * on two runs; the solver thread alone runs at the planner's nice value. The landing problems run
- * at 40 intervals (TSan slows the solver about tenfold). */
+ * on two runs, and the emulated one shows each plan its iterations later; the solver thread
+ * alone runs at the planner's nice value; a lost verdict stays current longer. The landing problems
+ * run at 40 intervals (TSan slows the solver about tenfold). */
 #define _POSIX_C_SOURCE 200809L /* nanosleep */
 #include "testkit.h"
 
@@ -256,6 +257,98 @@ TEST(failed_bad_and_old_plans_are_stale)
     planner_destroy(p);
 }
 
+TEST(a_lost_verdict_stays_current_longer)
+{
+    /* The gauge's planner (replan_def_gauge) from a state that cannot land safely: the dive of
+     * tests/scenarios/dive-400ft.json 4.5 s after the failure, 60 m up and sinking at 36 m/s.
+     * The height-rate bound answers it (REPLAN_LOST, no solve), a good plan whose E* (> 1) is a
+     * lower bound; it stays current past max_age_s, up to max_age_lost_s (a safe landing does
+     * not come back by itself: planner.c), then ages like any plan. */
+    scenario *dive = tk_scenario("tests/scenarios/dive-400ft.json");
+    if (!dive) return;
+    pilot pl;
+    char msg[256];
+    CHECK_MSG(pilot_schedule_create(&pl, &dive->schedule, msg, sizeof msg) == 0, "%s", msg);
+    session_def sd;
+    session_def_default(&sd);
+    sd.sc = dive;
+    sd.pilot = &pl;
+    session *s = session_create(&sd, msg, sizeof msg);
+    CHECK_MSG(s != NULL, "%s", msg);
+    replan_state st = {0};
+    bool got = false;
+    while (s && !got && session_step(s) == SESSION_RUNNING)
+        got = replan_state_from_snapshot(session_snapshot(s), dive->pilot_delay_s, &st) == 0 &&
+              st.time_since_failure_s >= 4.5;
+    session_destroy(s);
+    pilot_destroy(&pl);
+    CHECK(got);
+    planner_def d;
+    planner_setup(&d, dive, PLANNER_DETERMINISTIC);
+    replan_def_gauge(&d.replan);
+    planner *p = got ? make(&d) : NULL;
+    if (!p) {
+        free(dive);
+        return;
+    }
+    CHECK(planner_post(p, &st) == 1);
+    const double t0 = st.time_since_failure_s;
+    const planner_plan *pp = planner_latest(p, t0 + d.latency_s);
+    printf("the dive at %.2f s: %s, E* %.2f (%s)\n", t0, replan_status_name(pp->status), pp->e_star,
+           pp->message);
+    CHECK(pp->seq == 1 && pp->status == REPLAN_LOST && pp->iterations == 0);
+    CHECK(pp->has_trajectory && pp->e_star > 1.0 && !pp->stale);
+    pp = planner_latest(p, t0 + d.max_age_s + 0.01);
+    CHECK(!pp->stale);
+    pp = planner_latest(p, t0 + d.max_age_lost_s + 0.01);
+    CHECK(pp->stale);
+    planner_destroy(p);
+    free(dive);
+}
+
+TEST(emulated_shows_plans_their_iterations_later)
+{
+    /* The benches' emulated solver (PLANNER_EMULATED): the states of the default flight's first
+     * 3 s offered at every step, as the live ghost offers them, and the latest plan taken at
+     * every step. A solve takes the newest state offered once the emulated solver is free (the
+     * ASYNC mailbox on flight time): each plan is of a state offered no earlier than the end
+     * of the solve before it, and first shown emulated_s_per_iteration per iteration (at least
+     * 1 ms) after it, within a step; no clock is in it, so that two runs show the same plans. */
+    uint64_t hash[2] = {0, 0};
+    for (int run = 0; run < 2; run++) {
+        planner_def d;
+        planner_setup(&d, fx.sc, PLANNER_EMULATED);
+        d.emulated_s_per_iteration = 0.01;
+        planner *p = make(&d);
+        if (!p) return;
+        const double step = fx.fl.st[1].time_since_failure_s - fx.fl.st[0].time_since_failure_s;
+        uint64_t seq = 0, h = HASH_FNV1A_INIT;
+        double free_at = -1.0;
+        int shown = 0, late = 0, early = 0;
+        for (int i = 0; i < fx.fl.n; i++) {
+            const replan_state *st = &fx.fl.st[i];
+            planner_offer(p, st);
+            const double now = st->time_since_failure_s;
+            const planner_plan *pl = planner_latest(p, now);
+            if (pl->seq == seq) continue;
+            seq = pl->seq;
+            shown++;
+            const double cost = fmax(1e-3, pl->iterations * d.emulated_s_per_iteration);
+            const double due = pl->solved_time_s + cost;
+            late += now > due + step + 1e-9;
+            early += now < due - 1e-9 || pl->solved_time_s < free_at - 1e-9;
+            free_at = due;
+            const uint64_t ph = plan_hash(pl);
+            h = hash_fnv1a(h, &ph, sizeof ph);
+        }
+        printf("emulated run %d: %d plans shown, %d late, %d early\n", run, shown, late, early);
+        CHECK(shown > 15 && late == 0 && early == 0);
+        hash[run] = h;
+        planner_destroy(p);
+    }
+    CHECK(hash[0] == hash[1]);
+}
+
 /* One deterministic run over the fixture's flight: a plan query every 1/30 s of flight time,
  * every state posted; the hash of every plan shown. */
 static uint64_t deterministic_run(int *shown, int *solved)
@@ -361,6 +454,8 @@ int main(void)
     RUN(async_publishes_the_newest_states_plans);
     RUN(offered_states_are_planned_at_instants_from_the_newest);
     RUN(failed_bad_and_old_plans_are_stale);
+    RUN(a_lost_verdict_stays_current_longer);
+    RUN(emulated_shows_plans_their_iterations_later);
     RUN(deterministic_runs_give_the_same_plans);
     RUN(the_solver_thread_alone_runs_at_its_nice_value);
     free(fx.fl.st);
