@@ -246,7 +246,7 @@ const char *ocp_status_name(ocp_status s);
 /* An elastic limit's tolerance for p (ocp_limit's units): an excess of y tolerances costs
  * y + y^2/4 in E*. The touchdown's pitch: the grading's nose-over and tail-strike limits; the
  * rotor speed: the margin between the optimizer's floor and the grading's crash floor; the
- * blade angle of attack 2 deg, the load factor 0.25, the pitch attitude 5 deg, a wheel
+ * blade angle of attack 2 deg, the load factor 0.1, the pitch attitude 5 deg, a wheel
  * 0.25 m. */
 double ocp_limit_tolerance(const heli_params *p, ocp_limit k);
 /* "blade angle of attack", "rotor speed", ...: the words of a plan's message. */

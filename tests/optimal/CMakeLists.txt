@@ -9,3 +9,4 @@ autorot_test_entry(test_optimal_hv test_optimal TIMEOUT 600 ARGS hv_key_points_a
 # its code, hv.c's sweep, also runs under ASan in test_optimal's hv_point_mass_simple_converges).
 set_property(TEST test_optimal_hv APPEND PROPERTY LABELS heavy)
 autorot_test(test_replan SOURCES test_replan.c LIBS autorot_optimal autorot_pilots TIMEOUT 300)
+autorot_test(test_gauge SOURCES test_gauge.c LIBS autorot_optimal autorot_pilots TIMEOUT 300)

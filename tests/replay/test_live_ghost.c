@@ -83,6 +83,11 @@ TEST(gauge_rules_and_words)
     gauge_text(&p, true, &t);
     CHECK_STR(t.gauge, "E* ---");
     CHECK_STR(t.gauge_words, "LAST PLAN KEPT");
+    /* No safe landing by the height-rate bound, unsolved: its lower bound, as a live plan. */
+    p = plan_of(REPLAN_LOST, 3.2, false);
+    gauge_text(&p, true, &t);
+    CHECK_STR(t.gauge, "E* 3.20");
+    CHECK_STR(t.gauge_words, "NO SAFE LANDING LEFT");
     /* The telemetry columns say the same. */
     telemetry_gauge tg;
     p = plan_of(REPLAN_FAILED, 0.42, true);

@@ -1,0 +1,273 @@
+/* test_gauge: the survivability gauge's landing problem (replan_def_gauge) from states outside
+ * the limits: within them it is the strict problem; a dive past the pitch limit with the rotor
+ * unloaded is planned, not failed; a state with no safe landing is answered fast; and a dive
+ * into the ground (tests/scenarios/dive-400ft.json, the keyboard dive of tests/fly as a
+ * schedule) gets no failed plan and its loss found before the impact. */
+#include "testkit.h"
+
+#include "optimal/optimal_testkit.h"
+
+#include <stdlib.h>
+
+#include "input/pilots.h"
+#include "sim/model/units.h"
+#include "sim/optimal/planner.h"
+#include "sim/optimal/replan.h"
+#include "sim/world/session.h"
+
+/* The gauge's problem for sc, as the live ghost makes it (app/view/live_ghost.c: 60 intervals,
+ * replan_def_gauge); strict: the same without the elastic form. */
+static void gauge_def(const scenario *sc, bool strict, replan_def *d)
+{
+    planner_def pd;
+    planner_def_from_scenario(&pd, sc);
+    *d = pd.replan;
+    d->ocp.intervals = 60;
+    replan_def_gauge(d);
+    if (strict) {
+        d->ocp.elastic = false;
+        d->certify_lost = false;
+    }
+}
+
+static replan *make(const replan_def *d)
+{
+    char err[256];
+    replan *r = replan_create(d, err, sizeof err);
+    CHECK_MSG(r != NULL, "%s", err);
+    return r;
+}
+
+/* One cold plan of st. */
+static replan_status plan_once(const replan_def *d, const replan_state *st, replan_result *res)
+{
+    replan *r = make(d);
+    memset(res, 0, sizeof *res);
+    if (!r) return REPLAN_FAILED;
+    const replan_status s = replan_solve(r, st, res);
+    replan_destroy(r);
+    return s;
+}
+
+/* The state of a flight of sc by its own pilot (pilot NULL: the schedule) or the lever held
+ * (hold), t after the failure. */
+static bool flight_state(const scenario *sc, bool hold, double t, replan_state *out)
+{
+    pilot pl;
+    char msg[256];
+    const int rc = hold ? pilot_hold_create(&pl, msg, sizeof msg)
+                        : pilot_schedule_create(&pl, &sc->schedule, msg, sizeof msg);
+    CHECK_MSG(rc == 0, "%s", msg);
+    if (rc) return false;
+    session_def sd;
+    session_def_default(&sd);
+    sd.sc = sc;
+    sd.pilot = &pl;
+    session *s = session_create(&sd, msg, sizeof msg);
+    CHECK_MSG(s != NULL, "%s", msg);
+    bool got = false;
+    while (s && !got && session_step(s) == SESSION_RUNNING)
+        got = replan_state_from_snapshot(session_snapshot(s), sc->pilot_delay_s, out) == 0 &&
+              out->time_since_failure_s >= t - 1e-9;
+    session_destroy(s);
+    pilot_destroy(&pl);
+    CHECK(got);
+    return got;
+}
+
+typedef struct fixture {
+    scenario *def, *dive, *hover30;
+} fixture;
+
+static fixture fx;
+
+TEST(within_the_limits_it_is_the_strict_problem)
+{
+    /* From states the strict problem solves (the default failure, the lever held for the
+     * delay, and 8 s on down the held-lever glide), the elastic form finds the same landing:
+     * every excess at the barrier's floor (under a thousandth of its tolerance) and E* within
+     * 0.5 % (the re-plan's tolerance leaves E* 0.1-0.5 % above its converged value either way,
+     * docs/model-notes.md; the eight excesses add about 1e-4). */
+    const double ts[] = {0.001, 8.0};
+    for (int i = 0; i < 2; i++) {
+        replan_state st;
+        if (!flight_state(fx.def, true, ts[i], &st)) return;
+        replan_def de, ds;
+        gauge_def(fx.def, false, &de);
+        gauge_def(fx.def, true, &ds);
+        replan_result e, s;
+        CHECK_MSG(plan_once(&de, &st, &e) == REPLAN_OK, "%s", e.message);
+        CHECK_MSG(plan_once(&ds, &st, &s) == REPLAN_OK, "%s", s.message);
+        printf("%.1f s after the failure: elastic E* %.5f (%d iterations), strict %.5f (%d)\n",
+               ts[i], e.e_star, e.iterations, s.e_star, s.iterations);
+        CHECK(fabs(e.e_star - s.e_star) <= 0.005 * s.e_star);
+        for (int k = 0; k < OCP_LIMITS; k++)
+            CHECK_MSG(e.ocp.excess[k] < 1e-3 * ocp_limit_tolerance(&fx.def->heli, k),
+                      "%s exceeded by %g", ocp_limit_name(k), e.ocp.excess[k]);
+        CHECK(e.reload_s == 0.0);
+        replan_result_free(&e);
+        replan_result_free(&s);
+    }
+}
+
+TEST(a_dive_past_its_limits_is_planned)
+{
+    /* The dive 3.2 s after the failure: the nose 24 deg down (the optimizer's limit is 15) and
+     * falling at 18 deg/s, 20 m/s of sink, the rotor unloaded (thrust below zero, which the
+     * problem's inflow does not take). The start is given its excess (ocp_set_recovery) and the
+     * rotor is reloaded first (under 0.1 s of collective at its rate limit): the elastic form
+     * plans it at the strict problem's E* (0.5 %, as above), nothing exceeded beyond what the
+     * start was given. 0.3 s later the dive has gone on: the strict problem finds no landing
+     * within the limits (it fails), and the elastic form says so with E* > 1, the excesses it
+     * needs (the load factor past 1.5 g to stop the sink, the rotor below its floor) priced
+     * in. */
+    replan_def de, ds;
+    gauge_def(fx.dive, false, &de);
+    gauge_def(fx.dive, true, &ds);
+    const double ts[] = {3.2, 3.5};
+    for (int i = 0; i < 2; i++) {
+        replan_state st;
+        if (!flight_state(fx.dive, false, ts[i], &st)) return;
+        replan_result e, s;
+        const replan_status se = plan_once(&de, &st, &e), ss = plan_once(&ds, &st, &s);
+        printf("the dive at %.2f s (pitch %.1f deg, q %.1f deg/s, sink %.1f m/s): elastic %s E* "
+               "%.3f (E %.3f; %d iterations, reloaded %.3f s), strict %s E* %.3f (%d)\n",
+               st.time_since_failure_s, units_deg(st.pitch_rad), units_deg(st.q_rad_s), st.w_mps,
+               replan_status_name(se), e.e_star, e.ocp.ellipse, e.iterations, e.reload_s,
+               replan_status_name(ss), s.e_star, s.iterations);
+        CHECK(st.pitch_rad < fx.dive->heli.pitch_min_rad - units_rad(8.0));
+        CHECK_MSG(se == REPLAN_OK, "%s", e.message);
+        CHECK(e.reload_s > 0.0 && e.reload_s < 0.15);
+        if (i == 0) {
+            CHECK(ss == REPLAN_OK && fabs(e.e_star - s.e_star) <= 0.005 * s.e_star);
+            CHECK(e.ocp.excess[OCP_LIMIT_PITCH_DOWN] <
+                  1e-3 * ocp_limit_tolerance(&fx.dive->heli, OCP_LIMIT_PITCH_DOWN));
+        } else {
+            CHECK(ss == REPLAN_FAILED);
+            CHECK(e.e_star > 1.0 && e.e_star - e.ocp.ellipse > 0.1);
+        }
+        replan_result_free(&e);
+        replan_result_free(&s);
+    }
+}
+
+TEST(no_safe_landing_is_answered_fast)
+{
+    /* The dive 4.5 s after the failure, 60 m up and sinking at 36 m/s: to stop that sink in the
+     * height left takes a load factor 0.57 g past its limit, which the height-rate bound
+     * (replan_lost_bound) prices at more than 1, so the gauge answers "no safe landing" with
+     * no solve. The bound is a lower bound: solved anyway, the landing problem's E* is above
+     * it (the optimum lands at 30 m/s and more). */
+    replan_state st;
+    if (!flight_state(fx.dive, false, 4.5, &st)) return;
+    replan_def d;
+    gauge_def(fx.dive, false, &d);
+    replan_result lost;
+    CHECK(plan_once(&d, &st, &lost) == REPLAN_LOST);
+    printf("the dive at %.2f s: %s\n", st.time_since_failure_s, lost.message);
+    CHECK(lost.iterations == 0 && lost.e_star > 1.0 && lost.traj.n > 2);
+    d.certify_lost = false;
+    replan_result solved;
+    CHECK_MSG(plan_once(&d, &st, &solved) == REPLAN_OK, "%s", solved.message);
+    printf("  solved: E* %.1f in %d iterations\n", solved.e_star, solved.iterations);
+    CHECK(solved.e_star >= lost.e_star);
+    replan_result_free(&lost);
+    replan_result_free(&solved);
+    /* A hover at 30 ft with the lever held: no safe landing from the failure on (the strict
+     * problem fails after 238 iterations: the rotor decays below its floor in any landing).
+     * The elastic form answers with E* far above 1 in a cold solve no dearer than twice a
+     * normal state's (the default failure's cold solve takes 45-55), where the strict one took
+     * 300 iterations to fail. */
+    if (!flight_state(fx.hover30, true, 0.001, &st)) return;
+    gauge_def(fx.hover30, false, &d);
+    replan_result h;
+    CHECK_MSG(plan_once(&d, &st, &h) == REPLAN_OK, "%s", h.message);
+    printf("the 30 ft hover, the lever held, from the failure: E* %.2f in %d iterations (%s %.3f, "
+           "%s %.3f rad/s)\n",
+           h.e_star, h.iterations, ocp_limit_name(OCP_LIMIT_ROTOR),
+           h.ocp.excess[OCP_LIMIT_ROTOR] / ocp_limit_tolerance(&fx.hover30->heli, OCP_LIMIT_ROTOR),
+           "excess", h.ocp.excess[OCP_LIMIT_ROTOR]);
+    CHECK(h.e_star > 2.0 && h.iterations <= 110);
+    replan_result_free(&h);
+}
+
+TEST(the_dives_gauge_keeps_up)
+{
+    /* The dive flown through the window's deterministic planner, posted every step as the
+     * live ghost does: every re-plan answers (no failed or bad state), no plan runs to the
+     * cold limit (300 iterations, where 27 of 59 plans of this flight used to fail), and the
+     * safe landing is found lost more than 2 s before the nose hits the ground (measured
+     * 3.4 s after the failure, the impact at 5.95 s). */
+    planner_def pd;
+    planner_def_from_scenario(&pd, fx.dive);
+    pd.replan.ocp.intervals = 60;
+    replan_def_gauge(&pd.replan);
+    pd.mode = PLANNER_DETERMINISTIC;
+    char msg[256];
+    planner *p = planner_create(&pd, msg, sizeof msg);
+    CHECK_MSG(p != NULL, "%s", msg);
+    pilot pl;
+    const int rc = pilot_schedule_create(&pl, &fx.dive->schedule, msg, sizeof msg);
+    CHECK_MSG(rc == 0, "%s", msg);
+    session_def sd;
+    session_def_default(&sd);
+    sd.sc = fx.dive;
+    sd.pilot = &pl;
+    session *s = rc == 0 ? session_create(&sd, msg, sizeof msg) : NULL;
+    CHECK_MSG(s != NULL, "%s", msg);
+    if (!p || !s) {
+        if (s) session_destroy(s);
+        if (rc == 0) pilot_destroy(&pl);
+        planner_destroy(p);
+        return;
+    }
+    int counts[REPLAN_LOST + 1] = {0}, it_max = 0;
+    uint64_t seen = 0;
+    double lost_t = NAN, end_t = NAN;
+    while (session_step(s) == SESSION_RUNNING) {
+        const world_snapshot *sn = session_snapshot(s);
+        replan_state st;
+        if (session_get_summary(s)->touchdown.verdict != TOUCHDOWN_NONE ||
+            replan_state_from_snapshot(sn, fx.dive->pilot_delay_s, &st))
+            continue;
+        end_t = st.time_since_failure_s;
+        planner_post(p, &st);
+        const planner_plan *pp = planner_latest(p, st.time_since_failure_s);
+        if (pp->seq == seen) continue;
+        seen = pp->seq;
+        counts[pp->status]++;
+        if (pp->iterations > it_max) it_max = pp->iterations;
+        const bool solved = pp->status == REPLAN_OK || pp->status == REPLAN_LOST;
+        if (solved && pp->e_star > 1.0 && isnan(lost_t)) lost_t = pp->state_time_s;
+    }
+    printf("the dive: %d plans ok, %d lost (the bound), %d too short, %d failed, %d bad; the "
+           "most iterations %d; lost %.1f s after the failure, the impact at %.2f s\n",
+           counts[REPLAN_OK], counts[REPLAN_LOST], counts[REPLAN_TOO_SHORT], counts[REPLAN_FAILED],
+           counts[REPLAN_BAD_STATE], it_max, lost_t, end_t);
+    CHECK(counts[REPLAN_FAILED] == 0 && counts[REPLAN_BAD_STATE] == 0);
+    CHECK(counts[REPLAN_OK] > 30);
+    CHECK(it_max < 300);
+    CHECK(lost_t < end_t - 2.0);
+    session_destroy(s);
+    pilot_destroy(&pl);
+    planner_destroy(p);
+}
+
+int main(int argc, char **argv)
+{
+    TESTKIT_ONLY(argc, argv);
+    CHECK(world_system_init() == 0);
+    fx.def = tk_scenario("scenarios/default.json");
+    fx.dive = tk_scenario("tests/scenarios/dive-400ft.json");
+    fx.hover30 = tk_scenario("scenarios/hover-30ft.json");
+    if (!fx.def || !fx.dive || !fx.hover30) return 1;
+    RUN(within_the_limits_it_is_the_strict_problem);
+    RUN(a_dive_past_its_limits_is_planned);
+    RUN(no_safe_landing_is_answered_fast);
+    RUN(the_dives_gauge_keeps_up);
+    free(fx.def);
+    free(fx.dive);
+    free(fx.hover30);
+    world_system_close();
+    return TESTKIT_DONE();
+}
