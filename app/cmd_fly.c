@@ -328,9 +328,20 @@ static int fly_scenario_list(const char *first, cli_find_origin origin, char ***
     const int rc = cli_find_list(r, CLI_FIND_SCENARIO, false, &e, &ne);
     free(r);
     if (rc) return -1;
+    /* N keeps to the first's own folder (scenarios/ or scenarios/r22/, in every root): one
+     * helicopter's set. */
+    const char *first_name = NULL;
+    for (int i = 0; i < ne && !first_name; i++)
+        if (!strcmp(e[i].path, first)) first_name = e[i].name;
+    const char *fs = first_name ? strrchr(first_name, '/') : NULL;
+    const size_t prefix = fs ? (size_t)(fs - first_name) + 1 : 0; /* "r22/", or "" */
     *out = calloc((size_t)ne + 1, sizeof **out);
-    for (int i = 0; *out && i < ne; i++)
-        if (((*out)[*n] = strdup(e[i].path))) (*n)++;
+    for (int i = 0; *out && i < ne; i++) {
+        const char *es = strrchr(e[i].name, '/');
+        const size_t ep = es ? (size_t)(es - e[i].name) + 1 : 0;
+        const bool same = !first_name || (ep == prefix && !strncmp(e[i].name, first_name, prefix));
+        if (same && ((*out)[*n] = strdup(e[i].path))) (*n)++;
+    }
     free(e);
     return *out ? 0 : -1;
 }

@@ -147,10 +147,15 @@ void cli_find_roots_process(cli_find_roots *r)
     free(e);
 }
 
-/* "name.json" -> "name"; a name is not empty and has no '/'. */
+/* "name.json" -> "name"; a name is not empty and has no '/' but, as "r22/default" for a
+ * scenario of a subdirectory (one level, see cli_find_list), at most one inside, with no "."
+ * or ".." part. */
 static bool name_of(const char *arg, char *name, size_t size)
 {
-    if (!arg[0] || strchr(arg, '/')) return false;
+    const char *slash = strchr(arg, '/');
+    if (!arg[0] || (slash && (slash == arg || !slash[1] || strchr(slash + 1, '/'))) ||
+        arg[0] == '.' || (slash && slash[1] == '.'))
+        return false;
     size_t n = strlen(arg);
     if (n > 5 && !strcmp(arg + n - 5, ".json")) n -= 5;
     if (n == 0 || n >= size) return false;
@@ -189,6 +194,77 @@ static void read_text(cli_find_entry *e)
     json_decref(j);
 }
 
+/* Whether KIND_DIR/sub is another kind's directory (scenarios/helicopters is not a folder of
+ * scenarios). */
+static bool other_kind_dir(cli_find_kind k, const char *sub)
+{
+    const char *kd = cli_find_kind_dir(k);
+    const size_t n = strlen(kd);
+    for (int j = 0; j < CLI_FIND_KINDS; j++)
+        if (j != (int)k && !strncmp(kind_dirs[j], kd, n) && kind_dirs[j][n] == '/' &&
+            !strcmp(kind_dirs[j] + n + 1, sub))
+            return true;
+    return false;
+}
+
+/* Adds the .json files of dir (named prefix/NAME, or NAME for an empty prefix) to the list
+ * unless an earlier root had the name; one level of subdirectories below the kind's own
+ * directory too (scenarios/r22/default.json is "r22/default"). Returns 0 or -1 (memory). */
+static int list_dir(const cli_find_root *root, cli_find_kind k, const char *dir, const char *prefix,
+                    bool with_text, cli_find_entry **out, int *n, int *cap)
+{
+    DIR *dd = opendir(dir);
+    if (!dd) return 0;
+    struct dirent *de;
+    int rc = 0;
+    while (rc == 0 && (de = readdir(dd))) {
+        char path[CLI_FIND_PATH_MAX + 200];
+        if (de->d_name[0] == '.' ||
+            snprintf(path, sizeof path, "%s/%s", dir, de->d_name) >= CLI_FIND_PATH_MAX)
+            continue;
+        if (!prefix[0] && is_dir(path)) {
+            if (!other_kind_dir(k, de->d_name) && strlen(de->d_name) < 60)
+                rc = list_dir(root, k, path, de->d_name, with_text, out, n, cap);
+            continue;
+        }
+        char name[128], full[200];
+        const size_t len = strlen(de->d_name);
+        if (len < 6 || strcmp(de->d_name + len - 5, ".json") != 0 ||
+            !name_of(de->d_name, name, sizeof name) || !is_file(path))
+            continue;
+        if (prefix[0]) {
+            snprintf(full, sizeof full, "%s/%s", prefix, name);
+            if (strlen(full) >= sizeof name) continue;
+            memcpy(name, full, strlen(full) + 1);
+        }
+        {
+            bool hidden = false;
+            for (int m = 0; m < *n && !hidden; m++) hidden = !strcmp((*out)[m].name, name);
+            if (hidden) continue;
+            if (*n == *cap) {
+                const int c2 = *cap ? 2 * *cap : 32;
+                cli_find_entry *g = realloc(*out, (size_t)c2 * sizeof *g);
+                if (!g) {
+                    rc = -1;
+                    break;
+                }
+                *out = g;
+                *cap = c2;
+            }
+            cli_find_entry *e = &(*out)[(*n)++];
+            memset(e, 0, sizeof *e);
+            snprintf(e->name, sizeof e->name, "%s", name);
+            memcpy(e->path, path, strlen(path) + 1); /* shorter than CLI_FIND_PATH_MAX */
+            snprintf(e->root, sizeof e->root, "%s", root->dir);
+            e->origin = root->origin;
+            e->readable = true;
+            if (with_text) read_text(e);
+        }
+    }
+    closedir(dd);
+    return rc;
+}
+
 int cli_find_list(const cli_find_roots *r, cli_find_kind k, bool with_text, cli_find_entry **out,
                   int *n)
 {
@@ -198,44 +274,12 @@ int cli_find_list(const cli_find_roots *r, cli_find_kind k, bool with_text, cli_
     for (int i = 0; i < r->n; i++) {
         char dir[CLI_FIND_PATH_MAX + 64];
         snprintf(dir, sizeof dir, "%s/%s", r->root[i].dir, cli_find_kind_dir(k));
-        DIR *dd = opendir(dir);
-        if (!dd) continue;
-        struct dirent *de;
-        while ((de = readdir(dd))) {
-            char name[128];
-            const size_t len = strlen(de->d_name);
-            if (de->d_name[0] == '.' || len < 6 || strcmp(de->d_name + len - 5, ".json") != 0 ||
-                !name_of(de->d_name, name, sizeof name))
-                continue;
-            char path[CLI_FIND_PATH_MAX + 200];
-            if (snprintf(path, sizeof path, "%s/%s", dir, de->d_name) >= CLI_FIND_PATH_MAX ||
-                !is_file(path))
-                continue;
-            bool hidden = false;
-            for (int m = 0; m < *n && !hidden; m++) hidden = !strcmp((*out)[m].name, name);
-            if (hidden) continue;
-            if (*n == cap) {
-                cap = cap ? 2 * cap : 32;
-                cli_find_entry *g = realloc(*out, (size_t)cap * sizeof *g);
-                if (!g) {
-                    closedir(dd);
-                    free(*out);
-                    *out = NULL;
-                    *n = 0;
-                    return -1;
-                }
-                *out = g;
-            }
-            cli_find_entry *e = &(*out)[(*n)++];
-            memset(e, 0, sizeof *e);
-            snprintf(e->name, sizeof e->name, "%s", name);
-            memcpy(e->path, path, strlen(path) + 1); /* shorter than CLI_FIND_PATH_MAX */
-            snprintf(e->root, sizeof e->root, "%s", r->root[i].dir);
-            e->origin = r->root[i].origin;
-            e->readable = true;
-            if (with_text) read_text(e);
+        if (list_dir(&r->root[i], k, dir, "", with_text, out, n, &cap)) {
+            free(*out);
+            *out = NULL;
+            *n = 0;
+            return -1;
         }
-        closedir(dd);
     }
     if (*n > 1) qsort(*out, (size_t)*n, sizeof **out, cmp_entry);
     return 0;
@@ -280,22 +324,26 @@ int cli_find(const cli_find_roots *r, cli_find_kind k, const char *arg, char *ou
     /* 2. A name, or a relative path under each root. */
     char name[128];
     const bool is_name = name_of(arg, name, sizeof name);
-    for (int i = 0; i < r->n; i++) {
-        char path[CLI_FIND_PATH_MAX + 300];
-        if (is_name)
-            snprintf(path, sizeof path, "%s/%s/%s.json", r->root[i].dir, cli_find_kind_dir(k),
-                     name);
-        else
-            snprintf(path, sizeof path, "%s/%s", r->root[i].dir, arg);
-        if (strlen(path) < size && is_file(path)) {
-            snprintf(out, size, "%s", path);
-            if (origin) *origin = r->root[i].origin;
-            return 0;
+    const bool has_dir = strchr(arg, '/') != NULL; /* "r22/default", or "scenarios/x.json" */
+    for (int i = 0; i < r->n; i++)
+        for (int attempt = 0; attempt < 2; attempt++) {
+            char path[CLI_FIND_PATH_MAX + 300];
+            if (attempt == 0 && is_name)
+                snprintf(path, sizeof path, "%s/%s/%s.json", r->root[i].dir, cli_find_kind_dir(k),
+                         name);
+            else if (attempt == 1 && (!is_name || has_dir))
+                snprintf(path, sizeof path, "%s/%s", r->root[i].dir, arg);
+            else
+                continue;
+            if (strlen(path) < size && is_file(path)) {
+                snprintf(out, size, "%s", path);
+                if (origin) *origin = r->root[i].origin;
+                return 0;
+            }
         }
-    }
     char names[256];
     cli_find_names(r, k, names, sizeof names);
-    if (!is_name) {
+    if (!is_name || has_dir) {
         /* A relative path found nowhere: the loader's "cannot open" names it as given. */
         if (snprintf(out, size, "%s", arg) >= (int)size)
             return file_error_set(err, "command line", 0, kind, arg, NULL, "the path is too long");

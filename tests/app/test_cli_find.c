@@ -80,6 +80,9 @@ static void make_tree(void)
     put("prefix/bin/autorot", "");
     put("src/scenarios/source-only.json", scen_b);
     put("src/build/app/autorot", "");
+    /* A helicopter's own folder of scenarios (scenarios/r22/): names "r22/NAME". */
+    put("prefix/share/autorot/scenarios/r22/default.json", scen_b);
+    put("prefix/share/autorot/scenarios/r22/deeper/not-listed.json", scen_b);
 }
 
 TEST(the_roots_in_search_order)
@@ -132,6 +135,9 @@ TEST(names_and_paths)
     CHECK(cli_find(&r, CLI_FIND_SCENARIO, "hover-600ft", out, sizeof out, &o, &e) == 0 &&
           o == CLI_FIND_INSTALL);
     CHECK(cli_find(&r, CLI_FIND_SCENARIO, "source-only", out, sizeof out, &o, &e) == -1);
+    /* A scenario of a helicopter's folder, by its name with the folder. */
+    CHECK(cli_find(&r, CLI_FIND_SCENARIO, "r22/default", out, sizeof out, &o, &e) == 0 &&
+          o == CLI_FIND_INSTALL && strstr(out, "/scenarios/r22/default.json"));
     /* Each kind in its directory. */
     CHECK(cli_find(&r, CLI_FIND_HELICOPTER, "r22", out, sizeof out, &o, &e) == 0 &&
           o == CLI_FIND_SYSTEM && strstr(out, "/scenarios/helicopters/r22.json"));
@@ -162,7 +168,7 @@ TEST(names_and_paths)
     /* A name that matches nothing: bad input listing the names that exist. */
     CHECK(cli_find(&r, CLI_FIND_SCENARIO, "defualt", out, sizeof out, &o, &e) == -1);
     CHECK(!strcmp(e.file, "command line") && !strcmp(e.value, "defualt"));
-    CHECK_MSG(strstr(e.message, "broken, default, hover-600ft, mine;") &&
+    CHECK_MSG(strstr(e.message, "broken, default, hover-600ft, mine, r22/default;") &&
                   strstr(e.allowed, "broken, default"),
               "%s / %s", e.message, e.allowed);
     CHECK(cli_find(&r, CLI_FIND_SCENARIO, "", out, sizeof out, &o, &e) == -1);
@@ -184,11 +190,13 @@ TEST(the_lists)
     cli_find_entry *e;
     int n;
     CHECK(cli_find_list(&r, CLI_FIND_SCENARIO, true, &e, &n) == 0);
-    /* broken, default (the user's), hover-600ft, mine: sorted, one each. */
-    CHECK(n == 4);
-    static const char *const names[] = {"broken", "default", "hover-600ft", "mine"};
-    for (int i = 0; i < n && i < 4; i++) CHECK(!strcmp(e[i].name, names[i]));
-    if (n == 4) {
+    /* broken, default (the user's), hover-600ft, mine, and r22/default from the trainer's
+     * folder (one level down only; helicopters/ and lessons/ are other kinds): sorted, one
+     * each. */
+    CHECK_MSG(n == 5, "%d scenarios", n);
+    static const char *const names[] = {"broken", "default", "hover-600ft", "mine", "r22/default"};
+    for (int i = 0; i < n && i < 5; i++) CHECK(!strcmp(e[i].name, names[i]));
+    if (n == 5) {
         CHECK(!e[0].readable && strstr(e[0].description, "not readable JSON"));
         CHECK(e[0].origin == CLI_FIND_SYSTEM);
         CHECK(e[1].origin == CLI_FIND_USER && !strcmp(e[1].title, "User's own") &&
