@@ -20,6 +20,8 @@ static const command commands[] = {
     {cmd_logbook, &cmd_logbook_cli},
     {cmd_sim, &cmd_sim_cli},
     {cmd_replay, &cmd_replay_cli},
+    {cmd_lessons, &cmd_lessons_cli},
+    {cmd_grade, &cmd_grade_cli},
     {cmd_debrief, &cmd_debrief_cli},
     {cmd_optimal, &cmd_optimal_cli},
     {cmd_hv, &cmd_hv_cli},
@@ -74,7 +76,8 @@ static const cli_doc_section sections[] = {
     {"SEE ALSO",
      "The README and docs/ (installed in /usr/share/doc/autorot or PREFIX/share/doc/autorot):\n"
      "the file formats with every field's unit and range (formats.md), the model (model.md),\n"
-     "the debrief's figures (debrief.md), installing (install.md)."},
+     "the debrief's figures (debrief.md), the lessons and their grade (lessons.md), installing\n"
+     "(install.md)."},
 };
 
 static const char description[] =

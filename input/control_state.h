@@ -1,12 +1,12 @@
-/* control_state.h: the trainee's collective lever and cyclic stick as the rest of autorot sees
- * them (the window's cockpit model, its HUD and its summary): which control, its pick-up state,
+/* control_state.h: the trainee's collective lever, cyclic stick and throttle as the rest of
+ * autorot sees them (the window's cockpit model, its HUD and its summary): which control, its pick-up state,
  * a read-only view of it, and the handle.
  *
  * How devices and keys move the controls (pick-up, key and rate integration) is
  * input/controls.h's, private to input/: the devices (input/devices.h) move them, the human
  * pilot (input/pilots.h) flies them. Outside input/ the controls are this opaque handle.
  * Positions are normalised: collective 0 full down .. 1 full up, cyclic -1 full forward .. +1
- * full aft. One thread (the window's loop, where the physics runs too); pure: no SDL.
+ * full aft, throttle 0 closed .. 1 open. One thread (the window's loop, where the physics runs too); pure: no SDL.
  */
 #ifndef AUTOROT_INPUT_CONTROL_STATE_H
 #define AUTOROT_INPUT_CONTROL_STATE_H
@@ -16,6 +16,7 @@
 typedef enum input_control_id {
     INPUT_COLLECTIVE = 0,
     INPUT_CYCLIC,
+    INPUT_THROTTLE,
     INPUT_CONTROLS,
 } input_control_id;
 
@@ -37,13 +38,13 @@ typedef struct input_control_status {
     bool have_device;       /* a device axis has reported since it attached */
 } input_control_status;
 
-/* Both controls, zeroed (input_controls_init before a flight). Returns NULL when out of
+/* The controls, zeroed (input_controls_init before a flight). Returns NULL when out of
  * memory. */
 input_controls *input_controls_create(void);
 void input_controls_destroy(input_controls *ic);
 
-/* A new flight: both controls at their trim positions, keys at their rates (travel per
- * second), no device (the devices attach theirs again: input_devices_reset_controls). */
+/* A new flight: the collective and cyclic at their trim positions, the throttle open, keys at
+ * their rates (travel per second; the throttle's INPUT_THROTTLE_KEY_RATE), no device (the devices attach theirs again: input_devices_reset_controls). */
 void input_controls_init(input_controls *ic, double trim_collective, double trim_cyclic,
                          double collective_key_rate_per_s, double cyclic_key_rate_per_s);
 

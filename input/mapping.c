@@ -14,7 +14,9 @@ static const char *const gamepad_axes[INPUT_GAMEPAD_AXES] = {
     "leftx", "lefty", "rightx", "righty", "lefttrigger", "righttrigger"};
 
 static const char *const key_action_names[INPUT_KEY_ACTIONS] = {
-    "collective_up", "collective_down", "cyclic_forward", "cyclic_aft", "cyclic_centre"};
+    "collective_up", "collective_down", "cyclic_forward", "cyclic_aft",
+    "cyclic_centre", "throttle_open",   "throttle_close"};
+
 
 const char *input_gamepad_axis_name(int axis)
 {
@@ -65,13 +67,18 @@ void input_mapping_default(input_mapping *m)
                                              .raw_max = INPUT_AXIS_MAX,
                                              .rate_travel_per_s = 0.5};
     axis_position(&m->gamepad.cyclic, 1, false, 0.10, 1.5, true); /* lefty */
+    /* The throttle on keys only: most sticks and pads have no spare lever. */
+    m->joystick.throttle = m->gamepad.throttle =
+        (input_axis_map){.mode = INPUT_AXIS_NONE, .axis = -1, .axis_down = -1};
     input_keyboard_map *k = &m->keyboard;
     static const char *const keys[INPUT_KEY_ACTIONS][2] = {
-        {"PageUp", "W"}, {"PageDown", "S"}, {"Up", ""}, {"Down", ""}, {"Home", ""}};
+        {"PageUp", "W"}, {"PageDown", "S"}, {"Up", ""},     {"Down", ""},
+        {"Home", ""},    {"Insert", "T"},   {"Delete", "Y"}};
     for (int a = 0; a < INPUT_KEY_ACTIONS; a++)
         for (int i = 0; i < 2; i++) snprintf(k->keys[a][i], INPUT_NAME_MAX, "%s", keys[a][i]);
     k->collective_rate_travel_per_s = 0.5;
     k->cyclic_rate_travel_per_s = 0.5;
+    k->throttle_rate_travel_per_s = 1.0;
 }
 
 /* ---- The curves ---------------------------------------------------------------------------- */
@@ -211,7 +218,8 @@ static void put_device(out_buf *o, const char *name, const input_device_map *d, 
     }
     put(o, "\",\n");
     put_control(o, "collective", &d->collective, gamepad, true, false);
-    put_control(o, "cyclic", &d->cyclic, gamepad, false, true);
+    put_control(o, "cyclic", &d->cyclic, gamepad, false, false);
+    put_control(o, "throttle", &d->throttle, gamepad, true, true);
     put(o, "  },\n");
 }
 
@@ -230,8 +238,11 @@ int input_mapping_format(const input_mapping *m, char *out, size_t size)
             put(&o, "%s\"%s\"", i ? ", " : "", m->keyboard.keys[a][i]);
         put(&o, "],\n");
     }
-    put(&o, "    \"collective_rate_travel_per_s\": %.3f,\n    \"cyclic_rate_travel_per_s\": %.3f\n",
-        m->keyboard.collective_rate_travel_per_s, m->keyboard.cyclic_rate_travel_per_s);
+    put(&o,
+        "    \"collective_rate_travel_per_s\": %.3f,\n    \"cyclic_rate_travel_per_s\": %.3f,\n"
+        "    \"throttle_rate_travel_per_s\": %.3f\n",
+        m->keyboard.collective_rate_travel_per_s, m->keyboard.cyclic_rate_travel_per_s,
+        m->keyboard.throttle_rate_travel_per_s);
     put(&o, "  }\n}\n");
     return o.overflow ? -1 : (int)o.len;
 }

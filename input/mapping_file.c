@@ -153,7 +153,7 @@ static int load_device(const json_doc *d, const char *name, bool gamepad, input_
     const json_t *sec;
     const int found = json_doc_get_object(d, d->root, "", name, false, &sec);
     if (found <= 0) return found;
-    static const char *const keys[] = {"device_name", "collective", "cyclic", NULL};
+    static const char *const keys[] = {"device_name", "collective", "cyclic", "throttle", NULL};
     if (json_doc_check_keys(d, sec, name, keys)) return -1;
     /* Any device of the kind when empty, so not json_doc_get_string (which wants text). */
     const json_t *dn = json_object_get(sec, "device_name");
@@ -167,23 +167,32 @@ static int load_device(const json_doc *d, const char *name, bool gamepad, input_
         snprintf(dm->device_name, sizeof dm->device_name, "%s", v);
     }
     if (load_control(d, sec, name, "collective", gamepad, true, &dm->collective) < 0 ||
-        load_control(d, sec, name, "cyclic", gamepad, false, &dm->cyclic) < 0)
+        load_control(d, sec, name, "cyclic", gamepad, false, &dm->cyclic) < 0 ||
+        load_control(d, sec, name, "throttle", gamepad, true, &dm->throttle) < 0)
         return -1;
-    /* A control mapped twice: the same axis drives both. */
-    const input_axis_map *c = &dm->collective, *y = &dm->cyclic;
-    const int ca[2] = {c->mode ? c->axis : -1, c->mode ? c->axis_down : -1};
-    const int ya[2] = {y->mode ? y->axis : -1, y->mode ? y->axis_down : -1};
-    for (int i = 0; i < 2; i++)
-        for (int k = 0; k < 2; k++)
-            if (ca[i] >= 0 && ca[i] == ya[k]) {
-                char p[JSON_DOC_PATH_MAX], allowed[96];
-                snprintf(p, sizeof p, "%s.cyclic.%s", name,
-                         y->mode == INPUT_AXIS_RATE ? (k ? "axis_down" : "axis_up") : "axis");
-                snprintf(allowed, sizeof allowed, "an axis the collective does not use");
-                return json_doc_error(d, p, allowed,
-                                      "the axis also drives the collective: a control mapped "
-                                      "twice");
-            }
+    /* A control mapped twice: the same axis drives two (the later one in the file's order of
+     * collective, cyclic, throttle takes the blame). */
+    static const char *const ctl[3] = {"collective", "cyclic", "throttle"};
+    const input_axis_map *am[3] = {&dm->collective, &dm->cyclic, &dm->throttle};
+    for (int b = 1; b < 3; b++)
+        for (int a = 0; a < b; a++) {
+            const input_axis_map *x = am[a], *y = am[b];
+            const int xa[2] = {x->mode ? x->axis : -1, x->mode ? x->axis_down : -1};
+            const int ya[2] = {y->mode ? y->axis : -1, y->mode ? y->axis_down : -1};
+            for (int i = 0; i < 2; i++)
+                for (int k = 0; k < 2; k++)
+                    if (xa[i] >= 0 && xa[i] == ya[k]) {
+                        char p[JSON_DOC_PATH_MAX], allowed[96];
+                        snprintf(p, sizeof p, "%s.%s.%s", name, ctl[b],
+                                 y->mode == INPUT_AXIS_RATE ? (k ? "axis_down" : "axis_up")
+                                                            : "axis");
+                        snprintf(allowed, sizeof allowed, "an axis the %s does not use", ctl[a]);
+                        return json_doc_error(d, p, allowed,
+                                              "the axis also drives the %s: a control mapped "
+                                              "twice",
+                                              ctl[a]);
+                    }
+        }
     return 1;
 }
 
@@ -206,8 +215,11 @@ static int load_keyboard(const json_doc *d, input_keyboard_map *k, const char *c
                                        "cyclic_forward",
                                        "cyclic_aft",
                                        "cyclic_centre",
+                                       "throttle_open",
+                                       "throttle_close",
                                        "collective_rate_travel_per_s",
                                        "cyclic_rate_travel_per_s",
+                                       "throttle_rate_travel_per_s",
                                        NULL};
     if (json_doc_check_keys(d, sec, "keyboard", keys)) return -1;
     for (int a = 0; a < INPUT_KEY_ACTIONS; a++) {
@@ -257,7 +269,9 @@ static int load_keyboard(const json_doc *d, input_keyboard_map *k, const char *c
     if (json_doc_get_number(d, sec, "keyboard", "collective_rate_travel_per_s", &cr, false,
                             &k->collective_rate_travel_per_s) < 0 ||
         json_doc_get_number(d, sec, "keyboard", "cyclic_rate_travel_per_s", &yr, false,
-                            &k->cyclic_rate_travel_per_s) < 0)
+                            &k->cyclic_rate_travel_per_s) < 0 ||
+        json_doc_get_number(d, sec, "keyboard", "throttle_rate_travel_per_s", &yr, false,
+                            &k->throttle_rate_travel_per_s) < 0)
         return -1;
     return 1;
 }

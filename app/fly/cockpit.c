@@ -626,7 +626,8 @@ static void notice(render_hud *h, render_notice_level level, const char *fmt, ..
 
 static void flight_notices(cockpit *c, render_hud *h)
 {
-    static const char *const names[INPUT_CONTROLS] = {"collective lever", "cyclic stick"};
+    static const char *const names[INPUT_CONTROLS] = {"collective lever", "cyclic stick",
+                                                      "throttle"};
     const input_device_state ds = c->dev.state;
     fly_result *r = c->res;
     const bool paused = c->screen == COCKPIT_PAUSED;
