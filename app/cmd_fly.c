@@ -28,6 +28,7 @@
 #include "app/cli/cli_files.h"
 #include "app/cli/output.h"
 #include "app/commands.h"
+#include "app/fly/cockpit.h"
 #include "app/fly/fly.h"
 #include "app/fly/logbook.h"
 #include "app/run/run_io.h"
@@ -51,6 +52,7 @@ static const cli_opt fly_opts[] = {
      "survivability gauge"},
     {"no-rate-limits", false, "the ghost without the control rate limits (the paper's problem)"},
     {"no-hud", false, "the 3D scene only"},
+    {"no-briefing", false, "fly at once: no briefing screen before a scenario's first flight"},
     {"hv", true,
      "H-V diagram FILE.json (autorot hv's output) for the HUD inset (default: the H-V cache's "
      "for each scenario, as replay and debrief compute it)"},
@@ -189,7 +191,7 @@ static int load_mapping(cli *c, input_mapping *m, char *out_path, size_t out_siz
         input_mapping_default(m);
         return 0;
     }
-    if (input_mapping_load(path, m, &ferr)) {
+    if (input_mapping_load(path, cockpit_reserved_keys(), m, &ferr)) {
         cli_report("fly", &ferr);
         return 2;
     }
@@ -268,11 +270,17 @@ static json_t *fly_summary(const fly_result *r, const char *logbook_file, const 
                            const fly_hv *hv)
 {
     json_t *o = r->last_flight ? json_deep_copy(r->last_flight) : json_object();
+    if (!json_object_get(o, "scenario") && r->scenario[0]) /* none flown yet: the one shown */
+        json_object_set_new(o, "scenario", json_string(r->scenario));
     json_object_set_new(o, "flights", json_integer(r->flights));
     json_object_set_new(o, "frames", json_integer(r->frames));
     json_object_set_new(o, "frame_time_p50_ms", output_real(r->frame_ms_p50));
     json_object_set_new(o, "frame_time_p99_ms", output_real(r->frame_ms_p99));
     json_object_set_new(o, "frame_time_max_ms", output_real(r->frame_ms_max));
+    json_object_set_new(o, "solving_frames", json_integer(r->solving_frames));
+    json_object_set_new(o, "solving_frame_time_p50_ms", output_real(r->solving_frame_ms_p50));
+    json_object_set_new(o, "solving_frame_time_p99_ms", output_real(r->solving_frame_ms_p99));
+    json_object_set_new(o, "solving_poll_gap_max_ms", output_real(r->solving_poll_gap_ms_max));
     json_object_set_new(o, "physics_lag_p99_ms", output_real(r->lag_ms_p99));
     json_object_set_new(o, "physics_lag_max_ms", output_real(r->lag_ms_max));
     json_object_set_new(o, "slowed_s", output_real(r->slowed_s));
@@ -294,6 +302,7 @@ static json_t *fly_summary(const fly_result *r, const char *logbook_file, const 
     json_object_set_new(o, "logbook", json_string(logbook_file));
     json_object_set_new(o, "trainee", json_string(trainee));
     if (r->calibrated) json_object_set_new(o, "calibration", json_string(r->calibration_path));
+    json_object_set_new(o, "last_screen", json_string(r->quit_screen));
     hv_source_summary_add(&hv->src, o); /* the last scenario's inset */
     json_object_set_new(o, "wall_time_s", output_real(r->wall_s));
     return o;
@@ -348,14 +357,16 @@ const cli_command cmd_fly_cli = {
     .what = "The trainee's cockpit: flies a power failure in real time in a window, with a\n"
             "joystick, a gamepad or the keyboard, beside the ghost (the optimal landing,\n"
             "re-planned from the helicopter as it flies) and the survivability gauge,\n"
-            "to a graded touchdown and an on-screen debrief. Every flight goes into the\n"
-            "logbook (autorot logbook: recording, summary, debrief figures). SCENARIO is a file or "
-            "a name\n"
+            "to a graded touchdown and an on-screen debrief, whose E*(t) and safe landing\n"
+            "come from the flight's own recording re-planned (as `autorot sim --pilot\n"
+            "recorded:REC --live-ghost`). Every flight goes into the logbook (autorot\n"
+            "logbook: recording, summary, debrief figures). SCENARIO is a file or a name\n"
             "(autorot scenarios lists them; default: default, from any directory). Keys:\n"
-            "F fail the engine (--failure key), P pause, R fly again, N next scenario,\n"
-            "C camera, G ghost, M sound, - and = volume, Q quit; the controls' keys\n"
-            "(PageUp/PageDown or W/S collective, arrows cyclic, Home centre) are the\n"
-            "mapping's. The H-V inset shows the scenario's diagram from the H-V cache\n"
+            "Enter fly (the briefing), F fail the engine (--failure key), P pause, R fly\n"
+            "again, N next scenario, C camera, G ghost, D the debrief's page, M sound, - and\n"
+            "= volume, Esc pause or quit, Q quit; the controls' keys (PageUp/PageDown or W/S\n"
+            "collective, arrows cyclic, Home centre) are the mapping's, and may not be the\n"
+            "window's own. The H-V inset shows the scenario's diagram from the H-V cache\n"
             "(autorot replay and debrief compute it). Without a display it says so:\n"
             "`autorot replay` renders headless. The sound plays through SDL audio (none:\n"
             "silence).\n"
@@ -370,7 +381,7 @@ int cmd_fly(int argc, char **argv)
     int status;
     if (cli_start(&c, &cmd_fly_cli, argc, argv, &status)) return status;
     fly_def d;
-    memset(&d, 0, sizeof d);
+    fly_def_default(&d);
     /* The scenario, by path or name (from any directory: "default"). */
     char scen_path[CLI_FIND_PATH_MAX];
     cli_find_origin scen_origin;
@@ -416,6 +427,7 @@ int cmd_fly(int argc, char **argv)
     d.ghost = !cli_has(&c, "no-ghost");
     d.live_ghost = !cli_has(&c, "no-live-ghost");
     d.hud = !cli_has(&c, "no-hud");
+    d.briefing = !cli_has(&c, "no-briefing");
     d.rate_limits = !cli_has(&c, "no-rate-limits");
     d.fullscreen = cli_has(&c, "fullscreen");
     d.mute = cli_has(&c, "mute");
@@ -446,12 +458,20 @@ int cmd_fly(int argc, char **argv)
         return 2;
     }
     d.seed = seed >= 0 ? (uint64_t)seed : (uint64_t)time(NULL);
-    const char *slow = getenv("AUTOROT_FLY_TEST_SLOW_FRAME_MS"); /* the slow-down test's hook */
+    /* The tests' hooks: frames that take long (the slow-down), a solve that takes long (the
+     * window answering meanwhile), the in-flight gauge asynchronous under --clock steps (the
+     * real window's gauge beside a flight that is the same on any machine). */
+    const char *slow = getenv("AUTOROT_FLY_TEST_SLOW_FRAME_MS");
     d.slow_frame_s = slow ? fmax(atof(slow), 0.0) / 1e3 : 0.0;
+    const char *slow_solve = getenv("AUTOROT_FLY_TEST_SLOW_SOLVE_S");
+    d.slow_solve_s = slow_solve ? fmax(atof(slow_solve), 0.0) : 0.0;
+    d.async_gauge = getenv("AUTOROT_FLY_TEST_ASYNC_GAUGE") != NULL;
 
-    /* Files: the scenario, the mapping, the script, the logbook. */
+    /* Files: the scenario (parsed here once: the window flies it), the mapping, the script, the
+     * logbook. */
     scenario *sc;
     if (app_load_scenario("fly", d.scenario_path, &sc)) return 2;
+    d.scenario = sc;
     if (d.failure == FLY_FAILURE_RANDOM && d.failure_max_s >= sc->time_limit_s) {
         char v[64], allowed[96];
         snprintf(v, sizeof v, "%g", d.failure_max_s);
@@ -476,9 +496,9 @@ int cmd_fly(int argc, char **argv)
         (d.record_path && cli_files_output(&c, files, "--record", d.record_path, NULL)) ||
         (d.screenshot_path && cli_files_output(&c, files, "--screenshot", d.screenshot_path, png));
     free(files);
-    free(sc);
     if (bad_file) {
         cli_print_error(&c);
+        free(sc);
         return 2;
     }
     /* The H-V inset: --hv's file read now rather than at the window (one yet to be written is
@@ -490,7 +510,10 @@ int cmd_fly(int argc, char **argv)
     if (d.hv_path || hv.off) {
         const hv_source_def hd = {
             .cmd = "fly", .hv_path = d.hv_path, .off = hv.off, .scenario_path = d.scenario_path};
-        if (hv_source_open(&hv.src, &hd)) return 2;
+        if (hv_source_open(&hv.src, &hd)) {
+            free(sc);
+            return 2;
+        }
         d.hv_inset = hv.src.kind != HV_SOURCE_OFF;
         d.hv = hv.src.boundary;
         d.hv_n = hv.src.n;
@@ -625,5 +648,6 @@ done:
     for (int i = 0; i < n_next; i++) free(next[i]);
     free(next);
     hv_source_free(&hv.src);
+    free(sc);
     return rc;
 }

@@ -21,8 +21,8 @@
  * Keys always move the controls at their rates while held (input/controls.h). The throttle
  * (0 closed, idle .. 1 open: the power recovery) is a lever like the collective, on an axis of
  * its own or none (keys only, the default), with its own keys.
- * The window's own keys (app/fly: R, F, M, Escape, P, Q, N, C, G, D) are reserved: a mapping
- * that gives one to a control is refused (INPUT_RESERVED_KEYS).
+ * The window's own keys (app/fly's cockpit_reserved_keys: R, F, M, Escape, P, Q, N, ...) are
+ * reserved: a mapping that gives one to a control is refused (input_mapping_load's reserved).
  *
  * The file (docs/formats.md, "Input mapping"): sections "joystick" (SDL's raw joystick API, axes
  * by index: flight sticks, HOTAS throttles), "gamepad" (SDL's game controller API, axes by
@@ -31,7 +31,8 @@
  * assets/input/default.json; the trainee's own file is $XDG_CONFIG_HOME/autorot/input.json
  * (`autorot fly --calibrate` writes it). Every field is checked: an unknown device or axis, a
  * dead zone out of range, a control mapped twice get the file, line, field, value and allowed
- * range (file_error, exit 2). Plain data, no heap; nothing prints.
+ * range (file_error, exit 2), and so does a key the window keeps for itself (Escape, R, F, M, ...:
+ * input_mapping_load's reserved keys). Plain data, no heap; nothing prints.
  */
 #ifndef AUTOROT_INPUT_MAPPING_H
 #define AUTOROT_INPUT_MAPPING_H
@@ -87,9 +88,6 @@ typedef enum input_key_action {
     INPUT_KEY_ACTIONS,
 } input_key_action;
 
-/* The keys the window's loop keeps for itself (SDL key names), which no control may take. */
-#define INPUT_RESERVED_KEYS "R", "F", "M", "Escape", "P", "Q", "N", "C", "G", "D"
-
 typedef struct input_keyboard_map {
     char keys[INPUT_KEY_ACTIONS][INPUT_KEYS_MAX][INPUT_NAME_MAX]; /* "" ends a list */
     double collective_rate_travel_per_s; /* fractions of the full travel per second while a key */
@@ -113,9 +111,22 @@ typedef struct input_mapping {
  * Insert / T to open the throttle and Delete / Y to close it, closed to open in one second. */
 void input_mapping_default(input_mapping *m);
 
-/* Reads and checks a mapping file. Returns 0, or -1 with err naming the file, line, field,
- * value and allowed range. */
-int input_mapping_load(const char *path, input_mapping *m, file_error *err);
+/* Reads and checks a mapping file (mapping_file.c: SDL's key names). reserved_keys: the keys
+ * the window keeps for itself (SDL key names, NULL-terminated; NULL: none), which no control
+ * may be bound to (the devices take a control's key first, so the window would never see it).
+ * Returns 0, or -1 with err naming the file, line, field, value and allowed range (for a
+ * reserved key: the reserved keys). */
+int input_mapping_load(const char *path, const char *const *reserved_keys, input_mapping *m,
+                       file_error *err);
+
+/* SDL_GameControllerAxis's names ("leftx", "lefty", "rightx", "righty", "lefttrigger",
+ * "righttrigger"), as the mapping file and the input script name a gamepad's axes: the name of
+ * axis (NULL out of range), and the axis of a name (-1: none). */
+#define INPUT_GAMEPAD_AXES 6
+const char *input_gamepad_axis_name(int axis);
+int input_gamepad_axis_from_name(const char *name);
+/* The keyboard section's name of an action ("collective_up"). */
+const char *input_key_action_name(input_key_action a);
 
 /* The mapping as the file's JSON text, with a trailing newline (calibration writes it). Returns
  * the length, or -1 if it does not fit in size. */

@@ -66,7 +66,8 @@ AUTOROT_HV_COMPUTE=0 "$A" replay default --no-ghost --frames "$t/frames" --size 
 grep -q '"hv_source": "cache"' "$t/frames/summary.json" || fail "replay did not read the H-V cache"
 
 # The window: `autorot fly` with no scenario, from here, under Xvfb; the inset from the cache.
-xvfb-run -a -s "-screen 0 1280x720x24" "$A" fly --max-frames 30 >"$t/fly.json" 2>"$t/fly.err" ||
+xvfb-run -a -s "-screen 0 1280x720x24" "$A" fly --no-briefing --max-frames 30 >"$t/fly.json" \
+    2>"$t/fly.err" ||
     fail "autorot fly --max-frames 30: $(cat "$t/fly.err")"
 grep -q '"frames": 30' "$t/fly.json" || fail "autorot fly did not draw 30 frames: $(cat "$t/fly.json")"
 grep -q '"hv_source": "cache"' "$t/fly.json" || fail "autorot fly did not show the cached H-V diagram"
