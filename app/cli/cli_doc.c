@@ -140,6 +140,7 @@ static const struct {
     {"input", "auto keyboard joystick gamepad script:"},
     {"failure", "scenario key random:"},
     {"nonoptimal", "flight-test"},
+    {"executor", "local slurm"},
     {"scenario", "@scenario"},
     {"helicopter", "@helicopter"},
     {"lesson", "@lesson"},

@@ -94,6 +94,7 @@ comp autorot sim def | grep -qw default || fail "completion: 'autorot sim def' g
 comp autorot sim --ae | grep -qw -- --aero || fail "completion: 'autorot sim --ae'"
 comp autorot sim --aero s | grep -qw simple || fail "completion: 'autorot sim --aero s'"
 comp autorot hv s | grep -qw s58 || fail "completion: 'autorot hv s' gives $(comp autorot hv s)"
+comp autorot sweep quick.json --executor s | grep -qw slurm || fail "completion: 'autorot sweep ... --executor s' gives $(comp autorot sweep quick.json --executor s)"
 
 # The desktop entry: valid (a hint about two main categories, Game and Education, is only a
 # hint: the issue asks for both).
