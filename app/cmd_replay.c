@@ -24,6 +24,9 @@
 #include "app/commands.h"
 #include "app/debrief/debrief_figure.h"
 #include "app/debrief/flare_debrief.h"
+#include "app/lesson/lesson_callouts.h"
+#include "app/lesson/lesson_grade.h"
+#include "app/lesson/lesson_open.h"
 #include "app/replay/replay_audio.h"
 #include "app/replay/replay_flight.h"
 #include "app/replay/replay_dir.h"
@@ -31,7 +34,7 @@
 #include "app/run/app_pilot.h"
 #include "app/run/run_io.h"
 #include "app/run/run_summary.h"
-#include "app/view/hv_inset.h"
+#include "app/view/hv_source.h"
 #include "input/recording.h"
 #include "sim/base/clock.h"
 #include "sim/model/units.h"
@@ -50,7 +53,10 @@ static const cli_opt replay_opts[] = {
      "0.1 s later, the same on any machine), with the survivability gauge and its telemetry "
      "columns"},
     {"no-hud", false, "the 3D scene only"},
-    {"hv", true, "H-V diagram FILE.json (autorot hv's output) for the HUD inset"},
+    {"hv", true,
+     "H-V diagram FILE.json (autorot hv's output) for the HUD inset (default: the H-V cache's "
+     "for the scenario, computed the first time)"},
+    {"no-hv", false, "no H-V inset (and no diagram computed)"},
     {"debrief", true,
      "also write the pilot-against-optimal time histories to FILE.png/.svg, and the flare "
      "against height to FILE-flare.png/.svg"},
@@ -61,6 +67,41 @@ static const cli_opt replay_opts[] = {
     {"aero", true, "induced flow and stall: modified (default) or simple"},
     {"telemetry-hz", true, "telemetry rows per second, 1 to 1000 (default 100)"},
     {"record", true, "write the pilot's inputs to FILE.csv"},
+    {"lesson", true,
+     "fly the lesson NAME instead of a scenario (its scenario with the lesson's start and "
+     "failure), draw its callouts (gates, exceedances, the recovery call) and grade it in "
+     "summary.json"},
+};
+
+const cli_command cmd_replay_cli = {
+    .name = "replay",
+    .opts = replay_opts,
+    .n_opts = (int)(sizeof replay_opts / sizeof replay_opts[0]),
+    .min_pos = 0,
+    .max_pos = 1,
+    .pos_names = "scenario file or name",
+    .usage = "SCENARIO|--lesson NAME --frames DIR [--pilot P] [--fps 30] [--size 1280x720] "
+             "[--camera side|chase|cockpit] [--no-ghost] [--no-hud] [--hv FILE.json | --no-hv] "
+             "[--debrief FILE.png] [--audio FILE.wav] [--live-ghost]",
+    .what = "Flies a scenario headless at the physics step and renders it at the frame\n"
+            "rate (OSMesa, no display needed): DIR/frame_00000.png onwards, with\n"
+            "DIR/telemetry.csv and DIR/summary.json. The ghost is the optimal landing at\n"
+            "the same time since the failure (solved first, a few seconds); the HUD shows\n"
+            "the telemetry row of the step drawn. --live-ghost re-plans the ghost from the\n"
+            "helicopter's state as it flies (deterministic: at every 0.1 s, each plan\n"
+            "shown 0.1 s later) and shows the survivability gauge. The HUD's H-V inset\n"
+            "is the helicopter's diagram at the scenario's weight and density altitude,\n"
+            "from the H-V cache (computed the first time, 10 to 30 s, progress on\n"
+            "stderr); --hv FILE uses a file instead, --no-hv leaves it out. --audio\n"
+            "writes the soundtrack, exactly as long as the frames. --lesson NAME flies a\n"
+            "lesson (autorot lessons) instead of a scenario and draws its callouts;\n"
+            "summary.json then has its grade. Make a video with, e.g.,\n"
+            "  ffmpeg -framerate 30 -i DIR/frame_%05d.png -i FILE.wav -c:v libx264 \\\n"
+            "    -pix_fmt yuv420p -c:a aac -shortest replay.mp4\n"
+            "SCENARIO is a file or a name (autorot scenarios lists them).\n"
+            "example: autorot replay default --pilot flight-test --frames out/frames",
+    .summary = "fly a scenario headless and render it to PNG frames, with the ghost",
+    .complete = "@scenario",
 };
 
 /* The camera option's names, in scenario_camera_kind's order. */
@@ -69,6 +110,7 @@ static const char *const replay_cameras[] = {"side", "chase", "cockpit", NULL};
 /* What the options ask for. */
 typedef struct replay_args {
     const char *scenario_path, *dir, *hv_path, *debrief_path, *record_path, *audio_path;
+    const char *lesson_name;         /* --lesson (scenario_path NULL then) */
     int aero, width, height, camera; /* camera -1: the scenario's */
     double fps, from_s, to_s;
     int telemetry_every; /* physics steps per telemetry row (--telemetry-hz) */
@@ -81,12 +123,13 @@ typedef struct replay_job {
     cli c;
     cli_files files;
     replay_dir rdir; /* the frames directory, taken before any work */
+    lesson *L;       /* --lesson */
+    lesson_callouts callouts;
+    json_t *grade;
     scenario *sc;
     app_pilot ap;
     model m;
-    render_hv_point *hv;
-    int hv_n;
-    bool hv_inset;
+    hv_source hv; /* the inset's diagram: --hv, --no-hv or the cache */
     app_optimal opt;
     app_run_io io;
     live_ghost *lg; /* --live-ghost */
@@ -98,8 +141,7 @@ typedef struct replay_job {
     replay_frames_result frames;
     replay_audio_result audio;
     bool debrief_ok, audio_ok;
-    flare_debrief fd; /* --debrief: the flare against the optimum's */
-    bool have_fd;
+    flare_debrief *fd; /* --debrief: the flare against the optimum's */
     char flare_path[1100];
     char msg[1600];
 } replay_job;
@@ -109,33 +151,20 @@ static int replay_parse(replay_job *j, int argc, char **argv)
 {
     cli *c = &j->c;
     replay_args *a = &j->a;
-    if (cli_parse(c, "replay", replay_opts, (int)(sizeof replay_opts / sizeof replay_opts[0]), argc,
-                  argv, 1, 1, "scenario file")) {
+    int status;
+    if (cli_start(c, &cmd_replay_cli, argc, argv, &status)) return status ? status : -1;
+    a->scenario_path = c->n_pos ? c->pos[0] : NULL;
+    a->lesson_name = cli_str(c, "lesson", NULL);
+    if (!a->scenario_path == !a->lesson_name) {
+        file_error_set(&c->err, "command line", 0, a->lesson_name ? "--lesson" : "scenario file",
+                       a->lesson_name ? a->lesson_name : NULL,
+                       "a scenario file or --lesson NAME, not both",
+                       a->lesson_name ? "a lesson flies its own scenario: give the scenario file "
+                                        "or --lesson, not both"
+                                      : "missing scenario file (or --lesson NAME)");
         cli_print_error(c);
         return 2;
     }
-    if (c->help) {
-        cli_print_help(
-            c,
-            "SCENARIO.json --frames DIR [--pilot P] [--fps 30] [--size 1280x720] "
-            "[--camera side|chase|cockpit] [--no-ghost] [--no-hud] [--hv FILE.json] "
-            "[--debrief FILE.png] [--audio FILE.wav] [--live-ghost]",
-            "Flies a scenario headless at the physics step and renders it at the frame\n"
-            "rate (OSMesa, no display needed): DIR/frame_00000.png onwards, with\n"
-            "DIR/telemetry.csv and DIR/summary.json. The ghost is the optimal landing at\n"
-            "the same time since the failure (solved first, a few seconds); the HUD shows\n"
-            "the telemetry row of the step drawn. --live-ghost re-plans the ghost from the\n"
-            "helicopter's state as it flies (deterministic: at every 0.1 s, each plan\n"
-            "shown 0.1 s later) and shows the survivability gauge. --audio writes the soundtrack, "
-            "exactly\n"
-            "as long as the frames. Make a video with, e.g.,\n"
-            "  ffmpeg -framerate 30 -i DIR/frame_%05d.png -i FILE.wav -c:v libx264 \\\n"
-            "    -pix_fmt yuv420p -c:a aac -shortest replay.mp4\n"
-            "example: autorot replay scenarios/default.json --pilot flight-test "
-            "--frames out/frames --hv out/hv.json");
-        return -1;
-    }
-    a->scenario_path = c->pos[0];
     a->camera = -1;
     a->dir = cli_str(c, "frames", NULL);
     if (!a->dir) {
@@ -169,13 +198,6 @@ static int replay_parse(replay_job *j, int argc, char **argv)
     a->debrief_path = cli_str(c, "debrief", NULL);
     a->record_path = cli_str(c, "record", NULL);
     a->audio_path = cli_str(c, "audio", NULL);
-    char why[1200];
-    if (a->audio_path && replay_audio_path_check(a->audio_path, why, sizeof why)) {
-        file_error_set(&c->err, "command line", 0, "--audio", a->audio_path,
-                       "FILE.wav in a directory that exists or can be made", "%s", why);
-        cli_print_error(c);
-        return 2;
-    }
     return 0;
 }
 
@@ -183,9 +205,26 @@ static int replay_parse(replay_job *j, int argc, char **argv)
 static int replay_load(replay_job *j)
 {
     replay_args *a = &j->a;
-    if (app_load_scenario("replay", a->scenario_path, &j->sc)) return 2;
-    if (a->camera < 0) a->camera = (int)j->sc->camera;
     file_error ferr;
+    if (a->lesson_name) {
+        j->L = malloc(sizeof *j->L);
+        j->sc = malloc(sizeof *j->sc);
+        if (!j->L || !j->sc) {
+            fprintf(stderr, "autorot replay: out of memory\n");
+            return 1;
+        }
+        if (lesson_open(a->lesson_name, j->L, j->sc, &ferr)) {
+            cli_report("replay", &ferr);
+            return 2;
+        }
+        if (cli_files_input(&j->c, &j->files, "--lesson", j->L->path)) {
+            cli_print_error(&j->c);
+            return 2;
+        }
+    } else if (app_load_scenario("replay", a->scenario_path, &j->sc)) {
+        return 2;
+    }
+    if (a->camera < 0) a->camera = (int)j->sc->camera;
     if (app_pilot_choose(&j->c, j->sc, &j->ap)) {
         cli_print_error(&j->c);
         return 2;
@@ -213,6 +252,7 @@ static int replay_load(replay_job *j)
     }
     /* Every file it reads and writes, before the solve and the flight. */
     static const char *const dir_files[] = {"telemetry.csv", "summary.json", NULL};
+    static const char *const wav_exts[] = {".wav", NULL};
     cli_files *files = &j->files;
     cli *c = &j->c;
     if (app_telemetry_rate(c, j->sc->physics_step_s, &a->telemetry_every) ||
@@ -222,7 +262,8 @@ static int replay_load(replay_job *j)
         cli_files_frames_dir(c, files, "--frames", a->dir, dir_files, "frame_", ".png") ||
         (a->record_path && cli_files_output(c, files, "--record", a->record_path, NULL)) ||
         (a->debrief_path &&
-         cli_files_output(c, files, "--debrief", a->debrief_path, cli_image_exts))) {
+         cli_files_output(c, files, "--debrief", a->debrief_path, cli_image_exts)) ||
+        (a->audio_path && cli_files_output(c, files, "--audio", a->audio_path, wav_exts))) {
         cli_print_error(c);
         return 2;
     }
@@ -238,20 +279,11 @@ static int replay_load(replay_job *j)
             return 2;
         }
     }
-    /* The H-V file: a missing one is not an error (autorot hv may not have run yet). */
-    j->hv_inset = true;
-    if (a->hv_path) {
-        struct stat st;
-        if (stat(a->hv_path, &st) != 0 && errno == ENOENT) {
-            fprintf(stderr,
-                    "autorot replay: %s does not exist yet (autorot hv writes it); the H-V "
-                    "inset is left out\n",
-                    a->hv_path);
-            j->hv_inset = false;
-        } else if (hv_inset_load(a->hv_path, &j->hv, &j->hv_n, &ferr)) {
-            cli_report("replay", &ferr);
-            return 2;
-        }
+    if (cli_has(c, "no-hv") && a->hv_path) {
+        file_error_set(&c->err, "command line", 0, "--no-hv", NULL, "--hv FILE or --no-hv",
+                       "--hv and --no-hv: choose one");
+        cli_print_error(c);
+        return 2;
     }
     /* The frames directory: ours alone from here, cleared of an earlier replay and marked
      * incomplete until the summary is written. */
@@ -269,6 +301,15 @@ static int replay_load(replay_job *j)
             fprintf(stderr, "autorot replay: %s\n", j->msg);
         return drc == 1 ? 2 : 1;
     }
+    /* The H-V inset's diagram (a --hv file that does not exist yet is left out, with a note;
+     * the cache's is computed the first time, before the flight). */
+    const hv_source_def hd = {.cmd = "replay",
+                              .hv_path = a->hv_path,
+                              .off = cli_has(c, "no-hv") || !a->hud,
+                              .scenario_path = j->sc->path,
+                              .aero = (model_aero)a->aero,
+                              .compute = true};
+    if (hv_source_open(&j->hv, &hd)) return 2;
     model_opts mo = {.aero = (model_aero)a->aero};
     model_init(&j->m, &j->sc->heli, j->sc->air_density_kg_m3, &mo);
     /* Bad recordings, and a flight-test pilot that cannot glide, are bad input: the pilot
@@ -294,12 +335,63 @@ static int replay_solve_and_pilot(replay_job *j)
     if ((a->want_ghost && !a->live) || a->debrief_path || j->ap.kind == SCENARIO_PILOT_OPTIMAL)
         app_optimal_solve_reported(&j->opt, "replay", " (the ghost)", ": the replay has no ghost",
                                    j->sc, (model_aero)a->aero, a->rate_limits);
-    if (j->ap.have_pl) return 0; /* created before the solve */
-    file_error ferr;
-    const int prc = app_pilot_create(&j->ap, j->sc, &j->m, &j->opt, &ferr, j->msg, sizeof j->msg);
-    if (prc == 2) cli_report("replay", &ferr);
-    if (prc == 1) fprintf(stderr, "autorot replay: %s\n", j->msg);
-    return prc;
+    if (!j->ap.have_pl) { /* else created before the solve */
+        file_error ferr;
+        const int prc =
+            app_pilot_create(&j->ap, j->sc, &j->m, &j->opt, &ferr, j->msg, sizeof j->msg);
+        if (prc == 2) cli_report("replay", &ferr);
+        if (prc == 1) fprintf(stderr, "autorot replay: %s\n", j->msg);
+        if (prc) return prc;
+    }
+    /* A lesson's power recovery, flown by the headless pilots around their autorotation. */
+    pilot_recovery_def rd;
+    if (j->L && lesson_recovery_def(j->L, &rd) &&
+        app_pilot_wrap_recovery(&j->ap, &rd, &j->m, j->msg, sizeof j->msg)) {
+        fprintf(stderr, "autorot replay: %s\n", j->msg);
+        return 1;
+    }
+    return 0;
+}
+
+/* The lesson's callouts over the flown rows (the window's, live) and its grade. Returns 0, or
+ * 1 after printing why. */
+static int replay_lesson(replay_job *j)
+{
+    lesson_callouts_init(&j->callouts);
+    lesson_monitor *mon = lesson_monitor_create(j->L, &j->sc->heli);
+    if (!mon) {
+        fprintf(stderr, "autorot replay: out of memory\n");
+        return 1;
+    }
+    for (int i = 0; i < j->fl.rows.n; i++) {
+        lesson_event ev[LESSON_EVENTS_MAX];
+        const int n = lesson_monitor_row(mon, &j->fl.rows.rows[i], ev, LESSON_EVENTS_MAX);
+        lesson_callouts_add(&j->callouts, ev, n);
+        for (int k = 0; k < n; k++)
+            fprintf(stderr, "autorot replay: %s at %.1f s: %s\n", j->L->name, ev[k].t_s,
+                    ev[k].text);
+    }
+    lesson_monitor_destroy(mon);
+    const lesson_optimum lo = {.traj = j->opt.usable ? &j->opt.so.landing.traj : NULL,
+                               .height_at_failure_m = j->opt.so.height_at_failure_m};
+    j->grade = lesson_grade(j->L, &j->sc->heli, j->fl.rows.rows, j->fl.rows.n, &j->fl.summary,
+                            j->fl.status, j->opt.usable ? &lo : NULL, j->msg, sizeof j->msg);
+    if (!j->grade) {
+        fprintf(stderr, "autorot replay: the lesson's grade: %s\n", j->msg);
+        return 1;
+    }
+    return 0;
+}
+
+/* A frame's lesson callouts, and its designated point as the touchdown zone. */
+static void replay_decorate(void *ctx, render_frame *f)
+{
+    const replay_job *j = ctx;
+    lesson_callouts_fill(&j->callouts, f->time_since_failure_s, &f->hud);
+    if (j->L->has_point) { /* a pad of 20 m at the point */
+        f->touchdown_begin_m = j->L->point_x_m - 10.0;
+        f->touchdown_end_m = j->L->point_x_m + 10.0;
+    }
 }
 
 /* The frames directory, the output files and the flight. Returns 0, 1 or 2. */
@@ -335,7 +427,7 @@ static int replay_run_flight(replay_job *j)
         rd->ghost = &j->opt.so.landing.traj;
         rd->ghost_height_at_failure_m = j->opt.so.height_at_failure_m;
     }
-    rd->keep_rows = a->debrief_path != NULL || a->audio_path != NULL;
+    rd->keep_rows = a->debrief_path != NULL || a->audio_path != NULL || j->L != NULL;
     if (world_system_init()) {
         fprintf(stderr, "autorot replay: cannot initialise ODE\n");
         return 1;
@@ -365,6 +457,7 @@ static int replay_run_flight(replay_job *j)
         live_ghost_lost_words(live_ghost_get_stats(j->lg), words, sizeof words);
         if (words[0]) fprintf(stderr, "autorot replay: the live ghost: %s\n", words);
     }
+    if (j->L && replay_lesson(j)) return 1;
     replay_frame_range(&j->fl, a->from_s, a->to_s, &j->first, &j->count);
     if (j->count == 0) {
         char from[32] = "the start", to[32] = "the end";
@@ -392,16 +485,20 @@ static int replay_draw(replay_job *j)
     def.camera = flight_view_camera((scenario_camera_kind)a->camera);
     def.ghost = j->rd.ghost != NULL || (j->lg && a->want_ghost);
     def.hud = a->hud;
-    def.hv_inset = j->hv_inset;
-    const flight_view_opts view = {
-        .ghost = def.ghost, .hv_boundary = j->hv, .hv_boundary_count = j->hv_n};
+    def.hv_inset = j->hv.kind != HV_SOURCE_OFF;
+    const flight_view_opts view = {.ghost = def.ghost,
+                                   .hv_boundary = j->hv.boundary,
+                                   .hv_boundary_count = j->hv.n,
+                                   .hv_note = j->hv.note[0] ? j->hv.note : NULL};
     const replay_frames_def fd = {.flight = &j->fl,
                                   .heli = &j->sc->heli,
                                   .first = j->first,
                                   .count = j->count,
                                   .render = &def,
                                   .view = &view,
-                                  .dir = a->dir};
+                                  .dir = a->dir,
+                                  .decorate = j->L ? replay_decorate : NULL,
+                                  .decorate_ctx = j};
     if (replay_frames_write(&fd, &j->frames, j->msg, sizeof j->msg)) {
         fprintf(stderr, "autorot replay: %s\n", j->msg);
         return 1;
@@ -417,6 +514,7 @@ static json_t *replay_summary(const replay_job *j, double wall_s)
     const app_optimal *opt = &j->opt;
     json_t *o = json_object();
     json_object_set_new(o, "scenario", json_string(j->sc->path));
+    if (j->L) json_object_set_new(o, "lesson", json_deep_copy(j->grade));
     json_object_set_new(o, "pilot", json_string(j->ap.pl.name));
     json_object_set_new(o, "aero", json_string(model_aero_name(j->m.opts.aero)));
     json_object_set_new(o, "camera", json_string(replay_cameras[a->camera]));
@@ -451,17 +549,16 @@ static json_t *replay_summary(const replay_job *j, double wall_s)
         json_object_set_new(o, "ghost_rate_limited",
                             json_boolean(opt->usable && opt->so.rate_limited));
     }
-    json_object_set_new(o, "hv", a->hv_path && j->hv_inset ? json_string(a->hv_path) : json_null());
-    json_object_set_new(o, "hv_inset", json_boolean(a->hud && j->hv_inset));
-    json_object_set_new(o, "hv_boundary_points", json_integer(j->hv_n));
+    json_object_set_new(o, "hv_inset", json_boolean(a->hud && j->hv.kind != HV_SOURCE_OFF));
+    hv_source_summary_add(&j->hv, o);
     json_object_set_new(o, "telemetry", json_string("telemetry.csv"));
     if (a->record_path) json_object_set_new(o, "recording", json_string(a->record_path));
     json_object_set_new(o, "debrief",
                         a->debrief_path && j->debrief_ok ? json_string(a->debrief_path)
                                                          : json_null());
     json_object_set_new(o, "debrief_flare",
-                        j->have_fd && j->debrief_ok ? json_string(j->flare_path) : json_null());
-    if (j->have_fd) json_object_set_new(o, "flare", flare_debrief_flight_json(&j->fd, 0));
+                        j->fd && j->debrief_ok ? json_string(j->flare_path) : json_null());
+    if (j->fd) json_object_set_new(o, "flare", flare_debrief_flight_json(j->fd, 0));
     const bool audio = a->audio_path && j->audio_ok;
     json_object_set_new(o, "audio", audio ? json_string(a->audio_path) : json_null());
     if (audio) {
@@ -483,23 +580,22 @@ static int replay_flare(replay_job *j, const char *label)
         fprintf(stderr, "autorot replay: --debrief %s: the name is too long\n", j->a.debrief_path);
         return -1;
     }
-    if (flare_debrief_init(&j->fd, j->sc, t, j->opt.so.height_at_failure_m, j->msg,
-                           sizeof j->msg)) {
+    j->fd = flare_debrief_create(j->sc, t, j->opt.so.height_at_failure_m, j->msg, sizeof j->msg);
+    if (!j->fd) {
         fprintf(stderr, "autorot replay: the flare debrief: %s\n", j->msg);
         return -1;
     }
-    j->have_fd = true;
-    if (flare_debrief_add(&j->fd, label, j->fl.rows.rows, j->fl.rows.n, &j->fl.summary, j->msg,
+    if (flare_debrief_add(j->fd, label, j->fl.rows.rows, j->fl.rows.n, &j->fl.summary, j->msg,
                           sizeof j->msg) ||
-        flare_debrief_figure_write(&j->fd, j->flare_path, j->msg, sizeof j->msg)) {
+        flare_debrief_figure_write(j->fd, j->flare_path, j->msg, sizeof j->msg)) {
         fprintf(stderr, "autorot replay: the flare debrief: %s\n", j->msg);
-        if (j->fd.n_flights == 0) { /* nothing measured: no flare keys */
-            flare_debrief_free(&j->fd);
-            j->have_fd = false;
+        if (flare_debrief_count(j->fd) == 0) { /* nothing measured: no flare keys */
+            flare_debrief_destroy(j->fd);
+            j->fd = NULL;
         }
         return -1;
     }
-    fprintf(stderr, "autorot replay: %s\n", j->fd.flights[0].words);
+    fprintf(stderr, "autorot replay: %s\n", flare_debrief_words(j->fd, 0));
     return 0;
 }
 
@@ -568,9 +664,11 @@ static void replay_job_free(replay_job *j)
     live_ghost_destroy(j->lg);
     if (j->ode) world_system_close();
     app_pilot_free(&j->ap);
-    if (j->have_fd) flare_debrief_free(&j->fd);
+    flare_debrief_destroy(j->fd);
     app_optimal_free(&j->opt);
-    free(j->hv);
+    json_decref(j->grade);
+    hv_source_free(&j->hv);
+    free(j->L);
     free(j->sc);
     free(j);
 }

@@ -14,6 +14,7 @@
 #include "app/run/run_io.h"
 #include "app/run/run_summary.h"
 #include "app/view/live_ghost.h"
+#include "app/view/live_replan.h"
 #include "input/recording.h"
 #include "sim/files/scenario.h"
 #include "sim/files/telemetry.h"
@@ -155,14 +156,10 @@ static int sim_fly(sim_job *j, session_def *d, session_status *st)
     }
     if (!j->lg) {
         *st = session_run(j->s);
-    } else {
-        do {
-            *st = session_step(j->s);
-            if (*st != SESSION_ERROR && live_ghost_after_step(j->lg, j->s)) {
-                fprintf(stderr, "autorot sim: out of memory recording the live ghost's flight\n");
-                return 1;
-            }
-        } while (*st == SESSION_RUNNING);
+    } else if (live_replan_fly(j->s, j->lg, NULL, st, msg, sizeof msg)) {
+        /* the loop the window's debrief flies too (app/view/live_replan.h) */
+        fprintf(stderr, "autorot sim: %s\n", msg);
+        return 1;
     }
     const file_error *rec_err = pilot_recorded_input_error(&j->ap.pl);
     if (rec_err) { /* the recording is too short: bad input, and no output */
@@ -213,14 +210,14 @@ static void sim_job_free(sim_job *j)
     free(j->sc);
 }
 
-static const cli_command sim_command = {
+const cli_command cmd_sim_cli = {
     .name = "sim",
     .opts = sim_opts,
     .n_opts = (int)(sizeof sim_opts / sizeof sim_opts[0]),
     .min_pos = 1,
     .max_pos = 1,
-    .pos_names = "scenario file",
-    .usage = "SCENARIO.json [--pilot P] [--aero A] [--telemetry FILE.csv] [--record FILE.csv]",
+    .pos_names = "scenario file or name",
+    .usage = "SCENARIO [--pilot P] [--aero A] [--telemetry FILE.csv] [--record FILE.csv]",
     .what = "Flies a scenario headless on the fixed physics step: powered trim, the\n"
             "power failure, the pilot's autorotation, and a touchdown graded safe, hard\n"
             "or crash. Prints a JSON summary (verdict, reason, touchdown speeds,\n"
@@ -230,8 +227,10 @@ static const cli_command sim_command = {
             "(the same flight on every run); --record writes the inputs of any\n"
             "pilot, and --pilot recorded:FILE flies them again to the same\n"
             "telemetry, bit for bit.\n"
-            "example: autorot sim scenarios/default.json --pilot flight-test "
-            "--telemetry out/telemetry.csv",
+            "SCENARIO is a file or a name (autorot scenarios lists them).\n"
+            "example: autorot sim default --pilot flight-test --telemetry out/telemetry.csv",
+    .summary = "fly a scenario headless to a graded touchdown, with telemetry",
+    .complete = "@scenario",
 };
 
 int cmd_sim(int argc, char **argv)
@@ -244,7 +243,7 @@ int cmd_sim(int argc, char **argv)
     int rc;
     session_def d;
     session_status st = SESSION_ERROR;
-    if (cli_start(&j->c, &sim_command, argc, argv, &rc)) {
+    if (cli_start(&j->c, &cmd_sim_cli, argc, argv, &rc)) {
         free(j);
         return rc;
     }

@@ -2,6 +2,7 @@
 #include "input/controls.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 static double clamp(double x, double lo, double hi)
@@ -22,6 +23,11 @@ void input_controls_init(input_controls *ic, double trim_collective, double trim
     y->trim = y->position = clamp(trim_cyclic, -1.0, 1.0);
     c->key_rate_per_s = collective_key_rate_per_s;
     y->key_rate_per_s = cyclic_key_rate_per_s;
+    input_control *t = &ic->c[INPUT_THROTTLE];
+    t->lo = 0.0;
+    t->hi = 1.0;
+    t->trim = t->position = 1.0;
+    t->key_rate_per_s = INPUT_THROTTLE_KEY_RATE;
 }
 
 void input_controls_attach(input_controls *ic, input_control_id id, bool rate, double rate_per_s)
@@ -95,6 +101,18 @@ void input_controls_centre(input_controls *ic, input_control_id id)
     c->position = c->trim;
 }
 
+void input_controls_set(input_controls *ic, input_control_id id, double position)
+{
+    input_control *c = &ic->c[id];
+    keys_took_over(c);
+    if (isfinite(position)) c->position = clamp(position, c->lo, c->hi);
+}
+
+void input_controls_set_key_rate(input_controls *ic, input_control_id id, double rate_per_s)
+{
+    ic->c[id].key_rate_per_s = rate_per_s;
+}
+
 void input_controls_step(input_controls *ic, double dt_s)
 {
     for (int i = 0; i < INPUT_CONTROLS; i++) {
@@ -127,4 +145,28 @@ const char *input_pickup_name(input_pickup p)
     default:
         return "keys";
     }
+}
+
+input_controls *input_controls_create(void)
+{
+    return calloc(1, sizeof(input_controls));
+}
+
+void input_controls_destroy(input_controls *ic)
+{
+    free(ic);
+}
+
+input_control_status input_controls_status(const input_controls *ic, input_control_id id)
+{
+    const input_control *c = &ic->c[id];
+    return (input_control_status){.state = c->state,
+                                  .position = c->position,
+                                  .device_position = c->device_position,
+                                  .have_device = c->have_device};
+}
+
+long input_controls_pickups(const input_controls *ic)
+{
+    return ic->pickups;
 }

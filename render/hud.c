@@ -8,7 +8,8 @@
  * right: the H-V inset. Top centre, under the warnings: the touchdown verdict once known. Left,
  * under the flight data, when the frame asks for it: the survivability gauge (E* from here, its
  * bands and words). Bottom left: the window's notices. Font:
- * DejaVu Sans (Debian fonts-dejavu-core) through cairo's toy text API. */
+ * DejaVu Sans (Debian fonts-dejavu-core) through cairo's toy text API. Centre, under the
+ * time and warnings (and under the verdict when there is one): a lesson's callouts. */
 #include "render/render_internal.h"
 #include "sim/model/units.h"
 
@@ -49,7 +50,13 @@ void render_hud_format(const render_frame *f, render_hud_text *o)
         10.0 * round(units_fpm(h->descent_rate_mps) / 10.0) + 0.0);
     FMT(pitch, isfinite(h->pitch_rad), "%+.1f\xc2\xb0", units_deg(h->pitch_rad));
     FMT(time, isfinite(f->time_since_failure_s), "T%+.1f s", f->time_since_failure_s);
-    snprintf(o->engine, sizeof o->engine, "%s", f->engine_failed ? "ENGINE OUT" : "ENGINE ON");
+    /* After a simulated failure the engine idles: the needles split until they join again. */
+    const bool split =
+        h->engine_speed_ratio > 0.0 && fabs(h->engine_speed_ratio - h->rotor_speed_ratio) > 0.01;
+    snprintf(o->engine, sizeof o->engine, "%s",
+             !f->engine_failed             ? "ENGINE ON"
+             : h->engine_speed_ratio > 0.0 ? (split ? "ENGINE IDLE" : "ENGINE ON")
+                                           : "ENGINE OUT");
     FMT(collective, isfinite(h->collective), "%.0f %%", 100.0 * h->collective);
     if (!isfinite(h->cyclic))
         snprintf(o->cyclic, sizeof o->cyclic, "---");
@@ -146,6 +153,19 @@ static hud_rgb rpm_color(const render_rpm_arcs *a, double pct)
     return c_red;
 }
 
+/* A dial's needle from its centre, length len, at pct. */
+static void dial_needle(cairo_t *cr, double cx, double cy, double len, double pct, double width,
+                        hud_rgb c)
+{
+    const double an = dial_angle(pct);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_width(cr, width);
+    cairo_move_to(cr, cx, cy);
+    cairo_line_to(cr, cx + len * cos(an), cy + len * sin(an));
+    set_rgb(cr, c, 1.0);
+    cairo_stroke(cr);
+}
+
 static void draw_rotor_dial(cairo_t *cr, const render_def *def, const render_frame *f,
                             const render_hud_text *t)
 {
@@ -185,16 +205,13 @@ static void draw_rotor_dial(cairo_t *cr, const render_def *def, const render_fra
             text(cr, cx + (r - 26) * c, cy + (r - 26) * s + 5, 13, false, AL_CENTER, c_grey, num);
         }
     }
-    /* Needle. */
+    /* The engine's needle (orange, thinner, shorter) under the rotor's, when it is shown. */
+    const double ept = 100.0 * f->hud.engine_speed_ratio;
+    if (isfinite(ept) && ept > 0.0) dial_needle(cr, cx, cy, r - 14, ept, 3.0, c_orange);
+    /* The rotor's needle. */
     double pct = 100.0 * f->hud.rotor_speed_ratio;
     if (isfinite(pct)) {
-        double an = dial_angle(pct);
-        cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-        cairo_set_line_width(cr, 5.0);
-        cairo_move_to(cr, cx, cy);
-        cairo_line_to(cr, cx + (r - 4) * cos(an), cy + (r - 4) * sin(an));
-        set_rgb(cr, c_white, 1.0);
-        cairo_stroke(cr);
+        dial_needle(cr, cx, cy, r - 4, pct, 5.0, c_white);
         cairo_arc(cr, cx, cy, 7, 0, 2 * UNITS_PI);
         cairo_fill(cr);
     }
@@ -354,7 +371,8 @@ static void draw_hv_inset(cairo_t *cr, double W, double H, const render_hud *h)
         cairo_stroke(cr);
     } else {
         /* Say why there is no region, rather than leave the pilot to read "safe" off it. */
-        text(cr, ax + aw / 2, ay + 16, 11, false, AL_CENTER, c_grey, "no H-V diagram (--hv FILE)");
+        text(cr, ax + aw / 2, ay + 16, 11, false, AL_CENTER, c_grey,
+             h->hv_note ? h->hv_note : "no H-V diagram (--hv FILE)");
     }
     /* Track and the present point. */
     if (h->hv_track && h->hv_track_count > 1) {
@@ -466,6 +484,35 @@ static void draw_verdict(cairo_t *cr, double W, double H, const render_hud *h,
     }
 }
 
+/* The callouts' box (design units): the centre column under the warnings, or under the
+ * verdict once there is one. */
+#define CALLOUT_W      500.0
+#define CALLOUT_LINE_H 38.0
+static void callout_box(double W, const render_hud *h, int n, double box[4])
+{
+    const int warnings = (h->low_rotor_rpm ? 1 : 0) + (h->vortex_ring ? 1 : 0);
+    const double top = h->verdict != RENDER_VERDICT_NONE ? 324.0 : 114.0 + 48.0 * warnings;
+    box[0] = 0.5 * W - 0.5 * CALLOUT_W, box[1] = top, box[2] = CALLOUT_W;
+    box[3] = 10.0 + CALLOUT_LINE_H * n;
+}
+
+static void draw_callouts(cairo_t *cr, double W, const render_hud *h)
+{
+    const int n = h->callout_count < RENDER_CALLOUTS_MAX ? h->callout_count : RENDER_CALLOUTS_MAX;
+    if (n <= 0) return;
+    double b[4];
+    callout_box(W, h, n, b);
+    panel(cr, b[0], b[1], b[2], b[3]);
+    for (int i = 0; i < n; i++) {
+        const render_callout *k = &h->callouts[i];
+        const hud_rgb c = k->level == RENDER_NOTICE_WARNING   ? c_red
+                          : k->level == RENDER_NOTICE_CAUTION ? c_yellow
+                                                              : c_white;
+        text(cr, 0.5 * W, b[1] + 5 + CALLOUT_LINE_H * (i + 0.72), i == 0 ? 24.0 : 19.0, true,
+             AL_CENTER, c, k->text);
+    }
+}
+
 /* Not below 0.6: smaller text would not read; the layout still fits down to 640 x 360. */
 static double hud_scale(int width, int height)
 {
@@ -512,6 +559,19 @@ int render_hud_rects(int width, int height, const render_frame *f,
         memcpy(r[n++], g, sizeof g);
     }
     if (nn > 0) memcpy(r[n++], nb, sizeof nb);
+    const int nc =
+        f->hud.callout_count < RENDER_CALLOUTS_MAX ? f->hud.callout_count : RENDER_CALLOUTS_MAX;
+    if (nc > 0) {
+        /* Inside the centre column's rectangle (it is as wide): only what reaches below it
+         * (overlapping rectangles would blend the overlay twice). */
+        double cb[4];
+        callout_box(W, &f->hud, nc, cb);
+        const double below = r[2][1] + r[2][3], bottom = cb[1] + cb[3];
+        if (bottom > below) {
+            const double rb[4] = {r[2][0], below, r[2][2], bottom - below};
+            memcpy(r[n++], rb, sizeof rb);
+        }
+    }
     for (int i = 0; i < n; i++) {
         int x0 = (int)floor(r[i][0] * s) - 2, y0 = (int)floor(r[i][1] * s) - 2;
         int x1 = (int)ceil((r[i][0] + r[i][2]) * s) + 2,
@@ -558,5 +618,6 @@ void render_hud_draw(cairo_t *cr, int width, int height, const render_def *def,
     draw_verdict(cr, W, H, &f->hud, &t);
     draw_gauge(cr, &f->hud, &t);
     draw_notices(cr, W, H, &f->hud);
+    draw_callouts(cr, W, &f->hud);
     cairo_restore(cr);
 }

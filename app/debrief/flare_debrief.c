@@ -1,5 +1,5 @@
 /* flare_debrief.c: flights against the optimum, JSON and words (see flare_debrief.h). */
-#include "app/debrief/flare_debrief.h"
+#include "app/debrief/flare_debrief_internal.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -10,28 +10,48 @@
 #include "app/cli/output.h"
 #include "sim/model/units.h"
 
-int flare_debrief_init(flare_debrief *d, const scenario *sc, const trajectory *optimal,
-                       double optimal_height_at_failure_m, char *msg, size_t msg_size)
+flare_debrief *flare_debrief_create(const scenario *sc, const trajectory *optimal,
+                                    double optimal_height_at_failure_m, char *msg, size_t msg_size)
 {
-    memset(d, 0, sizeof *d);
+    flare_debrief *d = calloc(1, sizeof *d);
+    if (!d) {
+        snprintf(msg, msg_size, "out of memory");
+        return NULL;
+    }
     d->sc = sc;
     flare_rules_default(&d->rules);
-    if (!optimal) return 0;
+    if (!optimal) return d;
     if (flare_history_from_trajectory(&d->optimal_history, optimal, optimal_height_at_failure_m,
                                       msg, msg_size) ||
         flare_measure(&d->optimal_history, &sc->heli, &d->rules, &d->optimal, msg, msg_size)) {
-        flare_history_free(&d->optimal_history);
-        return -1;
+        flare_debrief_destroy(d);
+        return NULL;
     }
     d->have_optimal = true;
-    return 0;
+    return d;
 }
 
-void flare_debrief_free(flare_debrief *d)
+void flare_debrief_destroy(flare_debrief *d)
 {
+    if (!d) return;
     for (int i = 0; i < d->n_flights; i++) flare_history_free(&d->flights[i].history);
     flare_history_free(&d->optimal_history);
-    memset(d, 0, sizeof *d);
+    free(d);
+}
+
+int flare_debrief_count(const flare_debrief *d)
+{
+    return d->n_flights;
+}
+
+const char *flare_debrief_label(const flare_debrief *d, int i)
+{
+    return i >= 0 && i < d->n_flights ? d->flights[i].label : "";
+}
+
+const char *flare_debrief_words(const flare_debrief *d, int i)
+{
+    return i >= 0 && i < d->n_flights ? d->flights[i].words : "";
 }
 
 int flare_debrief_add(flare_debrief *d, const char *label, const telemetry_row *rows, int n_rows,
@@ -305,12 +325,24 @@ void flare_words(const flare_figures *p, const flare_figures *o, const heli_para
     } else {
         put(&b, "No cyclic flare%s. ", o ? ", nor in the optimum" : "");
     }
-    /* The touchdown. */
-    put(&b, "Touchdown ");
-    put_touchdown(&b, p);
-    if (o) {
-        put(&b, " against ");
-        put_touchdown(&b, o);
+    /* The touchdown, or why there was none. */
+    const touchdown_result *g = &p->graded;
+    if (g->verdict != TOUCHDOWN_NONE && isfinite(g->ellipse)) {
+        put(&b, "Touchdown ");
+        put_touchdown(&b, p);
+        if (o) {
+            put(&b, " against ");
+            put_touchdown(&b, o);
+        }
+    } else {
+        if (g->verdict == TOUCHDOWN_NONE)
+            put(&b, "The flight ended before it reached the ground");
+        else
+            put(&b, "No touchdown to grade: %s", g->reason);
+        if (o) {
+            put(&b, "; the optimum's touchdown: ");
+            put_touchdown(&b, o);
+        }
     }
     put(&b, ".");
 }

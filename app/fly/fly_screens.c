@@ -1,13 +1,16 @@
 /* fly_screens.c: the window's whole-screen pictures (see fly_screens.h). */
 #include "app/fly/fly_screens.h"
 
+#include "app/cli/output.h"
+
 #include <cairo.h>
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
-#define SCREEN_FONT "DejaVu Sans"
+#define SCREEN_FONT           "DejaVu Sans"
+#define FLY_BRIEFING_LINE_MAX 4096 /* a paragraph wrapped */
 
 static cairo_t *screen_begin(fly_picture *p, cairo_surface_t **s)
 {
@@ -44,20 +47,58 @@ static double scale_of(const fly_picture *p)
     return fmax(fmin(p->width / 1280.0, p->height / 720.0), 0.5);
 }
 
-void fly_screen_message(fly_picture *p, const char *title, const char *const *lines, int n)
+int fly_screen_wrap(const char *text, int width, char lines[][FLY_SCREEN_LINE], int max)
+{
+    int n = 0;
+    for (const char *p = text; *p && n < max;) { /* each paragraph ('\n') wrapped at spaces */
+        const char *nl = strchr(p, '\n');
+        char para[FLY_BRIEFING_LINE_MAX];
+        snprintf(para, sizeof para, "%.*s", nl ? (int)(nl - p) : (int)strlen(p), p);
+        const char *q = para;
+        const int before = n;
+        for (int len; n < max && (len = output_wrap(&q, width)) > 0;)
+            snprintf(lines[n++], FLY_SCREEN_LINE, "%.*s", len, q - len);
+        if (!nl) break;
+        if (n == before && n < max) lines[n++][0] = '\0'; /* a blank line stays */
+        p = nl + 1;
+    }
+    return n;
+}
+
+void fly_screen_progress(fly_picture *p, const char *title, const char *const *lines, int n,
+                         double progress, const char *keys)
 {
     cairo_surface_t *s;
     cairo_t *cr = screen_begin(p, &s);
     const double k = scale_of(p), cx = 0.5 * p->width;
-    double y = 0.4 * p->height;
+    double y = 0.3 * p->height;
     cairo_set_source_rgb(cr, 1, 1, 1);
     text(cr, cx, y, 40 * k, true, 0, title);
     cairo_set_source_rgb(cr, 0.8, 0.84, 0.88);
     for (int i = 0; i < n && i < 8; i++) {
-        y += 38 * k;
-        text(cr, cx, y, 22 * k, false, 0, lines[i]);
+        y += 34 * k;
+        text(cr, cx, y, 21 * k, false, 0, lines[i]);
+    }
+    if (progress >= 0.0) {
+        const double w = 0.5 * p->width, h = 16 * k, x = cx - 0.5 * w;
+        y += 40 * k;
+        cairo_set_source_rgb(cr, 0.25, 0.28, 0.32);
+        cairo_rectangle(cr, x, y, w, h);
+        cairo_fill(cr);
+        cairo_set_source_rgb(cr, 0.2, 0.65, 0.95);
+        cairo_rectangle(cr, x, y, w * fmin(progress, 1.0), h);
+        cairo_fill(cr);
+    }
+    if (keys) {
+        cairo_set_source_rgb(cr, 0.2, 0.8, 1.0);
+        text(cr, cx, p->height - 40 * k, 19 * k, false, 0, keys);
     }
     screen_end(cr, s);
+}
+
+void fly_screen_message(fly_picture *p, const char *title, const char *const *lines, int n)
+{
+    fly_screen_progress(p, title, lines, n, -1.0, NULL);
 }
 
 void fly_screen_calibration(fly_picture *p, const fly_calibration_view *v)

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "app/cli/cli.h"
+#include "app/cli/cli_find.h"
 #include "sim/files/atomic_file.h"
 
 /* A file's failure (its path and failing step) as "autorot CMD: ...". */
@@ -29,7 +30,9 @@ int app_load_scenario(const char *cmd, const char *path, scenario **out)
         return 2;
     }
     file_error ferr;
-    if (scenario_load(path, sc, &ferr)) {
+    char found[CLI_FIND_PATH_MAX];
+    if (cli_find_file(CLI_FIND_SCENARIO, path, found, sizeof found, &ferr) ||
+        scenario_load(found, sc, &ferr)) {
         cli_report(cmd, &ferr);
         free(sc);
         return 2;
@@ -44,6 +47,11 @@ void app_optimal_solve_reported(app_optimal *o, const char *cmd, const char *wha
 {
     fprintf(stderr, "autorot %s: solving the optimal landing%s...\n", cmd, what);
     app_optimal_solve(o, sc, aero, rate_limits);
+    app_optimal_report(o, cmd, unusable_note);
+}
+
+void app_optimal_report(const app_optimal *o, const char *cmd, const char *unusable_note)
+{
     if (!o->usable) {
         if (unusable_note)
             fprintf(stderr, "autorot %s: no optimal landing (%s)%s\n", cmd, o->message,
@@ -137,8 +145,14 @@ int app_telemetry_rate(cli *c, double physics_step_s, int *every)
     if (cli_number(c, "telemetry-hz", 1, 1000, "Hz", 100, &hz)) return -1;
     const double step_hz = 1.0 / physics_step_s, steps = step_hz / hz;
     const double n = floor(steps + 0.5);
-    if (n >= 1.0 && fabs(n / steps - 1.0) <= 1e-9) {
+    /* A rate as the messages print it (333.333, or 333.3, for a row every 3 steps of 1 ms) is
+     * that rate: its row interval is a whole number of steps to a thousandth of a step, so
+     * that a thousand rows drift from the rate asked for by less than one step. */
+    if (n >= 1.0 && fabs(steps - n) <= 1e-3) {
         *every = (int)n;
+        if (fabs(n / steps - 1.0) > 1e-9)
+            fprintf(stderr, "autorot %s: telemetry at %.9g Hz, a row every %.0f physics steps\n",
+                    c->command, step_hz / n, n);
         return 0;
     }
     /* The two nearest rates the step gives (a row every lo or hi steps). */
@@ -189,5 +203,47 @@ int app_mkdirs(const char *dir)
         errno = ENOTDIR;
         return -1;
     }
+    return 0;
+}
+
+int app_run_kept(const char *cmd, const char *label, const scenario *sc, const model_opts *mo,
+                 app_pilot *ap, telemetry_rows *kept, session_status *status,
+                 session_summary *summary)
+{
+    session_def d;
+    session_def_default(&d);
+    d.sc = sc;
+    d.opts = *mo;
+    d.pilot = &ap->pl;
+    d.telemetry_every = app_telemetry_every(100.0, sc->physics_step_s);
+    d.on_row = telemetry_rows_keep;
+    d.row_ctx = kept;
+    app_pilot_session_setup(ap, &d);
+    file_error start_err;
+    file_error_clear(&start_err);
+    d.bad_input = &start_err;
+    char msg[512];
+    session *s = session_create(&d, msg, sizeof msg);
+    if (!s) {
+        if (start_err.message[0]) {
+            cli_report(cmd, &start_err);
+            return 2;
+        }
+        fprintf(stderr, "autorot %s: %s: %s\n", cmd, label, msg);
+        return 1;
+    }
+    *status = session_run(s);
+    *summary = *session_get_summary(s);
+    session_destroy(s);
+    const file_error *rec_err = pilot_recorded_input_error(&ap->pl);
+    if (rec_err) { /* a recording too short for the run: bad input */
+        cli_report(cmd, rec_err);
+        return 2;
+    }
+    if (kept->oom) {
+        fprintf(stderr, "autorot %s: %s: out of memory keeping the telemetry\n", cmd, label);
+        return 1;
+    }
+    if (summary->message[0]) fprintf(stderr, "autorot %s: %s: %s\n", cmd, label, summary->message);
     return 0;
 }

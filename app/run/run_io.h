@@ -15,8 +15,9 @@
 #include "input/recording.h"
 #include "sim/files/telemetry.h"
 
-/* Loads and checks the scenario file into a new *out (the caller frees it). Returns 0, or 2
- * after printing "autorot CMD: FILE:LINE: ..." (bad input). */
+/* Loads and checks the scenario into a new *out (the caller frees it): path is a file or a
+ * name (app/cli/cli_find.h), and (*out)->path the file found. Returns 0, or 2 after printing
+ * "autorot CMD: FILE:LINE: ..." (bad input; a name that matches nothing lists those that do). */
 int app_load_scenario(const char *cmd, const char *path, scenario **out);
 
 /* app_optimal_solve, reported: "solving the optimal landing<what>...", the rate limits'
@@ -41,6 +42,10 @@ typedef struct app_run_io {
  * (telemetry_path); either may be NULL. Returns the pilot to fly (the recorder or ap's own), or
  * NULL after printing why. gauge_columns: the telemetry has the live ghost's gauge columns
  * (telemetry_file_open_gauge; its rows then come from live_ghost_row). */
+/* The second half of app_optimal_solve_reported, for a solve made elsewhere (the window's
+ * background job): the fallback, status, time and E, or why there is none and unusable_note. */
+void app_optimal_report(const app_optimal *o, const char *cmd, const char *unusable_note);
+
 pilot *app_run_io_open(app_run_io *io, const char *cmd, const scenario *sc, model_aero aero,
                        app_pilot *ap, const char *telemetry_path, const char *record_path,
                        bool gauge_columns);
@@ -51,6 +56,15 @@ int app_run_io_commit(app_run_io *io);
 
 /* Removes what was not committed and frees the recorder. */
 void app_run_io_close(app_run_io *io);
+
+/* One flight of ap's pilot (created) in sc with aerodynamics mo, its telemetry rows kept at
+ * 100 Hz in kept (the debrief's and the grade's rate) and its status and summary, for the
+ * commands that fly several pilots (debrief, grade). Reports on stderr as "autorot CMD: LABEL:
+ * ..." (the run's message too). Returns 0; 2 after printing bad input (the scenario cannot be
+ * flown from its start, a recording too short); 1 after printing a failure. */
+int app_run_kept(const char *cmd, const char *label, const scenario *sc, const model_opts *mo,
+                 app_pilot *ap, telemetry_rows *kept, session_status *status,
+                 session_summary *summary);
 
 /* mkdir -p. Returns 0 or -1 (errno). */
 int app_mkdirs(const char *dir);

@@ -33,6 +33,8 @@ void run_summary_add(json_t *o, const session_summary *sum, session_status st)
                         touched ? output_real(units_kt(td->u_mps)) : json_null());
     json_object_set_new(o, "touchdown_w_fps",
                         touched ? output_real(td->w_mps / UNITS_MPS_PER_FPS) : json_null());
+    /* From the first contact to the end of the run: a skid's slide, a wheel's roll-out. */
+    json_object_set_new(o, "ground_run_m", touched ? output_real(sum->ground_run_m) : json_null());
     json_object_set_new(o, "failure_time_s", output_real(sum->failure_time_s));
     json_object_set_new(o, "end_time_s", output_real(sum->end_time_s));
     json_object_set_new(o, "rotor_min_percent", output_real(100.0 * sum->rotor_min_ratio));
@@ -43,6 +45,18 @@ void run_summary_add(json_t *o, const session_summary *sum, session_status st)
     json_object_set_new(o, "max_descent_rate_fpm",
                         output_real(units_fpm(sum->max_descent_rate_mps)));
     json_object_set_new(o, "trim_power_kw", output_real(sum->trim.power_w / 1e3));
+    /* A simulated failure's power recovery: the steady hover or climb that ended the run. */
+    if (sum->power_recovered) {
+        json_t *pr = json_object();
+        json_object_set_new(pr, "kind", json_string(sum->recovery_hover ? "hover" : "climb"));
+        json_object_set_new(pr, "time_s", output_real(sum->recovery_start_s - sum->failure_time_s));
+        json_object_set_new(pr, "height_ft", output_real(units_ft(sum->recovery_height_m)));
+        json_object_set_new(pr, "engine_rejoined_s",
+                            output_real(sum->engine_rejoined_time_s - sum->failure_time_s));
+        json_object_set_new(o, "power_recovery", pr);
+    } else {
+        json_object_set_new(o, "power_recovery", json_null());
+    }
     char hash[32];
     snprintf(hash, sizeof hash, "%016llx", (unsigned long long)sum->telemetry_hash);
     json_object_set_new(o, "telemetry_hash", json_string(hash));

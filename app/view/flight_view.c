@@ -55,15 +55,6 @@ void flight_view_destroy(flight_view *v)
     free(v);
 }
 
-void flight_view_reset(flight_view *v)
-{
-    v->n = 0;
-    v->n_path = 0;
-    v->failed_seen = false;
-    v->x_fail_m = v->azimuth_rad = v->last_t_s = 0.0;
-    low_rotor_warning_init(&v->low_rotor);
-}
-
 int flight_view_count(const flight_view *v)
 {
     return v->n;
@@ -110,6 +101,13 @@ void flight_view_hud_from_row(const telemetry_row *r, const heli_params *p, rend
     h->pitch_rad = r->pitch_rad;
     h->collective = heli_collective_position(p, r->collective_rad);
     h->cyclic = heli_cyclic_position(p, r->cyclic_rad);
+    /* The engine needle once the throttle has been used (a simulated failure's idle, its
+     * spool-up): it then differs from the rotor's. A real failure's engine winds down to 0 and
+     * is not drawn, so the HUD of every flight without the throttle is as it was. */
+    const bool throttled =
+        r->throttle < 1.0 || (r->engine_rad_s > 0.0 &&
+                              fabs(r->engine_rad_s - r->rotor_rad_s) > 1e-3 * p->rotor_speed_rad_s);
+    h->engine_speed_ratio = throttled ? r->engine_rad_s / p->rotor_speed_rad_s : 0.0;
 }
 
 render_camera_kind flight_view_camera(scenario_camera_kind k)
@@ -183,7 +181,7 @@ static void view_ghost(flight_view *v, flight_sample *smp, const trajectory *t, 
     gp->pitch_rad = x[TRAJ_PITCH];
     gp->rotor_azimuth_rad = v->azimuth_rad;
     gp->tail_rotor_azimuth_rad =
-        fmod(FLIGHT_VIEW_TAIL_ROTOR_RATIO * v->azimuth_rad, 2.0 * UNITS_PI);
+        fmod(p->sound.tail_rotor_gear_ratio * v->azimuth_rad, 2.0 * UNITS_PI);
     /* The flapping of the ghost's rotor: the model at its state and controls. */
     const double xk[MODEL_NX_KERNEL] = {x[TRAJ_U], x[TRAJ_W], x[TRAJ_PITCH], x[TRAJ_Q],
                                         x[TRAJ_OMEGA]};
@@ -275,7 +273,7 @@ static flight_sample *view_sample(flight_view *v, const session *s)
     pose->pitch_rad = sn->s.pitch_rad;
     pose->rotor_azimuth_rad = sn->rotor_azimuth_rad;
     pose->tail_rotor_azimuth_rad =
-        fmod(FLIGHT_VIEW_TAIL_ROTOR_RATIO * sn->rotor_azimuth_rad, 2.0 * UNITS_PI);
+        fmod(p->sound.tail_rotor_gear_ratio * sn->rotor_azimuth_rad, 2.0 * UNITS_PI);
     pose->flap_rad = isfinite(sn->eval.beta_c) ? sn->eval.beta_c : 0.0;
     smp->on_ground = sum->touchdown.verdict != TOUCHDOWN_NONE;
     smp->verdict = view_verdict(sum->touchdown.verdict);
@@ -356,6 +354,7 @@ void flight_view_frame(const flight_view *v, int k, const flight_view_opts *o, r
     h->hv_boundary_count = o->hv_boundary ? o->hv_boundary_count : 0;
     h->hv_track = v->track;
     h->hv_track_count = k + 1;
+    h->hv_note = o->hv_note;
     h->verdict = smp->verdict;
     if (smp->verdict != RENDER_VERDICT_NONE)
         snprintf(h->verdict_reason, sizeof h->verdict_reason, "%s", smp->verdict_reason);

@@ -219,12 +219,15 @@ static int load_failure(const json_doc *d, scenario *s, double height_ft)
 {
     const json_t *f;
     if (json_doc_get_object(d, d->root, "", "failure", true, &f) < 0) return -1;
-    static const char *const keys[] = {"time_s", "below_height_ft", "manual", NULL};
+    static const char *const keys[] = {"time_s", "below_height_ft", "manual", "simulated", NULL};
     if (json_doc_check_keys(d, f, "failure", keys)) return -1;
+    if (json_doc_get_bool(d, f, "failure", "simulated", false, &s->failure_simulated) < 0)
+        return -1;
     const char *one = "exactly one of \"time_s\", \"below_height_ft\" or \"manual\": true";
-    if (json_object_size(f) != 1)
-        return json_doc_error(d, "failure", one, "gives %zu triggers; it must give %s",
-                              json_object_size(f), one);
+    const size_t triggers = json_object_size(f) - (json_object_get(f, "simulated") ? 1 : 0);
+    if (triggers != 1)
+        return json_doc_error(d, "failure", one, "gives %zu triggers; it must give %s", triggers,
+                              one);
     const double climb = trim_climb_mps(s);
     char allowed[160];
     if (json_object_get(f, "time_s")) {
@@ -523,10 +526,11 @@ static int load_doc(const json_doc *d, const char *path, scenario *out, uint64_t
         const double kg_max = g.weight_max_n / HELI_G_MPS2;
         snprintf(allowed, sizeof allowed, "%.10g to less than %.6g kg (the landing gear)",
                  0.5 * heli.mass_kg, kg_max);
-        return json_doc_error(d, "environment.gross_weight_kg", allowed,
-                              "must be %s: at this weight a wheel of %s sinks into the ground "
-                              "by more than its radius at rest",
-                              allowed, heli_path);
+        return json_doc_error(
+            d, "environment.gross_weight_kg", allowed,
+            "must be %s: at this weight %s of %s sinks into the ground "
+            "by more than its radius at rest",
+            allowed, s->heli.gear_kind == HELI_GEAR_SKIDS ? "a skid end" : "a wheel", heli_path);
     }
     const char *bad = heli_params_check(&s->heli);
     if (bad)

@@ -265,20 +265,22 @@ static int replan_reload(replan *r, trajectory *pa, double c[2], replan_result *
     return 0;
 }
 
-/* The lowest wheel's depth below its ground-contact level at zero pitch, over the attitudes
- * the elastic problem allows (its hard bound, 70 deg either way): the c.g.'s reference can be
- * at most the wheels' excess minus this below the ground before the touchdown. */
+/* The lowest contact's depth below the gear's ground-contact level at zero pitch (the wheels,
+ * or the skids' toes, heels and tail-rotor guard: heli_gear_contacts, as the wheel rows have
+ * them), over the attitudes the elastic problem allows (its hard bound, 70 deg either way):
+ * the c.g.'s reference can be at most the wheels' excess minus this below the ground before
+ * the touchdown. */
 static double replan_wheel_depth_min(const heli_params *p)
 {
-    const double gx[2] = {p->main_gear_x_m, p->tail_gear_x_m};
-    const double gz[2] = {p->main_gear_z_m, p->tail_gear_z_m};
-    const double gr[2] = {p->main_wheel_radius_m, p->tail_wheel_radius_m};
-    const double gh = fmax(gz[0] + gr[0], gz[1] + gr[1]);
+    heli_contact gc[HELI_CONTACTS_MAX];
+    const int ng = heli_gear_contacts(p, gc);
+    const double gh = fmax(gc[0].z_m + gc[0].radius_m, gc[1].z_m + gc[1].radius_m);
     double lo = HUGE_VAL;
     for (int i = -140; i <= 140; i++) {
         const double th = units_rad(0.5 * i);
         double d = -HUGE_VAL;
-        for (int k = 0; k < 2; k++) d = fmax(d, -gx[k] * sin(th) + gz[k] * cos(th) + gr[k] - gh);
+        for (int k = 0; k < ng; k++)
+            d = fmax(d, -gc[k].x_m * sin(th) + gc[k].z_m * cos(th) + gc[k].radius_m - gh);
         lo = fmin(lo, d);
     }
     return lo;

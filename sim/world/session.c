@@ -18,6 +18,10 @@ struct session {
     bool touched;
     bool done;
     double touchdown_t;
+    /* The power recovery's steady flight: since when (negative: not now) and from where. */
+    double hover_since_s, hover_height_m;
+    double climb_since_s, climb_height_m;
+    double touchdown_x; /* distance at the first gear contact (the ground run's start) */
 };
 
 void session_def_default(session_def *def)
@@ -70,26 +74,25 @@ session *session_create(const session_def *def, char *err, size_t err_size)
     const trim_result *tr = &s->sum.trim;
     /* The start is in the air: the lowest wheel clear of the ground at the trim attitude (the
      * height is the wheels' at zero pitch; a nose-up hover trim lowers the tail wheel). */
-    bool tail;
+    int lowest = HELI_CONTACT_MAIN;
     const double pitch = tr->x[MODEL_PITCH];
-    const double clear = world_wheel_clearance_m(&s->m.p, sc->initial_height_m, pitch, &tail);
+    const double clear = world_wheel_clearance_m(&s->m.p, sc->initial_height_m, pitch, &lowest);
+    const char *which = heli_contact_name(&s->m.p, lowest);
     if (!(clear > 0.0)) {
         char value[32], allowed[96];
         const double need_ft = (sc->initial_height_m - clear) / UNITS_M_PER_FT;
         snprintf(value, sizeof value, "%.10g", sc->initial_height_m / UNITS_M_PER_FT);
         snprintf(allowed, sizeof allowed, "more than %.3g and at most 10000 ft", need_ft);
         snprintf(err, err_size,
-                 "%s: initial.height_ft = %s: at the trim attitude (pitch %.1f deg) the %s wheel "
+                 "%s: initial.height_ft = %s: at the trim attitude (pitch %.1f deg) the %s "
                  "starts %.2g ft into the ground; the start must be %s",
-                 sc->path, value, units_deg(pitch), tail ? "tail" : "main", -clear / UNITS_M_PER_FT,
-                 allowed);
+                 sc->path, value, units_deg(pitch), which, -clear / UNITS_M_PER_FT, allowed);
         if (def->bad_input)
             file_error_set(def->bad_input, sc->path, sc->initial_height_line, "initial.height_ft",
                            value, allowed,
-                           "at the trim attitude (pitch %.1f deg) the %s wheel starts %.2g ft into "
-                           "the ground: must be %s",
-                           units_deg(pitch), tail ? "tail" : "main", -clear / UNITS_M_PER_FT,
-                           allowed);
+                           "at the trim attitude (pitch %.1f deg) the %s starts %.2g ft into the "
+                           "ground: must be %s",
+                           units_deg(pitch), which, -clear / UNITS_M_PER_FT, allowed);
         free(s);
         return NULL;
     }
@@ -111,6 +114,9 @@ session *session_create(const session_def *def, char *err, size_t err_size)
         return NULL;
     }
     s->sum.failure_time_s = -1.0;
+    s->sum.engine_rejoined_time_s = -1.0;
+    s->sum.recovery_start_s = -1.0;
+    s->hover_since_s = s->climb_since_s = -1.0;
     s->sum.rotor_min_ratio = s->sum.rotor_max_ratio = 1.0;
     s->sum.max_load_factor = 1.0;
     return s;
@@ -125,7 +131,10 @@ void session_destroy(session *s)
 
 void session_trigger_failure(session *s)
 {
-    world_fail_engine(s->w);
+    if (s->sc->failure_simulated)
+        world_fail_engine_simulated(s->w);
+    else
+        world_fail_engine(s->w);
     if (s->sum.failure_time_s < 0.0) {
         s->sum.failure_time_s = world_get(s->w)->t_s;
         s->sum.failure_distance_m = world_get(s->w)->s.x_m;
@@ -192,6 +201,48 @@ static void session_fill_row(session *s, const world_snapshot *sn)
     r->power_w = e->torque_n_m * sn->s.omega_rad_s;
     r->gear_force_n = sn->gear_force_n;
     r->engine_failed = sn->engine_failed ? 1.0 : 0.0;
+    r->throttle = sn->throttle;
+    r->engine_rad_s = sn->engine_speed_rad_s;
+}
+
+/* The power recovery (session.h): steady powered flight after a simulated failure, a hover or
+ * a climb, ends the run once held long enough. Returns true when it ends it. */
+static bool session_recovery(session *s, const world_snapshot *sn)
+{
+    session_summary *sum = &s->sum;
+    if (!sn->failure_simulated || s->touched) return false;
+    const heli_params *p = &s->m.p;
+    if (sn->engine_joined && sum->engine_rejoined_time_s < 0.0)
+        sum->engine_rejoined_time_s = sn->t_s;
+    const bool powered =
+        sn->engine_joined && sn->s.omega_rad_s >= p->low_rotor_warning_ratio * p->rotor_speed_rad_s;
+    const bool hover = powered && fabs(sn->s.u_mps) <= SESSION_HOVER_SPEED_MPS &&
+                       fabs(sn->s.w_mps) <= SESSION_RECOVERY_SINK_MPS;
+    const bool climb = powered && sn->s.w_mps <= -SESSION_RECOVERY_SINK_MPS;
+    if (!hover) s->hover_since_s = -1.0;
+    if (!climb) s->climb_since_s = -1.0;
+    if (hover && s->hover_since_s < 0.0) {
+        s->hover_since_s = sn->t_s;
+        s->hover_height_m = sn->height_m;
+    }
+    if (climb && s->climb_since_s < 0.0) {
+        s->climb_since_s = sn->t_s;
+        s->climb_height_m = sn->height_m;
+    }
+    const double hold = SESSION_RECOVERY_HOLD_S - 1e-9;
+    if (hover && sn->t_s - s->hover_since_s >= hold) {
+        sum->recovery_hover = true;
+        sum->recovery_start_s = s->hover_since_s;
+        sum->recovery_height_m = s->hover_height_m;
+    } else if (climb && sn->t_s - s->climb_since_s >= hold) {
+        sum->recovery_hover = false;
+        sum->recovery_start_s = s->climb_since_s;
+        sum->recovery_height_m = s->climb_height_m;
+    } else {
+        return false;
+    }
+    sum->power_recovered = true;
+    return true;
 }
 
 static void session_track(session *s, const world_snapshot *sn)
@@ -209,6 +260,21 @@ static void session_track(session *s, const world_snapshot *sn)
         sum->max_load_factor = fmax(sum->max_load_factor, sn->load_factor);
         sum->max_descent_rate_mps = fmax(sum->max_descent_rate_mps, sn->s.w_mps);
     }
+}
+
+/* After the first contact: the ground run's length, and for skids what can still crash it
+ * (touchdown.h): the tail-rotor guard on the ground, or the nose dug in. A crash stays one. */
+static void session_ground_run(session *s, const world_snapshot *sn)
+{
+    s->sum.ground_run_m = sn->s.x_m - s->touchdown_x;
+    const heli_params *p = &s->m.p;
+    touchdown_result *td = &s->sum.touchdown;
+    if (p->gear_kind != HELI_GEAR_SKIDS || td->verdict == TOUCHDOWN_CRASH) return;
+    const double after = sn->t_s - s->touchdown_t;
+    if (sn->guard_contact)
+        touchdown_ground_crash(p, TOUCHDOWN_GUARD_STRIKE, after, sn->s.pitch_rad, td);
+    else if (sn->s.pitch_rad < p->touchdown_pitch_min_rad)
+        touchdown_ground_crash(p, TOUCHDOWN_NOSE_OVER, after, sn->s.pitch_rad, td);
 }
 
 session_status session_step(session *s)
@@ -233,6 +299,9 @@ session_status session_step(session *s)
         .step_s = sc->physics_step_s,
         .t_since_failure_s = session_time_since_failure(s, sn->t_s),
         .engine_failed = sn->engine_failed,
+        .failure_simulated = sn->failure_simulated,
+        .throttle = sn->throttle,
+        .engine_joined = sn->engine_joined,
         .pilot_delay_s = sc->pilot_delay_s,
         .snap = sn,
         .heli = &s->m.p,
@@ -249,6 +318,20 @@ session_status session_step(session *s)
         return SESSION_ERROR;
     }
     pilot_clamp_to_rigging(&s->m.p, &th0, &ths);
+    /* The throttle: where the flight puts it (open, closed after a simulated failure), or the
+     * pilot's. */
+    double throttle = sn->failure_simulated ? 0.0 : 1.0;
+    if (pl->throttle && pl->throttle(pl->self, &obs, &throttle) != 0) {
+        snprintf(s->sum.message, sizeof s->sum.message, "pilot %s: %s", pl->name,
+                 pl->error ? pl->error(pl->self) : "failed");
+        return SESSION_ERROR;
+    }
+    if (!isfinite(throttle)) {
+        snprintf(s->sum.message, sizeof s->sum.message,
+                 "pilot %s: non-finite throttle at t = %.3f s", pl->name, sn->t_s);
+        return SESSION_ERROR;
+    }
+    world_set_throttle(s->w, throttle);
 
     const world_status ws = world_step(s->w, th0, ths);
     s->sum.steps++;
@@ -276,29 +359,40 @@ session_status session_step(session *s)
         s->sum.steps == 1 ? TELEMETRY_HASH_INIT : s->sum.telemetry_hash, &s->row);
     session_track(s, sn);
 
-    if (!s->touched && (sn->main_contact || sn->tail_contact) && !sn->engine_failed) {
+    const bool contact = sn->main_contact || sn->tail_contact || sn->guard_contact;
+    if (!s->touched && contact && !sn->engine_failed) {
         /* Not a power-failure landing: nothing to grade. */
         char due[48] = "";
         if (sc->failure_kind == SCENARIO_FAILURE_AT_TIME)
             snprintf(due, sizeof due, " (due at %.3f s)", sc->failure_time_s);
         snprintf(s->sum.message, sizeof s->sum.message,
-                 "the %s wheel touched the ground at t = %.3f s, before the power failure%s: no "
+                 "the %s touched the ground at t = %.3f s, before the power failure%s: no "
                  "autorotation to grade",
-                 sn->main_contact ? "main" : "tail", sn->t_s, due);
+                 heli_contact_name(&s->m.p, sn->main_contact   ? HELI_CONTACT_MAIN
+                                            : sn->tail_contact ? HELI_CONTACT_TAIL
+                                                               : HELI_CONTACT_GUARD),
+                 sn->t_s, due);
         s->done = true;
         return SESSION_ERROR;
     }
-    if (!s->touched && (sn->main_contact || sn->tail_contact)) {
+    if (!s->touched && contact) {
         s->touched = true;
         s->touchdown_t = sn->t_s;
+        s->touchdown_x = sn->s.x_m;
         touchdown_grade(&s->m.p, sn->t_s, sn->s.u_mps, sn->s.w_mps, sn->s.pitch_rad,
                         sn->s.omega_rad_s, &s->sum.touchdown);
+        if (sn->guard_contact)
+            touchdown_ground_crash(&s->m.p, TOUCHDOWN_GUARD_STRIKE, 0.0, sn->s.pitch_rad,
+                                   &s->sum.touchdown);
+    } else if (s->touched) {
+        session_ground_run(s, sn);
     }
     if (s->def.telemetry_every > 0 && s->def.on_row &&
         (s->sum.steps % s->def.telemetry_every == 0 || s->sum.steps == 1))
         s->def.on_row(s->def.row_ctx, &s->row);
 
     if (s->touched && sn->t_s - s->touchdown_t >= s->def.settle_s - 1e-9) s->done = true;
+    if (session_recovery(s, sn)) s->done = true;
     if (s->def.max_steps > 0 && s->sum.steps >= s->def.max_steps && !s->done) {
         s->done = true;
         if (!s->touched)

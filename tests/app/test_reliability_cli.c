@@ -165,7 +165,7 @@ TEST(tail_wheel_under_the_cg)
                                      NULL};
     scenario_file("tail0.json", ed);
     snprintf(args, sizeof args, "sim '%s'", at(path, sizeof path, "tail0.json"));
-    cli_bad(tmp, args, "s58-tail_gear_x_m-0.json:70: field 'landing_gear.tail_gear_x_m' = 0",
+    cli_bad(tmp, args, "s58-tail_gear_x_m-0.json:72: field 'landing_gear.tail_gear_x_m' = 0",
             "at least -30 and less than -3.34303 m");
 }
 
@@ -403,6 +403,26 @@ TEST(options_checked_before_work)
                   "not 50 Hz: %.300s", t);
     }
     free(t);
+    /* A rate as the refusal prints it is taken (333.333 Hz from 1 ms: a row every 3 steps), and
+     * so is the same rate to fewer digits (333.3: within a thousandth of a step a row); 333 is
+     * a thousandth of the rate off, a hundredth of a step a row: refused. */
+    static const char *const rates[] = {"333.333", "333.3", "30.303"};
+    for (int i = 0; i < 3; i++) {
+        snprintf(a, sizeof a, "sim %s --pilot hold --telemetry-hz %s --telemetry '%s'", S, rates[i],
+                 f);
+        char err[2048];
+        json_decref(run_json(a, 0, err, sizeof err));
+        CHECK_MSG(strstr(err, "a row every") != NULL, "%s: %s", rates[i], err);
+        t = cli_read_file(f, &n);
+        if (t) {
+            const char *every3 = "\n0.003,", *every33 = "\n0.033,";
+            CHECK_MSG(strstr(t, i < 2 ? every3 : every33) != NULL && strstr(t, "\n0.002,") == NULL,
+                      "%s Hz: not every %d steps: %.200s", rates[i], i < 2 ? 3 : 33, t);
+        }
+        free(t);
+    }
+    snprintf(a, sizeof a, "sim %s --telemetry-hz 333", S);
+    bad_before_work(a, "'--telemetry-hz' = 333", "333.333 Hz (a row every 3 steps)", NULL);
     /* An output naming an input or another output, through other spellings and links. */
     char heli[600];
     at(heli, sizeof heli, "helicopters/s58.json");
@@ -543,7 +563,7 @@ TEST(fly_files_before_the_window)
     bad_script("buttons0.json", 0, "{\"t_s\": 1.0, \"button\": 0}",
                "buttons0.json:3: field 'events[0].button' = 0", "the device has no buttons");
     snprintf(a, sizeof a, "fly %s --logbook %s", S, S);
-    bad_before_work(a, "'--logbook' = scenarios/default.json", "Not a directory", NULL);
+    bad_before_work(a, "'--logbook' = scenarios/default.json", "is not an autorot logbook", NULL);
     /* What loads still reaches the display (here: none, exit 1), an H-V file yet to be
      * written with a note. */
     cli_result *r = malloc(sizeof *r);

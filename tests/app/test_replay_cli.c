@@ -91,10 +91,10 @@ TEST(record_and_replay_bit_for_bit)
     char *r = cli_read_file(rec_path, &n);
     CHECK(r != NULL);
     if (r) {
-        static const char head[] = "# autorot-recording format_version 2\n# scenario_hash ";
+        static const char head[] = "# autorot-recording format_version 3\n# scenario_hash ";
         CHECK(strncmp(r, head, sizeof head - 1) == 0);
         CHECK(strstr(r, "\n# aero modified\n# failure_source scenario\n"
-                        "step,collective_rad,cyclic_rad,failure\n0,") != NULL);
+                        "step,collective_rad,cyclic_rad,throttle,failure\n0,") != NULL);
         char end[64];
         snprintf(end, sizeof end, "\n# end %d steps\n", rec ? (int)num(rec, "steps") : -1);
         CHECK(strstr(r, end) != NULL && strstr(r, end)[strlen(end)] == '\0');
@@ -152,24 +152,26 @@ TEST(bad_recordings)
         const char *where, *what;
     } cases[] = {
         {"fmt.csv", 1, "# some-other-format format_version 1\n", "fmt.csv:1", "'format'"},
-        {"ver.csv", 1, "# autorot-recording format_version 3\n", "ver.csv:1", "format_version"},
+        {"ver.csv", 1, "# autorot-recording format_version 4\n", "ver.csv:1", "format_version"},
         {"hash.csv", 2, "# scenario_hash 0123456789abcdef\n", "hash.csv:2", "scenario_hash"},
         {"step.csv", 4, "# physics_step_s 0.002\n", "step.csv:4", "physics_step_s"},
         {"aero.csv", 5, "# aero fancy\n", "aero.csv:5", "'aero'"},
         {"aero2.csv", 5, "# aero simple\n", "aero2.csv:5", "--aero simple"},
         {"src.csv", 6, "# failure_source wind\n", "src.csv:6", "failure_source"},
-        {"cols.csv", 7, "step,collective,cyclic,failure\n", "cols.csv:7", "columns"},
-        {"mono.csv", 109, "100,0.14,-0.03,0\n", "mono.csv:109", "'step' = 100"},
-        {"gap.csv", 109, "103,0.14,-0.03,0\n", "gap.csv:109", "'step' = 103"},
-        {"nan.csv", 110, "102,nan,-0.03,0\n", "nan.csv:110", "collective_rad"},
-        {"inf.csv", 110, "102,0.14,inf,0\n", "inf.csv:110", "cyclic_rad"},
-        {"rig.csv", 111, "103,0.5,-0.03,0\n", "rig.csv:111", "rigging"},
-        {"cyc.csv", 111, "103,0.14,-0.5,0\n", "cyc.csv:111", "cyclic_rad"},
+        {"cols.csv", 7, "step,collective,cyclic,throttle,failure\n", "cols.csv:7", "columns"},
+        {"mono.csv", 109, "100,0.14,-0.03,1,0\n", "mono.csv:109", "'step' = 100"},
+        {"gap.csv", 109, "103,0.14,-0.03,1,0\n", "gap.csv:109", "'step' = 103"},
+        {"nan.csv", 110, "102,nan,-0.03,1,0\n", "nan.csv:110", "collective_rad"},
+        {"inf.csv", 110, "102,0.14,inf,1,0\n", "inf.csv:110", "cyclic_rad"},
+        {"rig.csv", 111, "103,0.5,-0.03,1,0\n", "rig.csv:111", "rigging"},
+        {"cyc.csv", 111, "103,0.14,-0.5,1,0\n", "cyc.csv:111", "cyclic_rad"},
         /* The failure row moved (to step 104, or off the scenario's step 2000). */
-        {"fail2.csv", 112, "104,0.14,-0.03,1\n", "fail2.csv:112", "scenario fails it at 2.000 s"},
-        {"nofail.csv", 2008, "2000,0.14,-0.03,0\n", "nofail.csv:2008", "recording does not"},
-        {"flag.csv", 112, "104,0.14,-0.03,2\n", "flag.csv:112", "'failure' = 2"},
-        {"fields.csv", 112, "104,0.14,-0.03\n", "fields.csv:112", "fields"},
+        {"fail2.csv", 112, "104,0.14,-0.03,1,1\n", "fail2.csv:112", "scenario fails it at 2.000 s"},
+        {"nofail.csv", 2008, "2000,0.14,-0.03,1,0\n", "nofail.csv:2008", "recording does not"},
+        {"flag.csv", 112, "104,0.14,-0.03,1,2\n", "flag.csv:112", "'failure' = 2"},
+        {"fields.csv", 112, "104,0.14,-0.03,1\n", "fields.csv:112", "fields"},
+        {"thr.csv", 112, "104,0.14,-0.03,1.5,0\n", "thr.csv:112", "'throttle' = 1.5"},
+        {"thrn.csv", 112, "104,0.14,-0.03,nan,0\n", "thrn.csv:112", "throttle"},
         {"empty.csv", 8, NULL, "empty.csv:8", "too short"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
@@ -194,7 +196,7 @@ TEST(bad_recordings)
         CHECK(cut != NULL);
         const char *tails[][3] = {
             {"endn.csv", "# end 5 steps\n", "the end line counts 5 steps"},
-            {"after.csv", "# end 3000 steps\n3000,0.14,-0.03,0\n", "goes on after its end"},
+            {"after.csv", "# end 3000 steps\n3000,0.14,-0.03,1,0\n", "goes on after its end"},
             {"short.csv", "# end 3000 steps\n", "too short"},
         };
         for (int i = 0; i < 3 && cut; i++) {
@@ -524,7 +526,8 @@ TEST(sim_optimal_pilot_lands)
 
 /* The soundtrack: --audio writes a 16-bit 48 kHz stereo WAV exactly as long as the frames'
  * flight time (N frames at fps: N / fps s, to one sample period), starting at the first
- * frame's time, into a directory it makes; the engine's firing note (4.5 x 11.72 x 239 / 60 =
+ * frame's time, into an existing directory (the frames directory the replay makes is one); the
+ * engine's firing note (4.5 x 11.72 x 239 / 60 =
  * 210 Hz) sounds before the failure and is gone after it. */
 static double wav_tone(const int16_t *x, size_t n, size_t stride, double fs, double f)
 {
@@ -549,7 +552,7 @@ TEST(replay_audio_as_long_as_the_frames)
 {
     char args[1200], dir[300], wav[300];
     snprintf(dir, sizeof dir, "%s/frames-audio", tmp);
-    snprintf(wav, sizeof wav, "%s/sound/new/replay.wav", tmp);
+    snprintf(wav, sizeof wav, "%s/frames-audio/replay.wav", tmp);
     snprintf(args, sizeof args,
              "replay scenarios/default.json --pilot flight-test --no-ghost --no-hud --frames '%s' "
              "--size 64x64 --fps 24 --from -1 --to 1.5 --audio '%s'",
@@ -615,17 +618,24 @@ TEST(replay_bad_input)
     BAD("--no-ghost --from 500", "'--from' = 500", "the run's span after the failure");
     BAD("--no-ghost --from 117", "--from 117 s", "after the failure"); /* after the flight */
     /* --audio is checked before anything is flown or written. */
-    char file[300], wavdir[300], opt[400];
+    char file[300], wavdir[300], opt[700];
     snprintf(file, sizeof file, "%s/plain-file", tmp);
     write_file(file, "x", 1);
     snprintf(wavdir, sizeof wavdir, "%s/dir.wav", tmp);
     mkdir(wavdir, 0755);
-    BAD("--audio out.mp3", "--audio", "WAV file");
+    BAD("--audio out.mp3", "--audio", "ending in .wav");
     BAD("--audio", "--audio", "value");
     snprintf(opt, sizeof opt, "--audio '%s/sound.wav'", file);
     BAD(opt, "--audio", "is not a directory");
     snprintf(opt, sizeof opt, "--audio '%s'", wavdir);
     BAD(opt, "--audio", "is a directory");
+    /* An output file goes into a directory that exists, as every command's does (the
+     * soundtrack's used to make its own). */
+    snprintf(opt, sizeof opt, "--audio '%s/no-such-dir/a.wav'", tmp);
+    BAD(opt, "--audio", "does not exist");
+    /* Nor may it be another output. */
+    snprintf(opt, sizeof opt, "--debrief '%s/same.png' --audio '%s/same.png'", tmp, tmp);
+    BAD(opt, "--audio", "ending in .wav");
 #undef BAD
     /* Nothing was written for bad options. */
     char p[400];

@@ -7,9 +7,14 @@
 # 2. A private header (PRIVATE below) is included only from its own folder, and from tests/
 #    (the room's white-box unit tests). Every other header of a room is its public interface.
 # 3. Third-party headers only where their room owns them: no SDL, GL, cairo or libpng in sim/,
-#    no GL or cairo in input/ and audio/, no SDL or GL in render/plot/.
+#    no GL or cairo in input/ and audio/, no SDL or GL in render/plot/, and sqlite3.h in
+#    logbook/ alone (nowhere else in the tree, tests and benches included).
 # 4. sim/world reads only the file layer's value types (the scenario it flies, the telemetry
 #    row it produces, the error record): scenario.h, telemetry.h, file_error.h.
+# 5. A public header re-exports nothing private: it includes no private header, not even its
+#    own folder's (whoever includes the public one would get the private one too).
+# 6. The cockpit model (SDL_FREE below: app/fly's screens, flight and jobs, which a test drives
+#    without SDL) includes no SDL header, directly or through any header of ours it includes.
 # tests/ and bench/ are outside the rooms (they may include any public header; tests/ also
 # private ones). Each violation is printed as FILE:LINE: what; any violation fails the check.
 cmake_minimum_required(VERSION 3.16)
@@ -17,7 +22,8 @@ if(NOT SRC)
   message(FATAL_ERROR "usage: cmake -DSRC=<tree> -P check_boundaries.cmake")
 endif()
 
-set(ROOMS sim/base sim/model sim/files sim/world sim/optimal render/plot render input audio app)
+set(ROOMS sim/base sim/model sim/files sim/world sim/optimal render/plot render input audio logbook
+  app)
 set(DEPS_sim/base "")
 set(DEPS_sim/model sim/base)
 set(DEPS_sim/files sim/base sim/model)
@@ -27,7 +33,9 @@ set(DEPS_render/plot sim/base sim/model sim/files)
 set(DEPS_render sim/base sim/model sim/files render/plot)
 set(DEPS_input sim/base sim/model sim/files sim/world sim/optimal)
 set(DEPS_audio sim/base sim/model sim/files sim/world)
-set(DEPS_app sim/base sim/model sim/files sim/world sim/optimal render/plot render input audio)
+set(DEPS_logbook sim/base sim/model sim/files)
+set(DEPS_app sim/base sim/model sim/files sim/world sim/optimal render/plot render input audio
+  logbook)
 
 set(PRIVATE
   sim/files/json_where.h
@@ -36,7 +44,12 @@ set(PRIVATE
   render/backend.h render/math3d.h
   render/plot/figures_internal.h render/plot/plot_internal.h
   input/controls.h
-  app/fly/fly_calibrate.h app/fly/fly_screens.h app/debrief/flare.h)
+  logbook/logbook_internal.h
+  app/fly/fly_calibrate.h app/fly/cockpit_internal.h app/debrief/flare.h
+  app/debrief/flare_debrief_internal.h)
+
+# The cockpit model's files (regular expressions on the path).
+set(SDL_FREE "^app/fly/(cockpit[a-z_]*|fly|fly_screens|fly_calibrate|logbook)\\.[ch]$")
 
 set(WORLD_FILES_ALLOWED sim/files/scenario.h sim/files/telemetry.h sim/files/file_error.h)
 
@@ -45,6 +58,7 @@ set(BANNED_sim "^(SDL|GL/|cairo|png\\.h)")
 set(BANNED_input "^(GL/|cairo)")
 set(BANNED_audio "^(GL/|cairo)")
 set(BANNED_render/plot "^(SDL|GL/)")
+set(SQLITE_HEADER "^sqlite3")
 
 # The room of a path (relative to SRC), or "" for tests/, bench/ and the rest.
 function(room_of path out)
@@ -83,6 +97,9 @@ foreach(f ${sources})
     continue()
   endif()
   file(READ "${SRC}/${f}" text)
+  set("INC_${f}" "")
+  set("SDL_${f}" "")
+  list(FIND PRIVATE "${f}" f_private)
   foreach(line IN LISTS lines)
     if(NOT line MATCHES "^[ \t]*#[ \t]*include[ \t]*([\"<])([^\">]+)[\">]")
       continue()
@@ -97,6 +114,9 @@ foreach(f ${sources})
     math(EXPR lineno "${lineno} + 1")
     math(EXPR checked "${checked} + 1")
     if(kind STREQUAL "<")
+      if(inc MATCHES "^SDL")
+        set("SDL_${f}" "${lineno}")
+      endif()
       set(banned "")
       if(room MATCHES "^sim/")
         set(banned "${BANNED_sim}")
@@ -106,18 +126,28 @@ foreach(f ${sources})
       if(banned AND inc MATCHES "${banned}")
         message("${f}:${lineno}: <${inc}> is not this room's (${room}) to use")
         math(EXPR violations "${violations} + 1")
+      elseif(inc MATCHES "${SQLITE_HEADER}" AND NOT room STREQUAL "logbook"
+             AND NOT f MATCHES "^tests/boundaries/fixture/")
+        message("${f}:${lineno}: <${inc}> belongs to logbook/ alone")
+        math(EXPR violations "${violations} + 1")
       endif()
       continue()
     endif()
     if(NOT EXISTS "${SRC}/${inc}")
       continue() # a sibling include ("kernel.inc") or generated; the compiler checks those
     endif()
+    list(APPEND "INC_${f}" "${inc}")
     room_of("${inc}" target_room)
     get_filename_component(inc_dir "${inc}" DIRECTORY)
     # Rule 2: private headers.
     list(FIND PRIVATE "${inc}" priv)
     if(priv GREATER -1 AND NOT inc_dir STREQUAL dir AND NOT top STREQUAL "tests")
       message("${f}:${lineno}: \"${inc}\" is private to ${inc_dir}/")
+      math(EXPR violations "${violations} + 1")
+    endif()
+    # Rule 5: a public header re-exports no private one.
+    if(priv GREATER -1 AND NOT room STREQUAL "" AND f MATCHES "\\.h$" AND f_private EQUAL -1)
+      message("${f}:${lineno}: the public header re-exports the private \"${inc}\"")
       math(EXPR violations "${violations} + 1")
     endif()
     if(room STREQUAL "" OR target_room STREQUAL "" OR target_room STREQUAL room)
@@ -138,6 +168,32 @@ foreach(f ${sources})
       endif()
     endif()
   endforeach()
+endforeach()
+
+# Rule 6: the cockpit model's files reach no SDL header through any chain of our includes.
+foreach(f ${sources})
+  if(NOT f MATCHES "${SDL_FREE}" OR NOT DEFINED "INC_${f}")
+    continue()
+  endif()
+  set(seen "${f}")
+  set(todo "${f}")
+  set(chain_${f} "${f}")
+  while(todo)
+    list(POP_FRONT todo g)
+    if(NOT "${SDL_${g}}" STREQUAL "")
+      message("${f}: includes SDL (${chain_${g}}: <SDL...> at line ${SDL_${g}}), but the cockpit model is SDL-free")
+      math(EXPR violations "${violations} + 1")
+      break()
+    endif()
+    foreach(h ${INC_${g}})
+      list(FIND seen "${h}" k)
+      if(k EQUAL -1)
+        list(APPEND seen "${h}")
+        list(APPEND todo "${h}")
+        set(chain_${h} "${chain_${g}} -> ${h}")
+      endif()
+    endforeach()
+  endwhile()
 endforeach()
 
 if(checked EQUAL 0)

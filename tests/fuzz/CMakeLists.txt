@@ -18,6 +18,7 @@ set(fuzz_link -fsanitize=fuzzer,address,undefined)
 # The parsers and what they call, by source file (add a parser's files here).
 set(src ${PROJECT_SOURCE_DIR})
 set(AUTOROT_FUZZ_PARSER_SOURCES
+  ${src}/sim/base/version.c
   ${src}/sim/files/file_error.c
   ${src}/sim/files/hash.c
   ${src}/sim/files/json_where.c
@@ -30,11 +31,17 @@ set(AUTOROT_FUZZ_PARSER_SOURCES
   ${src}/sim/model/model.c
   ${src}/input/recording.c
   ${src}/input/mapping.c
+  ${src}/input/mapping_file.c
   ${src}/input/script.c
   ${src}/app/view/hv_inset.c
+  ${src}/app/debrief/measure_info.c
+  ${src}/app/lesson/lesson_file.c
+  ${src}/app/sweep/sweep_plan.c
 )
 add_library(autorot_fuzz_parsers STATIC ${AUTOROT_FUZZ_PARSER_SOURCES})
 target_include_directories(autorot_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(autorot_fuzz_parsers PRIVATE ${AUTOROT_GENERATED_DIR})
+add_dependencies(autorot_fuzz_parsers autorot_version_header)
 target_compile_options(autorot_fuzz_parsers PRIVATE ${fuzz_compile})
 target_link_libraries(autorot_fuzz_parsers PUBLIC PkgConfig::JANSSON PkgConfig::SDL2 ${MATH_LIB})
 autorot_warnings(autorot_fuzz_parsers)
@@ -61,4 +68,6 @@ autorot_fuzz(fuzz_hv_inset)
 autorot_fuzz(fuzz_json_where)
 autorot_fuzz(fuzz_input_mapping)
 autorot_fuzz(fuzz_input_script)
+autorot_fuzz(fuzz_lesson_file)
+autorot_fuzz(fuzz_sweep_plan)
 # A new parser of outside input: README.md, "Adding a target".

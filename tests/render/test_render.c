@@ -9,6 +9,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 #include "testkit.h"
+#include "trainer_testkit.h"
 
 #include "render/backend.h"
 #include "render/frame_writer.h"
@@ -313,6 +314,16 @@ TEST(hud_strings)
     CHECK_STR(t.pitch, "-3.3\xc2\xb0");
     CHECK_STR(t.rotor, "---");
     CHECK_STR(t.verdict, "");
+    /* After a simulated failure: the engine needle split from the rotor's is "IDLE", joined
+     * again "ON". */
+    f.engine_failed = true;
+    f.hud.rotor_speed_ratio = 1.01;
+    f.hud.engine_speed_ratio = 0.4;
+    render_hud_format(&f, &t);
+    CHECK_STR(t.engine, "ENGINE IDLE");
+    f.hud.engine_speed_ratio = 1.005;
+    render_hud_format(&f, &t);
+    CHECK_STR(t.engine, "ENGINE ON");
 }
 
 /* Fraction of differing pixels inside a rectangle. */
@@ -665,7 +676,7 @@ TEST(notices_and_pictures)
         render_frame f;
         render_synth_frame(&fl.pilot, &fl.ghost, 5.0, &f);
         int sg = 0, sc = 0;
-        const uint8_t *a = draw(g, &f, &sg);
+        const uint8_t *a = draw(g, &f, &sg), *b = NULL;
         CHECK(a != NULL);
         if (a) memcpy(plain, a, (size_t)w * h * 4);
         f.hud.notice_count = 2;
@@ -674,7 +685,7 @@ TEST(notices_and_pictures)
         snprintf(f.hud.notices[1].text, RENDER_NOTICE_LEN, "JOYSTICK UNPLUGGED");
         f.hud.notices[1].level = RENDER_NOTICE_WARNING;
         a = draw(g, &f, &sg);
-        const uint8_t *b = draw(c, &f, &sc);
+        b = draw(c, &f, &sc);
         if (a && b) {
             CHECK(diff_fraction(a, sg, b, sc, w, h, GOLDEN_CHANNEL_TOL) <= 0.001);
             /* The panel's corner (design 20..620 x 280..340 at scale 0.6) changed; the top
@@ -692,6 +703,33 @@ TEST(notices_and_pictures)
                       changed_panel);
             CHECK_MSG(changed_top == 0, "%ld pixels above changed", changed_top);
         }
+        /* The lesson's callouts: the centre column under the time (design 390..890 x 114..),
+         * the same in both ways; nothing changes at the bottom left's notice panel's rows or
+         * the top right. */
+        memcpy(plain, a ? a : plain, a ? (size_t)w * h * 4 : 0);
+        f.hud.callout_count = 2;
+        snprintf(f.hud.callouts[0].text, RENDER_NOTICE_LEN, "300 FT GATE: ROTOR OUT: GO AROUND");
+        f.hud.callouts[0].level = RENDER_NOTICE_WARNING;
+        snprintf(f.hud.callouts[1].text, RENDER_NOTICE_LEN, "ROTOR 86 %%: LOW, 90 TO 110 %%");
+        f.hud.callouts[1].level = RENDER_NOTICE_CAUTION;
+        a = draw(g, &f, &sg);
+        b = draw(c, &f, &sc);
+        if (a && b) {
+            CHECK(diff_fraction(a, sg, b, sc, w, h, GOLDEN_CHANNEL_TOL) <= 0.001);
+            long inside = 0, right = 0;
+            for (int y = 0; y < h; y++)
+                for (int x = 0; x < w; x++) {
+                    const uint8_t *p = a + (size_t)y * sg + 4 * x,
+                                  *q = plain + (size_t)y * 4 * w + 4 * x;
+                    const bool diff = abs(p[0] - q[0]) + abs(p[1] - q[1]) + abs(p[2] - q[2]) > 24;
+                    if (x > 0.6 * 390 && x < 0.6 * 890 && y > 0.6 * 114 && y < 0.6 * 200)
+                        inside += diff;
+                    if (x > 0.6 * 1050) right += diff;
+                }
+            CHECK_MSG(inside > 1000, "%ld pixels of the callouts changed", inside);
+            CHECK_MSG(right == 0, "%ld pixels of the right changed", right);
+        }
+        f.hud.callout_count = 0;
         /* A picture: a gradient, exactly. */
         uint8_t *pic = malloc((size_t)w * h * 4);
         if (pic) {
@@ -804,6 +842,44 @@ TEST(gl_loader_and_errors)
     CHECK_NEAR(d.rpm_arcs.yellow_high_pct, 115.0, 0.0);
 }
 
+TEST(golden_light_trainer)
+{
+    /* The light trainer drawn as itself (scenarios/helicopters/r22.json, look.style "bubble"):
+     * its bubble cabin, tail boom, skids and two-bladed teetering rotor, in the side view near
+     * the touchdown of the same synthetic flight on its own gear height. Same tolerance rules as
+     * the S-58's goldens; and the tolerance must see the difference from the S-58 drawn in the
+     * same place, or the golden could not tell the look from the S-58's. */
+    const int w = 640, h = 360;
+    const heli_params r22 = tk_r22();
+    render_synth_def sd;
+    render_synth_def_default(&sd);
+    sd.height0_m = 120.0;
+    sd.flare_height_m = 14.0;
+    sd.gear_height_m = 1.008; /* the R22's c.g. above its skids' bottoms */
+    render_synth pilot;
+    CHECK(render_synth_create(&pilot, &sd, &r22) == 0);
+    render_frame f;
+    render_synth_frame(&pilot, NULL, pilot.touchdown_s - 1.0, &f);
+    render_ctx *c = make_ctx_for(&r22, w, h, true, false), *c58 = make_ctx(w, h, true, false);
+    if (c && c58) {
+        int sr = 0, s5 = 0;
+        const uint8_t *a = draw(c, &f, &sr);
+        if (a) golden("side_r22", a, sr, w, h);
+        const uint8_t *b = draw(c58, &f, &s5);
+        if (a && b) {
+            const uint8_t *again = draw(c, &f, &sr);
+            CHECK(again != NULL);
+            const double frac =
+                again ? diff_fraction(again, sr, b, s5, w, h, GOLDEN_CHANNEL_TOL) : 0.0;
+            CHECK_MSG(frac > 2.0 * GOLDEN_FRACTION, "the R22 differs from the S-58 in %.2f %%",
+                      100.0 * frac);
+        }
+    }
+    render_destroy(c);
+    render_destroy(c58);
+    render_synth_free(&pilot);
+}
+
 int main(void)
 {
     heli_params_s58(&s58);
@@ -813,6 +889,7 @@ int main(void)
     RUN(frame_writer_sequence_and_errors);
     RUN(frame_size_and_content);
     RUN(golden_side_with_and_without_ghost);
+    RUN(golden_light_trainer);
     RUN(ghost_changes_only_where_it_is);
     RUN(hud_shows_its_values);
     RUN(identical_png_bytes_on_a_second_run);
