@@ -166,6 +166,9 @@ static void count_plan(live_ghost *g, const planner_plan *pl)
     case REPLAN_FAILED:
         s->failed++;
         return;
+    case REPLAN_KEPT: /* the last plan (no safe landing) stands: nothing new for E*(t) */
+        s->kept++;
+        return;
     case REPLAN_LOST: /* a lower bound: the loss, not E*(t) */
         s->lost_certified++;
         if (!s->lost) mark_lost(g, pl->e_star, pl->state_time_s, s->ok + s->lost_certified == 1);
@@ -321,6 +324,7 @@ void live_ghost_summary_add(const live_ghost *g, json_t *o)
     json_object_set_new(o, "live_ghost_plans_failed", json_integer(s->failed));
     json_object_set_new(o, "live_ghost_plans_bad_state", json_integer(s->bad_state));
     json_object_set_new(o, "live_ghost_plans_lost", json_integer(s->lost_certified));
+    json_object_set_new(o, "live_ghost_plans_kept", json_integer(s->kept));
     json_object_set_new(o, "live_ghost_iterations_per_plan",
                         output_real(s->plans ? (double)s->iterations_total / s->plans : NAN));
     json_object_set_new(o, "live_ghost_iterations_max", json_integer(s->iterations_max));
@@ -393,7 +397,7 @@ void live_ghost_lost_words(const live_ghost_stats *st, char *out, size_t out_siz
     unknown_text(st, unknown, sizeof unknown);
     if (st->plans == 0) {
         snprintf(out, out_size, "%s", "");
-    } else if (st->ok == 0) {
+    } else if (st->ok + st->lost_certified == 0) { /* no plan solved, nor answered lost */
         snprintf(out, out_size,
                  "no re-plan was solved (%d of %d failed): whether a safe landing existed is "
                  "unknown",

@@ -64,6 +64,7 @@ typedef struct live_ghost_stats {
     int plans;                            /* plans shown (each new one seen by live_ghost_latest) */
     int ok, too_short, failed, bad_state; /* their statuses */
     int lost_certified; /* REPLAN_LOST: no safe landing by the height-rate bound, unsolved */
+    int kept;           /* REPLAN_KEPT: no safe landing still, the last plan kept */
     int iterations_total, iterations_max;
     double unknown_s;  /* flight time after the failure, before the touchdown, gauge unknown */
     int unknown_spans; /* spans of it, from the first plan on (one that starts there counts) */

@@ -539,10 +539,15 @@ static Bool cb_iter(Index alg_mod, Index iter, Number obj, Number inf_pr, Number
                     Number d_norm, Number reg, Number alpha_du, Number alpha_pr, Index ls,
                     UserDataPtr ud)
 {
-    (void)alg_mod, (void)obj, (void)inf_pr, (void)inf_du, (void)d_norm, (void)reg;
+    (void)obj, (void)inf_pr, (void)inf_du, (void)d_norm, (void)reg;
     (void)alpha_du, (void)alpha_pr, (void)ls;
-    ((ocp *)ud)->iterations = iter;
-    ((ocp *)ud)->mu = mu;
+    ocp *o = ud;
+    o->iterations = iter;
+    o->mu = mu;
+    if (o->stop_restoration_now && alg_mod == 1) { /* 1: the restoration phase */
+        o->stopped_at_restoration = true;
+        return FALSE;
+    }
     return TRUE;
 }
 
@@ -1091,6 +1096,11 @@ void ocp_set_blend_start(ocp *o, bool on)
     o->blend_start = on;
 }
 
+void ocp_set_stop_at_restoration(ocp *o, bool on)
+{
+    o->stop_at_restoration = on;
+}
+
 void ocp_set_max_iterations(ocp *o, int max_iterations)
 {
     o->max_iterations = max_iterations > 0 ? max_iterations : o->def.max_iterations;
@@ -1283,20 +1293,23 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
                       acc ? o->acceptable_constr_viol_tol : 1e-2);
     o->iterations = 0;
     o->have_vals = o->have_jac = false;
+    o->stop_restoration_now = start == OCP_REPLAN && o->stop_at_restoration;
+    o->stopped_at_restoration = false;
     const double t0 = clock_monotonic_s();
     double obj = 0.0;
     const int st = IpoptSolve(o->prob, o->y, o->g, &obj, o->mult_g, o->mult_l, o->mult_u, o);
     res->solve_time_s = clock_monotonic_s() - t0;
     res->ipopt_status = st;
     res->iterations = o->iterations;
-    res->status = ocp_map_status(st);
+    res->status = o->stopped_at_restoration ? OCP_RESTORATION_FAILED : ocp_map_status(st);
     /* E alone, without the smoothing term; the elastic form's E* adds the limits' costs. */
     res->ellipse = ocp_ellipse(o, o->y);
     res->objective = res->ellipse + ocp_limits_cost(o, o->y);
     for (int k = 0; k < o->n_elastic; k++) res->excess[k] = ocp_excess(o, o->y, k);
     (void)obj;
     snprintf(res->message, sizeof res->message, "IPOPT: %s after %d iterations",
-             ipopt_status_text(st), o->iterations);
+             o->stopped_at_restoration ? "stopped at the restoration phase" : ipopt_status_text(st),
+             o->iterations);
     const int jn = o->M - 1;
     res->touchdown_time_s = o->t_start + OCP_SCALE_T * o->y[var_t()];
     res->touchdown_u_mps = o->sx[NODE_U] * o->y[var_x(o, jn, NODE_U)];

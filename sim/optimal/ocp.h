@@ -206,6 +206,14 @@ void ocp_set_recovery(ocp *o, double recovery_s);
  * re-plan's barrier with an infeasible start. Default off. */
 void ocp_set_blend_start(ocp *o, bool on);
 
+/* From the next OCP_REPLAN solve on: a solve that enters IPOPT's restoration phase (no step of
+ * its barrier problem reduced the infeasibility enough: the shifted plan is far from any
+ * feasible point, as when the pilot has flown away from it) stops there with
+ * OCP_RESTORATION_FAILED, for a caller with a cold start to fall back on: the restoration's
+ * iterations, 20 to 60 where the warm start then failed anyway, go to the cold solve. Default
+ * off. */
+void ocp_set_stop_at_restoration(ocp *o, bool on);
+
 /* A copy of the point now (the last solution, or whatever the last solve left), its
  * multipliers and start, which ocp_restore puts back (-1: no copy): a re-plan whose warm and
  * cold solves both failed can start once more from the plan it had. */

@@ -177,7 +177,9 @@ struct ocp {
     int iterations;
     double mu; /* IPOPT's barrier at the last iteration reported (the solve's start: mu_init) */
     IpoptProblem prob;
-    bool blend_start; /* ocp_set_blend_start */
+    bool blend_start;                                  /* ocp_set_blend_start */
+    bool stop_at_restoration;                          /* ocp_set_stop_at_restoration */
+    bool stop_restoration_now, stopped_at_restoration; /* this solve's */
 };
 
 /* ---- indices and scaling ---- */

@@ -59,10 +59,14 @@ void planner_def_default(planner_def *d)
      * landing from where it arrives, joined to the way it came, would be one from where it
      * started), so "no safe landing" stays true while the next plan is on its way; only a flight
      * beyond the limits (a pull past the load factor limit, a pitch beyond the attitude limits)
-     * could find one again, which that plan shows. The re-plans of a hopeless state take the
-     * longest (60 to 250 iterations, a cold solve at each change of the optimum's character:
-     * docs/model-notes.md), 2 s covers them on the window's shared processor. */
-    d->max_age_lost_s = 2.0;
+     * could find one again, which that plan shows. Holding such a verdict errs only on the
+     * cautious side (it may say "no safe landing" a moment after a pilot beyond the limits found
+     * one, never the reverse). The re-plans of a hopeless state take the longest (a cold solve
+     * at each change of the optimum's character, 100 to 180 iterations from a low hover with
+     * the lever held, each within replan_def.max_iterations_lost_total, 145 in the gauge's:
+     * 0.83 s at 5.7 ms an iteration), and some in a row do not converge (the R22's 100 ft hover:
+     * three, the last verdict kept, REPLAN_KEPT): 3 s covers a verdict and three such. */
+    d->max_age_lost_s = 3.0;
     d->thread_nice = 10;
     d->replan_every_s = 0.1;
     d->latency_s = 0.1;

@@ -8,7 +8,9 @@
  * and E* but is marked stale, as is a plan older than max_age_s (max_age_lost_s for one that
  * found no safe landing). REPLAN_TOO_SHORT (the last second of the flare) keeps the last good
  * plan too, without marking it stale: only its age does. REPLAN_LOST (no safe landing,
- * certified without a solve) is a good plan whose E* is a lower bound. Times are flight seconds
+ * certified without a solve) is a good plan whose E* is a lower bound; REPLAN_KEPT (no safe
+ * landing still, the re-plan unconverged within its budget) keeps the last plan, which ages as
+ * if no re-plan had come. Times are flight seconds
  * since the failure; the plan's heights are height_ref_m - z and its distances are from its state's
  * position (replan.h).
  *
@@ -75,7 +77,7 @@ typedef struct planner_def {
     planner_mode mode;     /* default PLANNER_ASYNC */
     double max_age_s;      /* a plan whose state is older than this is stale (default 0.5 s) */
     double max_age_lost_s; /* a plan that found no safe landing (E* > 1) stays current up to
-                              this old (default 2 s, at least max_age_s): see planner.c */
+                              this old (default 3 s, at least max_age_s): see planner.c */
     int thread_nice;       /* ASYNC, Linux: the solver thread's nice value, 0 to 19 (default 10:
                               on two cores with llvmpipe the window's frame time p99 with the
                               planner was 1.05-1.08x its figure without, against 1.12-1.17x at

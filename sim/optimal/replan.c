@@ -49,9 +49,15 @@ void replan_def_gauge(replan_def *d)
     d->acceptable_iterations_warm = 5; /* at the default levels, 1e-3 and 1e-3 */
     d->ocp.elastic = true;
     d->blend_start = true;
+    d->warm_stop_at_restoration = true;
     d->max_iterations_lost = 25;
     d->max_iterations_lost_cold = 120;
+    /* The warm and the cold attempt, no third: at the quiet development machine's 5.7 ms an
+     * iteration 0.83 s, so that two such re-plans in a row stay within the lost verdict's 2 s
+     * (planner_def.max_age_lost_s) and the gauge is not unknown meanwhile. */
+    d->max_iterations_lost_total = 145;
     d->certify_lost = true;
+    d->retry_held = true;
 }
 
 void replan_def_from_scenario(replan_def *d, const scenario *sc)
@@ -82,6 +88,8 @@ const char *replan_status_name(replan_status s)
         return "bad_state";
     case REPLAN_LOST:
         return "lost";
+    case REPLAN_KEPT:
+        return "kept";
     }
     return "unknown";
 }
@@ -118,11 +126,13 @@ replan *replan_create(const replan_def *def, char *err, size_t err_size)
                  def->max_iterations_warm);
         return NULL;
     }
-    if (def->max_iterations_lost < 0 || def->max_iterations_lost_cold < 0) {
+    if (def->max_iterations_lost < 0 || def->max_iterations_lost_cold < 0 ||
+        def->max_iterations_lost_total < 0) {
         snprintf(err, err_size,
-                 "max_iterations_lost %d and max_iterations_lost_cold %d must be 0 "
-                 "or more",
-                 def->max_iterations_lost, def->max_iterations_lost_cold);
+                 "max_iterations_lost %d, max_iterations_lost_cold %d and "
+                 "max_iterations_lost_total %d must be 0 or more",
+                 def->max_iterations_lost, def->max_iterations_lost_cold,
+                 def->max_iterations_lost_total);
         return NULL;
     }
     if (def->acceptable_iterations_warm < 0 || !(def->acceptable_tol_warm > 0.0) ||
@@ -151,6 +161,7 @@ replan *replan_create(const replan_def *def, char *err, size_t err_size)
     r->last_e = -1.0;
     ocp_set_recovery(r->o, def->recovery_s);
     ocp_set_blend_start(r->o, def->blend_start);
+    ocp_set_stop_at_restoration(r->o, def->warm_stop_at_restoration);
     /* The ocp applies it to OCP_REPLAN solves only: the warm re-plans. */
     ocp_set_acceptable(r->o, def->acceptable_iterations_warm, def->acceptable_tol_warm,
                        def->acceptable_constr_viol_tol_warm);
@@ -201,21 +212,48 @@ static void replan_x0(const model *m, const double *x6, double *x0)
     x0[3] = x6[TRAJ_OMEGA];
 }
 
+/* The model's state of xb, a trajectory's (TRAJ_* order). */
+static model_state state_of(const double *xb)
+{
+    return (model_state){.z_m = xb[TRAJ_Z],
+                         .u_mps = xb[TRAJ_U],
+                         .w_mps = xb[TRAJ_W],
+                         .pitch_rad = xb[TRAJ_PITCH],
+                         .q_rad_s = xb[TRAJ_Q],
+                         .omega_rad_s = xb[TRAJ_OMEGA]};
+}
+
 /* A cold start at t_b from the state xb (trajectory order). Returns 0 or -1. */
 static int replan_cold_guess(replan *r, double t_b, const double *xb)
 {
-    const model_state s = {.z_m = xb[TRAJ_Z],
-                           .u_mps = xb[TRAJ_U],
-                           .w_mps = xb[TRAJ_W],
-                           .pitch_rad = xb[TRAJ_PITCH],
-                           .q_rad_s = xb[TRAJ_Q],
-                           .omega_rad_s = xb[TRAJ_OMEGA]};
+    const model_state s = state_of(xb);
     trajectory guess;
     if (landing_guess_flight(r->m, r->have_glide ? &r->glide : NULL, t_b, &s, r->height_ref,
                              &guess))
         return -1;
     const int rc = ocp_set_guess(r->o, &guess);
     trajectory_free(&guess);
+    return rc;
+}
+
+/* The other cold start at t_b from xb: the controls c held to the ground (at most 4 s), a
+ * flight that keeps the dynamics, where the glide guess's programme can take a low state with a
+ * decaying rotor outside the elastic problem's hard bounds. Returns 0 or -1. */
+static int replan_held_guess(replan *r, double t_b, const double *xb, const double c[2])
+{
+    const model_state s = state_of(xb);
+    trajectory held;
+    char msg[256];
+    if (landing_hold(r->m, &s, c, NULL, t_b, 4.0, &held, msg, sizeof msg)) return -1;
+    int i = 1;
+    while (i < held.n && r->height_ref - held.x[i * TRAJ_NX + TRAJ_Z] > 0.0) i++;
+    if (i == held.n || i < 2) {
+        trajectory_free(&held);
+        return -1;
+    }
+    held.n = i + 1; /* the first sample at or below the ground: the guessed touchdown */
+    const int rc = ocp_set_guess(r->o, &held);
+    trajectory_free(&held);
     return rc;
 }
 
@@ -237,12 +275,7 @@ static int replan_reload(replan *r, trajectory *pa, double c[2], replan_result *
                          size_t msg_size)
 {
     const double *xb = pa->x + (pa->n - 1) * TRAJ_NX;
-    const model_state sb = {.z_m = xb[TRAJ_Z],
-                            .u_mps = xb[TRAJ_U],
-                            .w_mps = xb[TRAJ_W],
-                            .pitch_rad = xb[TRAJ_PITCH],
-                            .q_rad_s = xb[TRAJ_Q],
-                            .omega_rad_s = xb[TRAJ_OMEGA]};
+    const model_state sb = state_of(xb);
     const double thrust_min = REPLAN_RELOAD_THRUST * r->m->p.mass_kg * HELI_G_MPS2;
     model_guess g = {0};
     model_state ds;
@@ -330,12 +363,7 @@ double replan_lost_bound(const replan_def *d, double h_m, double w_mps, double l
 static replan_status replan_lost(replan *r, trajectory *pa, double t_b, const double *xb,
                                  double bound, replan_result *res)
 {
-    const model_state s = {.z_m = xb[TRAJ_Z],
-                           .u_mps = xb[TRAJ_U],
-                           .w_mps = xb[TRAJ_W],
-                           .pitch_rad = xb[TRAJ_PITCH],
-                           .q_rad_s = xb[TRAJ_Q],
-                           .omega_rad_s = xb[TRAJ_OMEGA]};
+    const model_state s = state_of(xb);
     trajectory glide;
     if (landing_guess_flight(r->m, r->have_glide ? &r->glide : NULL, t_b, &s, r->height_ref,
                              &glide)) {
@@ -353,6 +381,60 @@ static replan_status replan_lost(replan *r, trajectory *pa, double t_b, const do
              "no safe landing: %.1f m/s of sink %.1f m above the ground cannot be stopped within "
              "the load factor limit (E* at least %.2f, no solve)",
              xb[TRAJ_W], r->height_ref - xb[TRAJ_Z], bound);
+    return REPLAN_LOST;
+}
+
+/* A delay that ends on the ground, or under the planning floor (height_min_m, where the
+ * touchdown is decided): the pilot cannot act before the touchdown, so the held flight (held on
+ * to the ground, for at most REPLAN_HELD_MORE_S more) is the landing, and its touchdown's E (the
+ * held samples interpolated to the ground's height) is E*'s lower bound, exact but for the
+ * elastic costs of the limits it exceeds on the way. Above 1, REPLAN_LOST with the held flight
+ * cut at the ground as the trajectory (pa is taken; else it stays, and REPLAN_TOO_SHORT is
+ * returned for the caller to say). c: the controls held. */
+#define REPLAN_HELD_MORE_S 1.0
+
+static replan_status replan_held_to_ground(replan *r, trajectory *pa, const double c[2],
+                                           replan_result *res)
+{
+    int i = 1;
+    while (i < pa->n && r->height_ref - pa->x[i * TRAJ_NX + TRAJ_Z] > 0.0) i++;
+    if (i == pa->n) { /* above the ground at the delay's end: held on to it */
+        const model_state se = state_of(pa->x + (pa->n - 1) * TRAJ_NX);
+        trajectory more, joined;
+        char msg[256];
+        if (landing_hold(r->m, &se, c, NULL, pa->t_s[pa->n - 1], REPLAN_HELD_MORE_S, &more, msg,
+                         sizeof msg))
+            return REPLAN_TOO_SHORT;
+        const int rc = trajectory_join(pa, &more, &joined);
+        trajectory_free(&more);
+        if (rc) return REPLAN_TOO_SHORT;
+        trajectory_free(pa);
+        *pa = joined;
+        while (i < pa->n && r->height_ref - pa->x[i * TRAJ_NX + TRAJ_Z] > 0.0) i++;
+        if (i == pa->n) return REPLAN_TOO_SHORT;
+    }
+    const double *a = pa->x + (i - 1) * TRAJ_NX, *b = pa->x + i * TRAJ_NX;
+    const double ha = r->height_ref - a[TRAJ_Z], hb = r->height_ref - b[TRAJ_Z];
+    const double f = ha > hb ? ha / (ha - hb) : 1.0; /* the ground between a and b */
+    const double u = a[TRAJ_U] + f * (b[TRAJ_U] - a[TRAJ_U]);
+    const double w = a[TRAJ_W] + f * (b[TRAJ_W] - a[TRAJ_W]);
+    const double us = r->def.ocp.u_limit_mps, ws = r->def.ocp.w_limit_mps;
+    const double e = (u / us) * (u / us) + (w / ws) * (w / ws);
+    if (!(e > 1.0)) return REPLAN_TOO_SHORT;
+    const double t = pa->t_s[i - 1] + f * (pa->t_s[i] - pa->t_s[i - 1]);
+    for (int k = 0; k < TRAJ_NX; k++) pa->x[i * TRAJ_NX + k] = a[k] + f * (b[k] - a[k]);
+    pa->t_s[i] = t;
+    pa->n = i + 1;
+    res->traj = *pa; /* taken over */
+    trajectory_integrate_distance(&res->traj);
+    memset(pa, 0, sizeof *pa);
+    res->e_star = e;
+    r->last_e = e;
+    res->status = REPLAN_LOST;
+    snprintf(res->message, sizeof res->message,
+             "no safe landing: the ground comes %.2f s after the failure, before the pilot's "
+             "delay ends, at %.1f m/s of sink and %.1f m/s forward (E* at least %.2f, no solve)",
+             t, w, u, e);
     return REPLAN_LOST;
 }
 
@@ -401,6 +483,9 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
     const double *xb = pa.x + (pa.n - 1) * TRAJ_NX;
     const double t_b = pa.t_s[pa.n - 1];
     const double h_b = r->height_ref - xb[TRAJ_Z];
+    if (h_b < r->def.height_min_m && st->delay_remaining_s > 0.0 && r->def.certify_lost &&
+        replan_held_to_ground(r, &pa, c, res) == REPLAN_LOST)
+        return REPLAN_LOST;
     if (h_b < r->def.height_min_m) {
         snprintf(msg, sizeof msg, "too low to plan: %.2f m after the delay (floor %.2f m)", h_b,
                  r->def.height_min_m);
@@ -414,12 +499,7 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
         return replan_fail(res, REPLAN_TOO_SHORT, msg);
     }
     if (r->def.certify_lost) {
-        const model_state sb = {.z_m = xb[TRAJ_Z],
-                                .u_mps = xb[TRAJ_U],
-                                .w_mps = xb[TRAJ_W],
-                                .pitch_rad = xb[TRAJ_PITCH],
-                                .q_rad_s = xb[TRAJ_Q],
-                                .omega_rad_s = xb[TRAJ_OMEGA]};
+        const model_state sb = state_of(xb);
         model_guess g = {0};
         model_state ds;
         model_eval e;
@@ -443,10 +523,18 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
      * continuation's barrier (OCP_WARM): in a state with no safe landing (a low hover with the
      * lever held) the elastic problem's warm and cold solves both stopped now and then ("locally
      * infeasible", or at their limits), where a restart from the plan of 0.1 s before at the
-     * larger barrier converged. */
-    enum { TRY_WARM, TRY_GLIDE, TRY_PLAN };
+     * larger barrier converged. With no plan at all (retry_held), last a cold start from the
+     * controls held to the ground: the 30 ft hover with the pilot 1.5 s late, 7.6 m up at the
+     * delay's end with the rotor at 79 %, was "locally infeasible" from the glide guess after
+     * 137 iterations and converged from the held flight in 28 (E* 11.5). */
+    enum { TRY_WARM, TRY_GLIDE, TRY_PLAN, TRY_HELD };
     const bool lost = r->last_e > REPLAN_LOST_CLEAR;
-    for (int a = warm ? TRY_WARM : TRY_GLIDE; a <= TRY_PLAN; a++) {
+    static const char *const tries[] = {"warm", "cold", "the last plan", "held"};
+    char log[160] = ""; /* the attempts that did not converge, for the message */
+    int tried = TRY_WARM;
+    /* In the lost regime, all the attempts' iterations together (0: no limit). */
+    const int budget = lost ? r->def.max_iterations_lost_total : 0;
+    for (int a = warm ? TRY_WARM : TRY_GLIDE; a <= TRY_HELD; a++) {
         if (a > TRY_WARM && !r->def.retry_cold && warm) break;
         int cap = 0;
         if (a == TRY_WARM) {
@@ -459,20 +547,40 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
                 os = OCP_MODEL_ERROR;
                 continue;
             }
-            if (lost && r->have_plan) cap = r->def.max_iterations_lost_cold;
+            if (lost) cap = r->def.max_iterations_lost_cold;
+        } else if (a == TRY_HELD) {
+            if (r->have_plan || !r->def.retry_held || replan_held_guess(r, t_b, xb, c)) break;
+            cap = r->def.max_iterations_lost_cold;
         } else if (!(r->have_plan && ocp_restore(r->o) == 0 && ocp_shift(r->o, t_b) == 0)) {
-            break;
+            continue;
+        }
+        if (budget > 0) {
+            const int left = budget - res->iterations;
+            if (left <= 0) break;
+            cap = cap > 0 ? (cap < left ? cap : left) : left;
         }
         ocp_set_start(r->o, t_b, x0, c);
         ocp_set_max_iterations(r->o, cap);
         const ocp_start how = a == TRY_WARM ? OCP_REPLAN : a == TRY_PLAN ? OCP_WARM : OCP_COLD;
         os = ocp_solve(r->o, how, &res->ocp);
+        tried = a;
         res->iterations += res->ocp.iterations;
         res->solve_time_s += res->ocp.solve_time_s;
-        res->warm = a != TRY_GLIDE;
+        res->warm = a == TRY_WARM || a == TRY_PLAN;
         if (os == OCP_SUCCESS || os == OCP_ACCEPTABLE || !r->def.retry_cold) break;
+        const size_t used = strlen(log);
+        snprintf(log + used, sizeof log - used, "%s %s %d, ", tries[a], ocp_status_name(os),
+                 res->ocp.iterations);
     }
     r->have_plan = os == OCP_SUCCESS || os == OCP_ACCEPTABLE;
+    if (!r->have_plan && budget > 0) {
+        trajectory_free(&pa);
+        res->status = REPLAN_KEPT;
+        snprintf(res->message, sizeof res->message,
+                 "no safe landing still (the last plan's E* %.2f kept): %s%d iterations in all",
+                 r->last_e, log, res->iterations);
+        return REPLAN_KEPT;
+    }
     if (!r->have_plan) {
         trajectory_free(&pa);
         res->status = REPLAN_FAILED;
@@ -489,7 +597,7 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
     res->e_star = res->ocp.objective;
     r->last_e = res->e_star;
     res->status = REPLAN_OK;
-    snprintf(res->message, sizeof res->message, "E* %.3f, %s, %d iterations", res->e_star,
-             res->warm ? "warm" : "cold", res->iterations);
+    snprintf(res->message, sizeof res->message, "E* %.3f, %s%s, %d iterations", res->e_star, log,
+             tries[tried], res->iterations);
     return REPLAN_OK;
 }

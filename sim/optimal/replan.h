@@ -60,15 +60,22 @@ typedef struct replan_def {
     double acceptable_tol_warm;     /* that point's scaled NLP error (default 1e-3) */
     double acceptable_constr_viol_tol_warm; /* and constraint violation (default 1e-3) */
     /* The survivability gauge's (replan_def_gauge; each off by default): */
-    bool blend_start;        /* a warm re-plan's shifted plan made to start where the helicopter
-                                is (ocp_set_blend_start) */
-    int max_iterations_lost; /* once the last plan found no safe landing (E* > 1), a warm
-                                re-plan's limit (0: max_iterations_warm) */
-    int max_iterations_lost_cold; /* and its cold retry's, when the plan it had is still to
-                                     be tried (0: ocp.max_iterations) */
-    bool certify_lost;            /* the height-rate bound first (replan_lost_bound): a state it
-                                     certifies has no safe landing is answered REPLAN_LOST without
-                                     a solve */
+    bool blend_start; /* a warm re-plan's shifted plan made to start where the helicopter
+                         is (ocp_set_blend_start) */
+    bool warm_stop_at_restoration; /* a warm re-plan that enters IPOPT's restoration phase
+                                      gives way to the cold start there
+                                      (ocp_set_stop_at_restoration) */
+    int max_iterations_lost;       /* once the last plan found clearly no safe landing (E* above
+                                      2), a warm re-plan's limit (0: max_iterations_warm) */
+    int max_iterations_lost_cold;  /* and its cold retry's (0: ocp.max_iterations) */
+    int max_iterations_lost_total; /* and all its attempts' together: past it with none
+                                      converged, REPLAN_KEPT (0: no limit) */
+    bool certify_lost;             /* the height-rate bound first (replan_lost_bound): a state it
+                                      certifies has no safe landing is answered REPLAN_LOST without
+                                      a solve; so is a pilot's delay that ends on the ground */
+    bool retry_held;               /* with no plan to shift and the cold start failed, one more
+                                      from the controls held to the ground (at most
+                                      max_iterations_lost_cold) */
 } replan_def;
 
 /* ocp_def_default but tolerance 1e-4 and 300 iterations, 1 m, 1 s, retry cold, 1.5 s
@@ -127,7 +134,12 @@ typedef enum replan_status {
     REPLAN_BAD_STATE, /* a state that is not finite, or that the model cannot fly */
     REPLAN_LOST,      /* no safe landing, certified without a solve (replan_def.certify_lost):
                          e_star is a lower bound on E* (> 1); traj the cold guess's glide to
-                         the ground from the state, not an optimum */
+                         the ground from the state (or the held delay's flight to it), not an
+                         optimum */
+    REPLAN_KEPT,      /* the last plan found clearly no safe landing, and this state's attempts
+                         did not converge within max_iterations_lost_total: the last verdict
+                         stands (no safe landing does not come back by itself: planner.c),
+                         the caller keeps its plan; no traj */
 } replan_status;
 
 typedef struct replan_result {

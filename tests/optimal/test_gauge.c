@@ -2,7 +2,8 @@
  * the limits: within them it is the strict problem; a dive past the pitch limit with the rotor
  * unloaded is planned, not failed; a state with no safe landing is answered fast; and a dive
  * into the ground (tests/scenarios/dive-400ft.json, the keyboard dive of tests/fly as a
- * schedule) gets no failed plan and its loss found before the impact. */
+ * schedule) gets no failed plan and its loss found before the impact; a pilot's delay that
+ * ends on the ground is the landing itself. */
 #include "testkit.h"
 
 #include "optimal/optimal_testkit.h"
@@ -24,9 +25,10 @@ static void gauge_def(const scenario *sc, bool strict, replan_def *d)
     *d = pd.replan;
     d->ocp.intervals = 60;
     replan_def_gauge(d);
-    if (strict) {
+    if (strict) { /* the gauge's problem as it was before the elastic form */
         d->ocp.elastic = false;
         d->certify_lost = false;
+        d->retry_held = false;
     }
 }
 
@@ -117,10 +119,10 @@ TEST(a_dive_past_its_limits_is_planned)
      * problem's inflow does not take). The start is given its excess (ocp_set_recovery) and the
      * rotor is reloaded first (under 0.1 s of collective at its rate limit): the elastic form
      * plans it at the strict problem's E* (0.5 %, as above), nothing exceeded beyond what the
-     * start was given. 0.3 s later the dive has gone on: the strict problem finds no landing
-     * within the limits (it fails), and the elastic form says so with E* > 1, the excesses it
-     * needs (the load factor past 1.5 g to stop the sink, the rotor below its floor) priced
-     * in. */
+     * start was given. 0.3 s later the dive has gone on: the strict problem fails to converge
+     * from the glide guess (the gauge's re-plan before the elastic form), and the elastic form
+     * says there is no safe landing with E* > 1, the excesses it needs (the load factor past
+     * 1.5 g to stop the sink, the rotor below its floor) priced in. */
     replan_def de, ds;
     gauge_def(fx.dive, false, &de);
     gauge_def(fx.dive, true, &ds);
@@ -253,6 +255,52 @@ TEST(the_dives_gauge_keeps_up)
     planner_destroy(p);
 }
 
+TEST(a_delay_that_ends_on_the_ground_is_the_landing)
+{
+    /* The 30 ft hover with the pilot 3 s late (the flight-test pilot's delay made 3 s), the
+     * lever held: the helicopter is on the ground 2.9 s after the failure, before the pilot can
+     * act, so every re-plan of the delay is the held flight itself, answered without a solve
+     * (REPLAN_LOST, where it used to be "too low to plan" with no plan ever shown): its E* the
+     * held touchdown's E, which the world's own touchdown matches within 5 % (the planner flies
+     * the smoothed rotor model with RK4 to the gear's ground level at zero pitch, the world
+     * the unsmoothed one in ODE to the first wheel's contact, 0.9 deg nose up). */
+    scenario *sc = tk_scenario("scenarios/hover-30ft.json");
+    if (!sc) return;
+    sc->pilot_delay_s = 3.0;
+    replan_state st;
+    replan_def d;
+    gauge_def(sc, false, &d);
+    replan_result res;
+    if (flight_state(sc, true, 0.001, &st)) {
+        CHECK(plan_once(&d, &st, &res) == REPLAN_LOST);
+        printf("the 30 ft hover 3 s late: %s\n", res.message);
+        CHECK(res.iterations == 0 && res.traj.n > 2);
+        /* The world's touchdown, the lever held. */
+        pilot pl;
+        char msg[256];
+        CHECK(pilot_hold_create(&pl, msg, sizeof msg) == 0);
+        session_def sd;
+        session_def_default(&sd);
+        sd.sc = sc;
+        sd.pilot = &pl;
+        session *s = session_create(&sd, msg, sizeof msg);
+        CHECK_MSG(s != NULL, "%s", msg);
+        while (s && session_step(s) == SESSION_RUNNING) {
+        }
+        const touchdown_result *td = s ? &session_get_summary(s)->touchdown : NULL;
+        if (td) {
+            printf("  the world's touchdown: E %.2f (%.1f m/s of sink), %s\n", td->ellipse,
+                   td->w_mps, touchdown_verdict_name(td->verdict));
+            CHECK(td->verdict == TOUCHDOWN_CRASH);
+            CHECK(fabs(res.e_star - td->ellipse) <= 0.05 * td->ellipse);
+        }
+        session_destroy(s);
+        pilot_destroy(&pl);
+        replan_result_free(&res);
+    }
+    free(sc);
+}
+
 int main(int argc, char **argv)
 {
     TESTKIT_ONLY(argc, argv);
@@ -265,6 +313,7 @@ int main(int argc, char **argv)
     RUN(a_dive_past_its_limits_is_planned);
     RUN(no_safe_landing_is_answered_fast);
     RUN(the_dives_gauge_keeps_up);
+    RUN(a_delay_that_ends_on_the_ground_is_the_landing);
     free(fx.def);
     free(fx.dive);
     free(fx.hover30);

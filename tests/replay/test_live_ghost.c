@@ -102,6 +102,27 @@ TEST(gauge_rules_and_words)
     CHECK_STR(tg.plan_status, "none");
 }
 
+TEST(lost_verdicts_alone_are_words_of_their_own)
+{
+    /* Every re-plan answered "no safe landing" without a solve (the height-rate bound, or a
+     * pilot's delay that ends on the ground): no plan was solved, but the loss is known from
+     * the first on, and the words say so rather than "unknown". */
+    live_ghost_stats st;
+    memset(&st, 0, sizeof st);
+    st.plans = st.lost_certified = 28;
+    st.lost = st.lost_at_first_plan = true;
+    st.lost_e_star = 13.0;
+    st.e_star_min = st.e_star_max = st.e_star_last = NAN;
+    char words[400];
+    live_ghost_lost_words(&st, words, sizeof words);
+    CHECK_STR(words, "no safe landing from the failure on (E* 13.00)");
+    st.lost = st.lost_at_first_plan = false;
+    st.lost_certified = 0;
+    st.failed = 28;
+    live_ghost_lost_words(&st, words, sizeof words);
+    CHECK(strstr(words, "no re-plan was solved (28 of 28 failed)") == words);
+}
+
 /* The debrief figure with and without E*(t) (its panel, the loss's line, the words): both
  * draw, and they differ in more than a few pixels. */
 static void check_debrief(const live_ghost *g, const telemetry_rows *rows, const session *s,
@@ -233,6 +254,7 @@ TEST(late_collective_loses_the_safe_landing)
 int main(void)
 {
     RUN(gauge_rules_and_words);
+    RUN(lost_verdicts_alone_are_words_of_their_own);
     RUN(late_collective_loses_the_safe_landing);
     return TESTKIT_DONE();
 }
