@@ -40,13 +40,22 @@ add_dependencies(test_bad_inputs autorot)
 # replay/sim --live-ghost through the executable: two replays and a sim of the default
 # scenario with the deterministic planner, byte for byte the same (about 25 s of processor time
 # in release; under ASan at a load of 15 on 2 cores it took over 400 s).
-autorot_test(test_live_ghost_cli SOURCES test_live_ghost_cli.c LIBS PkgConfig::JANSSON TIMEOUT 900)
+autorot_test(test_live_ghost_cli SOURCES test_live_ghost_cli.c LIBS PkgConfig::JANSSON TIMEOUT 900
+  ARGS -crash_flights_name_the_loss_before_the_impact)
 set_property(TEST test_live_ghost_cli APPEND PROPERTY ENVIRONMENT
   "AUTOROT_BIN=$<TARGET_FILE:autorot>")
 add_dependencies(test_live_ghost_cli autorot)
 # Label "heavy": scripts/test's ASan+UBSan stage leaves it to the release build (143 s there;
 # the live ghost's code runs under ASan in test_live_ghost and test_fly's flight).
 set_property(TEST test_live_ghost_cli APPEND PROPERTY LABELS heavy)
+# sim --live-ghost over five flights that crash (the dive, the late flare, the lever held, the
+# flight-test pilot late, the R22): no failed plan, the loss named before the impact. Heavy
+# too (the elastic landing problem's code runs under ASan in test_gauge).
+autorot_test_entry(test_live_ghost_crashes test_live_ghost_cli TIMEOUT 900
+  ARGS crash_flights_name_the_loss_before_the_impact)
+set_property(TEST test_live_ghost_crashes APPEND PROPERTY ENVIRONMENT
+  "AUTOROT_BIN=$<TARGET_FILE:autorot>")
+set_property(TEST test_live_ghost_crashes APPEND PROPERTY LABELS heavy)
 
 # The syllabus and the grade through the executable and the lesson library: every lesson file
 # loads and sources its numbers, bad lessons exit 2, the reference pilots' grades, a lesson's

@@ -5,7 +5,8 @@
  * very telemetry the replay did; the physics' hash is the flight's without the live ghost; the
  * telemetry carries the gauge's columns only with --live-ghost; and the summary's live-ghost
  * keys say that the flight-test pilot never lost the safe landing (three flights with some 220
- * re-plans each: about 20 s).
+ * re-plans each: about 20 s). And five flights that crash (ctest's test_live_ghost_crashes):
+ * no re-plan fails and the loss is named before the impact.
  */
 #define _POSIX_C_SOURCE 200809L /* mkdtemp, before any system header */
 #include "testkit.h"
@@ -146,11 +147,92 @@ TEST(two_replays_and_a_sim_the_same)
     json_decref(j2);
 }
 
-int main(void)
+/* A scenario file in tmp: path's with its pilot's delay made delay_s and its helicopter's path
+ * made absolute (the copy is not beside it). Returns 0. */
+static int delayed_scenario(const char *path, double delay_s, char *out, size_t out_size)
 {
+    const char *src = getenv("AUTOROT_SOURCE_DIR");
+    char full[700], heli[900];
+    snprintf(full, sizeof full, "%s/%s", src ? src : ".", path);
+    json_error_t je;
+    json_t *j = json_load_file(full, 0, &je);
+    CHECK_MSG(j != NULL, "%s: %s", full, je.text);
+    if (!j) return -1;
+    const char *slash = strrchr(full, '/');
+    snprintf(heli, sizeof heli, "%.*s/%s", (int)(slash - full), full,
+             json_string_value(json_object_get(j, "helicopter")));
+    json_object_set_new(j, "helicopter", json_string(heli));
+    json_object_set_new(j, "pilot_delay_s", json_real(delay_s));
+    snprintf(out, out_size, "%s/delayed-%g.json", tmp, delay_s);
+    const int rc = json_dump_file(j, out, 0);
+    json_decref(j);
+    CHECK(rc == 0);
+    return rc;
+}
+
+TEST(crash_flights_name_the_loss_before_the_impact)
+{
+    /* `autorot sim --live-ghost` (the deterministic planner: a re-plan every 0.1 s of flight,
+     * each shown 0.1 s later) over flights that crash from starts where a safe landing exists
+     * (E* below 1 at the failure), whose states leave the landing problem's limits on the way
+     * down: the keyboard dive (its pitch past -60 deg, the rotor unloaded), the late flare, the
+     * lever held from the 600 ft hover (the rotor decaying below its floor), the flight-test
+     * pilot 3 s late from the same hover (the gauge's pilot delay made 3 s: a safe landing
+     * exists even so, and is lost in the flare), and the lever held in the R22's default flight
+     * (skids). Every re-plan answers (none failed, none a bad state,
+     * so the gauge is never unknown, and none ran to the 300-iteration limit), and the moment
+     * the safe landing was lost is named at least 0.5 s before the impact: a plan is shown 0.1 s
+     * after its state, and a pilot needs the scenarios' 0.5 s delay to react at all (measured
+     * leads: the printed ones, 1.1 to 4.6 s). */
+    char delayed[600];
+    if (delayed_scenario("scenarios/hover-600ft.json", 3.0, delayed, sizeof delayed)) return;
+    const struct {
+        const char *scenario, *pilot;
+    } flights[] = {
+        {"tests/scenarios/dive-400ft.json", "schedule"},
+        {"tests/scenarios/late-collective.json", "schedule"},
+        {"scenarios/hover-600ft.json", "hold"},
+        {delayed, "flight-test"},
+        {"scenarios/r22/default.json", "hold"},
+    };
+    for (size_t i = 0; i < sizeof flights / sizeof flights[0]; i++) {
+        char args[1000];
+        snprintf(args, sizeof args, "sim '%s' --pilot %s --live-ghost", flights[i].scenario,
+                 flights[i].pilot);
+        json_t *j = cli_run_json(tmp, args, 0, NULL, 0);
+        if (!j) continue;
+        const json_t *lost = json_object_get(j, "safe_landing_lost");
+        const json_t *td = json_object_get(j, "time_s"); /* null: no touchdown, a nose-over */
+        const double impact = json_is_number(td) ? json_number_value(td)
+                                                 : num(j, "end_time_s") - num(j, "failure_time_s");
+        const double t_lost =
+            json_number_value(json_object_get(lost, "time_since_failure_s")); /* 0 if none */
+        printf("%s (%s): %s; %.0f plans, %.0f ok, %.0f lost by the bound, %.0f failed, "
+               "%.1f iterations a plan, at most %.0f; E* first %.3f; lost %.2f s after the "
+               "failure, the impact at %.2f s\n",
+               flights[i].scenario, flights[i].pilot,
+               json_string_value(json_object_get(j, "verdict")), num(j, "live_ghost_plans"),
+               num(j, "live_ghost_plans_ok"), num(j, "live_ghost_plans_lost"),
+               num(j, "live_ghost_plans_failed"), num(j, "live_ghost_iterations_per_plan"),
+               num(j, "live_ghost_iterations_max"), num(j, "e_star_first"), t_lost, impact);
+        CHECK_STR(json_string_value(json_object_get(j, "verdict")), "crash");
+        CHECK(num(j, "live_ghost_plans_failed") == 0 && num(j, "live_ghost_plans_bad_state") == 0);
+        CHECK(num(j, "live_ghost_unknown_s") == 0);
+        CHECK(num(j, "live_ghost_iterations_max") < 300);
+        CHECK(num(j, "e_star_first") < 1.0);
+        CHECK_MSG(json_is_object(lost), "%s: the loss is not named", flights[i].scenario);
+        CHECK(t_lost > 0.0 && t_lost <= impact - 0.5);
+        json_decref(j);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    TESTKIT_ONLY(argc, argv);
     snprintf(tmp, sizeof tmp, "/tmp/autorot-live-ghost-cli-XXXXXX");
     if (!mkdtemp(tmp)) return 1;
     RUN(two_replays_and_a_sim_the_same);
+    RUN(crash_flights_name_the_loss_before_the_impact);
     char cmd[300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);
     if (system(cmd)) return 1;

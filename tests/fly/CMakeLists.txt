@@ -31,7 +31,7 @@ if(XVFB_RUN)
   set(fly_debrief held_collective_from_600ft_debrief_names_the_loss
     a_broken_scenario_in_the_list_exits_2 a_debrief_figure_that_cannot_be_written_is_said
     the_window_answers_while_the_ghost_solves)
-  set(fly_dive dive_debrief_names_the_loss_or_the_unknown_span)
+  set(fly_dive dive_debrief_names_the_loss_before_the_impact)
   set(fly_rest "")
   foreach(t ${fly_first} ${fly_debrief} ${fly_dive})
     list(APPEND fly_rest "-${t}")

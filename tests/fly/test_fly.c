@@ -1295,21 +1295,28 @@ static json_t *debrief_against_sim(const char *tag, const char *scenario, const 
 
 /* The dive of the report (tests/fly/dive-400ft.json): collective full down at the failure, the
  * cyclic forward, a crash nose-over at 7.96 s (the session stops there: frame 598 with the
- * verdict's 2 s). Its last seconds' re-plans fail today (the landing
- * problem refuses its pitch and sink as a start); the debrief names that span as unknown rather
- * than claiming a safe landing throughout, or the moment the landing was lost. */
-TEST(dive_debrief_names_the_loss_or_the_unknown_span)
+ * verdict's 2 s). Its pitch (past -60 deg), its sink and the rotor it unloads are outside the
+ * landing problem's limits; the gauge's elastic form plans them, so every re-plan answers (none
+ * failed, the gauge never unknown) and the debrief names the moment the safe landing was lost
+ * (sim: 3.4 s after the failure, at 302 ft), more than 2 s before the impact (5.96 s). */
+TEST(dive_debrief_names_the_loss_before_the_impact)
 {
     json_t *sj = NULL;
     json_t *w = debrief_against_sim("dive", "scenarios/default.json",
                                     "'script:tests/fly/dive-400ft.json'", 700, &sj);
     if (w && sj) {
         CHECK_STR(str(w, "verdict"), "crash");
+        CHECK(num(sj, "live_ghost_plans_failed") == 0 &&
+              num(sj, "live_ghost_plans_bad_state") == 0);
+        CHECK(num(sj, "live_ghost_unknown_s") == 0);
         const json_t *lost = json_object_get(w, "safe_landing_lost");
-        const json_t *spans = json_object_get(w, "live_ghost_unknown_spans_s");
-        const char *words = str(w, "safe_landing_words");
-        CHECK(json_is_object(lost) || json_array_size(spans) > 0);
-        if (!json_is_object(lost)) CHECK_MSG(strstr(words, "unknown") != NULL, "%s", words);
+        CHECK(json_is_object(lost));
+        const double t_lost = json_number_value(json_object_get(lost, "time_since_failure_s"));
+        const double impact = num(sj, "end_time_s") - num(sj, "failure_time_s");
+        CHECK_MSG(t_lost > 0.0 && t_lost < impact - 2.0, "lost at %.2f s, the impact at %.2f s",
+                  t_lost, impact);
+        CHECK(strstr(str(w, "safe_landing_words"), "safe landing lost") ==
+              str(w, "safe_landing_words"));
     }
     json_decref(w);
     json_decref(sj);
@@ -1463,7 +1470,7 @@ int main(int argc, char **argv)
     RUN(killed_window_leaves_a_partial_recording);
     RUN(full_disk_in_flight);
     RUN(no_display_and_bad_input);
-    RUN(dive_debrief_names_the_loss_or_the_unknown_span);
+    RUN(dive_debrief_names_the_loss_before_the_impact);
     RUN(held_collective_from_600ft_debrief_names_the_loss);
     RUN(a_broken_scenario_in_the_list_exits_2);
     RUN(a_debrief_figure_that_cannot_be_written_is_said);
