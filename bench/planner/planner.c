@@ -35,9 +35,12 @@
  * intervals (app/view/live_ghost.h); `bench_planner 100` plans on the optimal pilot's 100 (E*
  * within 1 % of each other, each iteration about 40 % dearer). `--flights default,dive,...` and
  * `--modes async,emulated,deterministic`: only those (the names printed). The solver thread runs
- * at the planner's default nice value (10), as in the window.
+ * at the planner's default nice value (10), as in the window. BENCH_PLANNER_TRACE=1 in the
+ * environment prints the frames whose plan is over 0.2 s old or unknown and the plans of 20
+ * iterations or more (their messages: which attempts did not converge); =2 every plan.
  */
 #define _POSIX_C_SOURCE 200809L /* nanosleep */
+#include <fnmatch.h>
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -63,7 +66,7 @@ static void sleep_until(double t)
 
 typedef struct figures {
     series latency_s, cpu_s, age_s, iterations, det_its;
-    int plans, failed, too_short, lost, stale_frames, unknown_frames, frames, det_plans,
+    int plans, failed, too_short, lost, kept, stale_frames, unknown_frames, frames, det_plans,
         det_iterations, det_failed;
     double first_s;       /* the first (cold) solve's time, when a frame saw it (plan 1) */
     double long_cpu_s;    /* the processor time of the plans of LONG_PLAN iterations or more */
@@ -76,28 +79,52 @@ typedef struct figures {
 
 /* A flight of the bench: its scenario and pilot. */
 typedef struct bench_flight {
-    const char *name, *path;
+    char name[64];
+    const char *path;
     enum { PILOT_FLIGHT_TEST, PILOT_HOLD, PILOT_SCHEDULE } pilot;
     double pilot_delay_s; /* > 0: instead of the scenario's */
 } bench_flight;
 
-static const bench_flight flights[] = {
-    {"default", "scenarios/default.json", PILOT_FLIGHT_TEST, 0.0},
-    {"hover600", "scenarios/hover-600ft.json", PILOT_FLIGHT_TEST, 0.0},
-    {"dive", "tests/scenarios/dive-400ft.json", PILOT_SCHEDULE, 0.0},
-    {"late", "tests/scenarios/late-collective.json", PILOT_SCHEDULE, 0.0},
-    {"ft-delay1.5", "scenarios/default.json", PILOT_FLIGHT_TEST, 1.5},
-    {"ft-delay3", "scenarios/default.json", PILOT_FLIGHT_TEST, 3.0},
-    {"hold-climb60", "scenarios/climb-60kt.json", PILOT_HOLD, 0.0},
-    {"hold-default", "scenarios/default.json", PILOT_HOLD, 0.0},
-    {"hold-hover30", "scenarios/hover-30ft.json", PILOT_HOLD, 0.0},
-    {"hold-hover100", "scenarios/hover-100ft.json", PILOT_HOLD, 0.0},
-    {"hold-hover300", "scenarios/hover-300ft.json", PILOT_HOLD, 0.0},
-    {"hold-hover600", "scenarios/hover-600ft.json", PILOT_HOLD, 0.0},
-    {"hold-level40", "scenarios/level-40kt-100ft.json", PILOT_HOLD, 0.0},
-    {"hold-level60", "scenarios/level-60kt-500ft.json", PILOT_HOLD, 0.0},
+/* The shipped scenarios (each flown by the flight-test pilot on time, 1.5 and 3 s late, and
+ * with the lever held), then the built hard flights. */
+static const char *const shipped[] = {
+    "default",         "climb-60kt",      "hover-30ft",           "hover-100ft",
+    "hover-300ft",     "hover-600ft",     "level-40kt-100ft",     "level-60kt-500ft",
+    "r22/default",     "r22/climb-60kt",  "r22/hover-30ft",       "r22/hover-100ft",
+    "r22/hover-300ft", "r22/hover-600ft", "r22/level-40kt-100ft", "r22/level-60kt-500ft",
 };
-#define N_FLIGHTS ((int)(sizeof flights / sizeof flights[0]))
+#define N_SHIPPED ((int)(sizeof shipped / sizeof shipped[0]))
+#define N_FLIGHTS (4 * N_SHIPPED + 2)
+
+static char shipped_path[N_SHIPPED][64];
+
+/* Every flight, named SCENARIO/PILOT ("default/ft", "r22/hover-100ft/hold", "dive"). */
+static int make_flights(bench_flight *fl)
+{
+    static const struct {
+        const char *suffix;
+        int pilot;
+        double delay_s;
+    } ways[4] = {{"ft", PILOT_FLIGHT_TEST, 0.0},
+                 {"ft-late1.5", PILOT_FLIGHT_TEST, 1.5},
+                 {"ft-late3", PILOT_FLIGHT_TEST, 3.0},
+                 {"hold", PILOT_HOLD, 0.0}};
+    int n = 0;
+    for (int i = 0; i < N_SHIPPED; i++) {
+        snprintf(shipped_path[i], sizeof shipped_path[i], "scenarios/%s.json", shipped[i]);
+        for (int w = 0; w < 4; w++, n++) {
+            snprintf(fl[n].name, sizeof fl[n].name, "%s/%s", shipped[i], ways[w].suffix);
+            fl[n].path = shipped_path[i];
+            fl[n].pilot = ways[w].pilot;
+            fl[n].pilot_delay_s = ways[w].delay_s;
+        }
+    }
+    fl[n++] = (bench_flight){"dive", "tests/scenarios/dive-400ft.json", PILOT_SCHEDULE, 0.0};
+    fl[n++] = (bench_flight){"late", "tests/scenarios/late-collective.json", PILOT_SCHEDULE, 0.0};
+    return n;
+}
+
+static bench_flight flights[N_FLIGHTS];
 
 /* Whether the gauge shows "unknown" for a plan (app/view/flight_view.c's
  * flight_view_gauge_from_plan, which bench/ cannot link): none yet, a failed or bad re-plan, or
@@ -215,8 +242,13 @@ static int flight(const scenario *sc, const bench_flight *fl, planner *p, run_mo
                 f->failed += pp->status == REPLAN_FAILED || pp->status == REPLAN_BAD_STATE;
                 f->too_short += pp->status == REPLAN_TOO_SHORT;
                 f->lost += pp->status == REPLAN_LOST;
+                f->kept += pp->status == REPLAN_KEPT;
+                if (getenv("BENCH_PLANNER_TRACE") &&
+                    (pp->iterations >= LONG_PLAN || getenv("BENCH_PLANNER_TRACE")[0] == '2'))
+                    fprintf(stderr, "t %.3f plan of %.3f: %s %s\n", rs.time_since_failure_s,
+                            pp->solved_time_s, replan_status_name(pp->status), pp->message);
             }
-            if (getenv("BENCH_PLANNER_TRACE") && pp->age_s > 0.2)
+            if (getenv("BENCH_PLANNER_TRACE") && (pp->age_s > 0.2 || gauge_unknown(pp)))
                 fprintf(stderr, "t %.3f age %.3f it %d status %s E* %.3f%s\n",
                         rs.time_since_failure_s, pp->age_s, pp->iterations,
                         replan_status_name(pp->status), pp->e_star,
@@ -291,8 +323,9 @@ static void report(const char *name, figures *f, double floor_s)
     if (!f->frames && !f->det_plans) return; /* not flown (--modes) */
     const double l50 = series_quantile(&f->latency_s, 0.5),
                  l99 = series_quantile(&f->latency_s, 0.99);
-    printf("%s_plans: %d solved (failed %d, no safe landing by the bound %d), %d too short\n", name,
-           f->plans, f->failed, f->lost, f->too_short);
+    printf("%s_plans: %d (failed %d, no safe landing without a solve %d, the last verdict kept "
+           "%d), %d too short\n",
+           name, f->plans, f->failed, f->lost, f->kept, f->too_short);
     printf("%s_unknown_s: %.3f (%d frames at 60 Hz)\n", name, f->unknown_frames / 60.0,
            f->unknown_frames);
     if (f->first_s > 0.0)
@@ -327,13 +360,53 @@ static void figures_free(figures *f)
     free(f->det_its.v);
 }
 
-/* Whether name is in the comma-separated list (NULL: every flight). */
+/* A flight's figures into all's ("all" pools the series and counts, not first_s). */
+static void pool(figures *all, const figures *f)
+{
+    series_append(&all->latency_s, &f->latency_s);
+    series_append(&all->cpu_s, &f->cpu_s);
+    series_append(&all->age_s, &f->age_s);
+    series_append(&all->iterations, &f->iterations);
+    series_append(&all->det_its, &f->det_its);
+    all->plans += f->plans;
+    all->failed += f->failed;
+    all->too_short += f->too_short;
+    all->lost += f->lost;
+    all->kept += f->kept;
+    all->stale_frames += f->stale_frames;
+    all->unknown_frames += f->unknown_frames;
+    all->frames += f->frames;
+    all->det_plans += f->det_plans;
+    all->det_iterations += f->det_iterations;
+    all->det_failed += f->det_failed;
+    all->long_cpu_s += f->long_cpu_s;
+    all->long_iterations += f->long_iterations;
+}
+
+/* The worst flight's unknown time so far. */
+static void worst(const figures *f, const char *name, double *worst_s, const char **worst_name)
+{
+    if (f->unknown_frames / 60.0 > *worst_s) {
+        *worst_s = f->unknown_frames / 60.0;
+        *worst_name = name;
+    }
+}
+
+/* Whether name matches a pattern of the comma-separated list (fnmatch's: "r22*,*hold,dive"; NULL:
+ * every name). */
 static bool chosen(const char *list, const char *name)
 {
     if (!list) return true;
-    const size_t n = strlen(name);
-    for (const char *c = list; (c = strstr(c, name)) != NULL; c += n)
-        if ((c == list || c[-1] == ',') && (c[n] == ',' || c[n] == '\0')) return true;
+    char pat[128];
+    for (const char *c = list; *c;) {
+        const size_t n = strcspn(c, ",");
+        if (n < sizeof pat) {
+            memcpy(pat, c, n);
+            pat[n] = '\0';
+            if (fnmatch(pat, name, 0) == 0) return true;
+        }
+        c += n + (c[n] == ',');
+    }
     return false;
 }
 
@@ -365,8 +438,9 @@ int main(int argc, char **argv)
     }
     ocp_tune_process_allocator(); /* as the autorot executable does */
     world_system_init();
+    const int n_flights = make_flights(flights);
     static scenario sc[N_FLIGHTS];
-    for (int i = 0; i < N_FLIGHTS; i++) {
+    for (int i = 0; i < n_flights; i++) {
         if (!chosen(only, flights[i].name)) continue;
         if (load(flights[i].path, &sc[i])) return 1;
         if (flights[i].pilot_delay_s > 0.0) sc[i].pilot_delay_s = flights[i].pilot_delay_s;
@@ -389,7 +463,7 @@ int main(int argc, char **argv)
     memset(emu, 0, sizeof emu);
     double unknown_worst = 0.0, unknown_worst_emu = 0.0;
     const char *unknown_worst_name = "none", *unknown_worst_emu_name = "none";
-    for (int i = 0; i < N_FLIGHTS; i++) {
+    for (int i = 0; i < n_flights; i++) {
         if (!chosen(only, flights[i].name)) continue;
         for (int mode = RUN_ASYNC; mode <= RUN_DETERMINISTIC; mode++) {
             if (!chosen(modes_only, mode_names[mode])) continue;
@@ -413,47 +487,13 @@ int main(int argc, char **argv)
             planner_destroy(p);
         }
         report(flights[i].name, &each[i], floor_s);
-        char ename[64];
-        snprintf(ename, sizeof ename, "%s_emulated", flights[i].name);
+        char ename[96];
+        snprintf(ename, sizeof ename, "%.63s_emulated", flights[i].name);
         report(ename, &emu[i], floor_s);
-        if (each[i].unknown_frames / 60.0 > unknown_worst) {
-            unknown_worst = each[i].unknown_frames / 60.0;
-            unknown_worst_name = flights[i].name;
-        }
-        if (emu[i].unknown_frames / 60.0 > unknown_worst_emu) {
-            unknown_worst_emu = emu[i].unknown_frames / 60.0;
-            unknown_worst_emu_name = flights[i].name;
-        }
-        series_append(&all_emu.latency_s, &emu[i].latency_s);
-        series_append(&all_emu.age_s, &emu[i].age_s);
-        series_append(&all_emu.iterations, &emu[i].iterations);
-        series_append(&all_emu.cpu_s, &emu[i].cpu_s);
-        all_emu.plans += emu[i].plans;
-        all_emu.failed += emu[i].failed;
-        all_emu.too_short += emu[i].too_short;
-        all_emu.lost += emu[i].lost;
-        all_emu.stale_frames += emu[i].stale_frames;
-        all_emu.unknown_frames += emu[i].unknown_frames;
-        all_emu.frames += emu[i].frames;
-        all_emu.long_cpu_s += emu[i].long_cpu_s;
-        all_emu.long_iterations += emu[i].long_iterations;
-        series_append(&all.latency_s, &each[i].latency_s);
-        series_append(&all.age_s, &each[i].age_s);
-        series_append(&all.cpu_s, &each[i].cpu_s);
-        series_append(&all.iterations, &each[i].iterations);
-        series_append(&all.det_its, &each[i].det_its);
-        all.plans += each[i].plans;
-        all.failed += each[i].failed;
-        all.too_short += each[i].too_short;
-        all.lost += each[i].lost;
-        all.stale_frames += each[i].stale_frames;
-        all.unknown_frames += each[i].unknown_frames;
-        all.frames += each[i].frames;
-        all.long_cpu_s += each[i].long_cpu_s;
-        all.long_iterations += each[i].long_iterations;
-        all.det_plans += each[i].det_plans;
-        all.det_iterations += each[i].det_iterations;
-        all.det_failed += each[i].det_failed;
+        worst(&each[i], flights[i].name, &unknown_worst, &unknown_worst_name);
+        worst(&emu[i], flights[i].name, &unknown_worst_emu, &unknown_worst_emu_name);
+        pool(&all, &each[i]);
+        pool(&all_emu, &emu[i]);
     }
     report("all", &all, floor_s);
     report("all_emulated", &all_emu, floor_s);
@@ -464,7 +504,7 @@ int main(int argc, char **argv)
                unknown_worst_emu_name);
     printf("budget_latency_p50_ms: 50\nbudget_latency_p99_ms: 150\nbudget_age_p99_s: 0.3\n"
            "budget_unknown_s: 0.3 (in any flight)\n");
-    for (int i = 0; i < N_FLIGHTS; i++) figures_free(&each[i]), figures_free(&emu[i]);
+    for (int i = 0; i < n_flights; i++) figures_free(&each[i]), figures_free(&emu[i]);
     figures_free(&all);
     figures_free(&all_emu);
     world_system_close();
