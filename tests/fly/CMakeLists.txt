@@ -26,8 +26,8 @@ if(XVFB_RUN)
     unplugged_in_flight_and_plugged_back gamepad_through_the_game_controller_api keyboard_fallback)
   # The honest debrief (a held collective's crash against sim), a broken list, a figure that
   # cannot be written, the window answering while the ghost solves; and the dive alone (heavy:
-  # its last seconds' re-plans fail after 300 iterations each until the landing problem accepts
-  # such starts, a minute and more; the held collective covers the same code).
+  # its flight in the window with the gauge, the debrief's re-plan of its recording and sim's;
+  # the held collective covers the same code).
   set(fly_debrief held_collective_from_600ft_debrief_names_the_loss
     a_broken_scenario_in_the_list_exits_2 a_debrief_figure_that_cannot_be_written_is_said
     the_window_answers_while_the_ghost_solves)
