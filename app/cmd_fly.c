@@ -9,8 +9,8 @@
  * Files by name (app/cli/cli_find.h): the scenario (default "default"), the scenarios N flies
  * in turn (all found by name when it was given by name, else its directory's), the shipped
  * input mapping. The H-V inset: --hv FILE for every scenario, --no-hv none, else each
- * scenario's diagram from the H-V cache (app/view/hv_source.h), looked up, never computed here:
- * the window must not wait (see the HOOK below).
+ * scenario's diagram from the H-V cache (app/view/hv_source.h), looked up, and computed in the
+ * background when it is not there (app/view/hv_background.h): the window never waits for it.
  */
 #define _GNU_SOURCE /* RTLD_NODELETE, for the sanitizer build below */
 #include <SDL.h>
@@ -33,7 +33,9 @@
 #include "app/fly/logbook.h"
 #include "app/run/run_io.h"
 #include "app/cli/cli_find.h"
+#include "app/view/hv_background.h"
 #include "app/view/hv_source.h"
+#include "sim/base/clock.h"
 #include "sim/world/world.h"
 
 static const cli_opt fly_opts[] = {
@@ -220,29 +222,72 @@ static json_t *audio_summary(const fly_audio_stats *a)
 
 /* ---- The H-V inset ---------------------------------------------------------------------- */
 
-/* What the window's inset shows for the scenario flown (fly_def.hv_lookup). */
+/* What the window's inset shows for the scenario flown (fly_def.hv_lookup and hv_poll). */
 typedef struct fly_hv {
     const char *hv_path; /* --hv: the same file for every scenario */
     bool off;            /* --no-hv */
     model_aero aero;
-    hv_source src; /* the last scenario's */
+    bool coarse;   /* test hook: 10 trapezoidal intervals (the cache's key says so) */
+    hv_source src; /* the scenario's: read, or computed in the background */
+    /* The background (app/view/hv_background.h), made at its first computation. */
+    hv_background *bg;
+    bool computing;                /* src's diagram is the one computing: the note follows it */
+    hv_background_state last;      /* the last computation's end (IDLE: none ended) */
+    int started;                   /* computations started over the run */
+    long frames;                   /* frames drawn while one computed */
+    double gap_max_s, last_poll_s; /* the longest gap between two of those frames (0: none
+                                      yet) */
+    double wall_s;                 /* the last that ended: its wall time */
+    char progress[96];
 } fly_hv;
 
-/* HOOK (the cockpit's background job runner): when the cache has no diagram for sc, this is
- * where the window should start computing it without waiting:
- *     hv_cache_def cd; hv_cache_def_default(&cd);
- *     cd.scenario_path = sc->path; cd.aero = h->aero; cd.nice = 10;
- *     hv_cache_compute(&cd, progress, ctx, &cancel, &entry, msg, sizeof msg);
- * on the runner's thread (hv_cache_compute is safe there: the diagram runs in a child
- * process, never beside the live ghost's IPOPT), the inset saying "H-V diagram: computing
- * (STAGE DONE/TOTAL)" meanwhile and showing entry.boundary when it is done; cancel on quit or
- * on the next scenario. Until it is wired, the window leaves the diagram out and says so, and
- * replay or debrief of the scenario fill the cache. Returns true when it started a job. */
+/* The cache's definition of the window's diagram of sc. */
+static void fly_hv_def(const fly_hv *h, const scenario *sc, hv_cache_def *cd)
+{
+    hv_cache_def_default(cd);
+    cd->scenario_path = sc->path;
+    cd->aero = h->aero;
+    cd->nice = 10; /* the window's threads first */
+    if (h->coarse) {
+        cd->intervals = 10;
+        cd->method = OCP_TRAPEZOIDAL;
+    }
+}
+
+/* The cache has no diagram for sc: compute it in the background (a runner of its own, the
+ * diagram in a child process at nice 10: the cockpit's runner, which solves the ghost and
+ * finishes each flight, never waits behind it), the inset saying how far it is until
+ * fly_hv_poll hands it over. Returns true when it computes. */
 static bool fly_hv_compute_in_background(fly_hv *h, const scenario *sc)
 {
-    (void)h;
-    (void)sc;
-    return false;
+    char msg[1600];
+    if (!h->bg && !(h->bg = hv_background_create(msg, sizeof msg))) {
+        fprintf(stderr, "autorot fly: no H-V diagram for the inset: %s\n", msg);
+        return false;
+    }
+    hv_cache_def cd;
+    fly_hv_def(h, sc, &cd);
+    const int rc = hv_background_start(h->bg, &cd, msg, sizeof msg);
+    if (rc < 0) {
+        fprintf(stderr, "autorot fly: no H-V diagram for the inset: %s\n", msg);
+        snprintf(h->src.note, sizeof h->src.note, "no H-V diagram (it could not be computed)");
+        return false;
+    }
+    if (rc > 0) {
+        char dir[HV_CACHE_PATH_MAX] = "";
+        hv_cache_dir(&cd, dir, sizeof dir);
+        fprintf(stderr,
+                "autorot fly: computing the H-V diagram of the inset in the background, once for "
+                "this helicopter, weight and density altitude (kept in %s; --no-hv goes "
+                "without)\n",
+                dir);
+        h->started++;
+        h->progress[0] = '\0';
+        h->last_poll_s = 0.0; /* the gaps are measured from the next frame on */
+    }
+    snprintf(h->src.note, sizeof h->src.note, "H-V diagram: computing%s%s%s",
+             h->progress[0] ? " (" : "", h->progress, h->progress[0] ? ")" : "");
+    return true;
 }
 
 static void fly_hv_lookup(void *ctx, const scenario *sc, const render_hv_point **points, int *n,
@@ -251,19 +296,98 @@ static void fly_hv_lookup(void *ctx, const scenario *sc, const render_hv_point *
     fly_hv *h = ctx;
     if (h->hv_path || h->off) return; /* fly_def.hv holds it, for every scenario */
     hv_source_free(&h->src);
+    hv_cache_def cd;
+    fly_hv_def(h, sc, &cd);
     const hv_source_def d = {
-        .cmd = "fly", .scenario_path = sc->path, .aero = h->aero, .compute = false};
+        .cmd = "fly", .scenario_path = sc->path, .aero = h->aero, .cache = &cd};
     hv_source_open(&h->src, &d); /* only a --hv file is bad input, and there is none */
-    if (h->src.kind == HV_SOURCE_NONE && fly_hv_compute_in_background(h, sc))
-        snprintf(h->src.note, sizeof h->src.note, "H-V diagram: computing");
-    else if (h->src.kind == HV_SOURCE_NONE && hv_source_may_compute())
-        fprintf(stderr,
-                "autorot fly: %s: its H-V diagram is not in the cache yet (`autorot replay` or "
-                "`autorot debrief` of it computes it, once)\n",
-                sc->name);
+    h->computing = h->src.kind == HV_SOURCE_NONE && hv_source_may_compute() &&
+                   fly_hv_compute_in_background(h, sc);
+    if (!h->computing && h->bg) hv_background_cancel(h->bg); /* the last scenario's */
     *points = h->src.boundary;
     *n = h->src.n;
     *note = h->src.note[0] ? h->src.note : NULL;
+}
+
+static bool fly_hv_poll(void *ctx, const render_hv_point **points, int *n, const char **note)
+{
+    fly_hv *h = ctx;
+    if (!h->bg) return false;
+    hv_background_report *r = malloc(sizeof *r);
+    if (!r) return false;
+    hv_background_poll(h->bg, r);
+    bool finished = false;
+    if (r->state == HV_BACKGROUND_COMPUTING) {
+        const double now = clock_monotonic_s();
+        if (h->last_poll_s > 0.0) h->gap_max_s = fmax(h->gap_max_s, now - h->last_poll_s);
+        h->last_poll_s = now;
+        h->frames++;
+        if (h->computing && strcmp(r->progress, h->progress) != 0) {
+            snprintf(h->progress, sizeof h->progress, "%s", r->progress);
+            snprintf(h->src.note, sizeof h->src.note, "H-V diagram: computing (%s)", h->progress);
+        }
+    } else if (r->finished) {
+        h->last = r->state;
+        h->wall_s = r->wall_s;
+        if (r->state == HV_BACKGROUND_DONE && h->computing) {
+            hv_source_free(&h->src);
+            h->src.kind = HV_SOURCE_COMPUTED;
+            h->src.boundary = r->entry.boundary; /* ours now */
+            h->src.n = r->entry.n;
+            h->src.compute_s = r->entry.compute_s;
+            snprintf(h->src.path, sizeof h->src.path, "%s", r->entry.path);
+            h->src.note[0] = '\0';
+            memset(&r->entry, 0, sizeof r->entry);
+            fprintf(stderr,
+                    "autorot fly: the H-V diagram took %.1f s in the background (%ld frames "
+                    "meanwhile); kept as %s\n",
+                    h->src.compute_s, h->frames, h->src.path);
+            finished = true;
+        } else if (r->state == HV_BACKGROUND_FAILED && h->computing) {
+            fprintf(stderr, "autorot fly: no H-V diagram for the inset: %s\n", r->msg);
+            snprintf(h->src.note, sizeof h->src.note, "no H-V diagram (it could not be computed)");
+            finished = true;
+        }
+        if (r->state != HV_BACKGROUND_CANCELLED) h->computing = false;
+        hv_cache_entry_free(&r->entry); /* another scenario's, when not taken above */
+    }
+    free(r);
+    *points = h->src.boundary;
+    *n = h->src.n;
+    *note = h->src.note[0] ? h->src.note : NULL;
+    return finished;
+}
+
+/* The run is over: a computation still going is stopped (its child and temporary gone). */
+static void fly_hv_end(fly_hv *h)
+{
+    if (!h->bg) return;
+    hv_background_report r;
+    hv_background_poll(h->bg, &r);
+    if (r.state == HV_BACKGROUND_COMPUTING) {
+        h->last = HV_BACKGROUND_CANCELLED;
+        fprintf(stderr, "autorot fly: the H-V diagram's computation was cancelled at quit%s%s%s\n",
+                r.progress[0] ? " (at " : "", r.progress, r.progress[0] ? ")" : "");
+    } else if (r.finished) {
+        h->last = r.state;
+        hv_cache_entry_free(&r.entry);
+    }
+    hv_background_destroy(h->bg);
+    h->bg = NULL;
+}
+
+/* The summary's "hv_background": null when the window computed nothing. */
+static json_t *fly_hv_summary(const fly_hv *h)
+{
+    if (!h->started) return json_null();
+    json_t *o = json_object();
+    json_object_set_new(o, "computations", json_integer(h->started));
+    json_object_set_new(o, "state", json_string(hv_background_state_name(h->last)));
+    json_object_set_new(o, "frames", json_integer(h->frames));
+    json_object_set_new(o, "frame_gap_max_ms", output_real(1e3 * h->gap_max_s));
+    json_object_set_new(o, "wall_s", output_real(h->wall_s));
+    json_object_set_new(o, "progress", json_string(h->progress)); /* the inset's last */
+    return o;
 }
 
 static json_t *fly_summary(const fly_result *r, const char *logbook_file, const char *trainee,
@@ -297,6 +421,14 @@ static json_t *fly_summary(const fly_result *r, const char *logbook_file, const 
     json_object_set_new(n, "sound", json_integer(r->notice_sound));
     json_object_set_new(o, "notice_frames", n);
     json_object_set_new(o, "input_device", json_string(r->device));
+    json_t *fb = json_null();
+    if (r->input_asked[0]) { /* --input's device missing at the start: the keyboard flew */
+        fb = json_object();
+        json_object_set_new(fb, "asked", json_string(r->input_asked));
+        json_object_set_new(fb, "used", json_string("keyboard"));
+        json_object_set_new(fb, "reason", json_string(r->input_fallback_reason));
+    }
+    json_object_set_new(o, "input_fallback", fb);
     json_object_set_new(o, "audio", audio_summary(&r->audio));
     json_object_set_new(o, "recording", r->recording[0] ? json_string(r->recording) : json_null());
     json_object_set_new(o, "logbook", json_string(logbook_file));
@@ -304,6 +436,7 @@ static json_t *fly_summary(const fly_result *r, const char *logbook_file, const 
     if (r->calibrated) json_object_set_new(o, "calibration", json_string(r->calibration_path));
     json_object_set_new(o, "last_screen", json_string(r->quit_screen));
     hv_source_summary_add(&hv->src, o); /* the last scenario's inset */
+    json_object_set_new(o, "hv_background", fly_hv_summary(hv));
     json_object_set_new(o, "wall_time_s", output_real(r->wall_s));
     return o;
 }
@@ -466,6 +599,13 @@ int cmd_fly(int argc, char **argv)
     const char *slow_solve = getenv("AUTOROT_FLY_TEST_SLOW_SOLVE_S");
     d.slow_solve_s = slow_solve ? fmax(atof(slow_solve), 0.0) : 0.0;
     d.async_gauge = getenv("AUTOROT_FLY_TEST_ASYNC_GAUGE") != NULL;
+    /* An input script's virtual device beside a device --input chose (`--input joystick` with
+     * the script's joystick plugged in, or none: the fallback to the keyboard). */
+    const char *test_script = getenv("AUTOROT_FLY_TEST_INPUT_SCRIPT");
+    if (!script_path && test_script && test_script[0]) script_path = test_script;
+    /* And the background H-V diagram's: a coarse one (quick, and its own cache entry), and the
+     * run ended once it is done (the first fly computes, the second reads). */
+    d.quit_after_hv = getenv("AUTOROT_FLY_TEST_QUIT_AFTER_HV") != NULL;
 
     /* Files: the scenario (parsed here once: the window flies it), the mapping, the script, the
      * logbook. */
@@ -504,7 +644,10 @@ int cmd_fly(int argc, char **argv)
     /* The H-V inset: --hv's file read now rather than at the window (one yet to be written is
      * left out, with a note), --no-hv none, else each scenario's from the cache (fly_hv_lookup,
      * when the window loads it). */
-    fly_hv hv = {.hv_path = d.hv_path, .off = cli_has(&c, "no-hv"), .aero = d.aero};
+    fly_hv hv = {.hv_path = d.hv_path,
+                 .off = cli_has(&c, "no-hv"),
+                 .aero = d.aero,
+                 .coarse = getenv("AUTOROT_FLY_TEST_HV_COARSE") != NULL};
     fly_logbook *flb = NULL; /* open from below: closed on every way out */
     d.hv_inset = true;
     if (d.hv_path || hv.off) {
@@ -519,6 +662,7 @@ int cmd_fly(int argc, char **argv)
         d.hv_n = hv.src.n;
     }
     d.hv_lookup = fly_hv_lookup;
+    d.hv_poll = fly_hv_poll;
     d.hv_lookup_ctx = &hv;
     int rc = 1;
     input_mapping mapping;
@@ -624,6 +768,7 @@ int cmd_fly(int argc, char **argv)
     }
     fly_result res;
     rc = fly_run(&d, &res);
+    fly_hv_end(&hv); /* a diagram still computing is stopped at quit */
     /* What the window queued for the logbook written before the summary says where. */
     char lb_path[LOGBOOK_PATH_MAX], lb_trainee[LOGBOOK_TEXT_MAX];
     snprintf(lb_path, sizeof lb_path, "%s", fly_logbook_path(flb));
@@ -647,6 +792,7 @@ done:
     input_script_free(&script);
     for (int i = 0; i < n_next; i++) free(next[i]);
     free(next);
+    fly_hv_end(&hv);
     hv_source_free(&hv.src);
     free(sc);
     return rc;

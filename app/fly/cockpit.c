@@ -346,6 +346,11 @@ void cockpit_handle(cockpit *c, cockpit_command cmd)
 void cockpit_advance(cockpit *c, double wall_dt_s, double clock_s)
 {
     c->clock_s = clock_s;
+    /* The H-V inset's diagram, computed in the background (fly_def.hv_poll). */
+    const fly_def *d = c->d;
+    if (d->hv_poll && d->hv_poll(d->hv_lookup_ctx, &c->hv, &c->hv_n, &c->hv_note) &&
+        d->quit_after_hv)
+        cockpit_quit(c);
     const cockpit_screen_def *sd = &cockpit_screen_table()[c->screen];
     if (sd->update) sd->update(c, wall_dt_s);
     /* The sound: the newest state while a flight is on screen, running only while it flies. */
@@ -669,6 +674,8 @@ static void flight_notices(cockpit *c, render_hud *h)
         if (c->fl.failure_source == RECORDING_FAILURE_KEY)
             notice(h, RENDER_NOTICE_INFO, "F: fail the engine");
         if (c->clock_s - c->first_flight_clock_s < 10.0 || paused) { /* the first 10 s */
+            if (ds == INPUT_DEVICE_NONE && c->dev.fallback[0])
+                notice(h, RENDER_NOTICE_CAUTION, "%.80s: flying on the keyboard", c->dev.fallback);
             if (ds == INPUT_DEVICE_NONE)
                 notice(h, RENDER_NOTICE_INFO, "Keyboard: %s/%s collective, %s/%s cyclic",
                        c->dev.keys[INPUT_KEY_COLLECTIVE_UP], c->dev.keys[INPUT_KEY_COLLECTIVE_DOWN],

@@ -30,6 +30,8 @@
  *     cockpit_draw(c, &view)  a picture (pixels) or a 3D frame (render_frame) to present.
  * and reaches the SDL side through the ports it gives at create (the devices' reset at a new
  * flight, a new helicopter for the scene, a new mapping after the calibration, the sound).
+ * The H-V inset's diagram comes from fly_def's hooks: hv_lookup at each scenario, hv_poll at
+ * each cockpit_advance (cmd_fly computes a missing one on a runner of its own).
  * Adding a screen: a value in cockpit_screen and its row in cockpit_screens.c (name, command,
  * update, draw); go to it from another row's entries with cockpit_go.
  *
@@ -107,6 +109,7 @@ typedef struct cockpit_devices {
     char keys[INPUT_KEY_ACTIONS][32]; /* each action's first key, as SDL names it */
     int axes;                         /* the open joystick's raw axes (calibration) */
     int raw[INPUT_JOYSTICK_AXES];
+    char fallback[96]; /* "no joystick found": --input's device missing, the keyboard flies */
 } cockpit_devices;
 
 /* The SDL side's services. ctx is the shell's; every entry may be NULL (a test: nothing). */

@@ -66,6 +66,12 @@ typedef enum fly_failure {
  * the run; NULL and 0 for none) and *note (the inset's words when there is none, or NULL). */
 typedef void (*fly_hv_lookup_fn)(void *ctx, const scenario *sc, const render_hv_point **points,
                                  int *n, const char **note);
+/* Asked each frame (the window's thread, the same ctx): what the background computation of the
+ * scenario's diagram has brought (cmd_fly's, app/view/hv_background.h). Sets *points, *n and
+ * *note as the lookup does when they change ("H-V diagram: computing (boundary 0/12)", then the
+ * diagram); returns true on the frame the computation finished (done or failed). */
+typedef bool (*fly_hv_poll_fn)(void *ctx, const render_hv_point **points, int *n,
+                               const char **note);
 
 /* Filled by fly_def_default, then changed field by field. */
 typedef struct fly_def {
@@ -96,7 +102,8 @@ typedef struct fly_def {
     bool hv_inset; /* false: no inset (--no-hv, or --hv names a file not written yet; default
                       true) */
     fly_hv_lookup_fn hv_lookup; /* NULL: hv for every scenario */
-    void *hv_lookup_ctx;
+    fly_hv_poll_fn hv_poll;     /* NULL: nothing computed in the background */
+    void *hv_lookup_ctx;        /* both's */
     /* The briefing shown before a scenario's first flight (default true), until Enter. Its
      * text: NULL (default) for the scenario's name, description and the keys; a lesson sets
      * its own (lines separated by '\n'). */
@@ -121,6 +128,7 @@ typedef struct fly_def {
     bool async_gauge;    /* test hook: the in-flight gauge's planner on its own thread, as the
                             real clock's, beside a --clock steps flight */
     bool empty_scene;    /* bench_fly's floor: clear and present only, no scene, no HUD */
+    bool quit_after_hv;  /* test hook: quit on the frame the background H-V diagram finished */
     bool mute;           /* --mute: start with the sound off (M turns it on) */
     double volume;       /* --volume: the sound's volume, 0 to 1 (default 1) */
 } fly_def;
@@ -150,6 +158,11 @@ typedef struct fly_result {
     long notice_move, notice_pickup, notice_unplugged, notice_paused, notice_slow, notice_sound;
     fly_audio_stats audio; /* the sound's device and figures */
     char device[192];
+    /* --input joystick or gamepad found no such device at the start: the keyboard flew (a
+     * device plugged in later takes over). asked is what --input chose ("joystick",
+     * "gamepad:1"); empty without a fallback. */
+    char input_asked[32];
+    char input_fallback_reason[160];
     char recording[1100];
     bool calibrated;
     char calibration_path[1024];

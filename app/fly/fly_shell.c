@@ -37,6 +37,7 @@ typedef struct shell {
     cockpit_command key_command[64];
     int n_keys;
     series frame_ms, lag_ms, solving_ms;
+    char fallback[96]; /* --input's device not found: the keyboard flies ("" otherwise) */
     char msg[1600];
 } shell;
 
@@ -170,9 +171,43 @@ static void devices_view(const shell *s, cockpit_devices *v)
     for (int a = 0; a < INPUT_KEY_ACTIONS; a++)
         snprintf(v->keys[a], sizeof v->keys[a], "%s",
                  input_devices_key_name(s->dev, (input_key_action)a));
+    snprintf(v->fallback, sizeof v->fallback, "%s", s->fallback);
     v->axes = input_devices_axis_count(s->dev);
     if (v->axes > INPUT_JOYSTICK_AXES) v->axes = INPUT_JOYSTICK_AXES;
     for (int a = 0; a < v->axes; a++) v->raw[a] = input_devices_axis_raw(s->dev, a);
+}
+
+/* --input joystick or gamepad, and no such device at the start (SDL announced the present
+ * ones at the first pump): the keyboard flies. Said on stderr and kept for the summary; the
+ * device plugged in later takes over (input/devices.h). */
+static void check_fallback(shell *s)
+{
+    const fly_def *d = s->d;
+    if ((d->input != INPUT_CHOICE_JOYSTICK && d->input != INPUT_CHOICE_GAMEPAD) ||
+        input_devices_state(s->dev) == INPUT_DEVICE_OPEN)
+        return;
+    const char *kind = d->input == INPUT_CHOICE_GAMEPAD ? "gamepad" : "joystick";
+    fly_result *res = s->res;
+    if (d->input_index > 0)
+        snprintf(res->input_asked, sizeof res->input_asked, "%s:%d", kind, d->input_index);
+    else
+        snprintf(res->input_asked, sizeof res->input_asked, "%s", kind);
+    const int present = SDL_NumJoysticks();
+    char which[40] = "";
+    if (d->input_index > 0) snprintf(which, sizeof which, " %d", d->input_index);
+    if (present > 0)
+        snprintf(res->input_fallback_reason, sizeof res->input_fallback_reason,
+                 "no %s%s found (%d other device%s plugged in)", kind, which, present,
+                 present == 1 ? "" : "s");
+    else
+        snprintf(res->input_fallback_reason, sizeof res->input_fallback_reason, "no %s%s found",
+                 kind, which);
+    snprintf(s->fallback, sizeof s->fallback, "No %s%s found", kind, which);
+    fprintf(stderr,
+            "autorot fly: %s: flying on the keyboard (%s and %s the collective, the arrows the "
+            "cyclic; a %s plugged in takes over)\n",
+            res->input_fallback_reason, input_devices_key_name(s->dev, INPUT_KEY_COLLECTIVE_UP),
+            input_devices_key_name(s->dev, INPUT_KEY_COLLECTIVE_DOWN), kind);
 }
 
 /* ---- The window ---------------------------------------------------------------------------- */
@@ -286,6 +321,7 @@ static int loop(shell *s)
         if (s->script && input_script_player_play(s->script, clock_s) > 0)
             cockpit_note_input(s->c, clock_monotonic_s());
         pump(s);
+        if (res->frames == 0) check_fallback(s);
         if (cockpit_screen_now(s->c) == COCKPIT_QUIT) break;
         cockpit_devices dv;
         devices_view(s, &dv);
@@ -310,7 +346,7 @@ static int loop(shell *s)
         res->frames++;
         if (!said_device && cockpit_screen_now(s->c) == COCKPIT_FLYING) {
             said_device = true;
-            if (input_devices_state(s->dev) == INPUT_DEVICE_NONE)
+            if (input_devices_state(s->dev) == INPUT_DEVICE_NONE && !s->fallback[0])
                 fprintf(stderr,
                         "autorot fly: no joystick or gamepad: flying on the keyboard (%s "
                         "and %s the collective, arrows the cyclic)\n",

@@ -11,8 +11,9 @@
  * window's logbook entry) always can.
  *
  * One job at a time on one worker is the point: Debian's IPOPT solves one problem at a time per
- * process, so the window's solves (the ghost, the debrief's re-plan, the H-V diagram's) queue
- * here rather than race. What fn touches is its own until it returns: arg belongs to the job
+ * process, so the window's solves (the ghost, the debrief's re-plan) queue here rather than
+ * race. Work that solves in a child process of its own and takes long (the H-V diagram,
+ * app/view/hv_background.h) gets a runner of its own instead, so as not to hold them up. What fn touches is its own until it returns: arg belongs to the job
  * from job_start until job_done is true (the worker's writes are visible then: the done flag
  * is released after fn returns and acquired by job_done), and the caller must not free
  * anything fn reads before then.

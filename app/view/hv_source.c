@@ -63,7 +63,10 @@ int hv_source_open(hv_source *s, const hv_source_def *d)
         return 0;
     }
     hv_cache_def cd;
-    hv_cache_def_default(&cd);
+    if (d->cache)
+        cd = *d->cache;
+    else
+        hv_cache_def_default(&cd);
     cd.scenario_path = d->scenario_path;
     cd.aero = d->aero;
     hv_cache_entry e;

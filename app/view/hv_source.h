@@ -2,11 +2,11 @@
  * (app/view/hv_cache.h) for the scenario flown, the default.
  *
  * replay and debrief compute a missing diagram there and then (synchronous, its progress on
- * stderr as "autorot CMD: the H-V diagram: STAGE DONE/TOTAL"); the window only looks it up,
- * since it must never wait (app/fly/fly.h's hv_lookup; the cockpit's background job computes
- * it). AUTOROT_HV_COMPUTE=0 in the environment makes every command look up only (test suites,
- * scripts in a hurry). Messages go to stderr as "autorot CMD: ..."; the source owns its
- * polygon (hv_source_free).
+ * stderr as "autorot CMD: the H-V diagram: STAGE DONE/TOTAL"); the window, which must never
+ * wait, looks it up here (compute false: app/fly/fly.h's hv_lookup) and computes a missing one
+ * in the background (app/view/hv_background.h, polled by fly.h's hv_poll). AUTOROT_HV_COMPUTE=0 in the
+ * environment makes every command look up only (test suites, scripts in a hurry). Messages go to
+ * stderr as "autorot CMD: ..."; the source owns its polygon (hv_source_free).
  */
 #ifndef AUTOROT_APP_HV_SOURCE_H
 #define AUTOROT_APP_HV_SOURCE_H
@@ -42,6 +42,9 @@ typedef struct hv_source_def {
     const char *scenario_path; /* the scenario flown (a path), for the cache */
     model_aero aero;
     bool compute; /* compute on a miss (replay, debrief), else look up only (fly) */
+    /* The cache's definition (its scenario_path and aero are the ones above), or NULL for
+     * hv_cache_def_default's settings (the window's test hook sets a coarse one). */
+    const hv_cache_def *cache;
 } hv_source_def;
 
 /* Fills s. Returns 0, or 2 for a bad --hv file (printed: file, line, field, value, range); a

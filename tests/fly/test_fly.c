@@ -625,6 +625,168 @@ TEST(keyboard_fallback)
     free(r);
 }
 
+/* --input joystick or gamepad with no such device: the keyboard flies, said on stderr and in
+ * the summary's input_fallback; with the device there (SDL's virtual joystick, attached by an
+ * input script beside --input's choice: AUTOROT_FLY_TEST_INPUT_SCRIPT), no fallback. */
+TEST(input_device_fallback_is_said)
+{
+    char log[400], none[400], stick[400], args[2000];
+    fresh_dir(log, sizeof log, "log-fallback");
+    snprintf(none, sizeof none, "%s/no-device.json", tmp);
+    snprintf(stick, sizeof stick, "%s/stick.json", tmp);
+    write_text(none, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                     " \"device\": {\"kind\": \"none\"}, \"events\": []}\n");
+    write_text(stick, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                      " \"device\": {\"kind\": \"joystick\"}, \"events\": []}\n");
+    static const struct {
+        const char *input, *script, *reason; /* reason NULL: no fallback */
+    } cases[] = {
+        {"joystick", "none", "no joystick found"},
+        {"gamepad:1", "none", "no gamepad 1 found"},
+        {"joystick", "stick", NULL},
+        /* A joystick SDL knows no game-controller layout for is not a gamepad. */
+        {"gamepad", "stick", "no gamepad found (1 other device plugged in)"},
+    };
+    cli_result *r = malloc(sizeof *r);
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        setenv("AUTOROT_FLY_TEST_INPUT_SCRIPT", strcmp(cases[i].script, "none") ? stick : none, 1);
+        snprintf(args, sizeof args,
+                 "fly scenarios/default.json --no-briefing --input %s --clock steps --logbook "
+                 "'%s/logbook.sqlite' --max-frames 20 --size 320x180 --no-ghost --no-live-ghost "
+                 "--no-hv --mute",
+                 cases[i].input, log);
+        json_t *j = fly_json(args, 0, r);
+        const json_t *fb = json_object_get(j, "input_fallback");
+        if (cases[i].reason) {
+            CHECK_MSG(strstr(r->err, cases[i].reason) && strstr(r->err, "flying on the keyboard"),
+                      "--input %s: %s", cases[i].input, r->err);
+            CHECK_MSG(json_is_object(fb), "--input %s: no input_fallback", cases[i].input);
+            CHECK_STR(json_string_value(json_object_get(fb, "asked")), cases[i].input);
+            CHECK_STR(json_string_value(json_object_get(fb, "used")), "keyboard");
+            CHECK_STR(json_string_value(json_object_get(fb, "reason")), cases[i].reason);
+            if (j) CHECK_STR(str(j, "input_device"), "keyboard");
+        } else {
+            CHECK_MSG(json_is_null(fb), "--input %s: a fallback with the device there",
+                      cases[i].input);
+            CHECK(!strstr(r->err, "flying on the keyboard"));
+            if (j) CHECK(strstr(str(j, "input_device"), "joystick 0: autorot script") != NULL);
+        }
+        json_decref(j);
+    }
+    unsetenv("AUTOROT_FLY_TEST_INPUT_SCRIPT");
+    free(r);
+}
+
+/* The H-V inset's diagram computed in the background the first time (an empty cache; a coarse
+ * diagram, 10 trapezoidal intervals, its own cache entry: AUTOROT_FLY_TEST_HV_COARSE), the
+ * window flying on meanwhile, the run ended once it is kept (AUTOROT_FLY_TEST_QUIT_AFTER_HV);
+ * the second window reads it and computes nothing; a truncated entry is not trusted: computed
+ * again in the background, and cancelled at the quit with nothing left behind. */
+TEST(the_hv_diagram_is_computed_in_the_background)
+{
+    char log[400], cache[400], script[400], args[2000];
+    fresh_dir(log, sizeof log, "log-hv");
+    fresh_dir(cache, sizeof cache, "cache-hv");
+    snprintf(script, sizeof script, "%s/hv-keys.json", tmp);
+    write_text(script, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                       " \"device\": {\"kind\": \"none\"}, \"events\": []}\n");
+    /* ctest's own (an empty cache, AUTOROT_HV_COMPUTE=0) given back at the end. */
+    char was_cache[600] = "", was_compute[16] = "";
+    if (getenv("XDG_CACHE_HOME"))
+        snprintf(was_cache, sizeof was_cache, "%s", getenv("XDG_CACHE_HOME"));
+    if (getenv("AUTOROT_HV_COMPUTE"))
+        snprintf(was_compute, sizeof was_compute, "%s", getenv("AUTOROT_HV_COMPUTE"));
+    /* Mesa keeps its compiled shaders in the XDG cache too: they stay in ctest's (a cold one
+     * makes the window's first frame a second long, which is not the diagram's doing). */
+    char mesa[700];
+    snprintf(mesa, sizeof mesa, "%s", was_cache[0] ? was_cache : tmp);
+    setenv("MESA_SHADER_CACHE_DIR", mesa, 1);
+    setenv("XDG_CACHE_HOME", cache, 1);
+    setenv("AUTOROT_HV_COMPUTE", "1", 1); /* ctest's 0 computes nothing */
+    setenv("AUTOROT_FLY_TEST_HV_COARSE", "1", 1);
+    setenv("AUTOROT_FLY_TEST_QUIT_AFTER_HV", "1", 1);
+    /* The real clock: the frames the display paces, whatever the diagram takes (2 to 20 s
+     * here); at most 20000 of them (a bound the test's timeout would meet first). */
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --no-briefing --input 'script:%s' --clock real "
+             "--logbook '%s/logbook.sqlite' --max-frames 20000 --size 320x180 --no-ghost "
+             "--no-live-ghost --mute",
+             script, log);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 0, r);
+    unsetenv("AUTOROT_FLY_TEST_QUIT_AFTER_HV");
+    char entry[1000] = "";
+    if (j) {
+        const json_t *bg = json_object_get(j, "hv_background");
+        const double wall = num(bg, "wall_s"), frames = num(bg, "frames");
+        const double gap_ms = num(bg, "frame_gap_max_ms");
+        printf("     computed in %.1f s, %.0f frames meanwhile (%.0f a second), longest gap "
+               "%.0f ms, the inset's last words: computing (%s)\n",
+               wall, frames, frames / wall, gap_ms, str(bg, "progress"));
+        CHECK_STR(str(j, "hv_source"), "computed");
+        CHECK_STR(str(bg, "state"), "done");
+        CHECK(num(bg, "computations") == 1);
+        snprintf(entry, sizeof entry, "%s", str(j, "hv"));
+        CHECK_MSG(strncmp(entry, cache, strlen(cache)) == 0, "the entry %s", entry);
+        CHECK(num(j, "hv_boundary_points") >= 12); /* the two hover points and 12 heights */
+        CHECK(num(j, "hv_compute_s") == wall);
+        /* The window answered throughout: a diagram computed on the window's thread, or queued
+         * behind it, would give a frame or two and a gap as long as the computation. 10 frames
+         * a second is a sixth of the display's 60 on a loaded machine; the longest gap (the
+         * flight's first frame, loaded) well under half the computation. */
+        CHECK_MSG(frames >= 10.0 * wall, "%.0f frames in %.1f s", frames, wall);
+        CHECK_MSG(gap_ms < 0.5e3 * wall, "a %.0f ms gap in %.1f s", gap_ms, wall);
+        /* The inset followed the child's stages ("hover points 0/2", "boundary 0/12"...). */
+        CHECK(strstr(str(bg, "progress"), "/") != NULL);
+        CHECK(strstr(r->err, "computing the H-V diagram of the inset in the background"));
+        CHECK(strstr(r->err, "kept as"));
+    }
+    json_decref(j);
+    /* The second window: from the cache, nothing computed. */
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --no-briefing --input 'script:%s' --clock steps "
+             "--logbook '%s/logbook.sqlite' --max-frames 30 --size 320x180 --no-ghost "
+             "--no-live-ghost --mute",
+             script, log);
+    j = fly_json(args, 0, r);
+    if (j) {
+        CHECK_STR(str(j, "hv_source"), "cache");
+        CHECK_STR(str(j, "hv"), entry);
+        CHECK(json_is_null(json_object_get(j, "hv_background")));
+        CHECK(!strstr(r->err, "computing the H-V diagram"));
+    }
+    json_decref(j);
+    /* A truncated entry: not used, said so, computed again, and the computation cancelled at
+     * the quit (30 frames, well before the diagram): no temporary left, the entry as it was. */
+    char cmd[1200];
+    snprintf(cmd, sizeof cmd, "truncate -s 1000 '%s'", entry);
+    CHECK(system(cmd) == 0);
+    j = fly_json(args, 0, r);
+    if (j) {
+        CHECK_MSG(strstr(r->err, "not whole JSON"), "%s", r->err);
+        CHECK(strstr(r->err, "computing the H-V diagram of the inset in the background"));
+        CHECK(strstr(r->err, "cancelled at quit"));
+        CHECK_STR(str(j, "hv_source"), "none");
+        const json_t *bg = json_object_get(j, "hv_background");
+        CHECK_STR(str(bg, "state"), "cancelled");
+    }
+    json_decref(j);
+    snprintf(cmd, sizeof cmd, "test \"$(ls -A '%s/autorot')\" = \"$(basename '%s')\"", cache,
+             entry);
+    CHECK_MSG(system(cmd) == 0, "the cache holds more than its entry");
+    unsetenv("AUTOROT_FLY_TEST_HV_COARSE");
+    unsetenv("MESA_SHADER_CACHE_DIR");
+    if (was_compute[0])
+        setenv("AUTOROT_HV_COMPUTE", was_compute, 1);
+    else
+        unsetenv("AUTOROT_HV_COMPUTE");
+    if (was_cache[0])
+        setenv("XDG_CACHE_HOME", was_cache, 1);
+    else
+        unsetenv("XDG_CACHE_HOME");
+    free(r);
+}
+
 /* ---- The sound ----------------------------------------------------------------------------- */
 
 /* The window's sound through SDL's disk driver (SDL_DISKAUDIOFILE gets what a sound card would
@@ -1454,6 +1616,8 @@ int main(int argc, char **argv)
     RUN(unplugged_in_flight_and_plugged_back);
     RUN(gamepad_through_the_game_controller_api);
     RUN(keyboard_fallback);
+    RUN(input_device_fallback_is_said);
+    RUN(the_hv_diagram_is_computed_in_the_background);
     RUN(live_sound_under_the_disk_driver);
     RUN(mute_is_silence_and_the_volume_keys);
     RUN(no_audio_device_flies_silently_and_says_so_once);
