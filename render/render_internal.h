@@ -119,6 +119,26 @@ void render_hud_draw(cairo_t *cr, int width, int height, const render_def *def,
 int render_hud_rects(int width, int height, const render_frame *f,
                      render_rect out[RENDER_HUD_RECTS]);
 
+/* What render_hud_draw draws where, in pixels (tests: the panels' share of the frame, the text
+ * inside its panels, everything inside render_hud_rects'). A panel is a dark box (or a
+ * warning's red one); a text's box is its ink. */
+#define RENDER_HUD_LAYOUT_MAX 64
+typedef struct render_hud_box {
+    double x, y, w, h;
+} render_hud_box;
+typedef struct render_hud_layout {
+    bool compact; /* the compact HUD (frames smaller than 640 x 360) */
+    render_hud_box panels[RENDER_HUD_LAYOUT_MAX];
+    int n_panels;
+    render_hud_box texts[RENDER_HUD_LAYOUT_MAX];
+    char text[RENDER_HUD_LAYOUT_MAX][RENDER_NOTICE_LEN];
+    int n_texts;
+} render_hud_layout;
+/* Lays the HUD of f out over width x height as render_hud_draw would draw it, onto a scratch
+ * surface. Returns 0, or -1 (cairo could not make its surface). */
+int render_hud_layout_of(int width, int height, const render_def *def, const render_frame *f,
+                         render_hud_layout *out);
+
 struct render_ctx {
     render_def def;
     char window_title[128];

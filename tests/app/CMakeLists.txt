@@ -69,14 +69,15 @@ add_dependencies(test_logbook_cli autorot)
 # The H-V cache (app/view/hv_cache.h): its logic against tests/app/fake_hv.sh (milliseconds), a
 # real coarse diagram through the executable (about 2.5 s of processor time in release), and
 # replay and debrief reading a seeded cache (two debriefs' solves, a few seconds). The cancel
-# from a worker thread is its own executable of the same source, labelled "threads" (so that
-# ThreadSanitizer's build makes it without the autorot executable).
+# from a worker thread and the window's background (hv_background.h: its own runner) are their
+# own entry of the same source, labelled "threads" (so that ThreadSanitizer's build makes it
+# without the autorot executable).
 autorot_test(test_hv_cache SOURCES test_hv_cache.c LIBS autorot_app_view PkgConfig::JANSSON
-  TIMEOUT 600 ARGS -cancelled_from_another_thread)
+  TIMEOUT 600 ARGS -cancelled_from_another_thread -the_background_computes_cancels_and_moves_on)
 set_property(TEST test_hv_cache APPEND PROPERTY ENVIRONMENT "AUTOROT_BIN=$<TARGET_FILE:autorot>")
 add_dependencies(test_hv_cache autorot)
 autorot_test(test_hv_cache_thread SOURCES test_hv_cache.c LIBS autorot_app_view PkgConfig::JANSSON
-  TIMEOUT 120 ARGS cancelled_from_another_thread)
+  TIMEOUT 120 ARGS cancelled_from_another_thread the_background_computes_cancels_and_moves_on)
 set_property(TEST test_hv_cache_thread APPEND PROPERTY LABELS threads)
 add_dependencies(autorot_threaded_tests test_hv_cache_thread)
 

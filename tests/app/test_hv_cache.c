@@ -20,6 +20,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include "app/view/hv_background.h"
 #include "app/view/hv_cache.h"
 #include "app/view/hv_inset.h"
 #include "sim/model/units.h"
@@ -315,6 +316,91 @@ TEST(cancelled_from_another_thread)
     fixture_free(&fx);
 }
 
+/* ---- The window's background (app/view/hv_background.h; label "threads") -------------------- */
+
+/* Polls b until it reports something finished (or 10 s). */
+static void poll_until_finished(hv_background *b, hv_background_report *r)
+{
+    for (int i = 0; i < 1000; i++) {
+        hv_background_poll(b, r);
+        if (r->finished || r->state == HV_BACKGROUND_IDLE) return;
+        usleep(10000);
+    }
+}
+
+TEST(the_background_computes_cancels_and_moves_on)
+{
+    fixture fx;
+    fixture_make(&fx, "background");
+    char msg[1024];
+    hv_background *b = hv_background_create(msg, sizeof msg);
+    CHECK_MSG(b != NULL, "%s", msg);
+    if (!b) return;
+    hv_background_report *r = calloc(1, sizeof *r);
+    hv_background_poll(b, r);
+    CHECK(r->state == HV_BACKGROUND_IDLE && !r->finished);
+    /* A slow child: computing, its stage passed on from the worker; the same key again is the
+     * same computation; a cancel stops it (polled every 0.1 s), nothing kept. */
+    setenv("FAKE_HV_MODE", "slow", 1);
+    CHECK(hv_background_start(b, &fx.d, msg, sizeof msg) == 1);
+    CHECK(hv_background_start(b, &fx.d, msg, sizeof msg) == 0);
+    for (int i = 0; i < 1000; i++) {
+        hv_background_poll(b, r);
+        if (r->progress[0]) break;
+        usleep(10000);
+    }
+    CHECK(r->state == HV_BACKGROUND_COMPUTING && !r->finished);
+    CHECK_STR(r->progress, "hover points 0/2");
+    CHECK(strlen(r->key) == 16);
+    hv_background_cancel(b);
+    const double t0 = testkit_now_s();
+    poll_until_finished(b, r);
+    CHECK_MSG(r->finished && r->state == HV_BACKGROUND_CANCELLED, "state %s",
+              hv_background_state_name(r->state));
+    CHECK_MSG(testkit_now_s() - t0 < 5.0, "the cancel took %.1f s", testkit_now_s() - t0);
+    hv_background_poll(b, r); /* said once */
+    CHECK(r->state == HV_BACKGROUND_IDLE && !r->finished);
+    CHECK(files_in(fx.d.dir) == 0);
+    /* Another key while one computes (the next scenario: another aerodynamics here): the slow
+     * one is cancelled, the new one runs after it and is handed over once. */
+    CHECK(hv_background_start(b, &fx.d, msg, sizeof msg) == 1);
+    for (int i = 0; i < 1000 && runs(fx.count) < 2; i++) usleep(10000); /* its child runs */
+    setenv("FAKE_HV_MODE", "ok", 1);
+    hv_cache_def other = fx.d;
+    other.aero = MODEL_AERO_SIMPLE;
+    CHECK(hv_background_start(b, &other, msg, sizeof msg) == 1);
+    poll_until_finished(b, r);
+    CHECK_MSG(r->finished && r->state == HV_BACKGROUND_DONE, "state %s: %s",
+              hv_background_state_name(r->state), r->msg);
+    CHECK(r->entry.n == 15 && r->entry.boundary != NULL && r->entry.computed);
+    char key[17], path[1100];
+    CHECK(hv_cache_key(&other, key, path, sizeof path, msg, sizeof msg) == 0);
+    CHECK_STR(r->key, key);
+    CHECK_STR(r->entry.path, path);
+    hv_cache_entry_free(&r->entry);
+    CHECK(runs(fx.count) == 3);
+    CHECK(files_in(fx.d.dir) == 1); /* the new key's entry; the cancelled one left nothing */
+    /* A failed computation: said, nothing kept. */
+    setenv("FAKE_HV_MODE", "fail", 1);
+    CHECK(hv_background_start(b, &fx.d, msg, sizeof msg) == 1);
+    poll_until_finished(b, r);
+    CHECK(r->finished && r->state == HV_BACKGROUND_FAILED && strstr(r->msg, "failed on purpose"));
+    /* A scenario that does not load: no computation. */
+    other.scenario_path = "/nonexistent/scenario.json";
+    CHECK(hv_background_start(b, &other, msg, sizeof msg) == -1 && strstr(msg, "nonexistent"));
+    /* Destroyed while a child computes: stopped, nothing left. */
+    setenv("FAKE_HV_MODE", "slow", 1);
+    CHECK(hv_background_start(b, &fx.d, msg, sizeof msg) == 1);
+    for (int i = 0; i < 1000 && runs(fx.count) < 5; i++) usleep(10000);
+    const double t1 = testkit_now_s();
+    hv_background_destroy(b);
+    CHECK_MSG(testkit_now_s() - t1 < 5.0, "the destroy took %.1f s", testkit_now_s() - t1);
+    CHECK(files_in(fx.d.dir) == 1);
+    setenv("FAKE_HV_MODE", "ok", 1);
+    free(r);
+    fixture_free(&fx);
+}
+
 /* ---- The real diagram ----------------------------------------------------------------------- */
 
 typedef struct stages {
@@ -477,6 +563,7 @@ int main(int argc, char **argv)
     RUN(a_failed_computation_keeps_nothing);
     RUN(leftovers_of_a_killed_computation_are_removed);
     RUN(cancelled_from_another_thread);
+    RUN(the_background_computes_cancels_and_moves_on);
     RUN(a_real_coarse_diagram_through_autorot);
     RUN(replay_and_debrief_use_the_cache);
     const int rc = TESTKIT_DONE();

@@ -1,6 +1,6 @@
 # Render tests: headless through OSMesa (llvmpipe). Golden images in golden/ (see the test's
 # header for AUTOROT_REGEN_GOLDEN).
-autorot_test(test_render SOURCES test_render.c LIBS autorot_render TIMEOUT 120)
+autorot_test(test_render SOURCES test_render.c LIBS autorot_render PkgConfig::CAIRO TIMEOUT 120)
 # Third-party leaks (OSMesa's screen, fontconfig's caches) are suppressed for LeakSanitizer.
 set_property(TEST test_render APPEND PROPERTY ENVIRONMENT
   "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")

@@ -16,6 +16,7 @@
 #include "render/gl_loader.h"
 #include "render/png_io.h"
 #include "render/render.h"
+#include "render/render_internal.h"
 #include "render/synthetic.h"
 #include "sim/model/units.h"
 
@@ -624,32 +625,158 @@ TEST(hud_overlay_gl_matches_cpu)
 {
     /* The window's way (cairo overlay uploaded and blended in GL) and the headless way (cairo
      * onto the read-back pixels) draw the same HUD; they may differ by the rounding of the
-     * blend (8-bit cairo against GL's), far below the golden tolerance. */
-    const int w = 640, h = 360;
+     * blend (8-bit cairo against GL's), far below the golden tolerance. The full HUD and the
+     * compact one (below 640 x 360: its own rectangles), with the verdict and a notice up. */
+    const int sizes[][2] = {{640, 360}, {320, 180}};
     flight fl;
     flight_make(&fl);
-    render_def d;
-    render_def_default(&d);
-    d.width_px = w;
-    d.height_px = h;
-    char err[512];
-    d.hud_mode = RENDER_HUD_GL;
-    render_ctx *g = render_create(&d, &s58, err, sizeof err);
-    d.hud_mode = RENDER_HUD_CPU;
-    render_ctx *c = render_create(&d, &s58, err, sizeof err);
-    CHECK(g && c);
-    if (g && c) {
-        render_frame f;
-        render_synth_frame(&fl.pilot, &fl.ghost, 19.5, &f); /* the verdict is up */
-        int sg = 0, sc = 0;
-        const uint8_t *a = draw(g, &f, &sg), *b = draw(c, &f, &sc);
-        if (a && b) {
-            double frac = diff_fraction(a, sg, b, sc, w, h, GOLDEN_CHANNEL_TOL);
-            CHECK_MSG(frac <= 0.001, "GL and CPU HUD differ in %.3f %% of pixels", 100 * frac);
+    for (int i = 0; i < 2; i++) {
+        const int w = sizes[i][0], h = sizes[i][1];
+        render_def d;
+        render_def_default(&d);
+        d.width_px = w;
+        d.height_px = h;
+        char err[512];
+        d.hud_mode = RENDER_HUD_GL;
+        render_ctx *g = render_create(&d, &s58, err, sizeof err);
+        d.hud_mode = RENDER_HUD_CPU;
+        render_ctx *c = render_create(&d, &s58, err, sizeof err);
+        CHECK(g && c);
+        if (g && c) {
+            render_frame f;
+            render_synth_frame(&fl.pilot, &fl.ghost, 19.5, &f); /* the verdict is up */
+            if (i == 1) {
+                f.hud.notice_count = 1;
+                snprintf(f.hud.notices[0].text, RENDER_NOTICE_LEN,
+                         "No joystick found: flying on "
+                         "the keyboard");
+                f.hud.gauge = RENDER_GAUGE_LIVE;
+                f.hud.gauge_e_star = 1.3;
+            }
+            int sg = 0, sc = 0;
+            const uint8_t *a = draw(g, &f, &sg), *b = draw(c, &f, &sc);
+            if (a && b) {
+                double frac = diff_fraction(a, sg, b, sc, w, h, GOLDEN_CHANNEL_TOL);
+                CHECK_MSG(frac <= 0.001, "%dx%d: GL and CPU HUD differ in %.3f %% of pixels", w, h,
+                          100 * frac);
+            }
+        }
+        render_destroy(g);
+        render_destroy(c);
+    }
+    flight_free(&fl);
+}
+
+/* Every text of the HUD inside one of its panels, and every panel inside the rectangles the GL
+ * overlay uploads (render_hud_rects), within half a pixel (the ink's antialiased edge). */
+static void hud_layout_holds(int w, int h, const render_def *d, const render_frame *f,
+                             const char *what)
+{
+    render_hud_layout *l = malloc(sizeof *l);
+    CHECK(l && render_hud_layout_of(w, h, d, f, l) == 0);
+    if (!l) return;
+    CHECK_MSG(l->compact == (w < 640 || h < 360), "%s: compact %d", what, l->compact);
+    render_rect rects[RENDER_HUD_RECTS];
+    const int nr = render_hud_rects(w, h, f, rects);
+    const double tol = 0.5;
+    for (int i = 0; i < l->n_texts; i++) {
+        const render_hud_box *t = &l->texts[i];
+        bool in = false;
+        for (int k = 0; k < l->n_panels && !in; k++) {
+            const render_hud_box *p = &l->panels[k];
+            in = t->x >= p->x - tol && t->y >= p->y - tol && t->x + t->w <= p->x + p->w + tol &&
+                 t->y + t->h <= p->y + p->h + tol;
+        }
+        CHECK_MSG(in, "%s at %dx%d: \"%s\" (%.1f %.1f %.1f x %.1f) is outside its panel", what, w,
+                  h, l->text[i], t->x, t->y, t->w, t->h);
+    }
+    for (int k = 0; k < l->n_panels; k++) {
+        const render_hud_box *p = &l->panels[k];
+        bool in = false;
+        for (int i = 0; i < nr && !in; i++)
+            in = p->x >= rects[i].x - tol && p->y >= rects[i].y - tol &&
+                 p->x + p->w <= rects[i].x + rects[i].w + tol &&
+                 p->y + p->h <= rects[i].y + rects[i].h + tol;
+        CHECK_MSG(in,
+                  "%s at %dx%d: panel %d (%.1f %.1f %.1f x %.1f) is outside the overlay's "
+                  "rectangles",
+                  what, w, h, k, p->x, p->y, p->w, p->h);
+    }
+    free(l);
+}
+
+/* The fraction of the frame the HUD changes: drawn with it against without. */
+static double hud_cover(int w, int h, const render_frame *f, const char *shot)
+{
+    render_ctx *on = make_ctx(w, h, true, true), *off = make_ctx(w, h, false, true);
+    double frac = NAN;
+    if (on && off) {
+        int sa = 0, sb = 0;
+        const uint8_t *a = draw(on, f, &sa), *b = draw(off, f, &sb);
+        if (a && b) frac = diff_fraction(a, sa, b, sb, w, h, GOLDEN_CHANNEL_TOL);
+        char path[1024], err[512];
+        if (a && getenv("AUTOROT_HUD_SHOTS")) { /* to look at */
+            snprintf(path, sizeof path, "%s/%s-%dx%d.png", getenv("AUTOROT_HUD_SHOTS"), shot, w, h);
+            CHECK_MSG(render_png_write(path, a, w, h, sa, NULL, err, sizeof err) == 0, "%s", err);
         }
     }
-    render_destroy(g);
-    render_destroy(c);
+    render_destroy(on);
+    render_destroy(off);
+    return frac;
+}
+
+TEST(hud_scales_with_the_frame)
+{
+    /* The flare's frame with the gauge on and a note-free inset (what a trainee sees most), and
+     * a busy one (both warnings, the verdict, three callouts, five notices, the inset's note
+     * instead of its diagram): below 640 x 360 the compact HUD, above it the full one. */
+    flight fl;
+    flight_make(&fl);
+    render_frame f, busy;
+    render_synth_frame(&fl.pilot, &fl.ghost, 17.5, &f);
+    f.hud.gauge = RENDER_GAUGE_LIVE;
+    f.hud.gauge_e_star = 0.85;
+    busy = f;
+    busy.hud.low_rotor_rpm = busy.hud.vortex_ring = true;
+    busy.hud.verdict = RENDER_VERDICT_CRASH;
+    snprintf(busy.hud.verdict_reason, sizeof busy.hud.verdict_reason,
+             "sink rate 24.3 ft/s > 8 ft/s, forward speed 31 kt > 20 kt, pitch -12.4 deg");
+    busy.hud.callout_count = 3;
+    for (int i = 0; i < 3; i++)
+        snprintf(busy.hud.callouts[i].text, RENDER_NOTICE_LEN, "%s",
+                 i ? "ROTOR 86 %: LOW, 90 TO 110 %" : "300 FT GATE: ROTOR OUT: GO AROUND");
+    busy.hud.notice_count = RENDER_NOTICES_MAX;
+    for (int i = 0; i < RENDER_NOTICES_MAX; i++) {
+        snprintf(busy.hud.notices[i].text, RENDER_NOTICE_LEN, "%s",
+                 i % 2 ? "No joystick found: flying on the keyboard"
+                       : "Keyboard: PageUp/PageDown collective, Up/Down cyclic");
+        busy.hud.notices[i].level = (render_notice_level)(i % 3);
+    }
+    busy.hud.hv_boundary = NULL;
+    busy.hud.hv_boundary_count = 0;
+    busy.hud.hv_note = "H-V diagram: computing (boundary 0/12)";
+    busy.hud.gauge = RENDER_GAUGE_UNKNOWN;
+    busy.hud.gauge_e_star = NAN;
+    render_def d;
+    render_def_default(&d);
+    const int sizes[][2] = {{320, 180}, {1280, 720}, {480, 270}, {640, 360}, {1920, 1080}};
+    for (int i = 0; i < 5; i++) {
+        hud_layout_holds(sizes[i][0], sizes[i][1], &d, &f, "the flare");
+        hud_layout_holds(sizes[i][0], sizes[i][1], &d, &busy, "the busy frame");
+    }
+    /* The share of the frame: the full HUD at 1280 x 720 (its design size) covers 29 %; the
+     * compact one at 320 x 180 must not cover more of the scene than that, nor more than a
+     * quarter (the full layout's 0.6 scale there covered most of it). */
+    const double small = hud_cover(320, 180, &f, "hud"), big = hud_cover(1280, 720, &f, "hud");
+    printf("     the HUD covers %.1f %% of a 320x180 frame, %.1f %% of a 1280x720 one\n",
+           100 * small, 100 * big);
+    CHECK_MSG(small < 0.25 && small <= big, "320x180: %.1f %%", 100 * small);
+    CHECK_MSG(big < 0.32, "1280x720: %.1f %%", 100 * big);
+    if (getenv("AUTOROT_HUD_SHOTS")) { /* the busy frames, to look at */
+        hud_cover(320, 180, &busy, "busy");
+        hud_cover(1280, 720, &busy, "busy");
+        hud_cover(480, 270, &busy, "busy");
+    }
     flight_free(&fl);
 }
 
@@ -896,6 +1023,7 @@ int main(void)
     RUN(cameras_differ_and_show_something);
     RUN(another_helicopter_rebuilds_its_meshes);
     RUN(hud_overlay_gl_matches_cpu);
+    RUN(hud_scales_with_the_frame);
     RUN(side_camera_keeps_the_ground_below_in_view);
     RUN(notices_and_pictures);
     return TESTKIT_DONE();
