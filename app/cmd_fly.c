@@ -57,7 +57,7 @@ static const cli_opt fly_opts[] = {
     {"no-briefing", false, "fly at once: no briefing screen before a scenario's first flight"},
     {"hv", true,
      "H-V diagram FILE.json (autorot hv's output) for the HUD inset (default: the H-V cache's "
-     "for each scenario, as replay and debrief compute it)"},
+     "for each scenario, computed in the background the first time)"},
     {"no-hv", false, "no H-V inset"},
     {"failure", true, "scenario, key (F fails the engine) or random:MIN-MAX (s after the start)"},
     {"seed", true, "seed of the random failure time, 0 to 2^53 (default: from the clock, printed)"},
@@ -499,8 +499,9 @@ const cli_command cmd_fly_cli = {
             "again, N next scenario, C camera, G ghost, D the debrief's page, M sound, - and\n"
             "= volume, Esc pause or quit, Q quit; the controls' keys (PageUp/PageDown or W/S\n"
             "collective, arrows cyclic, Home centre) are the mapping's, and may not be the\n"
-            "window's own. The H-V inset shows the scenario's diagram from the H-V cache\n"
-            "(autorot replay and debrief compute it). Without a display it says so:\n"
+            "window's own. The H-V inset shows the scenario's diagram from the H-V cache,\n"
+            "computed in the background the first time. --input joystick or gamepad with no\n"
+            "such device flies on the keyboard and says so. Without a display it says so:\n"
             "`autorot replay` renders headless. The sound plays through SDL audio (none:\n"
             "silence).\n"
             "example: autorot fly hover-600ft --input joystick",
