@@ -238,6 +238,7 @@ typedef struct fly_hv {
     double gap_max_s, last_poll_s; /* the longest gap between two of those frames (0: none
                                       yet) */
     double wall_s;                 /* the last that ended: its wall time */
+    double started_s;              /* when the one in hand started (clock_monotonic_s) */
     char progress[96];
 } fly_hv;
 
@@ -282,6 +283,7 @@ static bool fly_hv_compute_in_background(fly_hv *h, const scenario *sc)
                 "without)\n",
                 dir);
         h->started++;
+        h->started_s = clock_monotonic_s();
         h->progress[0] = '\0';
         h->last_poll_s = 0.0; /* the gaps are measured from the next frame on */
     }
@@ -366,6 +368,7 @@ static void fly_hv_end(fly_hv *h)
     hv_background_poll(h->bg, &r);
     if (r.state == HV_BACKGROUND_COMPUTING) {
         h->last = HV_BACKGROUND_CANCELLED;
+        h->wall_s = clock_monotonic_s() - h->started_s;
         fprintf(stderr, "autorot fly: the H-V diagram's computation was cancelled at quit%s%s%s\n",
                 r.progress[0] ? " (at " : "", r.progress, r.progress[0] ? ")" : "");
     } else if (r.finished) {
