@@ -227,8 +227,9 @@ typedef struct fly_hv {
     const char *hv_path; /* --hv: the same file for every scenario */
     bool off;            /* --no-hv */
     model_aero aero;
-    bool coarse;   /* test hook: 10 trapezoidal intervals (the cache's key says so) */
-    hv_source src; /* the scenario's: read, or computed in the background */
+    bool coarse;     /* test hook: 10 trapezoidal intervals (the cache's key says so) */
+    const char *exe; /* test hook: what computes it (NULL: this autorot's `hv`) */
+    hv_source src;   /* the scenario's: read, or computed in the background */
     /* The background (app/view/hv_background.h), made at its first computation. */
     hv_background *bg;
     bool computing;                /* src's diagram is the one computing: the note follows it */
@@ -249,6 +250,7 @@ static void fly_hv_def(const fly_hv *h, const scenario *sc, hv_cache_def *cd)
     cd->scenario_path = sc->path;
     cd->aero = h->aero;
     cd->nice = 10; /* the window's threads first */
+    cd->exe = h->exe;
     if (h->coarse) {
         cd->intervals = 10;
         cd->method = OCP_TRAPEZOIDAL;
@@ -607,8 +609,10 @@ int cmd_fly(int argc, char **argv)
      * the script's joystick plugged in, or none: the fallback to the keyboard). */
     const char *test_script = getenv("AUTOROT_FLY_TEST_INPUT_SCRIPT");
     if (!script_path && test_script && test_script[0]) script_path = test_script;
-    /* And the background H-V diagram's: a coarse one (quick, and its own cache entry), and the
-     * run ended once it is done (the first fly computes, the second reads). */
+    /* And the background H-V diagram's: a coarse one (quick, and its own cache entry), computed
+     * by a stand-in (AUTOROT_FLY_TEST_HV_EXE: the sanitizer build's tests, whose instrumented
+     * child takes 45 s), and the run ended once it is done (the first fly computes, the second
+     * reads). */
     d.quit_after_hv = getenv("AUTOROT_FLY_TEST_QUIT_AFTER_HV") != NULL;
 
     /* Files: the scenario (parsed here once: the window flies it), the mapping, the script, the
@@ -651,7 +655,8 @@ int cmd_fly(int argc, char **argv)
     fly_hv hv = {.hv_path = d.hv_path,
                  .off = cli_has(&c, "no-hv"),
                  .aero = d.aero,
-                 .coarse = getenv("AUTOROT_FLY_TEST_HV_COARSE") != NULL};
+                 .coarse = getenv("AUTOROT_FLY_TEST_HV_COARSE") != NULL,
+                 .exe = getenv("AUTOROT_FLY_TEST_HV_EXE")};
     fly_logbook *flb = NULL; /* open from below: closed on every way out */
     d.hv_inset = true;
     if (d.hv_path || hv.off) {

@@ -4,6 +4,7 @@
 # reads, writes, cancel, failure) in milliseconds. FAKE_HV_MODE says what it does:
 #   ok    progress lines on descriptor 3, then FAKE_HV_DIAGRAM copied to OUT (default)
 #   slow  a progress line, then a sleep of 60 s (the test cancels it)
+#   wait  as ok, after a sleep of FAKE_HV_WAIT_S (default 2) s between its progress lines
 #   fail  a message on stderr and exit 1
 # Each run appends a line to FAKE_HV_COUNT (if set): how many times it was asked.
 set -eu
@@ -24,6 +25,12 @@ ok)
 slow)
     echo "0 2 hover points" >&3
     sleep 60
+    ;;
+wait)
+    echo "0 2 hover points" >&3
+    sleep "${FAKE_HV_WAIT_S:-2}"
+    echo "0 12 boundary" >&3
+    cp "$FAKE_HV_DIAGRAM" "$out"
     ;;
 fail)
     echo "autorot hv: the fake diagram failed on purpose" >&2

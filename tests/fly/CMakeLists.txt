@@ -48,6 +48,11 @@ if(XVFB_RUN)
   add_test(NAME test_fly_dive
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:test_fly> ${fly_dive}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # The sanitizer build's window computes its H-V diagram with tests/app/fake_hv.sh (the
+  # instrumented `autorot hv` child takes 45 s; test_hv_cache runs it under the sanitizers).
+  if(AUTOROT_SANITIZE)
+    string(APPEND fly_env ";AUTOROT_TEST_FAKE_HV=${PROJECT_SOURCE_DIR}/tests/app/fake_hv.sh")
+  endif()
   set_tests_properties(test_fly test_fly_sound_clock test_fly_debrief test_fly_dive PROPERTIES
     TIMEOUT 900 ENVIRONMENT "${fly_env}")
   set_property(TEST test_fly_dive APPEND PROPERTY LABELS heavy)

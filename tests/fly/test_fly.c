@@ -705,6 +705,18 @@ TEST(the_hv_diagram_is_computed_in_the_background)
     setenv("AUTOROT_HV_COMPUTE", "1", 1); /* ctest's 0 computes nothing */
     setenv("AUTOROT_FLY_TEST_HV_COARSE", "1", 1);
     setenv("AUTOROT_FLY_TEST_QUIT_AFTER_HV", "1", 1);
+    /* The sanitizer build: the diagram's child is tests/app/fake_hv.sh taking 3 s (the real,
+     * instrumented one takes 45 s there; test_hv_cache runs it), the window's side as it is. */
+    const char *fake = getenv("AUTOROT_TEST_FAKE_HV");
+    if (fake && fake[0]) {
+        char diagram[600];
+        snprintf(diagram, sizeof diagram, "%s/tests/app/data/hv-s58.json",
+                 getenv("AUTOROT_SOURCE_DIR") ? getenv("AUTOROT_SOURCE_DIR") : ".");
+        setenv("AUTOROT_FLY_TEST_HV_EXE", fake, 1);
+        setenv("FAKE_HV_MODE", "wait", 1);
+        setenv("FAKE_HV_WAIT_S", "3", 1);
+        setenv("FAKE_HV_DIAGRAM", diagram, 1);
+    }
     /* The real clock: the frames the display paces, whatever the diagram takes (2 to 20 s
      * here); at most 20000 of them (a bound the test's timeout would meet first). */
     snprintf(args, sizeof args,
@@ -775,6 +787,7 @@ TEST(the_hv_diagram_is_computed_in_the_background)
              entry);
     CHECK_MSG(system(cmd) == 0, "the cache holds more than its entry");
     unsetenv("AUTOROT_FLY_TEST_HV_COARSE");
+    unsetenv("AUTOROT_FLY_TEST_HV_EXE");
     unsetenv("MESA_SHADER_CACHE_DIR");
     if (was_compute[0])
         setenv("AUTOROT_HV_COMPUTE", was_compute, 1);
