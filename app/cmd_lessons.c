@@ -1,7 +1,8 @@
-/* cmd_lessons.c: `autorot lessons [--json]` lists the syllabus: every lesson of
- * scenarios/lessons/ in the data roots (app/cli/cli_find.h) in its order, with its group, its
- * title and the trainee's best grade so far from the logbook (logbook_best_grades_at,
- * docs/logbook.md); each file checked (a bad one is bad input, exit 2; app/lesson/lesson_list.h).
+/* cmd_lessons.c: `autorot lessons [--json] [--helicopter NAME]` lists the syllabi: every lesson
+ * of scenarios/lessons/ and its folders in the data roots (app/cli/cli_find.h), grouped by
+ * helicopter, each in its order, with its group, its title and the trainee's best grade so far
+ * from the logbook (logbook_best_grades_at, docs/logbook.md); each file checked (a bad one is
+ * bad input, exit 2; app/lesson/lesson_list.h). --helicopter keeps one helicopter's syllabus.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,8 +17,11 @@
 
 static const cli_opt lessons_opts[] = {
     {"json", false,
-     "print a JSON list of {name, title, group, order, file, origin, scenario, ending, failure, "
-     "best_grade}"},
+     "print a JSON list of {name, title, group, order, helicopter, file, origin, scenario, "
+     "ending, failure, best_grade}"},
+    {"helicopter", true,
+     "one helicopter's syllabus only: its file's name, as autorot helicopters lists it (s58, "
+     "r22)"},
     {"names", false, "print the lessons' names only, one a line (the shell's completion)"},
     {"logbook", true,
      "the logbook FILE the best grades come from (default $XDG_DATA_HOME/autorot/"
@@ -32,13 +36,15 @@ const cli_command cmd_lessons_cli = {
     .min_pos = 0,
     .max_pos = 0,
     .pos_names = "",
-    .usage = "[--json | --names] [--logbook FILE] [--trainee NAME]",
-    .what = "Lists the syllabus: the autorotation lessons of scenarios/lessons/ (in every\n"
-            "data directory, see FILES) in the order they are flown, each with its name (what\n"
-            "autorot grade and replay --lesson take), its group, its title and the trainee's\n"
-            "best grade so far from the logbook (docs/logbook.md). docs/lessons.md describes\n"
-            "the lessons and their standards.\n"
-            "example: autorot lessons",
+    .usage = "[--json | --names] [--helicopter NAME] [--logbook FILE] [--trainee NAME]",
+    .what = "Lists the syllabi: the autorotation lessons of scenarios/lessons/ (in every\n"
+            "data directory, see FILES), grouped by the helicopter they fly (a helicopter's\n"
+            "own folder: scenarios/lessons/r22/ holds the R22's, named r22/NAME), each in\n"
+            "the order it is flown, with its name (what autorot grade and replay --lesson\n"
+            "take), its group, its title and the trainee's best grade so far from the\n"
+            "logbook (docs/logbook.md). docs/lessons.md describes the lessons and their\n"
+            "standards.\n"
+            "example: autorot lessons --helicopter r22",
     .summary = "the syllabus: the autorotation lessons, in order, with the best grades",
     .complete = NULL,
 };
@@ -90,6 +96,26 @@ int cmd_lessons(int argc, char **argv)
                         "data directory (autorot --help, FILES)\n");
         return 1;
     }
+    const char *heli = cli_str(&c, "helicopter", NULL);
+    if (heli) {
+        const int kept = lesson_list_keep_helicopter(e, n, heli);
+        if (kept == 0) { /* the helicopters that have lessons, in the error */
+            char names[256] = "";
+            size_t used = 0;
+            for (int i = 0; i < n && used < sizeof names - 40; i++)
+                if (i == 0 || strcmp(e[i].helicopter, e[i - 1].helicopter))
+                    used += (size_t)snprintf(names + used, sizeof names - used, "%s%s",
+                                             used ? ", " : "", e[i].helicopter);
+            file_error_set(&c.err, "command line", 0, "--helicopter", heli, names,
+                           "no lessons fly the helicopter '%s' (the helicopters with lessons: "
+                           "%s; `autorot helicopters` lists the helicopter files)",
+                           heli, names);
+            cli_print_error(&c);
+            lesson_list_free(e);
+            return 2;
+        }
+        n = kept;
+    }
     /* The logbook's best grades (none yet: none). */
     best_grades g = {NULL, 0};
     char who[LOGBOOK_TEXT_MAX] = "";
@@ -113,12 +139,20 @@ int cmd_lessons(int argc, char **argv)
         rc = output_json_stdout(a) ? 1 : 0;
         json_decref(a);
     } else {
-        printf("%-5s  %-26s  %-16s  %-4s  %s\n", "order", "name", "group", "best", "title");
         for (int i = 0; i < n; i++) {
+            if (i == 0 || strcmp(e[i].helicopter, e[i - 1].helicopter)) {
+                /* A helicopter's syllabus: its heading, then its lessons. */
+                int k = i;
+                while (k < n && !strcmp(e[k].helicopter, e[i].helicopter)) k++;
+                printf("%s%s: %s, %d lesson%s\n", i ? "\n" : "", e[i].helicopter,
+                       e[i].helicopter_title, k - i, k - i == 1 ? "" : "s");
+                printf("  %-5s  %-30s  %-16s  %-4s  %s\n", "order", "name", "group", "best",
+                       "title");
+            }
             int best;
             char bs[8] = "-";
             if (best_of(&g, e[i].name, &best) == 0) snprintf(bs, sizeof bs, "%d", best);
-            printf("%-5d  %-26s  %-16s  %-4s  %s\n", e[i].order, e[i].name, e[i].group, bs,
+            printf("  %-5d  %-30s  %-16s  %-4s  %s\n", e[i].order, e[i].name, e[i].group, bs,
                    e[i].title);
         }
         if (g.n && who[0]) printf("best grades: %s's, from the logbook\n", who);

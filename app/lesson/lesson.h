@@ -11,6 +11,12 @@
  * conditions; outside them the pilot must go around). Every number of the file names its
  * source (a document and section, or "autorot's choice: the reason").
  *
+ * A helicopter's syllabus is a folder of scenarios/lessons/ (the S-58's at the top, the R22's in
+ * r22/, as its scenarios are in scenarios/r22/): a lesson of a folder is named FOLDER/NAME, in its
+ * file and on the command line; the format is the same for every helicopter, and each file
+ * carries its own helicopter's numbers, each with its source (docs/lessons.md says why pairs of
+ * files and not one file with per-helicopter numbers).
+ *
  * Two steps, so that bad input is found before anything flies: lesson_parse checks the file on
  * its own (every field, unit, sign and range, through json_doc.h); lesson_apply checks it
  * against its scenario (loaded by the caller from the path app/lesson/lesson_find.h gives) and
@@ -157,5 +163,9 @@ int lesson_apply(const lesson *L, scenario *sc, file_error *err);
 double lesson_failure_time_s(const lesson *L, unsigned attempt);
 
 const char *lesson_ending_name(lesson_ending e);
+
+/* A lesson's name: NAME or FOLDER/NAME (a helicopter's syllabus in a folder of
+ * scenarios/lessons/: "r22/straight-in"), each part of lower-case letters, digits and '-'. */
+bool lesson_name_valid(const char *name);
 
 #endif

@@ -21,6 +21,22 @@ const char *lesson_ending_name(lesson_ending e)
     return (unsigned)e <= LESSON_END_CLIMB ? ending_names[e] : "touchdown";
 }
 
+bool lesson_name_valid(const char *name)
+{
+    int word = 0, slashes = 0; /* the current word's length, the '/' met */
+    for (const char *c = name; *c; c++) {
+        if (*c == '/') {
+            if (word == 0 || ++slashes > 1) return false;
+            word = 0;
+        } else if ((*c >= 'a' && *c <= 'z') || (*c >= '0' && *c <= '9') || *c == '-') {
+            word++;
+        } else {
+            return false;
+        }
+    }
+    return word > 0;
+}
+
 /* ---- Small readers ------------------------------------------------------------------------- */
 
 static int get_num(const json_doc *d, const json_t *obj, const char *obj_path, const char *key,
@@ -517,12 +533,15 @@ static int parse_doc(const json_doc *d, lesson *L)
         json_doc_get_string(d, d->root, "", "scenario", true, L->scenario, sizeof L->scenario) < 0)
         return -1;
     L->order = (int)order;
-    /* Names are words: the command line and the file system take them as they are. */
-    for (const char *c = L->name; *c; c++)
-        if (!((*c >= 'a' && *c <= 'z') || (*c >= '0' && *c <= '9') || *c == '-'))
-            return json_doc_error(d, "name", "lower-case letters, digits and '-'",
-                                  "must be lower-case letters, digits and '-' (it names the "
-                                  "lesson on the command line)");
+    /* Names are words, NAME or FOLDER/NAME (a helicopter's syllabus in a folder of
+     * scenarios/lessons/, "r22/straight-in", as app/cli/cli_find.h names files of a folder):
+     * the command line and the file system take them as they are. */
+    if (!lesson_name_valid(L->name))
+        return json_doc_error(d, "name",
+                              "lower-case letters, digits and '-', or FOLDER/NAME of them "
+                              "(\"r22/straight-in\")",
+                              "must be lower-case letters, digits and '-', or FOLDER/NAME of them "
+                              "(it names the lesson on the command line)");
     /* NAME or FOLDER/NAME (scenarios/r22/default.json: app/cli/cli_find.h's names). */
     const char *slash = strchr(L->scenario, '/');
     const size_t sl = strlen(L->scenario);

@@ -15,7 +15,8 @@ int lesson_find_lesson(const char *name, char *out, size_t size, file_error *err
     return cli_find_file(CLI_FIND_LESSON, name, out, size, err);
 }
 
-/* ROOT of ROOT/scenarios/lessons/x.json (resolved), or false. */
+/* ROOT of ROOT/scenarios/lessons/x.json or ROOT/scenarios/lessons/FOLDER/x.json (a
+ * helicopter's syllabus), resolved, or false. */
 static bool lesson_root(const char *lesson_path, char *out, size_t size)
 {
     char real[PATH_MAX];
@@ -23,7 +24,9 @@ static bool lesson_root(const char *lesson_path, char *out, size_t size)
     const char *tail = "/scenarios/lessons/";
     const char *cut = NULL;
     for (const char *c = strstr(real, tail); c; c = strstr(c + 1, tail)) cut = c;
-    if (!cut || strchr(cut + strlen(tail), '/')) return false;
+    if (!cut) return false;
+    const char *folder = strchr(cut + strlen(tail), '/');
+    if (folder && strchr(folder + 1, '/')) return false;
     return snprintf(out, size, "%.*s", (int)(cut - real), real) < (int)size && cut > real;
 }
 

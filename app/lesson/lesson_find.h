@@ -2,10 +2,11 @@
  * same data roots and search order as every other name on the command line.
  *
  * A lesson (the command line's LESSON) is a path or a name, as cli_find takes it:
- * ROOT/scenarios/lessons/NAME.json under each data root in turn. A lesson's scenario (its
- * "scenario" field, a name) is ROOT/scenarios/NAME.json, looked up first in the data root the
- * lesson file sits in (ROOT/scenarios/lessons/x.json: a lesson beside its own scenarios, e.g.
- * a user's), then in every data root. Nothing prints.
+ * ROOT/scenarios/lessons/NAME.json under each data root in turn (NAME may be FOLDER/NAME, a
+ * helicopter's syllabus: "r22/straight-in"). A lesson's scenario (its "scenario" field, a name)
+ * is ROOT/scenarios/NAME.json, looked up first in the data root the lesson file sits in
+ * (ROOT/scenarios/lessons/x.json or ROOT/scenarios/lessons/FOLDER/x.json: a lesson beside its
+ * own scenarios, e.g. a user's), then in every data root. Nothing prints.
  */
 #ifndef AUTOROT_APP_LESSON_FIND_H
 #define AUTOROT_APP_LESSON_FIND_H
