@@ -48,14 +48,23 @@ add_dependencies(test_live_ghost_cli autorot)
 # the live ghost's code runs under ASan in test_live_ghost and test_fly's flight).
 set_property(TEST test_live_ghost_cli APPEND PROPERTY LABELS heavy)
 
-# The syllabus and the grade through the executable and the lesson library: every lesson file
-# loads and sources its numbers, bad lessons exit 2, the reference pilots' grades, a lesson's
-# recording graded headless to the replay's grade byte for byte, a format 2 recording replayed
-# (flight-test and hold pilots, and the optimal pilot's 3 ft hovering autorotation: one solve; a
-# few seconds).
+# The syllabi and the grade through the executable and the lesson library: every lesson file
+# of both helicopters loads and sources its numbers, the list grouped by helicopter, bad lessons
+# exit 2, the reference pilots' grades (the S-58's and the R22's rows), a lesson's recording
+# graded headless to the replay's grade byte for byte, a format 2 recording replayed
+# (flight-test and hold pilots, and the optimal pilot's 3 ft hovering autorotations: one solve
+# each; a few seconds).
 autorot_test(test_lessons_cli SOURCES test_lessons_cli.c LIBS autorot_app_lesson autorot_logbook
-  PkgConfig::JANSSON TIMEOUT 300)
-set_property(TEST test_lessons_cli APPEND PROPERTY ENVIRONMENT "AUTOROT_BIN=$<TARGET_FILE:autorot>")
+  PkgConfig::JANSSON TIMEOUT 300 ARGS -grade_the_r22_optimal_pilot)
+# The optimal pilot's rows of the R22's table: three lessons flown by the live planner (about
+# 35 s of processor time in release). Label "heavy": the live optimal pilot's grading runs in
+# test_lessons_cli's hovering autorotations, under ASan too.
+autorot_test_entry(test_lessons_cli_r22_optimal test_lessons_cli TIMEOUT 600
+  ARGS grade_the_r22_optimal_pilot)
+set_property(TEST test_lessons_cli_r22_optimal APPEND PROPERTY LABELS heavy)
+foreach(t test_lessons_cli test_lessons_cli_r22_optimal)
+  set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "AUTOROT_BIN=$<TARGET_FILE:autorot>")
+endforeach()
 add_dependencies(test_lessons_cli autorot)
 
 # autorot logbook through the executable: import, list, show (figures remade: one ghost solve),

@@ -1,22 +1,29 @@
-/* test_lessons_cli.c: the syllabus and the grade through the executable and the lesson
+/* test_lessons_cli.c: the syllabi and the grade through the executable and the lesson
  * library.
- * - Every lesson file of scenarios/lessons/ loads, applies to its scenario and names a source
- *   for every number (each object holding a number has its "source"; a gate's conditions share
- *   the gate's); `autorot lessons --json` lists them with name, title, group and file.
+ * - Every lesson file of scenarios/lessons/ (the S-58's) and scenarios/lessons/r22/ (the R22's,
+ *   named r22/NAME) loads, applies to its scenario, flies its folder's helicopter and names a
+ *   source for every number (each object holding a number has its "source"; a gate's
+ *   conditions share the gate's), none a path a user cannot follow; the R22's pair the S-58's
+ *   lesson for lesson. `autorot lessons --json` lists them grouped by helicopter with name,
+ *   title, group, helicopter and file; `--helicopter` keeps one; lesson_list_next keeps the
+ *   window's N to a helicopter's syllabus.
  * - Bad lesson files exit 2 naming the file, line and field with the allowed values: an
  *   unknown scenario, measure or phase, a wrong unit, a tolerance of the wrong sign, a gate
  *   above the start, a missing source, an unknown lesson name.
  * - `autorot grade straight-in`: the flight-test pilot passes; the hold pilot and the
  *   flight-test pilot with a 2.5 s delay miss the entry standard; the JSON has grade, passed
  *   and standards with name, measured, tolerance and met per pilot. The optimal pilot meets
- *   every standard of the hovering autorotation.
+ *   every standard of the hovering autorotation. The R22's rows of docs/lessons.md's table:
+ *   the flight-test and hold pilots on its nine lessons, the optimal pilot on its hovering
+ *   autorotation, and (heavy, an entry of its own) on its straight-in, high hover and H-V
+ *   lesson.
  * - A lesson flown by `autorot replay --lesson --record` (the window's recording stands in: the
  *   same recorder) graded headless by `autorot grade --pilot recorded:` gives the replay's
  *   grade byte for byte; the replay names its callouts; the recording is refused for the bare
  *   scenario (the lesson is part of its hash).
  * - A format 2 recording (no throttle column) still replays to the same flight.
- * Flights of the flight-test and hold pilots, and the optimal pilot's hovering autorotation (one
- * solve and a 3 ft fall): a few seconds.
+ * Flights of the flight-test and hold pilots, and the optimal pilot's hovering autorotations
+ * (one solve and a 3 ft fall each): a few seconds; the heavy entry about 35 s.
  */
 #define _POSIX_C_SOURCE 200809L /* mkdtemp, before any system header */
 #include "testkit.h"
@@ -30,6 +37,7 @@
 #include <stdlib.h>
 
 #include "app/lesson/lesson_grade.h"
+#include "app/lesson/lesson_list.h"
 #include "app/lesson/lesson_open.h"
 #include "logbook/logbook.h"
 
@@ -77,28 +85,37 @@ static int unsourced(const json_t *v, const char *path, bool inherited, char *ou
     return n;
 }
 
-TEST(every_lesson_loads_and_names_its_sources)
+/* The lessons of one folder of the syllabus (scenarios/lessons/ or its helicopter's folder,
+ * prefix "" or "r22/"): each loads, applies to its scenario, is named for its file, names a
+ * source for every number (no path a user cannot follow among them) and flies the helicopter
+ * heli (its file's name). The names found go into names (n of them, up to max). */
+static int check_folder(const char *dir, const char *prefix, const char *heli, char names[][64],
+                        int max)
 {
-    DIR *d = opendir("scenarios/lessons");
-    CHECK(d != NULL);
-    if (!d) return;
+    DIR *d = opendir(dir);
+    CHECK_MSG(d != NULL, "%s", dir);
+    if (!d) return 0;
     int files = 0;
-    bool straight_in = false;
     struct dirent *de;
     lesson *L = malloc(sizeof *L);
     scenario *sc = malloc(sizeof *sc);
     while ((de = readdir(d)) != NULL) {
         const size_t len = strlen(de->d_name);
         if (len < 6 || strcmp(de->d_name + len - 5, ".json")) continue;
-        char path[512];
-        snprintf(path, sizeof path, "scenarios/lessons/%s", de->d_name);
+        char path[512], name[128];
+        snprintf(path, sizeof path, "%s/%s", dir, de->d_name);
+        snprintf(name, sizeof name, "%s%.*s", prefix, (int)(len - 5), de->d_name);
         file_error e;
         char buf[2048];
         CHECK_MSG(lesson_open(path, L, sc, &e) == 0, "%s", file_error_format(&e, buf, sizeof buf));
-        /* Its name is its file's. */
-        CHECK_MSG(strncmp(de->d_name, L->name, len - 5) == 0 && strlen(L->name) == len - 5,
-                  "%s is named %s", path, L->name);
-        straight_in = straight_in || !strcmp(L->name, "straight-in");
+        /* Its name is its file's, with its folder's: r22/straight-in. */
+        CHECK_MSG(!strcmp(L->name, name), "%s is named %s", path, L->name);
+        if (files < max) snprintf(names[files], 64, "%s", L->name + strlen(prefix));
+        /* Its helicopter is its folder's. */
+        const char *base = strrchr(sc->heli_path, '/');
+        char want[64];
+        snprintf(want, sizeof want, "/%s.json", heli);
+        CHECK_MSG(base && !strcmp(base, want), "%s flies %s, not %s", path, sc->heli_path, heli);
         /* Every number, its source (the top level's format_version and order are no
          * physical numbers). */
         json_error_t je;
@@ -115,12 +132,37 @@ TEST(every_lesson_loads_and_names_its_sources)
         for (size_t i = 0; i < json_array_size(ss); i++)
             CHECK(strlen(str(json_array_get(ss, i), "source")) > 10);
         json_decref(j);
+        /* The sources name documents a user can read: none of the team's notes. */
+        char *text = cli_read_file(path, NULL);
+        static const char *const private[] = {"TRAINING.md", "HELICOPTERS.md", "MODEL.md",
+                                              "DESIGN.md", "/shared"};
+        for (size_t i = 0; text && i < sizeof private / sizeof private[0]; i++)
+            CHECK_MSG(!strstr(text, private[i]), "%s cites %s", path, private[i]);
+        free(text);
         files++;
     }
     closedir(d);
     free(L);
     free(sc);
-    CHECK_MSG(files >= 8, "%d lessons", files); /* the syllabus */
+    return files;
+}
+
+TEST(every_lesson_loads_and_names_its_sources)
+{
+    char s58[32][64], r22[32][64];
+    const int n58 = check_folder("scenarios/lessons", "", "s58", s58, 32);
+    const int n22 = check_folder("scenarios/lessons/r22", "r22/", "r22", r22, 32);
+    CHECK_MSG(n58 >= 8 && n22 >= 8, "%d and %d lessons", n58, n22); /* the syllabus */
+    /* The R22's syllabus pairs the S-58's, lesson for lesson (straight-in the first). */
+    CHECK(n58 == n22);
+    for (int i = 0; i < n58 && i < 32; i++) {
+        bool paired = false;
+        for (int k = 0; k < n22 && k < 32; k++) paired = paired || !strcmp(s58[i], r22[k]);
+        CHECK_MSG(paired, "no r22/%s", s58[i]);
+    }
+    bool straight_in = false;
+    for (int i = 0; i < n58 && i < 32; i++)
+        straight_in = straight_in || !strcmp(s58[i], "straight-in");
     CHECK(straight_in);
 }
 
@@ -129,21 +171,87 @@ TEST(lessons_lists_the_syllabus)
     char args[600];
     snprintf(args, sizeof args, "lessons --json --logbook '%s/none.sqlite'", tmp);
     json_t *a = cli_run_json(tmp, args, 0, NULL, 0);
-    CHECK(json_is_array(a) && json_array_size(a) >= 8);
-    int prev = -1;
+    CHECK(json_is_array(a) && json_array_size(a) >= 16);
+    /* Grouped by helicopter (each group once), each group in the syllabus's order. */
+    int prev = -1, groups = 0;
+    const char *heli = "";
     for (size_t i = 0; a && i < json_array_size(a); i++) {
         const json_t *o = json_array_get(a, i);
         CHECK(str(o, "name")[0] && str(o, "title")[0] && str(o, "group")[0] && str(o, "file")[0]);
         const int order = (int)json_integer_value(json_object_get(o, "order"));
+        if (strcmp(str(o, "helicopter"), heli)) {
+            CHECK_MSG(strcmp(str(o, "helicopter"), heli) > 0, "%s after %s", str(o, "helicopter"),
+                      heli);
+            heli = str(o, "helicopter");
+            groups++;
+            prev = -1;
+        }
         CHECK(order >= prev); /* in the syllabus's order */
         prev = order;
+        /* The R22's lessons are its folder's, r22/NAME. */
+        CHECK_MSG(!strcmp(heli, "r22") == !strncmp(str(o, "name"), "r22/", 4), "%s flies %s",
+                  str(o, "name"), heli);
         CHECK(json_is_null(json_object_get(o, "best_grade"))); /* no logbook yet */
     }
+    CHECK(groups == 2);
     json_decref(a);
     cli_result *r = malloc(sizeof *r);
     CHECK(cli_run(r, tmp, "lessons") == 0);
     CHECK(strstr(r->out, "straight-in") && strstr(r->out, "hv-unsafe"));
+    /* A heading a helicopter, its lessons under it. */
+    const char *h22 = strstr(r->out, "r22: Robinson R22"), *h58 = strstr(r->out, "s58: S-58");
+    CHECK_MSG(h22 && h58 && h22 < h58, "%s", r->out);
+    CHECK(h22 && h58 && strstr(h22, "r22/straight-in") < h58);
+    /* One helicopter's syllabus. */
+    CHECK(cli_run(r, tmp, "lessons --helicopter r22") == 0);
+    CHECK(strstr(r->out, "r22/straight-in") && !strstr(r->out, "s58"));
+    a = cli_run_json(tmp, "lessons --json --helicopter s58", 0, NULL, 0);
+    CHECK(json_array_size(a) >= 8);
+    for (size_t i = 0; a && i < json_array_size(a); i++)
+        CHECK_STR(str(json_array_get(a, i), "helicopter"), "s58");
+    json_decref(a);
     free(r);
+    cli_bad(tmp, "lessons --helicopter r44", "--helicopter", "r22, s58");
+}
+
+/* The syllabi in the library: grouped by helicopter, the next lesson kept to its helicopter's
+ * (the window's N), one helicopter's kept. */
+TEST(lesson_list_keeps_to_a_helicopter)
+{
+    lesson_entry *e = NULL;
+    int n = 0;
+    file_error err;
+    char buf[1200];
+    CHECK_MSG(lesson_list(&e, &n, &err) == 0, "%s", file_error_format(&err, buf, sizeof buf));
+    const int s = lesson_list_find(e, n, "straight-in"),
+              r = lesson_list_find(e, n, "r22/straight-in");
+    CHECK(s >= 0 && r >= 0 && lesson_list_find(e, n, "no-such") == -1);
+    if (s < 0 || r < 0) {
+        lesson_list_free(e);
+        return;
+    }
+    CHECK_STR(e[s].helicopter, "s58");
+    CHECK_STR(e[r].helicopter, "r22");
+    CHECK(strstr(e[r].helicopter_title, "R22") != NULL);
+    /* N from every lesson: the next of its own helicopter, the first after the last. */
+    for (int i = 0; i < n; i++) {
+        const int next = lesson_list_next(e, n, i);
+        CHECK(next >= 0 && next < n);
+        if (next < 0 || next >= n) continue;
+        CHECK_STR(e[next].helicopter, e[i].helicopter);
+        CHECK(next == i + 1 || e[next].order <= e[i].order);
+    }
+    CHECK(lesson_list_next(e, n, -1) == -1 && lesson_list_next(e, n, n) == -1);
+    CHECK_STR(e[lesson_list_next(e, n, r)].name, "r22/unannounced-failure");
+    /* The last of a syllabus wraps to its first. */
+    int last = r;
+    while (last + 1 < n && !strcmp(e[last + 1].helicopter, "r22")) last++;
+    CHECK_STR(e[lesson_list_next(e, n, last)].name, "r22/power-failure-at-altitude");
+    const int k = lesson_list_keep_helicopter(e, n, "r22");
+    CHECK(k >= 8 && k < n);
+    for (int i = 0; i < k; i++) CHECK(!strncmp(e[i].name, "r22/", 4));
+    CHECK(lesson_list_keep_helicopter(e, k, "r44") == 0);
+    lesson_list_free(e);
 }
 
 /* The logbook's hook: a trainee's best grade per lesson in `autorot lessons`. */
@@ -386,6 +494,185 @@ TEST(grade_the_reference_pilots)
     json_decref(g);
 }
 
+/* A row of the references' table (docs/lessons.md, "The references"): a pilot's grade of a
+ * lesson and the standards it misses (",a,b,": the others are met, or not graded). */
+typedef struct grade_row {
+    const char *lesson, *pilot;
+    int grade;
+    const char *missed;
+} grade_row;
+
+/* Grades rows[0..n) (one lesson, one flight per row, in order) and checks each; the JSON is
+ * returned for the caller's figures (free it). */
+static json_t *grade_rows(const grade_row *rows, int n, const char *extra)
+{
+    char args[800];
+    int len = snprintf(args, sizeof args, "grade %s", rows[0].lesson);
+    for (int i = 0; i < n; i++)
+        len += snprintf(args + len, sizeof args - (size_t)len, " --pilot %s", rows[i].pilot);
+    snprintf(args + len, sizeof args - (size_t)len, " %s", extra ? extra : "");
+    json_t *g = cli_run_json(tmp, args, 0, NULL, 0);
+    const json_t *ps = json_object_get(g, "pilots");
+    CHECK_MSG(json_array_size(ps) == (size_t)n, "%s", args);
+    for (int i = 0; i < n && i < (int)json_array_size(ps); i++) {
+        const json_t *p = json_array_get(ps, i);
+        const int grade = (int)json_integer_value(json_object_get(p, "grade"));
+        CHECK_MSG(grade == rows[i].grade, "%s %s: grade %d, not %d", rows[i].lesson, rows[i].pilot,
+                  grade, rows[i].grade);
+        CHECK(json_is_true(json_object_get(p, "passed")) == (rows[i].grade >= 3));
+        const json_t *ss = json_object_get(p, "standards");
+        for (size_t k = 0; k < json_array_size(ss); k++) {
+            const json_t *s = json_array_get(ss, k);
+            char name[80];
+            snprintf(name, sizeof name, ",%s,", str(s, "name"));
+            const bool want_missed = strstr(rows[i].missed, name) != NULL;
+            CHECK_MSG(json_is_false(json_object_get(s, "met")) == want_missed,
+                      "%s %s: '%s' %s, expected %s (measured %g)", rows[i].lesson, rows[i].pilot,
+                      str(s, "name"), want_missed ? "not missed" : "missed",
+                      want_missed ? "missed" : "met or not graded",
+                      json_number_value(json_object_get(s, "measured")));
+        }
+    }
+    return g;
+}
+
+static double measured(const json_t *g, int who, const char *standard_name)
+{
+    const json_t *p = json_array_get(json_object_get(g, "pilots"), (size_t)who);
+    return json_number_value(json_object_get(standard(p, standard_name), "measured"));
+}
+
+/* The R22's syllabus against the shipped pilots: the rows of docs/lessons.md's table for the
+ * flight-test and hold pilots (all nine lessons, about 2 s) and the optimal pilot's hovering
+ * autorotation (one solve and a 3 ft fall). Why each row is what it is:
+ * - The flight-test pilot flies the R22's numbers of scenarios/r22/level-60kt-500ft.json: the
+ *   paper's 0.5 s delay, the lever to 4 deg in 0.5 s, a 65 kt glide. It enters in time and
+ *   holds the rotor (90-110 %) and the glide: it passes the lessons that end at altitude or in
+ *   a hover, the low-rotor recovery and the high hover. Its flare (from 100 ft, or 3 s above
+ *   the ground, down a line to 10 kt at 10 ft: the paper's test pilot's early flare) slows the
+ *   light R22 to 40 kt at 60 ft, where it stops sinking, pitches down and flares again at
+ *   45 ft: the glide, measured to the last flare, loses its airspeed (39 kt for 5 s), the one
+ *   standard it misses in the touchdown lessons, which it lands safely (E 0.86). From a 3 ft
+ *   hover it lowers the collective and falls (11 ft/s); inside the H-V region it lands 12.6
+ *   above the optimum's E.
+ * - The hold pilot never lowers the collective: no entry, the rotor decays below 80 %, a crash
+ *   wherever the flight ends on the ground (grade 1); the recoveries' throttle saves the
+ *   others (grade 2). From a 3 ft hover its held collective cushions a little (5.9 ft/s).
+ * - The optimal pilot cushions the hovering autorotation (3.2 ft/s) but lands drifting back
+ *   1.1 kt: its objective weighs a rearward speed as a forward one, and the skids' 20 kt
+ *   limit makes 1 kt cost E 0.003. */
+TEST(grade_the_r22_reference_pilots)
+{
+    static const char *const lessons[] = {"power-failure-at-altitude",
+                                          "glide",
+                                          "straight-in-recovery",
+                                          "straight-in",
+                                          "unannounced-failure",
+                                          "hovering-autorotation",
+                                          "low-rotor-recovery",
+                                          "high-hover",
+                                          "hv-unsafe"};
+    static const char *const ft_missed[] = {",",
+                                            ",",
+                                            ",",
+                                            ",glide airspeed,",
+                                            ",glide airspeed,",
+                                            ",touchdown sink rate,",
+                                            ",",
+                                            ",",
+                                            ",touchdown against the optimum,"};
+    static const int ft_grade[] = {4, 4, 4, 2, 2, 2, 4, 4, 2};
+    static const char *const hold_missed[] = {
+        ",entry,rotor in the entry,rotor in the glide,glide airspeed,",
+        ",entry,rotor in the glide,glide airspeed,steady descent,",
+        ",entry,rotor in the entry,rotor in the glide,glide airspeed,hover height,hover over the "
+        "point,steady hover,",
+        ",entry,rotor in the entry,rotor in the glide,glide airspeed,flare,collective pull,"
+        "level-off,touchdown,touchdown sink rate,level touchdown,on the point,",
+        ",entry,rotor in the entry,rotor in the glide,glide airspeed,touchdown,touchdown sink "
+        "rate,level touchdown,",
+        ",touchdown sink rate,",
+        ",entry,detect and correct,rotor minimum,",
+        ",entry,rotor minimum,touchdown,touchdown sink rate,no rearward touchdown,",
+        ",entry,touchdown against the optimum,"};
+    static const int hold_grade[] = {2, 2, 1, 1, 1, 2, 2, 1, 2};
+    for (int i = 0; i < 9; i++) {
+        char name[64];
+        snprintf(name, sizeof name, "r22/%s", lessons[i]);
+        const grade_row rows[] = {{name, "flight-test", ft_grade[i], ft_missed[i]},
+                                  {name, "hold", hold_grade[i], hold_missed[i]}};
+        json_t *g = grade_rows(rows, 2, NULL);
+        /* The flight-test pilot's entry: its 0.5 s delay, then the lever from the 65 kt trim's
+         * 7.66 deg to 4 deg in 0.5 s moves 0.5 deg in 0.068 s (the climb's and the hover's
+         * higher trims, a little less). */
+        if (i < 5) CHECK_NEAR(measured(g, 0, "entry"), 0.5 + 0.5 / (3.66 / 0.5), 0.006);
+        if (!strcmp(lessons[i], "straight-in")) {
+            /* Its double flare: the glide's airspeed down to about 40 kt; its last flare, pull
+             * and level-off inside the R22's windows; a safe touchdown near the point. */
+            CHECK(measured(g, 0, "glide airspeed") > 30 && measured(g, 0, "glide airspeed") < 45);
+            CHECK_NEAR(measured(g, 0, "flare"), 45, 5);
+            CHECK(measured(g, 0, "touchdown") > 0.5 && measured(g, 0, "touchdown") < 1.0);
+            CHECK(measured(g, 0, "on the point") < 100);
+        }
+        if (!strcmp(lessons[i], "hovering-autorotation")) {
+            /* Under a free fall's 13.9 ft/s from 3 ft; the held collective's cushion between. */
+            CHECK(measured(g, 0, "touchdown sink rate") > 8 &&
+                  measured(g, 0, "touchdown sink rate") < 13.9);
+            CHECK(measured(g, 1, "touchdown sink rate") > 5 &&
+                  measured(g, 1, "touchdown sink rate") < 8);
+        }
+        if (!strcmp(lessons[i], "low-rotor-recovery")) {
+            /* The horn from 0.24 s (97 %) to the rotor's 99 % with the throttle on at 3 s. */
+            CHECK_NEAR(measured(g, 0, "detect and correct"), 6.0, 0.3);
+            CHECK(measured(g, 1, "rotor minimum") < 80);
+        }
+        json_decref(g);
+    }
+    /* The flight-test pilot 2.5 s late misses the R22's 0.7 s entry. */
+    const grade_row late[] = {
+        {"r22/straight-in", "flight-test", 2, ",entry,rotor in the entry,glide airspeed,"}};
+    json_t *g = grade_rows(late, 1, "--pilot-delay 2.5");
+    CHECK_NEAR(measured(g, 0, "entry"), 2.5 + 0.5 / (3.66 / 0.5), 0.006);
+    json_decref(g);
+    const grade_row opt[] = {
+        {"r22/hovering-autorotation", "optimal", 2, ",no rearward touchdown,"}};
+    g = grade_rows(opt, 1, NULL);
+    CHECK(measured(g, 0, "touchdown sink rate") < 4.0);
+    CHECK(measured(g, 0, "no rearward touchdown") < -1.0 &&
+          measured(g, 0, "no rearward touchdown") > -1.5);
+    json_decref(g);
+}
+
+/* The optimal pilot on the R22's straight-in, high hover and H-V lesson (heavy: about 35 s of
+ * re-planning in release; its code runs lighter in the hovering autorotation above).
+ * - From 600 ft at 65 kt any glide lands the R22 softly (the first plan's E* is 0.00), so the
+ *   optimal landing is no reference for the glide: it rides the optimizer's rotor floor, the
+ *   80 % stall rule (limits.rotor_speed_min_ratio) below the flight manual's 90 %, slows to
+ *   37-52 kt, lowers the collective 1.7 s after the failure, flares from 137 ft and is outside
+ *   the gate without going around; it lands safely near the point (E 0.23).
+ * - From the 600 ft hover, and inside the H-V region from the 100 ft hover, the touchdown binds:
+ *   it meets every standard (E 0.29; E 14.3 against the open-loop optimum's 14.8). */
+TEST(grade_the_r22_optimal_pilot)
+{
+    const grade_row si[] = {{"r22/straight-in", "optimal", 2,
+                             ",entry,rotor in the entry,rotor in the glide,glide airspeed,flare,"}};
+    json_t *g = grade_rows(si, 1, NULL);
+    CHECK(measured(g, 0, "touchdown") < 0.5);
+    CHECK(measured(g, 0, "rotor in the glide") > 78 && measured(g, 0, "rotor in the glide") < 85);
+    const json_t *gate = json_array_get(
+        json_object_get(json_array_get(json_object_get(g, "pilots"), 0), "gates"), 0);
+    CHECK(json_is_false(json_object_get(gate, "inside")) &&
+          json_is_false(json_object_get(gate, "met")));
+    json_decref(g);
+    const grade_row hh[] = {{"r22/high-hover", "optimal", 4, ","}};
+    g = grade_rows(hh, 1, NULL);
+    json_decref(g);
+    const grade_row hv[] = {{"r22/hv-unsafe", "optimal", 4, ","}};
+    g = grade_rows(hv, 1, NULL);
+    CHECK(measured(g, 0, "touchdown against the optimum") < 0.5);
+    json_decref(g);
+}
+
 static json_t *load(const char *path)
 {
     json_error_t je;
@@ -495,10 +782,13 @@ int main(int argc, char **argv)
     if (!mkdtemp(tmp)) return 1;
     RUN(every_lesson_loads_and_names_its_sources);
     RUN(lessons_lists_the_syllabus);
+    RUN(lesson_list_keeps_to_a_helicopter);
     RUN(lessons_show_the_logbooks_best_grade);
     RUN(lessons_are_found_in_the_data_roots);
     RUN(bad_lessons_exit_2);
     RUN(grade_the_reference_pilots);
+    RUN(grade_the_r22_reference_pilots);
+    RUN(grade_the_r22_optimal_pilot);
     RUN(recording_graded_headless_gives_the_same_grade);
     RUN(format_2_recording_still_replays);
     char cmd[300];
