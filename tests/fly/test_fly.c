@@ -16,7 +16,11 @@
  *  - a window killed with SIGKILL: the next command marks its flight interrupted in the
  *    logbook, keeping the partial recording, which replays what it holds; a full disk mid-flight
  *    (the flight flies on, the message says where its recording went);
- *  - no display and bad input.
+ *  - no display and bad input (a mapping binding one of the window's keys among it);
+ *  - the honest debrief: a dive and a held collective flown to a crash, their debrief words,
+ *    summary and logbook entry exactly what `autorot sim --live-ghost` says of the recording;
+ *  - a broken scenario in the list (exit 2), a debrief figure that cannot be written (said,
+ *    exit 1), the window answering events while the ghost is solved.
  * AUTOROT_REGEN_GOLDEN=1 rewrites the golden screenshot (look at it before committing). */
 #define _POSIX_C_SOURCE 200809L
 #include "testkit.h"
@@ -266,10 +270,11 @@ TEST(joystick_flies_the_default_scenario_end_to_end)
 {
     char log[400], args[2000];
     fresh_dir(log, sizeof log, "log-e2e");
-    snprintf(args, sizeof args,
-             "fly scenarios/default.json --input 'script:%s' --mapping '%s' --clock steps "
-             "--logbook '%s/logbook.sqlite' --max-frames 1900 --size 320x180",
-             script_ft, mapping_linear, log);
+    snprintf(
+        args, sizeof args,
+        "fly scenarios/default.json --no-briefing --input 'script:%s' --mapping '%s' --clock steps "
+        "--logbook '%s/logbook.sqlite' --max-frames 1900 --size 320x180",
+        script_ft, mapping_linear, log);
     cli_result *r = malloc(sizeof *r);
     json_t *j = fly_json(args, 0, r);
     if (j) {
@@ -352,11 +357,12 @@ TEST(window_screenshot_matches_its_golden)
     snprintf(shot, sizeof shot, "%s/shot.png", tmp);
     /* 270 frames: 4.5 s of flight, the collective lowered after the failure; no ghost drawn (a
      * solver's last digits are not the window's to test), the gauge's E* to two digits. */
-    snprintf(args, sizeof args,
-             "fly scenarios/default.json --input 'script:%s' --mapping '%s' --clock steps "
-             "--logbook '%s/logbook.sqlite' --max-frames 270 --size 640x360 --no-ghost --mute "
-             "--screenshot '%s'",
-             script_ft, mapping_linear, log, shot);
+    snprintf(
+        args, sizeof args,
+        "fly scenarios/default.json --no-briefing --input 'script:%s' --mapping '%s' --clock steps "
+        "--logbook '%s/logbook.sqlite' --max-frames 270 --size 640x360 --no-ghost --mute "
+        "--screenshot '%s'",
+        script_ft, mapping_linear, log, shot);
     cli_result *r = malloc(sizeof *r);
     json_t *j = fly_json(args, 0, r);
     json_decref(j);
@@ -409,10 +415,11 @@ static json_t *short_flight(const char *name, const char *mapping, const char *e
              " \"events\": [%s]}\n",
              events);
     write_text(script, text);
-    snprintf(args, sizeof args,
-             "fly scenarios/default.json --input 'script:%s' --mapping '%s' --clock steps "
-             "--logbook '%s/logbook.sqlite' --max-frames %d --size 320x180 --no-ghost %s",
-             script, mapping, log, frames, extra ? extra : "");
+    snprintf(
+        args, sizeof args,
+        "fly scenarios/default.json --no-briefing --input 'script:%s' --mapping '%s' --clock steps "
+        "--logbook '%s/logbook.sqlite' --max-frames %d --size 320x180 --no-ghost %s",
+        script, mapping, log, frames, extra ? extra : "");
     json_t *j = fly_json(args, 0, r);
     char rec[600];
     CHECK(logbook_recording(log, rec, sizeof rec) == 1);
@@ -556,7 +563,7 @@ TEST(gamepad_through_the_game_controller_api)
                        "  {\"t_s\": 2.5, \"axis\": \"lefttrigger\", \"value\": 0},\n"
                        "  {\"t_s\": 2.6, \"axis\": \"lefty\", \"value\": 1, \"ramp_s\": 0.3}]}\n");
     snprintf(args, sizeof args,
-             "fly scenarios/default.json --input 'script:%s' --clock steps --logbook "
+             "fly scenarios/default.json --no-briefing --input 'script:%s' --clock steps --logbook "
              "'%s/logbook.sqlite' "
              "--max-frames 200 --size 320x180 --no-ghost",
              script, log);
@@ -595,7 +602,7 @@ TEST(keyboard_fallback)
                        "  {\"t_s\": 2.0, \"key\": \"Up\", \"down\": true},\n"
                        "  {\"t_s\": 2.5, \"key\": \"Up\", \"down\": false}]}\n");
     snprintf(args, sizeof args,
-             "fly scenarios/default.json --input 'script:%s' --clock steps --logbook "
+             "fly scenarios/default.json --no-briefing --input 'script:%s' --clock steps --logbook "
              "'%s/logbook.sqlite' "
              "--max-frames 200 --size 320x180 --no-ghost",
              script, log);
@@ -637,10 +644,11 @@ TEST(live_sound_under_the_disk_driver)
     setenv("SDL_AUDIODRIVER", "disk", 1);
     setenv("SDL_DISKAUDIOFILE", raw, 1);
     setenv("AUTOROT_FLY_TEST_SLOW_FRAME_MS", "16.667", 1);
-    snprintf(args, sizeof args,
-             "fly scenarios/default.json --input 'script:%s' --mapping '%s' --clock steps "
-             "--logbook '%s/logbook.sqlite' --max-frames 210 --size 320x180 --no-ghost",
-             script_ft, mapping_linear, log);
+    snprintf(
+        args, sizeof args,
+        "fly scenarios/default.json --no-briefing --input 'script:%s' --mapping '%s' --clock steps "
+        "--logbook '%s/logbook.sqlite' --max-frames 210 --size 320x180 --no-ghost",
+        script_ft, mapping_linear, log);
     cli_result *r = malloc(sizeof *r);
     json_t *j = fly_json(args, 0, r);
     setenv("SDL_AUDIODRIVER", "dummy", 1); /* the other tests' (CMakeLists.txt) */
@@ -728,7 +736,7 @@ TEST(mute_is_silence_and_the_volume_keys)
     setenv("SDL_AUDIODRIVER", "disk", 1);
     setenv("SDL_DISKAUDIOFILE", raw, 1);
     snprintf(args, sizeof args,
-             "fly scenarios/default.json --input 'script:%s' --clock steps --logbook "
+             "fly scenarios/default.json --no-briefing --input 'script:%s' --clock steps --logbook "
              "'%s/logbook.sqlite' "
              "--max-frames 150 --size 320x180 --no-ghost --mute",
              script, log);
@@ -772,7 +780,7 @@ TEST(no_audio_device_flies_silently_and_says_so_once)
                        "\"M\"}]}\n");
     setenv("SDL_AUDIODRIVER", "no-such-driver", 1);
     snprintf(args, sizeof args,
-             "fly scenarios/default.json --input 'script:%s' --clock steps --logbook "
+             "fly scenarios/default.json --no-briefing --input 'script:%s' --clock steps --logbook "
              "'%s/logbook.sqlite' "
              "--max-frames 200 --size 320x180 --no-ghost",
              script, log);
@@ -822,7 +830,7 @@ TEST(calibration_writes_its_file)
                        "  {\"t_s\": 2.7, \"key\": \"Return\"}]}\n");
     snprintf(
         args, sizeof args,
-        "fly scenarios/default.json --calibrate --mapping '%s' --input 'script:%s' "
+        "fly scenarios/default.json --no-briefing --calibrate --mapping '%s' --input 'script:%s' "
         "--clock steps --logbook '%s/logbook.sqlite' --max-frames 200 --size 640x360 --no-ghost",
         out, script, log);
     cli_result *r = malloc(sizeof *r);
@@ -830,7 +838,7 @@ TEST(calibration_writes_its_file)
     if (j) CHECK_STR(str(j, "calibration"), out);
     input_mapping m;
     file_error e;
-    CHECK_MSG(input_mapping_load(out, &m, &e) == 0, "%s:%d %s: %s", e.file, e.line, e.field,
+    CHECK_MSG(input_mapping_load(out, NULL, &m, &e) == 0, "%s:%d %s: %s", e.file, e.line, e.field,
               e.message);
     CHECK(m.joystick.collective.mode == INPUT_AXIS_POSITION && m.joystick.collective.axis == 3);
     CHECK(m.joystick.collective.invert); /* up at the low end */
@@ -846,7 +854,7 @@ TEST(calibration_writes_its_file)
                        "  {\"t_s\": 0.5, \"key\": \"Escape\"}]}\n");
     snprintf(
         args, sizeof args,
-        "fly scenarios/default.json --calibrate --mapping '%s' --input 'script:%s' "
+        "fly scenarios/default.json --no-briefing --calibrate --mapping '%s' --input 'script:%s' "
         "--clock steps --logbook '%s/logbook.sqlite' --max-frames 60 --size 640x360 --no-ghost",
         out2, script, log);
     json_t *j2 = fly_json(args, 0, r);
@@ -867,11 +875,11 @@ TEST(real_clock_keeps_wall_time)
      * on a loaded machine; physics lags the wall clock by less than a step at p99. */
     char log[400], args[1000];
     fresh_dir(log, sizeof log, "log-real");
-    snprintf(
-        args, sizeof args,
-        "fly scenarios/default.json --input keyboard --clock real --logbook '%s/logbook.sqlite' "
-        "--max-frames 1200 --size 320x180 --no-ghost",
-        log);
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --no-briefing --input keyboard --clock real --logbook "
+             "'%s/logbook.sqlite' "
+             "--max-frames 1200 --size 320x180 --no-ghost",
+             log);
     cli_result *r = malloc(sizeof *r);
     json_t *j = fly_json(args, 0, r);
     if (j) {
@@ -896,11 +904,11 @@ TEST(slow_frames_slow_the_flight_down)
      * is bounded). */
     char log[400], args[1000];
     fresh_dir(log, sizeof log, "log-slow");
-    snprintf(
-        args, sizeof args,
-        "fly scenarios/default.json --input keyboard --clock real --logbook '%s/logbook.sqlite' "
-        "--max-frames 14 --size 320x180 --no-ghost",
-        log);
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --no-briefing --input keyboard --clock real --logbook "
+             "'%s/logbook.sqlite' "
+             "--max-frames 14 --size 320x180 --no-ghost",
+             log);
     setenv("AUTOROT_FLY_TEST_SLOW_FRAME_MS", "400", 1);
     cli_result *r = malloc(sizeof *r);
     json_t *j = fly_json(args, 0, r);
@@ -937,13 +945,15 @@ TEST(killed_window_leaves_a_partial_recording)
     const pid_t pid = fork();
     if (pid == 0) {
         if (src && chdir(src) != 0) _exit(127);
+        char err_path[400];
+        snprintf(err_path, sizeof err_path, "%s/kill.err", tmp);
         freopen("/dev/null", "w", stdout);
-        freopen("/dev/null", "w", stderr);
+        freopen(err_path, "w", stderr);
         char file[500];
         snprintf(file, sizeof file, "%s/logbook.sqlite", log);
-        execl(bin ? bin : "autorot", "autorot", "fly", "scenarios/default.json", "--input",
-              "keyboard", "--clock", "real", "--logbook", file, "--size", "320x180", "--no-ghost",
-              (char *)NULL);
+        execl(bin ? bin : "autorot", "autorot", "fly", "scenarios/default.json", "--no-briefing",
+              "--input", "keyboard", "--clock", "real", "--logbook", file, "--size", "320x180",
+              "--no-ghost", (char *)NULL);
         _exit(127);
     }
     /* Wait until at least 2 s of flight has reached the file, then kill it. */
@@ -959,7 +969,11 @@ TEST(killed_window_leaves_a_partial_recording)
     kill(pid, SIGKILL);
     int st = 0;
     waitpid(pid, &st, 0);
-    CHECK(WIFSIGNALED(st));
+    char err_path[400];
+    snprintf(err_path, sizeof err_path, "%s/kill.err", tmp);
+    char *err = cli_read_file(err_path, NULL);
+    CHECK_MSG(WIFSIGNALED(st), "exit %d before the kill: %s", WEXITSTATUS(st), err ? err : "");
+    free(err);
     free_rows(&rw);
     CHECK(read_rows(rec, &rw) == 0);
     CHECK(rw.n > 2000 && !rw.ended);
@@ -1010,9 +1024,9 @@ TEST(full_disk_in_flight)
         freopen(err_path, "w", stderr);
         char file[500];
         snprintf(file, sizeof file, "%s/logbook.sqlite", log);
-        execl(bin ? bin : "autorot", "autorot", "fly", "scenarios/default.json", "--input",
-              "keyboard", "--clock", "steps", "--logbook", file, "--max-frames", "1500", "--size",
-              "320x180", "--no-ghost", "--no-live-ghost", "--mute", (char *)NULL);
+        execl(bin ? bin : "autorot", "autorot", "fly", "scenarios/default.json", "--no-briefing",
+              "--input", "keyboard", "--clock", "steps", "--logbook", file, "--max-frames", "1500",
+              "--size", "320x180", "--no-ghost", "--no-live-ghost", "--mute", (char *)NULL);
         _exit(127);
     }
     int st = 0;
@@ -1094,6 +1108,332 @@ TEST(no_display_and_bad_input)
     cli_bad(tmp, "fly --screenshot shot.jpg", "--screenshot", ".png");
     cli_bad(tmp, "fly --input script:/nonexistent.json", "/nonexistent.json", "cannot open");
     cli_bad(tmp, "fly scenarios/nonexistent.json", "nonexistent.json", "cannot open");
+    /* A mapping that binds one of the window's own keys (R: fly again) to a control: the
+     * devices would take it first and R would be lost. Refused before any window, naming the
+     * file, the line, the field, the value and the reserved keys. */
+    write_text(map, "{\"format\": \"autorot-input-mapping\", \"format_version\": 1,\n"
+                    " \"keyboard\": {\"collective_down\": [\"PageDown\", \"R\"]}}\n");
+    snprintf(args, sizeof args, "fly --mapping '%s' --logbook '%s/logbook.sqlite'", map, log);
+    cli_bad(tmp, args, "badmap.json:2", "keyboard.collective_down[1]");
+    cli_bad(tmp, args, "\"R\"", "Escape, P, Pause");
+    free(r);
+}
+
+/* ---- The honest debrief -------------------------------------------------------------------- */
+
+/* Starts "autorot ARGS" in the background from the source directory, its stdout and stderr into
+ * tmp/TAG.out and tmp/TAG.err. */
+static pid_t spawn(const char *tag, const char *args)
+{
+    const char *bin = getenv("AUTOROT_BIN"), *src = getenv("AUTOROT_SOURCE_DIR");
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd, "cd '%s' && exec '%s' %s >'%s/%s.out' 2>'%s/%s.err'", src ? src : ".",
+             bin ? bin : "autorot", args, tmp, tag, tmp, tag);
+    fflush(NULL);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        execl("/bin/sh", "sh", "-c", cmd, (char *)NULL);
+        _exit(127);
+    }
+    return pid;
+}
+
+/* Waits for pid; its exit status (-1: no exit), stdout as JSON (NULL if it is not) and stderr. */
+static int reap(pid_t pid, const char *tag, json_t **out, char **err)
+{
+    int st = 0;
+    waitpid(pid, &st, 0);
+    char path[400];
+    snprintf(path, sizeof path, "%s/%s.out", tmp, tag);
+    json_error_t je;
+    *out = json_load_file(path, 0, &je);
+    snprintf(path, sizeof path, "%s/%s.err", tmp, tag);
+    *err = cli_read_file(path, NULL);
+    if (!*err) *err = calloc(1, 1);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/* The logbook's recording once complete (its end line written, first of the touchdown's
+ * finish), copied to out while the window runs on into its debrief (the logbook stores it by its
+ * hash when the debrief is done). Returns false if the window ended first. */
+static bool complete_recording(const char *dir, pid_t window, const char *out)
+{
+    char rec[600];
+    for (int i = 0; i < 6000; i++) { /* 10 minutes at most */
+        rows rw = {0};
+        if (logbook_recording(dir, rec, sizeof rec) == 1 && read_rows(rec, &rw) == 0 && rw.ended) {
+            free_rows(&rw);
+            char cmd[1400];
+            snprintf(cmd, sizeof cmd, "cp '%s' '%s'", rec, out);
+            if (system(cmd) == 0) return true;
+            continue; /* stored by its hash meanwhile: found again under that name */
+        }
+        free_rows(&rw);
+        if (waitpid(window, NULL, WNOHANG) == window) return false;
+        struct timespec ts = {0, 100000000};
+        nanosleep(&ts, NULL);
+    }
+    return false;
+}
+
+/* Equal JSON values, reals to the 10 significant digits the summary printed on stdout keeps (the
+ * logbook's file keeps 12). */
+static bool json_close(const json_t *a, const json_t *b)
+{
+    if (!a || !b) return a == b;
+    if (json_is_number(a) && json_is_number(b)) {
+        const double x = json_number_value(a), y = json_number_value(b);
+        return fabs(x - y) <= 1e-9 * fmax(fabs(x), fabs(y));
+    }
+    if (json_is_object(a) && json_is_object(b)) {
+        if (json_object_size(a) != json_object_size(b)) return false;
+        const char *k;
+        const json_t *v;
+        json_object_foreach((json_t *)a, k,
+                            v) if (!json_close(v, json_object_get(b, k))) return false;
+        return true;
+    }
+    if (json_is_array(a) && json_is_array(b)) {
+        if (json_array_size(a) != json_array_size(b)) return false;
+        for (size_t i = 0; i < json_array_size(a); i++)
+            if (!json_close(json_array_get(a, i), json_array_get(b, i))) return false;
+        return true;
+    }
+    return json_equal(a, b);
+}
+
+/* The keys the debrief's survivability comes from, as `autorot sim --live-ghost` says them. */
+static const char *const replan_keys[] = {"telemetry_hash",
+                                          "live_ghost_mode",
+                                          "live_ghost_plans",
+                                          "live_ghost_plans_ok",
+                                          "live_ghost_plans_failed",
+                                          "live_ghost_plans_too_short",
+                                          "live_ghost_plans_bad_state",
+                                          "live_ghost_iterations_max",
+                                          "live_ghost_unknown_s",
+                                          "live_ghost_unknown_spans",
+                                          "live_ghost_unknown_spans_s",
+                                          "e_star_first",
+                                          "e_star_max",
+                                          "e_star_last",
+                                          "safe_landing_lost",
+                                          "safe_landing_words",
+                                          NULL};
+
+/* Flies SCENARIO in the window (--clock steps: the flight is the same on any machine; the
+ * in-flight gauge on its own thread as the real clock's, AUTOROT_FLY_TEST_ASYNC_GAUGE) into
+ * its debrief, flies its recording with `autorot sim --live-ghost` meanwhile, and checks that
+ * the debrief's words (the line the debrief screen shows, on stderr), the summary printed and
+ * the logbook's entry say exactly what sim says, and never "throughout" when a re-plan failed.
+ * Returns the window's summary (the caller frees it) for the case's own checks. */
+static json_t *debrief_against_sim(const char *tag, const char *scenario, const char *input,
+                                   int frames, json_t **sim_out)
+{
+    char log[400], args[2000], rec[600];
+    fresh_dir(log, sizeof log, tag);
+    snprintf(rec, sizeof rec, "%s/%s.csv", tmp, tag);
+    snprintf(args, sizeof args,
+             "fly %s --no-briefing --input %s --clock steps --logbook '%s/logbook.sqlite' "
+             "--max-frames %d --size 320x180 --mute",
+             scenario, input, log, frames);
+    setenv("AUTOROT_FLY_TEST_ASYNC_GAUGE", "1", 1);
+    const pid_t window = spawn(tag, args);
+    unsetenv("AUTOROT_FLY_TEST_ASYNC_GAUGE");
+    const bool have = complete_recording(log, window, rec);
+    CHECK_MSG(have, "%s: no complete recording in %s", tag, log);
+    /* The reference, while the window re-plans the same recording in its debrief. */
+    char stag[64];
+    snprintf(stag, sizeof stag, "%s-sim", tag);
+    snprintf(args, sizeof args, "sim %s --pilot 'recorded:%s' --live-ghost", scenario, rec);
+    const pid_t sim = have ? spawn(stag, args) : -1;
+    json_t *w = NULL, *sj = NULL;
+    char *werr = NULL, *serr = NULL;
+    const int wrc = reap(window, tag, &w, &werr);
+    const int src = have ? reap(sim, stag, &sj, &serr) : -1;
+    CHECK_MSG(wrc == 0, "%s: the window exited %d: %s", tag, wrc, werr);
+    CHECK_MSG(src == 0 && sj, "%s: sim exited %d: %s", tag, src, serr ? serr : "");
+    *sim_out = sj;
+    /* The logbook's entry: the flight's summary as the logbook keeps it. */
+    snprintf(args, sizeof args, "logbook show 1 --json --no-remake --logbook '%s/logbook.sqlite'",
+             log);
+    cli_result *lr = malloc(sizeof *lr);
+    json_t *shown = have ? fly_json(args, 0, lr) : NULL;
+    free(lr);
+    json_t *lb = json_incref(json_object_get(shown, "summary"));
+    json_decref(shown);
+    CHECK_MSG(lb != NULL, "%s: the logbook's entry", tag);
+    if (w && sj && lb) {
+        CHECK_STR(str(w, "last_screen"), "debrief");
+        CHECK_STR(str(lb, "safe_landing_replan"), "done");
+        CHECK(json_is_true(json_object_get(lb, "safe_landing_replan_same_flight")));
+        for (int i = 0; replan_keys[i]; i++) {
+            const json_t *a = json_object_get(sj, replan_keys[i]);
+            CHECK_MSG(a && json_equal(a, json_object_get(w, replan_keys[i])),
+                      "%s: the summary's %s is not sim's", tag, replan_keys[i]);
+            CHECK_MSG(a && json_close(a, json_object_get(lb, replan_keys[i])),
+                      "%s: the logbook's %s is not sim's", tag, replan_keys[i]);
+        }
+        const char *words = str(sj, "safe_landing_words");
+        char line[900];
+        snprintf(line, sizeof line, "autorot fly: the live ghost: %s\n", words);
+        CHECK_MSG(strstr(werr, line) != NULL, "%s: the debrief's words are not sim's: %s", tag,
+                  werr);
+        if (num(sj, "live_ghost_plans_failed") > 0 || num(sj, "live_ghost_plans_bad_state") > 0)
+            CHECK_MSG(!strstr(words, "throughout"), "%s: %s", tag, words);
+        /* The in-flight gauge's figures beside them, under their own key. */
+        CHECK_STR(
+            json_string_value(json_object_get(json_object_get(w, "gauge"), "live_ghost_mode")),
+            "async");
+        printf("     %s: %s\n", tag, words);
+    }
+    json_decref(lb);
+    free(werr);
+    free(serr);
+    return w;
+}
+
+/* The dive of the report (tests/fly/dive-400ft.json): collective full down at the failure, the
+ * cyclic forward, a crash nose-over at 7.96 s (the session stops there: frame 598 with the
+ * verdict's 2 s). Its last seconds' re-plans fail today (the landing
+ * problem refuses its pitch and sink as a start); the debrief names that span as unknown rather
+ * than claiming a safe landing throughout, or the moment the landing was lost. */
+TEST(dive_debrief_names_the_loss_or_the_unknown_span)
+{
+    json_t *sj = NULL;
+    json_t *w = debrief_against_sim("dive", "scenarios/default.json",
+                                    "'script:tests/fly/dive-400ft.json'", 700, &sj);
+    if (w && sj) {
+        CHECK_STR(str(w, "verdict"), "crash");
+        const json_t *lost = json_object_get(w, "safe_landing_lost");
+        const json_t *spans = json_object_get(w, "live_ghost_unknown_spans_s");
+        const char *words = str(w, "safe_landing_words");
+        CHECK(json_is_object(lost) || json_array_size(spans) > 0);
+        if (!json_is_object(lost)) CHECK_MSG(strstr(words, "unknown") != NULL, "%s", words);
+    }
+    json_decref(w);
+    json_decref(sj);
+}
+
+/* A held collective from the 600 ft hover (no key pressed: the lever stays at the hover's
+ * trim): the rotor decays, a crash 11.6 s after the failure at 1 s (the session's end 4 s later,
+ * the verdict's 2 s: frame 1054). sim says the safe landing was lost 7.0 s after the failure at
+ * 336 ft; the debrief says so to the step, before the impact. */
+TEST(held_collective_from_600ft_debrief_names_the_loss)
+{
+    json_t *sj = NULL;
+    json_t *w =
+        debrief_against_sim("hover600", "scenarios/hover-600ft.json", "keyboard", 1080, &sj);
+    if (w && sj) {
+        CHECK_STR(str(w, "verdict"), "crash");
+        const json_t *lost = json_object_get(w, "safe_landing_lost");
+        CHECK(json_is_object(lost));
+        const double t_lost = json_number_value(json_object_get(lost, "time_since_failure_s"));
+        CHECK(t_lost > 0.0 && t_lost < num(w, "time_s")); /* before the impact */
+        CHECK(strstr(str(w, "safe_landing_words"), "safe landing lost") != NULL);
+    }
+    json_decref(w);
+    json_decref(sj);
+}
+
+/* A scenario of the directory that does not load, reached with N: bad input, exit 2, with its
+ * file and line; the flight before it is in the logbook. */
+TEST(a_broken_scenario_in_the_list_exits_2)
+{
+    char dir[400], log[400], path[700], args[2000], script[400];
+    fresh_dir(dir, sizeof dir, "list");
+    fresh_dir(log, sizeof log, "log-list");
+    const char *src = getenv("AUTOROT_SOURCE_DIR");
+    snprintf(args, sizeof args,
+             "mkdir -p '%s/helicopters' && cp '%s/scenarios/helicopters/s58.json' "
+             "'%s/helicopters/' && cp '%s/scenarios/default.json' '%s/a.json'",
+             dir, src ? src : ".", dir, src ? src : ".", dir);
+    CHECK(system(args) == 0);
+    snprintf(path, sizeof path, "%s/b.json", dir);
+    write_text(path, "{\"format\": \"autorot-scenario\", \"format_version\": 1,\n"
+                     " \"helicopter\": \"helicopters/s58.json\",\n \"initial\": 7}\n");
+    snprintf(script, sizeof script, "%s/next.json", tmp);
+    write_text(script, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                       " \"device\": {\"kind\": \"none\"},\n"
+                       " \"events\": [{\"t_s\": 0.5, \"key\": \"N\"}]}\n");
+    snprintf(args, sizeof args,
+             "fly '%s/a.json' --no-briefing --input 'script:%s' --clock steps --logbook "
+             "'%s/logbook.sqlite' --max-frames 120 --size 320x180 --no-ghost --no-live-ghost",
+             dir, script, log);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 2, r);
+    CHECK_MSG(strstr(r->err, "b.json:1: field 'name'") != NULL, "%s", r->err);
+    if (j) CHECK(num(j, "flights") == 1); /* the flight of a.json, abandoned by N */
+    json_decref(j);
+    free(r);
+}
+
+/* The debrief figures cannot be written (a file stands where the logbook's figures folder goes,
+ * figures/ beside logbook.sqlite): the window says so, the summary names no figure and says why,
+ * and the exit status is 1. */
+TEST(a_debrief_figure_that_cannot_be_written_is_said)
+{
+    char log[400], args[2000], path[600];
+    fresh_dir(log, sizeof log, "log-nofig");
+    snprintf(path, sizeof path, "%s/figures", log);
+    write_text(path, "not a folder\n");
+    /* A held collective from 30 ft: a crash 2.9 s after the failure at 1 s, the session's 4 s
+     * after it, the verdict's 2 s (no re-plan: the figure is the point). */
+    snprintf(args, sizeof args,
+             "fly scenarios/hover-30ft.json --no-briefing --input keyboard --clock steps "
+             "--logbook '%s/logbook.sqlite' --max-frames 560 --size 320x180 --no-ghost "
+             "--no-live-ghost --mute",
+             log);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 1, r);
+    CHECK_MSG(strstr(r->err, "the debrief figure") && strstr(r->err, "Not a directory"), "%s",
+              r->err);
+    CHECK_MSG(strstr(r->err, "the flare figure") != NULL, "%s", r->err);
+    if (j) {
+        CHECK_STR(str(j, "verdict"), "crash");
+        CHECK(json_is_null(json_object_get(j, "debrief")));
+        CHECK(json_is_null(json_object_get(j, "debrief_flare")));
+        CHECK(strstr(str(j, "debrief_error"), "cannot write") != NULL);
+        CHECK_STR(str(j, "last_screen"), "debrief");
+    }
+    json_decref(j);
+    free(r);
+}
+
+/* The window answers while the ghost is solved: a solve made to take a minute (the test hook
+ * AUTOROT_FLY_TEST_SLOW_SOLVE_S), Escape pressed 1 s in (the real clock) quits at once. Every
+ * event poll of the solving screen came within 100 ms of the last (a key pressed then is seen
+ * within it), and the run ends seconds after the Escape, not a minute. */
+TEST(the_window_answers_while_the_ghost_solves)
+{
+    char log[400], args[2000], script[400];
+    fresh_dir(log, sizeof log, "log-solving");
+    snprintf(script, sizeof script, "%s/escape.json", tmp);
+    write_text(script, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                       " \"device\": {\"kind\": \"none\"},\n"
+                       " \"events\": [{\"t_s\": 1.0, \"key\": \"Escape\"}]}\n");
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --no-briefing --input 'script:%s' --clock real "
+             "--logbook '%s/logbook.sqlite' --size 320x180 --mute",
+             script, log);
+    setenv("AUTOROT_FLY_TEST_SLOW_SOLVE_S", "60", 1);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 0, r);
+    unsetenv("AUTOROT_FLY_TEST_SLOW_SOLVE_S");
+    if (j) {
+        printf("     %.0f solving frames, p50 %.2f ms, p99 %.2f ms, longest poll gap %.1f ms, "
+               "quit after %.2f s\n",
+               num(j, "solving_frames"), num(j, "solving_frame_time_p50_ms"),
+               num(j, "solving_frame_time_p99_ms"), num(j, "solving_poll_gap_max_ms"),
+               num(j, "wall_time_s"));
+        CHECK_STR(str(j, "last_screen"), "solving");
+        CHECK(num(j, "flights") == 0);
+        CHECK(num(j, "solving_frames") >= 10); /* 1 s at the display's 60 Hz, loaded: fewer */
+        CHECK(num(j, "solving_poll_gap_max_ms") < 100.0);
+        /* The window's start, 1 s of solving screen, the quit: far from the minute's solve. */
+        CHECK(num(j, "wall_time_s") < 15.0);
+    }
+    json_decref(j);
     free(r);
 }
 
@@ -1123,6 +1463,11 @@ int main(int argc, char **argv)
     RUN(killed_window_leaves_a_partial_recording);
     RUN(full_disk_in_flight);
     RUN(no_display_and_bad_input);
+    RUN(dive_debrief_names_the_loss_or_the_unknown_span);
+    RUN(held_collective_from_600ft_debrief_names_the_loss);
+    RUN(a_broken_scenario_in_the_list_exits_2);
+    RUN(a_debrief_figure_that_cannot_be_written_is_said);
+    RUN(the_window_answers_while_the_ghost_solves);
     char cmd[300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);
     if (system(cmd)) return 1;

@@ -66,7 +66,8 @@ AUTOROT_HV_COMPUTE=0 "$A" replay default --no-ghost --frames "$t/frames" --size 
 grep -q '"hv_source": "cache"' "$t/frames/summary.json" || fail "replay did not read the H-V cache"
 
 # The window: `autorot fly` with no scenario, from here, under Xvfb; the inset from the cache.
-xvfb-run -a -s "-screen 0 1280x720x24" "$A" fly --max-frames 30 >"$t/fly.json" 2>"$t/fly.err" ||
+xvfb-run -a -s "-screen 0 1280x720x24" "$A" fly --no-briefing --max-frames 30 >"$t/fly.json" \
+    2>"$t/fly.err" ||
     fail "autorot fly --max-frames 30: $(cat "$t/fly.err")"
 grep -q '"frames": 30' "$t/fly.json" || fail "autorot fly did not draw 30 frames: $(cat "$t/fly.json")"
 grep -q '"hv_source": "cache"' "$t/fly.json" || fail "autorot fly did not show the cached H-V diagram"
@@ -93,6 +94,7 @@ comp autorot sim def | grep -qw default || fail "completion: 'autorot sim def' g
 comp autorot sim --ae | grep -qw -- --aero || fail "completion: 'autorot sim --ae'"
 comp autorot sim --aero s | grep -qw simple || fail "completion: 'autorot sim --aero s'"
 comp autorot hv s | grep -qw s58 || fail "completion: 'autorot hv s' gives $(comp autorot hv s)"
+comp autorot sweep quick.json --executor s | grep -qw slurm || fail "completion: 'autorot sweep ... --executor s' gives $(comp autorot sweep quick.json --executor s)"
 
 # The desktop entry: valid (a hint about two main categories, Game and Education, is only a
 # hint: the issue asks for both).
