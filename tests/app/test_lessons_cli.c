@@ -556,8 +556,10 @@ static double measured(const json_t *g, int who, const char *standard_name)
  *   hover it lowers the collective and falls (11 ft/s); inside the H-V region it lands 12.6
  *   above the optimum's E.
  * - The hold pilot never lowers the collective: no entry, the rotor decays below 80 %, a crash
- *   wherever the flight ends on the ground (grade 1); the recoveries' throttle saves the
- *   others (grade 2). From a 3 ft hover its held collective cushions a little (5.9 ft/s).
+ *   wherever it must glide to the ground (grade 1: the straight-ins, the unannounced failure,
+ *   the high hover); the throttle of the recoveries at altitude saves it (grade 2), the H-V
+ *   lesson does not hold its crash against it (grade 2), and from a 3 ft hover its held
+ *   collective cushions a little (5.9 ft/s, grade 2).
  * - The optimal pilot cushions the hovering autorotation (3.2 ft/s) but lands drifting back
  *   1.1 kt: its objective weighs a rearward speed as a forward one, and the skids' 20 kt
  *   limit makes 1 kt cost E 0.003. */
