@@ -406,92 +406,121 @@ static void draw_controls(cairo_t *cr, double W, const render_frame *f, const re
         text(cr, x0 + 105, 312, 11, false, AL_CENTER, c_cyan, "\xe2\x96\xb6 optimal");
 }
 
+/* The H-V inset's plot: its area (design units) and axis ranges, kt across and ft up. */
+typedef struct hv_plot {
+    double ax, ay, aw, ah, vmax, hmax;
+} hv_plot;
+
+/* Axis ranges: at least 140 kt and 600 ft, more if the data need it. */
+static hv_plot hv_plot_of(const render_hud *h, double ax, double ay, double aw, double ah)
+{
+    hv_plot p = {ax, ay, aw, ah, 140.0, 600.0};
+    for (int i = 0; i < h->hv_boundary_count; i++) {
+        p.vmax = fmax(p.vmax, units_kt(h->hv_boundary[i].speed_mps));
+        p.hmax = fmax(p.hmax, units_ft(h->hv_boundary[i].height_m));
+    }
+    for (int i = 0; i < h->hv_track_count; i++) {
+        p.vmax = fmax(p.vmax, units_kt(h->hv_track[i].speed_mps));
+        p.hmax = fmax(p.hmax, units_ft(h->hv_track[i].height_m));
+    }
+    if (isfinite(h->airspeed_mps)) p.vmax = fmax(p.vmax, units_kt(h->airspeed_mps));
+    if (isfinite(h->height_m)) p.hmax = fmax(p.hmax, units_ft(h->height_m));
+    p.vmax = 20.0 * ceil(p.vmax / 20.0);
+    p.hmax = 200.0 * ceil(p.hmax / 200.0);
+    return p;
+}
+
+static double hv_x(const hv_plot *p, double kt)
+{
+    return p->ax + p->aw * kt / p->vmax;
+}
+
+static double hv_y(const hv_plot *p, double ft)
+{
+    return p->ay + p->ah - p->ah * ft / p->hmax;
+}
+
+/* The unsafe region, filled and outlined lw wide. Returns false when there is none. */
+static bool hv_region(cairo_t *cr, const hv_plot *p, const render_hud *h, double lw)
+{
+    if (!h->hv_boundary || h->hv_boundary_count <= 2) return false;
+    for (int i = 0; i < h->hv_boundary_count; i++) {
+        const double x = hv_x(p, units_kt(h->hv_boundary[i].speed_mps)),
+                     y = hv_y(p, units_ft(h->hv_boundary[i].height_m));
+        if (i == 0)
+            cairo_move_to(cr, x, y);
+        else
+            cairo_line_to(cr, x, y);
+    }
+    cairo_close_path(cr);
+    set_rgb(cr, c_red, 0.35);
+    cairo_fill_preserve(cr);
+    set_rgb(cr, c_red, 0.9);
+    cairo_set_line_width(cr, lw);
+    cairo_stroke(cr);
+    return true;
+}
+
+/* The flight's track, lw wide. A point per physics step would be thousands: those at least
+ * sqrt(min_d2) apart are kept, and the last. */
+static void hv_track(cairo_t *cr, const hv_plot *p, const render_hud *h, double min_d2, double lw)
+{
+    if (!h->hv_track || h->hv_track_count <= 1) return;
+    double lx = 0, ly = 0;
+    for (int i = 0; i < h->hv_track_count; i++) {
+        const double x = hv_x(p, units_kt(h->hv_track[i].speed_mps)),
+                     y = hv_y(p, units_ft(h->hv_track[i].height_m));
+        if (!isfinite(x) || !isfinite(y)) continue;
+        if (i == 0) {
+            cairo_move_to(cr, x, y);
+        } else if ((x - lx) * (x - lx) + (y - ly) * (y - ly) >= min_d2 ||
+                   i == h->hv_track_count - 1) {
+            cairo_line_to(cr, x, y);
+        } else {
+            continue;
+        }
+        lx = x, ly = y;
+    }
+    set_rgb(cr, c_white, 0.75);
+    cairo_set_line_width(cr, lw);
+    cairo_stroke(cr);
+}
+
 static void draw_hv_inset(cairo_t *cr, double W, double H, const render_hud *h)
 {
     const double pw = 330, ph = 240, px = W - pw - 20, py = H - ph - 20;
-    const double ax = px + 52, ay = py + 18, aw = pw - 70, ah = ph - 62;
     panel(cr, px, py, pw, ph);
-    /* Axis ranges: at least 140 kt and 600 ft, more if the data need it. */
-    double vmax = 140.0, hmax = 600.0;
-    for (int i = 0; i < h->hv_boundary_count; i++) {
-        vmax = fmax(vmax, units_kt(h->hv_boundary[i].speed_mps));
-        hmax = fmax(hmax, units_ft(h->hv_boundary[i].height_m));
-    }
-    for (int i = 0; i < h->hv_track_count; i++) {
-        vmax = fmax(vmax, units_kt(h->hv_track[i].speed_mps));
-        hmax = fmax(hmax, units_ft(h->hv_track[i].height_m));
-    }
-    if (isfinite(h->airspeed_mps)) vmax = fmax(vmax, units_kt(h->airspeed_mps));
-    if (isfinite(h->height_m)) hmax = fmax(hmax, units_ft(h->height_m));
-    vmax = 20.0 * ceil(vmax / 20.0);
-    hmax = 200.0 * ceil(hmax / 200.0);
-#define SX(kt) (ax + aw * (kt) / vmax)
-#define SY(ft) (ay + ah - ah * (ft) / hmax)
+    const hv_plot p = hv_plot_of(h, px + 52, py + 18, pw - 70, ph - 62);
+    const double ax = p.ax, ay = p.ay, aw = p.aw, ah = p.ah;
     /* Grid and labels. */
     cairo_set_line_width(cr, 1.0);
-    for (double v = 0; v <= vmax + 1e-9; v += 20.0) {
-        cairo_move_to(cr, SX(v), ay);
-        cairo_line_to(cr, SX(v), ay + ah);
+    for (double v = 0; v <= p.vmax + 1e-9; v += 20.0) {
+        cairo_move_to(cr, hv_x(&p, v), ay);
+        cairo_line_to(cr, hv_x(&p, v), ay + ah);
         char s[16];
         snprintf(s, sizeof s, "%.0f", v);
-        if ((int)v % 40 == 0) text(cr, SX(v), ay + ah + 15, 11, false, AL_CENTER, c_grey, s);
+        if ((int)v % 40 == 0) text(cr, hv_x(&p, v), ay + ah + 15, 11, false, AL_CENTER, c_grey, s);
     }
-    for (double ft = 0; ft <= hmax + 1e-9; ft += 200.0) {
-        cairo_move_to(cr, ax, SY(ft));
-        cairo_line_to(cr, ax + aw, SY(ft));
+    for (double ft = 0; ft <= p.hmax + 1e-9; ft += 200.0) {
+        cairo_move_to(cr, ax, hv_y(&p, ft));
+        cairo_line_to(cr, ax + aw, hv_y(&p, ft));
         char s[16];
         snprintf(s, sizeof s, "%.0f", ft);
-        text(cr, ax - 5, SY(ft) + 4, 11, false, AL_RIGHT, c_grey, s);
+        text(cr, ax - 5, hv_y(&p, ft) + 4, 11, false, AL_RIGHT, c_grey, s);
     }
     cairo_set_source_rgba(cr, 1, 1, 1, 0.18);
     cairo_stroke(cr);
     text(cr, ax + aw, ay + ah + 32, 11, false, AL_RIGHT, c_grey, "airspeed kt");
     text(cr, px + 10, ay + ah + 32, 11, false, AL_LEFT, c_grey, "H-V  height ft");
-    /* Unsafe region. */
-    if (h->hv_boundary && h->hv_boundary_count > 2) {
-        for (int i = 0; i < h->hv_boundary_count; i++) {
-            double v = units_kt(h->hv_boundary[i].speed_mps),
-                   ft = units_ft(h->hv_boundary[i].height_m);
-            if (i == 0)
-                cairo_move_to(cr, SX(v), SY(ft));
-            else
-                cairo_line_to(cr, SX(v), SY(ft));
-        }
-        cairo_close_path(cr);
-        set_rgb(cr, c_red, 0.35);
-        cairo_fill_preserve(cr);
-        set_rgb(cr, c_red, 0.9);
-        cairo_set_line_width(cr, 1.5);
-        cairo_stroke(cr);
-    } else {
-        /* Say why there is no region, rather than leave the pilot to read "safe" off it. */
+    /* The unsafe region, or why there is none, rather than leave the pilot to read "safe" off
+     * an empty plot. */
+    if (!hv_region(cr, &p, h, 1.5))
         text_fit(cr, ax + aw / 2, ay + 16, 11, false, AL_CENTER, c_grey,
                  h->hv_note ? h->hv_note : "no H-V diagram (--hv FILE)", aw - 8);
-    }
     /* Track and the present point. */
-    if (h->hv_track && h->hv_track_count > 1) {
-        /* A point per physics step would be thousands: keep those a pixel apart, and the last. */
-        double lx = 0, ly = 0;
-        for (int i = 0; i < h->hv_track_count; i++) {
-            double v = units_kt(h->hv_track[i].speed_mps), ft = units_ft(h->hv_track[i].height_m);
-            double x = SX(v), y = SY(ft);
-            if (!isfinite(x) || !isfinite(y)) continue;
-            if (i == 0) {
-                cairo_move_to(cr, x, y);
-            } else if ((x - lx) * (x - lx) + (y - ly) * (y - ly) >= 1.0 ||
-                       i == h->hv_track_count - 1) {
-                cairo_line_to(cr, x, y);
-            } else {
-                continue;
-            }
-            lx = x, ly = y;
-        }
-        set_rgb(cr, c_white, 0.75);
-        cairo_set_line_width(cr, 1.5);
-        cairo_stroke(cr);
-    }
+    hv_track(cr, &p, h, 1.0, 1.5);
     if (isfinite(h->airspeed_mps) && isfinite(h->height_m)) {
-        cairo_arc(cr, SX(units_kt(h->airspeed_mps)), SY(units_ft(h->height_m)), 5.5, 0,
+        cairo_arc(cr, hv_x(&p, units_kt(h->airspeed_mps)), hv_y(&p, units_ft(h->height_m)), 5.5, 0,
                   2 * UNITS_PI);
         set_rgb(cr, c_orange, 1.0);
         cairo_fill_preserve(cr);
@@ -499,8 +528,6 @@ static void draw_hv_inset(cairo_t *cr, double W, double H, const render_hud *h)
         cairo_set_line_width(cr, 1.5);
         cairo_stroke(cr);
     }
-#undef SX
-#undef SY
 }
 
 /* The survivability gauge: left, under the flight data (design units). A scale of E* from 0 to
@@ -516,6 +543,23 @@ static hud_rgb gauge_color(double e)
     return e > 1.0 ? c_red : e > RENDER_GAUGE_AMBER_FROM ? c_yellow : c_green;
 }
 
+/* The gauge's scale, E* 0 to GAUGE_E_MAX across sw: green, amber, red, at alpha. */
+static void gauge_bands(cairo_t *cr, double sx, double sy, double sw, double sh, double alpha)
+{
+    const struct {
+        double lo, hi;
+        hud_rgb c;
+    } bands[] = {{0.0, RENDER_GAUGE_AMBER_FROM, c_green},
+                 {RENDER_GAUGE_AMBER_FROM, 1.0, c_yellow},
+                 {1.0, GAUGE_E_MAX, c_red}};
+    for (size_t i = 0; i < sizeof bands / sizeof bands[0]; i++) {
+        cairo_rectangle(cr, sx + sw * bands[i].lo / GAUGE_E_MAX, sy,
+                        sw * (bands[i].hi - bands[i].lo) / GAUGE_E_MAX, sh);
+        set_rgb(cr, bands[i].c, alpha);
+        cairo_fill(cr);
+    }
+}
+
 static void draw_gauge(cairo_t *cr, const render_hud *h, const render_hud_text *t)
 {
     if (h->gauge == RENDER_GAUGE_OFF) return;
@@ -527,18 +571,7 @@ static void draw_gauge(cairo_t *cr, const render_hud *h, const render_hud_text *
     text(cr, GAUGE_X + GAUGE_W - 12, GAUGE_Y + 26, 22, true, AL_RIGHT, c, t->gauge);
     /* The scale: green, amber, red; dimmed when there is no current number. */
     const double sx = GAUGE_X + 12, sw = GAUGE_W - 24, sy = GAUGE_Y + 36, sh = 10;
-    const struct {
-        double lo, hi;
-        hud_rgb c;
-    } bands[] = {{0.0, RENDER_GAUGE_AMBER_FROM, c_green},
-                 {RENDER_GAUGE_AMBER_FROM, 1.0, c_yellow},
-                 {1.0, GAUGE_E_MAX, c_red}};
-    for (size_t i = 0; i < sizeof bands / sizeof bands[0]; i++) {
-        cairo_rectangle(cr, sx + sw * bands[i].lo / GAUGE_E_MAX, sy,
-                        sw * (bands[i].hi - bands[i].lo) / GAUGE_E_MAX, sh);
-        set_rgb(cr, bands[i].c, num && !held ? 0.9 : 0.3);
-        cairo_fill(cr);
-    }
+    gauge_bands(cr, sx, sy, sw, sh, num && !held ? 0.9 : 0.3);
     /* The safe landing's edge, E* = 1. */
     cairo_move_to(cr, sx + sw / GAUGE_E_MAX, sy - 3);
     cairo_line_to(cr, sx + sw / GAUGE_E_MAX, sy + sh + 3);
@@ -683,18 +716,7 @@ static void compact_gauge(cairo_t *cr, const render_hud *h, const render_hud_tex
     text(cr, x + 4, y + 8.5, 5.5, false, AL_LEFT, c_grey, "LANDING");
     text_fit(cr, x + w - 4, y + 9.5, 8.5, true, AL_RIGHT, c, t->gauge, w - 36);
     const double sx = x + 4, sw = w - 8, sy = y + 11.5, sh = 3.0;
-    const struct {
-        double lo, hi;
-        hud_rgb c;
-    } bands[] = {{0.0, RENDER_GAUGE_AMBER_FROM, c_green},
-                 {RENDER_GAUGE_AMBER_FROM, 1.0, c_yellow},
-                 {1.0, GAUGE_E_MAX, c_red}};
-    for (size_t i = 0; i < sizeof bands / sizeof bands[0]; i++) {
-        cairo_rectangle(cr, sx + sw * bands[i].lo / GAUGE_E_MAX, sy,
-                        sw * (bands[i].hi - bands[i].lo) / GAUGE_E_MAX, sh);
-        set_rgb(cr, bands[i].c, num && !held ? 0.9 : 0.3);
-        cairo_fill(cr);
-    }
+    gauge_bands(cr, sx, sy, sw, sh, num && !held ? 0.9 : 0.3);
     if (num) {
         const double e = fmin(fmax(h->gauge_e_star, 0.0), GAUGE_E_MAX);
         const double px = sx + sw * e / GAUGE_E_MAX;
@@ -843,88 +865,37 @@ static void compact_controls(cairo_t *cr, double W, const render_frame *f, const
 static void compact_hv_inset(cairo_t *cr, double W, double H, const render_hud *h)
 {
     const double px = W - C_M - C_IW, py = H - C_M - C_IH;
-    const double ax = px + 18, ay = py + 4, aw = C_IW - 22, ah = C_IH - 14;
     panel_r(cr, px, py, C_IW, C_IH, C_R);
-    double vmax = 140.0, hmax = 600.0;
-    for (int i = 0; i < h->hv_boundary_count; i++) {
-        vmax = fmax(vmax, units_kt(h->hv_boundary[i].speed_mps));
-        hmax = fmax(hmax, units_ft(h->hv_boundary[i].height_m));
-    }
-    for (int i = 0; i < h->hv_track_count; i++) {
-        vmax = fmax(vmax, units_kt(h->hv_track[i].speed_mps));
-        hmax = fmax(hmax, units_ft(h->hv_track[i].height_m));
-    }
-    if (isfinite(h->airspeed_mps)) vmax = fmax(vmax, units_kt(h->airspeed_mps));
-    if (isfinite(h->height_m)) hmax = fmax(hmax, units_ft(h->height_m));
-    vmax = 20.0 * ceil(vmax / 20.0);
-    hmax = 200.0 * ceil(hmax / 200.0);
-#define SX(kt) (ax + aw * (kt) / vmax)
-#define SY(ft) (ay + ah - ah * (ft) / hmax)
+    const hv_plot p = hv_plot_of(h, px + 18, py + 4, C_IW - 22, C_IH - 14);
+    const double ax = p.ax, ay = p.ay, aw = p.aw, ah = p.ah;
     cairo_set_line_width(cr, 0.5);
-    for (double v = 0; v <= vmax + 1e-9; v += 40.0) {
-        cairo_move_to(cr, SX(v), ay);
-        cairo_line_to(cr, SX(v), ay + ah);
+    for (double v = 0; v <= p.vmax + 1e-9; v += 40.0) {
+        cairo_move_to(cr, hv_x(&p, v), ay);
+        cairo_line_to(cr, hv_x(&p, v), ay + ah);
     }
-    for (double ft = 0; ft <= hmax + 1e-9; ft += 200.0) {
-        cairo_move_to(cr, ax, SY(ft));
-        cairo_line_to(cr, ax + aw, SY(ft));
+    for (double ft = 0; ft <= p.hmax + 1e-9; ft += 200.0) {
+        cairo_move_to(cr, ax, hv_y(&p, ft));
+        cairo_line_to(cr, ax + aw, hv_y(&p, ft));
     }
     cairo_set_source_rgba(cr, 1, 1, 1, 0.18);
     cairo_stroke(cr);
     char s[24];
-    snprintf(s, sizeof s, "%.0f ft", hmax);
+    snprintf(s, sizeof s, "%.0f ft", p.hmax);
     text_fit(cr, ax - 1.5, ay + 4.0, 5.0, false, AL_RIGHT, c_grey, s, ax - px - 3.0);
     text(cr, ax - 1.5, ay + ah + 1.5, 5.0, false, AL_RIGHT, c_grey, "0");
-    snprintf(s, sizeof s, "%.0f kt", vmax);
+    snprintf(s, sizeof s, "%.0f kt", p.vmax);
     text(cr, ax + aw, py + C_IH - 2.5, 5.0, false, AL_RIGHT, c_grey, s);
     text(cr, px + 4, py + C_IH - 2.5, 5.0, true, AL_LEFT, c_grey, "H-V");
-    if (h->hv_boundary && h->hv_boundary_count > 2) {
-        for (int i = 0; i < h->hv_boundary_count; i++) {
-            const double v = units_kt(h->hv_boundary[i].speed_mps),
-                         ft = units_ft(h->hv_boundary[i].height_m);
-            if (i == 0)
-                cairo_move_to(cr, SX(v), SY(ft));
-            else
-                cairo_line_to(cr, SX(v), SY(ft));
-        }
-        cairo_close_path(cr);
-        set_rgb(cr, c_red, 0.35);
-        cairo_fill_preserve(cr);
-        set_rgb(cr, c_red, 0.9);
-        cairo_set_line_width(cr, 0.75);
-        cairo_stroke(cr);
-    } else {
+    if (!hv_region(cr, &p, h, 0.75))
         text_wrap(cr, ax + 0.5 * aw, ay + 8.0, 5.5, false, AL_CENTER, c_grey,
                   h->hv_note ? h->hv_note : "no H-V diagram (--hv FILE)", aw - 2, 7.0, 3);
-    }
-    if (h->hv_track && h->hv_track_count > 1) {
-        double lx = 0, ly = 0;
-        for (int i = 0; i < h->hv_track_count; i++) {
-            const double x = SX(units_kt(h->hv_track[i].speed_mps)),
-                         y = SY(units_ft(h->hv_track[i].height_m));
-            if (!isfinite(x) || !isfinite(y)) continue;
-            if (i == 0) {
-                cairo_move_to(cr, x, y);
-            } else if ((x - lx) * (x - lx) + (y - ly) * (y - ly) >= 0.25 ||
-                       i == h->hv_track_count - 1) {
-                cairo_line_to(cr, x, y);
-            } else {
-                continue;
-            }
-            lx = x, ly = y;
-        }
-        set_rgb(cr, c_white, 0.75);
-        cairo_set_line_width(cr, 0.75);
-        cairo_stroke(cr);
-    }
+    hv_track(cr, &p, h, 0.25, 0.75);
     if (isfinite(h->airspeed_mps) && isfinite(h->height_m)) {
-        cairo_arc(cr, SX(units_kt(h->airspeed_mps)), SY(units_ft(h->height_m)), 2.0, 0,
+        cairo_arc(cr, hv_x(&p, units_kt(h->airspeed_mps)), hv_y(&p, units_ft(h->height_m)), 2.0, 0,
                   2 * UNITS_PI);
         set_rgb(cr, c_orange, 1.0);
         cairo_fill(cr);
     }
-#undef SX
-#undef SY
 }
 
 /* The notice panel's box (design units): bottom left, as wide as its longest line needs, up to
