@@ -691,14 +691,18 @@ int logbook_use_trainee(logbook *lb, const char *name, logbook_error *err)
 
 /* ---- Measures ------------------------------------------------------------------------------ */
 
+/* Each key measure's name, its column (the summary's key), its label, and the lesson grader's
+ * measure of that kind (docs/lessons.md "The measures": a standard of it is the measure's band
+ * in the progress). */
 static const struct {
-    const char *name, *key, *label;
+    const char *name, *key, *label, *grader;
 } measures[LOGBOOK_MEASURES] = {
-    {"entry delay", "entry_delay_s", "Entry delay (s)"},
-    {"rotor minimum", "rotor_min_percent", "Rotor minimum (%)"},
+    {"entry delay", "entry_delay_s", "Entry delay (s)", "entry_delay_s"},
+    {"rotor minimum", "rotor_min_percent", "Rotor minimum (%)", "rotor_min_percent"},
     {"flare start against the optimum", "flare_start_difference_ft",
-     "Flare start minus optimum's (ft)"},
-    {"touchdown rate of descent", "touchdown_w_fps", "Touchdown descent (ft/s)"},
+     "Flare start minus optimum's (ft)", "collective_pull_vs_optimal_ft"},
+    {"touchdown rate of descent", "touchdown_w_fps", "Touchdown descent (ft/s)",
+     "touchdown_sink_fps"},
 };
 
 const char *logbook_measure_name(logbook_measure m)
@@ -728,18 +732,27 @@ static bool has(const char *hay, const char *needle)
     return false;
 }
 
+const char *logbook_measure_grader(logbook_measure m)
+{
+    return measures[m].grader;
+}
+
 int logbook_measure_of(const char *measure, const char *standard)
 {
-    for (int pass = 0; pass < 2; pass++) {
-        const char *s = pass ? standard : measure;
-        if (!s || !s[0]) continue;
-        if (has(s, "entry")) return LOGBOOK_ENTRY_DELAY;
-        if (has(s, "rotor") && (has(s, "min") || has(s, "low"))) return LOGBOOK_ROTOR_MIN;
-        if (has(s, "flare") && (has(s, "start") || has(s, "height"))) return LOGBOOK_FLARE_START;
-        if (has(s, "touchdown") &&
-            (has(s, "descent") || has(s, "sink") || has(s, "rod") || has(s, "vertical")))
-            return LOGBOOK_TOUCHDOWN_DESCENT;
-    }
+    /* The lesson grader's measures by name; another grader's by the words of its measure, and
+     * only a standard that names no measure by the words of its name (a lesson's "rotor in the
+     * entry" measures the rotor, not the entry delay). */
+    for (int m = 0; measure && m < LOGBOOK_MEASURES; m++)
+        if (!strcmp(measure, measures[m].grader)) return m;
+    const char *s = measure && measure[0] ? measure : standard;
+    if (!s || !s[0]) return -1;
+    if (has(s, "entry") && !has(s, "rotor")) return LOGBOOK_ENTRY_DELAY;
+    if (has(s, "rotor") && (has(s, "min") || has(s, "low"))) return LOGBOOK_ROTOR_MIN;
+    if (has(s, "flare") && (has(s, "start") || has(s, "height")) && !has(s, "cyclic"))
+        return LOGBOOK_FLARE_START;
+    if (has(s, "touchdown") &&
+        (has(s, "descent") || has(s, "sink") || has(s, "rod") || has(s, "vertical")))
+        return LOGBOOK_TOUCHDOWN_DESCENT;
     return -1;
 }
 

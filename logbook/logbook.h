@@ -263,7 +263,11 @@ typedef enum logbook_measure {
 const char *logbook_measure_name(logbook_measure m);  /* "entry delay" */
 const char *logbook_measure_key(logbook_measure m);   /* "entry_delay_s" (the column) */
 const char *logbook_measure_label(logbook_measure m); /* "Entry delay (s)" */
-/* The key measure a grade standard is of (by its measure, else its name), or -1. */
+/* The lesson grader's measure of that kind (app/debrief/measures.h's name): "entry_delay_s",
+ * "rotor_min_percent", "collective_pull_vs_optimal_ft", "touchdown_sink_fps". */
+const char *logbook_measure_grader(logbook_measure m);
+/* The key measure a grade standard is of, or -1: the grader's measure by its name, another
+ * measure by its words, a standard without a measure by its name's words (docs/logbook.md). */
 int logbook_measure_of(const char *measure, const char *standard);
 
 /* Per lesson ("" the free flights): attempts, how many passed, standards met over the last
