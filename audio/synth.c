@@ -38,7 +38,13 @@
 #define CRASH_RISE_S           0.002
 #define CRASH_DECAY_S          0.700
 #define CLANK_DECAY_S          0.250
-#define LIMIT_KNEE             0.75 /* the limiter is the identity below this */
+#define CHIME_HZ_1             1568.0 /* G6: the callout chime's first note */
+#define CHIME_HZ_2             2093.0 /* C7: its second */
+#define CHIME_GAP_S            0.120  /* the second note after the first */
+#define CHIME_RISE_S           0.003
+#define CHIME_DECAY_S          0.150
+#define CHIME_LEVEL_DBFS       -14.0 /* each note's peak: the engine's level, above the horn's */
+#define LIMIT_KNEE             0.75  /* the limiter is the identity below this */
 #define MAX_CYLINDERS          24
 
 static const double clank_hz[4] = {173.0, 419.0, 811.0, 1290.0};
@@ -100,9 +106,13 @@ struct audio_synth {
     svf band, wind, crash_lp;
     double band_norm, crash_norm;
     envelope thump, crash, clank;
+    envelope chime[2];
+    double ph_chime[2];
+    double chime_amp;
+    long chime_wait; /* samples until the second note (-1: none due) */
     /* events */
     bool started;
-    uint32_t touchdown_count, crash_count;
+    uint32_t touchdown_count, crash_count, chime_count;
     uint64_t samples;
 };
 
@@ -360,6 +370,10 @@ audio_synth *audio_synth_create(const audio_synth_def *d, char *err, size_t err_
     envelope_init(&s->thump, THUMP_RISE_S, THUMP_DECAY_S, fs);
     envelope_init(&s->crash, CRASH_RISE_S, CRASH_DECAY_S, fs);
     envelope_init(&s->clank, CRASH_RISE_S, CLANK_DECAY_S, fs);
+    envelope_init(&s->chime[0], CHIME_RISE_S, CHIME_DECAY_S, fs);
+    envelope_init(&s->chime[1], CHIME_RISE_S, CHIME_DECAY_S, fs);
+    s->chime_amp = db_amp(CHIME_LEVEL_DBFS);
+    s->chime_wait = -1;
     /* Phases start at 0: the pulses are centred at 0.5, so the sound starts between two. */
     return s;
 }
@@ -446,9 +460,14 @@ int audio_synth_set_params(audio_synth *s, const audio_params *p)
             envelope_trigger(&s->clank, s->crash_amp);
             envelope_trigger(&s->thump, s->crash_amp * 0.7);
         }
+        if (p->chime_count > s->chime_count) { /* chimes at once sound as one */
+            envelope_trigger(&s->chime[0], s->chime_amp);
+            s->chime_wait = lround(CHIME_GAP_S * s->fs);
+        }
     }
     s->touchdown_count = p->touchdown_count;
     s->crash_count = p->crash_count;
+    s->chime_count = p->chime_count;
     return 0;
 }
 
@@ -569,6 +588,16 @@ void audio_synth_render(audio_synth *s, float *out, size_t n)
                 for (int k = 0; k < 4; k++) clank += clank_gain[k] * sin(TWO_PI * s->ph_clank[k]);
                 y += 0.6 / 3.0 * e * s->crash_lp.low * s->crash_norm + 0.4 * ec * clank;
             }
+        }
+
+        /* The callout chime: two notes, the second CHIME_GAP_S after the first. */
+        if (s->chime_wait >= 0 && s->chime_wait-- == 0)
+            envelope_trigger(&s->chime[1], s->chime_amp);
+        for (int k = 0; k < 2; k++) {
+            s->ph_chime[k] = wrap(s->ph_chime[k] + (k ? CHIME_HZ_2 : CHIME_HZ_1) * dt);
+            if (envelope_idle(&s->chime[k])) continue;
+            const double e = envelope_next(&s->chime[k]);
+            if (src & AUDIO_SOURCE_CHIME) y += e * sin(TWO_PI * s->ph_chime[k]);
         }
 
         out[i] = (float)(volume * limit(s->gain * start * y));

@@ -24,7 +24,9 @@
  *     m/s of airspeed, level (V/100 kt)^2 with V = hypot(airspeed, rate of descent);
  *   - touchdown: a 42 Hz thump with a noise burst, 3 ms rise and 90 ms decay, its peak
  *     proportional to the sink rate (the level at touchdown_w_ref_mps, at most twice it);
- *   - crash: a noise burst (0.7 s decay) with three inharmonic metal partials and a full thump.
+ *   - crash: a noise burst (0.7 s decay) with three inharmonic metal partials and a full thump;
+ *   - callout chime (a lesson's warning on the HUD): two sine notes, 1568 Hz then 2093 Hz
+ *     (G6, C7) 120 ms apart, each rising in 3 ms and decaying with 150 ms, at -14 dBFS.
  * The sum passes a soft limiter (linear up to 0.75 of full scale, then tanh to 1.0, continuous
  * in value and slope), so the output never exceeds [-1, 1].
  *
@@ -74,6 +76,7 @@ typedef struct audio_params {
     uint32_t touchdown_count;  /* gear touchdowns so far */
     double touchdown_sink_mps; /* rate of descent at the latest touchdown (>= 0) */
     uint32_t crash_count;      /* crashes so far (a touchdown graded crash) */
+    uint32_t chime_count;      /* callout chimes so far (a lesson's warnings, the window's) */
 } audio_params;
 
 /* The state of a helicopter at rest in powered hover: Omega_0, T = W, engine running at 80 %
@@ -90,7 +93,8 @@ enum {
     AUDIO_SOURCE_WIND = 1u << 5,
     AUDIO_SOURCE_TOUCHDOWN = 1u << 6,
     AUDIO_SOURCE_CRASH = 1u << 7,
-    AUDIO_SOURCE_ALL = 0xffu,
+    AUDIO_SOURCE_CHIME = 1u << 8,
+    AUDIO_SOURCE_ALL = 0x1ffu,
 };
 
 typedef struct audio_synth_def {

@@ -384,6 +384,44 @@ TEST(touchdown_thump_scales_with_sink_rate)
     free(y);
 }
 
+/* A lesson's warning chime: nothing until its count rises, then G6 (1568 Hz) at its -14 dBFS
+ * peak and C7 (2093 Hz) 120 ms later, both 60 dB down 1.35 s after the first (the second's
+ * 1.23 s: 8.2 decay constants of 150 ms, -71 dB, and the first's tail with it); no click at
+ * its start (3 ms rise); a render that starts after it: silence. */
+TEST(callout_chime_two_notes_at_their_level)
+{
+    const heli_params h = s58();
+    audio_synth_def d = def_all(&h);
+    d.sources = AUDIO_SOURCE_CHIME;
+    const double fs = d.sample_rate_hz;
+    audio_params p;
+    audio_params_hover(&p, &h);
+    audio_params q = p;
+    q.chime_count = 1;
+    const size_t at = 4800, n = 4800 + 96000;
+    const tk_step st[2] = {{0, p}, {at, q}};
+    float *y = tk_render(&d, st, 2, n, 0);
+    CHECK(tk_peak(y, 0, at) == 0.0);
+    /* The first note alone over 0-110 ms; both after 130 ms, the second louder by then. */
+    const size_t w1 = (size_t)(0.11 * fs), w2 = (size_t)(0.13 * fs);
+    const double a1 = tk_tone(y + at, w1, fs, 1568.0), b1 = tk_tone(y + at, w1, fs, 2093.0);
+    const double b2 = tk_tone(y + at + w2, w1, fs, 2093.0);
+    CHECK_MSG(a1 > 0.05 && b1 < 0.01 * a1, "first note %.4f, second %.4f", a1, b1);
+    CHECK_MSG(b2 > 0.05, "second note %.4f", b2);
+    /* The peak: each note's 0.1995 (-14 dBFS), the second on the first's tail (120 ms of its
+     * 150 ms decay: 0.45 of it) at most. */
+    const double peak = tk_peak(y, at, n);
+    CHECK_MSG(peak > 0.19 && peak < 0.1995 * 1.46, "peak %.4f", peak);
+    CHECK(tk_max_step(y, at, at + 480) < 0.05); /* the 3 ms rise: no click */
+    CHECK(tk_peak(y, at + (size_t)(1.35 * fs), n) < 0.1995 * 1e-3);
+    free(y);
+    /* A render that starts after the chime: silence, as for the thump. */
+    const tk_step late[1] = {{0, q}};
+    y = tk_render(&d, late, 1, 48000, 0);
+    CHECK(tk_peak(y, 0, 48000) == 0.0);
+    free(y);
+}
+
 TEST(bad_input_is_refused)
 {
     const heli_params h = s58();
@@ -446,6 +484,7 @@ int main(void)
     RUN(no_clicks_at_parameter_changes_and_events);
     RUN(block_size_invariance);
     RUN(touchdown_thump_scales_with_sink_rate);
+    RUN(callout_chime_two_notes_at_their_level);
     RUN(bad_input_is_refused);
     RUN(levels_within_full_scale);
     return TESTKIT_DONE();
