@@ -25,8 +25,16 @@ static void cli_list_options(const cli *c, char *buf, size_t size)
     }
 }
 
-int cli_parse(cli *c, const char *command, const cli_opt *opts, int n_opts, int argc, char **argv,
-              int min_pos, int max_pos, const char *pos_names)
+static bool in_list(const char *const *list, const char *name)
+{
+    for (; list && *list; list++)
+        if (!strcmp(*list, name)) return true;
+    return false;
+}
+
+static int parse(cli *c, const char *command, const cli_opt *opts, int n_opts, int argc,
+                 char **argv, int min_pos, int max_pos, const char *pos_names,
+                 const char *const *optional_values)
 {
     memset(c, 0, sizeof *c);
     c->command = command;
@@ -54,6 +62,11 @@ int cli_parse(cli *c, const char *command, const cli_opt *opts, int n_opts, int 
                     return file_error_set(&c->err, "command line", 0, a, NULL, opts[k].help,
                                           "option --%s needs a value", opts[k].name);
                 c->value[k] = v;
+            } else if (in_list(optional_values, opts[k].name)) {
+                if (eq)
+                    c->value[k] = eq + 1;
+                else if (i + 1 < argc && argv[i + 1][0] != '-' && c->n_pos >= max_pos)
+                    c->value[k] = argv[++i];
             } else if (eq) {
                 return file_error_set(&c->err, "command line", 0, a, eq + 1, NULL,
                                       "option --%s takes no value", opts[k].name);
@@ -88,6 +101,12 @@ int cli_parse(cli *c, const char *command, const cli_opt *opts, int n_opts, int 
         return file_error_set(&c->err, "command line", 0, "argument", NULL, pos_names, "missing %s",
                               pos_names);
     return 0;
+}
+
+int cli_parse(cli *c, const char *command, const cli_opt *opts, int n_opts, int argc, char **argv,
+              int min_pos, int max_pos, const char *pos_names)
+{
+    return parse(c, command, opts, n_opts, argc, argv, min_pos, max_pos, pos_names, NULL);
 }
 
 static int cli_index(const cli *c, const char *name)
@@ -185,8 +204,8 @@ const char *cli_required(cli *c, const char *name, const char *what)
 
 int cli_start(cli *c, const cli_command *cmd, int argc, char **argv, int *status)
 {
-    if (cli_parse(c, cmd->name, cmd->opts, cmd->n_opts, argc, argv, cmd->min_pos, cmd->max_pos,
-                  cmd->pos_names)) {
+    if (parse(c, cmd->name, cmd->opts, cmd->n_opts, argc, argv, cmd->min_pos, cmd->max_pos,
+              cmd->pos_names, cmd->optional_values)) {
         cli_print_error(c);
         *status = 2;
         return -1;

@@ -73,6 +73,10 @@ typedef struct cli_command {
     /* What the positional argument completes to: "@scenario", "@helicopter", "@lesson" (the
      * names found, app/cli/cli_find.h, and files), words ("inflow torque"), or NULL: files. */
     const char *complete;
+    /* Flags (takes_value false) that may carry a value, NULL-terminated (NULL: none): `grade
+     * --logbook [FILE]`. The value is --NAME=VALUE, or the next argument when it does not start
+     * with '-' and every positional argument came before it; cli_str gives it. */
+    const char *const *optional_values;
 } cli_command;
 
 /* Every subcommand's start: parses argv against cmd and answers --help. Returns 0 to go on,

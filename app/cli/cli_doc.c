@@ -114,7 +114,10 @@ void cli_doc_man(FILE *f, const cli_doc *d)
             const cli_opt *o = &c->opts[k];
             fputs(".TP\n.B \\-\\-", f);
             roff_text(f, o->name, strlen(o->name));
-            fputs(o->takes_value ? " \\fIVALUE\\fR\n" : "\n", f);
+            bool optional = false;
+            for (const char *const *v = c->optional_values; v && *v; v++)
+                optional = optional || !strcmp(*v, o->name);
+            fputs(o->takes_value ? " \\fIVALUE\\fR\n" : optional ? " [\\fIVALUE\\fR]\n" : "\n", f);
             roff_line(f, o->help, strlen(o->help));
         }
     }

@@ -24,6 +24,21 @@ static json_t *num(double x)
 
 /* "55 to 65 kt", "at most 1.5 s", "at least 90 %". */
 static void tolerance_text(const lesson_tolerance *t, const measure_info *mi, char *out,
+                           size_t size);
+
+void lesson_tolerance_text(const lesson_tolerance *t, measure_id m, char *out, size_t size)
+{
+    tolerance_text(t, measure_info_of(m), out, size);
+}
+
+bool lesson_needs_optimum(const lesson *L)
+{
+    for (int i = 0; i < L->n_standards; i++)
+        if (measure_info_of(L->standards[i].measure)->needs_optimum) return true;
+    return false;
+}
+
+static void tolerance_text(const lesson_tolerance *t, const measure_info *mi, char *out,
                            size_t size)
 {
     const char *sp = mi->unit[0] ? " " : "";

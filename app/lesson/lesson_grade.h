@@ -65,6 +65,12 @@ json_t *lesson_grade(const lesson *L, const heli_params *p, const telemetry_row 
 /* The grade's text: compact, keys in order, 10 significant digits (malloc'd; NULL: no memory). */
 char *lesson_grade_dumps(const json_t *grade);
 
+/* Whether a standard of L compares with the optimal landing (a *_vs_optimal measure): the
+ * grade then needs the optimum, solved as `autorot grade` solves it. */
+bool lesson_needs_optimum(const lesson *L);
+/* A tolerance in the measure m's unit as the grade words it: "40 to 60 kt", "at most 1.5 s". */
+void lesson_tolerance_text(const lesson_tolerance *t, measure_id m, char *out, size_t size);
+
 /* ---- Live callouts ------------------------------------------------------------------------- */
 
 typedef enum lesson_event_kind {

@@ -206,44 +206,50 @@ int app_mkdirs(const char *dir)
     return 0;
 }
 
-int app_run_kept(const char *cmd, const char *label, const scenario *sc, const model_opts *mo,
-                 app_pilot *ap, telemetry_rows *kept, session_status *status,
-                 session_summary *summary)
+int app_run_kept_quiet(const scenario *sc, const model_opts *mo, app_pilot *ap, pilot *fly,
+                       telemetry_rows *kept, session_status *status, session_summary *summary,
+                       file_error *ferr, char *msg, size_t msg_size)
 {
     session_def d;
     session_def_default(&d);
     d.sc = sc;
     d.opts = *mo;
-    d.pilot = &ap->pl;
+    d.pilot = fly ? fly : &ap->pl;
     d.telemetry_every = app_telemetry_every(100.0, sc->physics_step_s);
     d.on_row = telemetry_rows_keep;
     d.row_ctx = kept;
     app_pilot_session_setup(ap, &d);
-    file_error start_err;
-    file_error_clear(&start_err);
-    d.bad_input = &start_err;
-    char msg[512];
-    session *s = session_create(&d, msg, sizeof msg);
-    if (!s) {
-        if (start_err.message[0]) {
-            cli_report(cmd, &start_err);
-            return 2;
-        }
-        fprintf(stderr, "autorot %s: %s: %s\n", cmd, label, msg);
-        return 1;
-    }
+    file_error_clear(ferr);
+    d.bad_input = ferr;
+    msg[0] = '\0';
+    session *s = session_create(&d, msg, msg_size);
+    if (!s) return ferr->message[0] ? 2 : 1;
     *status = session_run(s);
     *summary = *session_get_summary(s);
     session_destroy(s);
     const file_error *rec_err = pilot_recorded_input_error(&ap->pl);
     if (rec_err) { /* a recording too short for the run: bad input */
-        cli_report(cmd, rec_err);
+        *ferr = *rec_err;
         return 2;
     }
     if (kept->oom) {
-        fprintf(stderr, "autorot %s: %s: out of memory keeping the telemetry\n", cmd, label);
+        snprintf(msg, msg_size, "out of memory keeping the telemetry");
         return 1;
     }
-    if (summary->message[0]) fprintf(stderr, "autorot %s: %s: %s\n", cmd, label, summary->message);
     return 0;
+}
+
+int app_run_kept(const char *cmd, const char *label, const scenario *sc, const model_opts *mo,
+                 app_pilot *ap, telemetry_rows *kept, session_status *status,
+                 session_summary *summary)
+{
+    file_error ferr;
+    char msg[512];
+    const int rc =
+        app_run_kept_quiet(sc, mo, ap, NULL, kept, status, summary, &ferr, msg, sizeof msg);
+    if (rc == 2) cli_report(cmd, &ferr);
+    if (rc == 1) fprintf(stderr, "autorot %s: %s: %s\n", cmd, label, msg);
+    if (rc == 0 && summary->message[0])
+        fprintf(stderr, "autorot %s: %s: %s\n", cmd, label, summary->message);
+    return rc;
 }

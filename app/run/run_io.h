@@ -65,6 +65,12 @@ void app_run_io_close(app_run_io *io);
 int app_run_kept(const char *cmd, const char *label, const scenario *sc, const model_opts *mo,
                  app_pilot *ap, telemetry_rows *kept, session_status *status,
                  session_summary *summary);
+/* The same without a word (a background job's, which prints nothing), flying fly (a recorder
+ * around ap's pilot; NULL: ap's pilot): 0; 2 with ferr (bad input); 1 with msg. The run's own
+ * message is in summary->message. */
+int app_run_kept_quiet(const scenario *sc, const model_opts *mo, app_pilot *ap, pilot *fly,
+                       telemetry_rows *kept, session_status *status, session_summary *summary,
+                       file_error *ferr, char *msg, size_t msg_size);
 
 /* mkdir -p. Returns 0 or -1 (errno). */
 int app_mkdirs(const char *dir);
