@@ -31,6 +31,8 @@
 #include "app/fly/cockpit.h"
 #include "app/fly/fly.h"
 #include "app/fly/logbook.h"
+#include "app/lesson/lesson_list.h"
+#include "app/lesson/lesson_open.h"
 #include "app/run/run_io.h"
 #include "app/cli/cli_find.h"
 #include "app/view/hv_source.h"
@@ -38,6 +40,9 @@
 
 static const cli_opt fly_opts[] = {
     {"input", true, "auto, keyboard, joystick[:N], gamepad[:N] or script:FILE.json (default auto)"},
+    {"lesson", true,
+     "fly the lesson NAME (autorot lessons) instead of a scenario: its briefing, callouts and "
+     "graded debrief; N flies the next lesson"},
     {"mapping", true,
      "input mapping FILE.json or name (default: $XDG_CONFIG_HOME/autorot/input.json, "
      "else the shipped assets/input/default.json)"},
@@ -215,6 +220,10 @@ static json_t *audio_summary(const fly_audio_stats *a)
     json_object_set_new(o, "buffer_frames", json_integer(a->buffer_frames));
     json_object_set_new(o, "failure_frame",
                         a->failure_frame >= 0 ? json_integer(a->failure_frame) : json_null());
+    json_object_set_new(o, "chimes", json_integer((json_int_t)a->chimes));
+    json_object_set_new(o, "first_chime_frame",
+                        a->first_chime_frame >= 0 ? json_integer(a->first_chime_frame)
+                                                  : json_null());
     return o;
 }
 
@@ -295,7 +304,10 @@ static json_t *fly_summary(const fly_result *r, const char *logbook_file, const 
     json_object_set_new(n, "paused", json_integer(r->notice_paused));
     json_object_set_new(n, "slow_motion", json_integer(r->notice_slow));
     json_object_set_new(n, "sound", json_integer(r->notice_sound));
+    json_object_set_new(n, "callouts", json_integer(r->callout_frames));
     json_object_set_new(o, "notice_frames", n);
+    json_object_set_new(o, "callouts_called", json_integer(r->callouts));
+    json_object_set_new(o, "callout_chimes", json_integer(r->callout_cues));
     json_object_set_new(o, "input_device", json_string(r->device));
     json_object_set_new(o, "audio", audio_summary(&r->audio));
     json_object_set_new(o, "recording", r->recording[0] ? json_string(r->recording) : json_null());
@@ -346,6 +358,28 @@ static int fly_scenario_list(const char *first, cli_find_origin origin, char ***
     return *out ? 0 : -1;
 }
 
+/* The syllabus N flies in turn (lesson_list's order: the files, L's among them). A syllabus
+ * with a bad lesson file elsewhere is said, and N flies L again (the bad one is bad input when
+ * `autorot lessons` or its own --lesson reads it). A new array of paths (free each and it). */
+static int fly_lesson_list(const lesson *L, char ***out, int *n)
+{
+    lesson_entry *e = NULL;
+    int ne = 0;
+    file_error err;
+    *n = 0;
+    if (lesson_list(&e, &ne, &err)) {
+        char buf[1600];
+        fprintf(stderr, "autorot fly: the syllabus: %s; N flies %s again\n",
+                file_error_format(&err, buf, sizeof buf), L->name);
+        ne = 0;
+    }
+    *out = calloc((size_t)ne + 1, sizeof **out);
+    for (int i = 0; *out && i < ne; i++)
+        if (((*out)[*n] = strdup(e[i].file))) (*n)++;
+    lesson_list_free(e);
+    return *out ? 0 : -1;
+}
+
 const cli_command cmd_fly_cli = {
     .name = "fly",
     .opts = fly_opts,
@@ -353,7 +387,8 @@ const cli_command cmd_fly_cli = {
     .min_pos = 0,
     .max_pos = 1,
     .pos_names = "scenario file or name",
-    .usage = "[SCENARIO] [--input auto|keyboard|joystick[:N]|gamepad[:N]] [options]",
+    .usage = "[SCENARIO | --lesson NAME] [--input auto|keyboard|joystick[:N]|gamepad[:N]] "
+             "[options]",
     .what = "The trainee's cockpit: flies a power failure in real time in a window, with a\n"
             "joystick, a gamepad or the keyboard, beside the ghost (the optimal landing,\n"
             "re-planned from the helicopter as it flies) and the survivability gauge,\n"
@@ -367,7 +402,10 @@ const cli_command cmd_fly_cli = {
             "= volume, Esc pause or quit, Q quit; the controls' keys (PageUp/PageDown or W/S\n"
             "collective, arrows cyclic, Home centre) are the mapping's, and may not be the\n"
             "window's own. The H-V inset shows the scenario's diagram from the H-V cache\n"
-            "(autorot replay and debrief compute it). Without a display it says so:\n"
+            "(autorot replay and debrief compute it). --lesson NAME flies a lesson of the\n"
+            "syllabus (autorot lessons): its briefing and standards, its callouts on the HUD\n"
+            "with a chime, its graded debrief (the grade autorot grade gives the recording),\n"
+            "N the next lesson. Without a display it says so:\n"
             "`autorot replay` renders headless. The sound plays through SDL audio (none:\n"
             "silence).\n"
             "example: autorot fly hover-600ft --input joystick",
@@ -382,10 +420,19 @@ int cmd_fly(int argc, char **argv)
     if (cli_start(&c, &cmd_fly_cli, argc, argv, &status)) return status;
     fly_def d;
     fly_def_default(&d);
-    /* The scenario, by path or name (from any directory: "default"). */
-    char scen_path[CLI_FIND_PATH_MAX];
-    cli_find_origin scen_origin;
-    {
+    /* The scenario, by path or name (from any directory: "default"), or the lesson's. */
+    const char *lesson_name = cli_str(&c, "lesson", NULL);
+    if (lesson_name && (c.n_pos || cli_has(&c, "failure"))) {
+        file_error_set(&c.err, "command line", 0, "--lesson", lesson_name,
+                       "--lesson NAME alone: no SCENARIO, no --failure",
+                       "a lesson flies its own scenario and failure: give --lesson or a scenario "
+                       "(with --failure), not both");
+        cli_print_error(&c);
+        return 2;
+    }
+    char scen_path[CLI_FIND_PATH_MAX] = "";
+    cli_find_origin scen_origin = CLI_FIND_PATH;
+    if (!lesson_name) {
         cli_find_roots *roots = malloc(sizeof *roots);
         file_error ferr;
         if (!roots) {
@@ -467,10 +514,31 @@ int cmd_fly(int argc, char **argv)
     d.slow_solve_s = slow_solve ? fmax(atof(slow_solve), 0.0) : 0.0;
     d.async_gauge = getenv("AUTOROT_FLY_TEST_ASYNC_GAUGE") != NULL;
 
-    /* Files: the scenario (parsed here once: the window flies it), the mapping, the script, the
-     * logbook. */
-    scenario *sc;
-    if (app_load_scenario("fly", d.scenario_path, &sc)) return 2;
+    /* Files: the scenario (parsed here once: the window flies it) or the lesson and its
+     * scenario, the mapping, the script, the logbook. */
+    scenario *sc = NULL;
+    lesson *L = NULL;
+    if (lesson_name) {
+        file_error ferr;
+        L = malloc(sizeof *L);
+        sc = malloc(sizeof *sc);
+        if (!L || !sc) {
+            fprintf(stderr, "autorot fly: out of memory\n");
+            free(L);
+            free(sc);
+            return 1;
+        }
+        if (lesson_open(lesson_name, L, sc, &ferr)) { /* file, line, field, allowed values */
+            cli_report("fly", &ferr);
+            free(L);
+            free(sc);
+            return 2;
+        }
+        d.lesson = L;
+        d.scenario_path = sc->path;
+    } else if (app_load_scenario("fly", d.scenario_path, &sc)) {
+        return 2;
+    }
     d.scenario = sc;
     if (d.failure == FLY_FAILURE_RANDOM && d.failure_max_s >= sc->time_limit_s) {
         char v[64], allowed[96];
@@ -483,13 +551,22 @@ int cmd_fly(int argc, char **argv)
         free(sc);
         return 2;
     }
+    if (d.record_path && L && !strcmp(d.record_path, L->path)) {
+        file_error_set(&c.err, "command line", 0, "--record", d.record_path,
+                       "a file other than the lesson", "would overwrite the lesson file");
+        cli_print_error(&c);
+        free(sc);
+        free(L);
+        return 2;
+    }
     /* The files it reads and writes (cli_files.h), the outputs before the flight that writes
      * them: --record is copied after each flight, --screenshot on exit. */
     static const char *const png[] = {".png", NULL};
     const char *mapping_given = cli_str(&c, "mapping", NULL);
     cli_files *files = calloc(1, sizeof *files);
     const int bad_file =
-        !files || cli_files_scenario(&c, files, sc) ||
+        !files || (L && cli_files_input(&c, files, "--lesson", L->path)) ||
+        cli_files_scenario(&c, files, sc) ||
         (d.hv_path && cli_files_input(&c, files, "--hv", d.hv_path)) ||
         (script_path && cli_files_input(&c, files, "--input", script_path)) ||
         (mapping_given && !d.calibrate && cli_files_input(&c, files, "--mapping", mapping_given)) ||
@@ -499,6 +576,7 @@ int cmd_fly(int argc, char **argv)
     if (bad_file) {
         cli_print_error(&c);
         free(sc);
+        free(L);
         return 2;
     }
     /* The H-V inset: --hv's file read now rather than at the window (one yet to be written is
@@ -512,6 +590,7 @@ int cmd_fly(int argc, char **argv)
             .cmd = "fly", .hv_path = d.hv_path, .off = hv.off, .scenario_path = d.scenario_path};
         if (hv_source_open(&hv.src, &hd)) {
             free(sc);
+            free(L);
             return 2;
         }
         d.hv_inset = hv.src.kind != HV_SOURCE_OFF;
@@ -532,7 +611,8 @@ int cmd_fly(int argc, char **argv)
     }
     d.mapping = &mapping;
     d.mapping_out = mapping_out;
-    if (fly_scenario_list(d.scenario_path, scen_origin, &next, &n_next)) {
+    if (L ? fly_lesson_list(L, &next, &n_next)
+          : fly_scenario_list(d.scenario_path, scen_origin, &next, &n_next)) {
         fprintf(stderr, "autorot fly: out of memory\n");
         goto done;
     }
@@ -580,7 +660,8 @@ int cmd_fly(int argc, char **argv)
     fprintf(stderr, "autorot fly: logbook %s, trainee %s\n", fly_logbook_path(flb),
             fly_logbook_trainee(flb));
     d.logbook = flb;
-    if (d.failure == FLY_FAILURE_RANDOM && !cli_has(&c, "seed"))
+    if ((d.failure == FLY_FAILURE_RANDOM || (L && L->failure.kind == LESSON_FAILURE_RANDOM)) &&
+        !cli_has(&c, "seed"))
         fprintf(stderr, "autorot fly: random failure seed %llu (--seed to fly it again)\n",
                 (unsigned long long)d.seed);
 
@@ -649,5 +730,6 @@ done:
     free(next);
     hv_source_free(&hv.src);
     free(sc);
+    free(L);
     return rc;
 }

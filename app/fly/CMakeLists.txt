@@ -1,12 +1,12 @@
 # autorot_app_cockpit: the cockpit model, no SDL (app/fly/cockpit.h): the flight, its screens
 # (cairo pictures) and calibration, its background jobs, the window's logbook (the logbook
-# room's SQLite behind it). tests/fly drives it headless (test_cockpit links no SDL: a test
+# room's SQLite behind it), a lesson's briefing, callouts and grade (app/lesson). tests/fly drives it headless (test_cockpit links no SDL: a test
 # checks the executable's libraries).
 add_library(autorot_app_cockpit STATIC cockpit.c cockpit_screens.c cockpit_jobs.c fly_screens.c
   fly_calibrate.c logbook.c)
 target_include_directories(autorot_app_cockpit PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(autorot_app_cockpit PUBLIC autorot_app_job autorot_app_run autorot_app_view
-  autorot_app_debrief autorot_pilots autorot_logbook PkgConfig::CAIRO)
+  autorot_app_debrief autorot_app_lesson autorot_pilots autorot_logbook PkgConfig::CAIRO)
 target_compile_definitions(autorot_app_cockpit PRIVATE AUTOROT_VERSION="${PROJECT_VERSION}")
 autorot_warnings(autorot_app_cockpit)
 

@@ -13,7 +13,9 @@
 #include <strings.h>
 #include <sys/stat.h>
 
+#include "app/cli/cli.h"
 #include "app/cli/output.h"
+#include "app/lesson/lesson_open.h"
 #include "app/run/run_io.h"
 #include "app/run/run_summary.h"
 #include "input/pilots.h"
@@ -97,16 +99,69 @@ static double next_uniform(uint64_t *s)
     return (double)(z >> 11) * 0x1.0p-53;
 }
 
-/* The scenarios for "next" (fly_def's list, in its order), the first the one flown. */
+/* Whether path is the file of the lesson named name (scenarios/lessons/NAME.json). */
+static bool lesson_file_of(const char *path, const char *name)
+{
+    const char *slash = strrchr(path, '/'), *stem = slash ? slash + 1 : path;
+    const size_t n = strlen(name);
+    return !strncmp(stem, name, n) && !strcmp(stem + n, ".json");
+}
+
+/* The scenarios for "next" (fly_def's list, in its order), the first the one flown; a lesson's:
+ * the syllabus as it is, flown from the lesson's place in it (or from before its first, a
+ * lesson of its own). */
 static int list_scenarios(cockpit *c, const fly_def *d)
 {
     c->scen = calloc((size_t)d->n_scenarios + 1, sizeof *c->scen);
-    if (!c->scen || !(c->scen[c->n_scen++] = strdup(d->scenario_path))) return -1;
+    if (!c->scen) return -1;
+    if (d->lesson) {
+        c->cur = -1;
+        for (int i = 0; i < d->n_scenarios; i++) {
+            if (!(c->scen[c->n_scen] = strdup(d->scenarios[i]))) return -1;
+            if (c->cur < 0 && lesson_file_of(d->scenarios[i], d->lesson->name)) c->cur = c->n_scen;
+            c->n_scen++;
+        }
+        if (c->cur >= 0) return 0;
+        memmove(c->scen + 1, c->scen, (size_t)c->n_scen * sizeof *c->scen);
+        c->cur = 0;
+        c->n_scen++;
+        return (c->scen[0] = strdup(d->lesson->path)) ? 0 : -1;
+    }
+    if (!(c->scen[c->n_scen++] = strdup(d->scenario_path))) return -1;
     for (int i = 0; i < d->n_scenarios; i++)
         if (strcmp(d->scenarios[i], d->scenario_path) != 0 &&
             !(c->scen[c->n_scen++] = strdup(d->scenarios[i])))
             return -1;
     return 0;
+}
+
+/* The optimal landing is solved for the ghost drawn, or for a lesson's standards against it
+ * (the grade must have what `autorot grade` has). */
+static bool optimum_wanted(const cockpit *c)
+{
+    return c->d->ghost || (c->L && lesson_needs_optimum(c->L));
+}
+
+/* The next of the list: a scenario, or with a lesson the lesson file and its scenario. Returns
+ * 0, or -1 (printed: file, line, field; exit status 2). */
+static int load_entry(cockpit *c, const char *path, scenario **sc, lesson **L)
+{
+    *sc = NULL;
+    *L = NULL;
+    if (!c->d->lesson) return app_load_scenario("fly", path, sc) ? -1 : 0;
+    *L = malloc(sizeof **L);
+    *sc = malloc(sizeof **sc);
+    file_error ferr;
+    if (*L && *sc && lesson_open(path, *L, *sc, &ferr) == 0) return 0;
+    if (*L && *sc)
+        cli_report("fly", &ferr);
+    else
+        fprintf(stderr, "autorot fly: out of memory\n");
+    free(*L);
+    free(*sc);
+    *L = NULL;
+    *sc = NULL;
+    return -1;
 }
 
 /* The H-V inset for the scenario just loaded (fly_def.hv_lookup). */
@@ -126,15 +181,22 @@ int cockpit_load_next(cockpit *c)
 {
     const int k = (c->cur + 1) % c->n_scen;
     scenario *sc;
-    if (app_load_scenario("fly", c->scen[k], &sc)) { /* printed: file, line, field */
+    lesson *L;
+    if (load_entry(c, c->scen[k], &sc, &L)) { /* printed: file, line, field */
         c->rc = 2;
         return -1;
     }
-    /* No job runs: nothing borrows the old scenario or its ghost now, but a live ghost made
-     * for a flight never flown (N from the briefing) points to it until the next job
-     * destroys it. */
+    /* No job runs: nothing borrows the old scenario, lesson or ghost now, but a live ghost
+     * made for a flight never flown (N from the briefing) points to the scenario until the
+     * next job destroys it. */
+    if (L) {
+        free(c->own_L);
+        c->own_L = L;
+        c->L = L;
+        c->draws = 0;
+    }
     app_optimal_free(&c->opt);
-    c->opt_ready = !c->d->ghost;
+    c->opt_ready = !optimum_wanted(c);
     if (c->lg) {
         free(c->retired_sc);
         c->retired_sc = c->own_sc;
@@ -200,7 +262,8 @@ cockpit *cockpit_create(const fly_def *d, const cockpit_ports *ports, fly_result
     c->rng = d->seed;
     c->mapping = *d->mapping;
     c->sc = d->scenario;
-    c->opt_ready = !d->ghost; /* no ghost drawn: none solved */
+    c->L = d->lesson;
+    c->opt_ready = !optimum_wanted(c); /* no ghost drawn: none solved */
     c->briefed = !d->briefing;
     c->pic.width = d->width;
     c->pic.height = d->height;
@@ -252,6 +315,7 @@ int cockpit_destroy(cockpit *c)
     job_runner_destroy(c->runner);
     app_optimal_free(&c->opt);
     free(c->own_sc);
+    free(c->own_L);
     for (int i = 0; i < c->n_scen; i++) free(c->scen[i]);
     free(c->scen);
     input_controls_destroy(c->ic);
@@ -375,6 +439,20 @@ static const char *failure_name(recording_failure_source f)
     }
 }
 
+/* Each telemetry row as the session flies it (every 10 ms): kept for the debrief, and for a
+ * lesson through its monitor into the callouts. */
+static void flight_row(void *ctx, const telemetry_row *row)
+{
+    cockpit *c = ctx;
+    cockpit_flight *f = &c->fl;
+    telemetry_rows_keep(&f->rows, row);
+    if (!f->mon) return;
+    lesson_event ev[LESSON_EVENTS_MAX];
+    const int n = lesson_monitor_row(f->mon, row, ev, LESSON_EVENTS_MAX);
+    lesson_callouts_add(&f->callouts, ev, n);
+    c->res->callouts += n;
+}
+
 int cockpit_flight_start(cockpit *c)
 {
     cockpit_flight *f = &c->fl;
@@ -389,23 +467,33 @@ int cockpit_flight_start(cockpit *c)
     sd.sc = sc;
     sd.opts.aero = d->aero;
     sd.telemetry_every = app_telemetry_every(100.0, sc->physics_step_s);
-    sd.on_row = telemetry_rows_keep;
-    sd.row_ctx = &f->rows;
+    sd.on_row = flight_row;
+    sd.row_ctx = c;
     f->failure_source = RECORDING_FAILURE_SCENARIO;
     if (d->failure == FLY_FAILURE_KEY || sc->failure_kind == SCENARIO_FAILURE_MANUAL)
         f->failure_source = RECORDING_FAILURE_KEY;
-    if (d->failure == FLY_FAILURE_RANDOM) {
+    const bool lesson_random = c->L && c->L->failure.kind == LESSON_FAILURE_RANDOM;
+    if (d->failure == FLY_FAILURE_RANDOM || lesson_random) {
         f->failure_source = RECORDING_FAILURE_RANDOM;
+        /* A lesson's unannounced failure: its own draw (the same for the same lesson and draw
+         * everywhere), the run's seed the first. */
         f->random_failure_s =
-            d->failure_min_s + next_uniform(&c->rng) * (d->failure_max_s - d->failure_min_s);
+            lesson_random
+                ? lesson_failure_time_s(c->L, (unsigned)(d->seed + c->draws++))
+                : d->failure_min_s + next_uniform(&c->rng) * (d->failure_max_s - d->failure_min_s);
         sd.failure_at_step_set = true;
         sd.failure_at_step = lround(f->random_failure_s / sc->physics_step_s);
     }
     if (f->failure_source != RECORDING_FAILURE_SCENARIO)
         sd.failure_source = SESSION_FAILURE_EXTERNAL;
+    lesson_callouts_init(&f->callouts);
+    if (c->L && !(f->mon = lesson_monitor_create(c->L, &sc->heli))) {
+        snprintf(c->msg, sizeof c->msg, "out of memory");
+        goto fail;
+    }
     /* The recorder wraps the human pilot: what the session applies goes to the file. */
-    if (fly_logbook_flight_start(d->logbook, sc, NULL, c->dev.name, failure_name(f->failure_source),
-                                 &f->entry, c->msg, sizeof c->msg))
+    if (fly_logbook_flight_start(d->logbook, sc, c->L ? c->L->name : NULL, c->dev.name,
+                                 failure_name(f->failure_source), &f->entry, c->msg, sizeof c->msg))
         goto fail;
     const recording_meta meta = {.aero = d->aero, .failure_source = f->failure_source};
     f->rec_open = true;
@@ -475,7 +563,9 @@ static json_t *flight_summary(cockpit *c)
     if (f->failure_source == RECORDING_FAILURE_RANDOM) {
         json_object_set_new(o, "failure_random_time_s", output_real(f->random_failure_s));
         json_object_set_new(o, "seed", json_integer((json_int_t)(c->d->seed & 0x7fffffffffffffff)));
+        if (c->L) json_object_set_new(o, "failure_draw", json_integer((json_int_t)c->draws - 1));
     }
+    if (c->L) json_object_set_new(o, "callouts", json_integer((json_int_t)f->callouts.total));
     json_object_set_new(o, "failure_time_s",
                         sum->failure_time_s >= 0 ? output_real(sum->failure_time_s) : json_null());
     json_object_set_new(o, "input_device", json_string(c->dev.name));
@@ -519,6 +609,7 @@ void cockpit_flight_teardown(cockpit *c)
     flight_view_destroy(f->view);
     telemetry_rows_free(&f->rows);
     cockpit_debrief_free(&f->db);
+    lesson_monitor_destroy(f->mon);
     memset(f, 0, sizeof *f);
 }
 
@@ -592,6 +683,11 @@ void cockpit_fly(cockpit *c, double wall_dt_s)
         c->rc = 1;
         cockpit_quit(c);
         return;
+    }
+    /* A lesson's warnings called out in these steps: the chime, once each. */
+    while (lesson_callouts_new_warning(&f->callouts)) {
+        c->res->callout_cues++;
+        if (c->ports.sound_cue) c->ports.sound_cue(c->ports.ctx, c->clock_s);
     }
     /* The recording reaches the system at least every FLY_FLUSH_S. */
     if (c->clock_s - f->flushed_clock_s >= FLY_FLUSH_S) {
@@ -690,6 +786,14 @@ int cockpit_flight_frame(cockpit *c, cockpit_view *out)
     flight_view_frame(f->view, flight_view_count(f->view) - 1, &vo, &c->frame);
     c->frame.camera = (render_camera_kind)c->camera;
     flight_notices(c, &c->frame.hud);
+    if (c->L) { /* the lesson's callouts shown now, and its designated point (as the replay) */
+        lesson_callouts_fill(&f->callouts, c->frame.time_since_failure_s, &c->frame.hud);
+        if (c->frame.hud.callout_count > 0) c->res->callout_frames++;
+        if (c->L->has_point) {
+            c->frame.touchdown_begin_m = c->L->point_x_m - 10.0;
+            c->frame.touchdown_end_m = c->L->point_x_m + 10.0;
+        }
+    }
     out->scene = true;
     out->frame = c->frame;
     return 0;

@@ -14,14 +14,21 @@
  *   QUIT from anywhere (Q, Esc where it is not pause or back, the window closed)
  *
  * RETRY (R) and NEXT (N) end the flight wherever it is and go through SOLVING (NEXT through the
- * next scenario's BRIEFING first); SOLVING waits for the background job (the ghost's solve for
- * a new scenario, the live ghost's planner for every flight, the finish of the flight before)
- * with its progress on screen, and Escape quits from it. The job runs while the briefing is
- * read, and the flight's finish (its recording committed, the deterministic re-plan of that
- * recording for the E*(t) history and the safe landing's loss, the debrief figures, the
- * logbook entry) from its touchdown on, behind the verdict; DEBRIEF_COMPUTING shows what is
- * left of it. With --clock steps (tests) a screen that waits for the job waits within its
- * frame: the frames are the same on any machine.
+ * next scenario's, or the syllabus's next lesson's, BRIEFING first); SOLVING waits for the
+ * background job (the ghost's solve for a new scenario, the live ghost's planner for every flight,
+ * the finish of the flight before) with its progress on screen, and Escape quits from it. The job
+ * runs while the briefing is read, and the flight's finish (its recording committed, the
+ * deterministic re-plan of that recording for the E*(t) history and the safe landing's loss, the
+ * debrief figures, the logbook entry) from its touchdown on, behind the verdict; DEBRIEF_COMPUTING
+ * shows what is left of it. With --clock steps (tests) a screen that waits for the job waits within
+ * its frame: the frames are the same on any machine.
+ *
+ * A lesson (fly_def.lesson) changes what the screens show, not their table: the BRIEFING its
+ * briefing and standards, FLYING its callouts (app/lesson/lesson_callouts.h, fed each telemetry
+ * row as it is flown, a warning with the sound_cue port), DEBRIEF a first page with its grade
+ * (each standard measured against its tolerance, met or missed, the grade on its scale, at most
+ * three tips), made on the finish job from the flight's recording (app/lesson/lesson_fly.h, as
+ * `autorot grade --pilot recorded:` makes it) before the re-plan; N the syllabus's next lesson.
  *
  * The shell (app/fly/fly_shell.c, or a test) drives it each frame:
  *     cockpit_handle(c, cmd)  for each command of the frame's events (cockpit_key_command);
@@ -125,6 +132,9 @@ typedef struct cockpit_ports {
     void (*sound_update)(void *ctx, const session *s, bool active);
     void (*sound_command)(void *ctx, cockpit_command cmd, double clock_s);
     bool (*sound_notice)(void *ctx, double clock_s, char *text, size_t text_size);
+    /* A lesson's warning called out on the HUD (a gate outside, an exceedance held, a late
+     * entry, the recovery call): its chime. */
+    void (*sound_cue)(void *ctx, double clock_s);
 } cockpit_ports;
 
 /* What to present this frame: a picture the size of the window, or the 3D scene and HUD. */

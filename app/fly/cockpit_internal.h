@@ -17,6 +17,8 @@
 #include "app/debrief/flare_debrief.h"
 #include "app/fly/fly_calibrate.h"
 #include "app/fly/logbook.h"
+#include "app/lesson/lesson_callouts.h"
+#include "app/lesson/lesson_grade.h"
 #include "app/run/app_pilot.h"
 #include "app/run/job.h"
 #include "app/view/flight_view.h"
@@ -37,13 +39,15 @@ typedef enum flight_phase {
                         on screen (and for the debrief) until torn down */
 } flight_phase;
 
-/* The debrief of a finished flight, drawn by the finish job: two pages (the time histories,
- * the flare against height). */
+/* The debrief of a finished flight, drawn by the finish job: its pages in turn (D), a lesson's
+ * grade first, then the time histories and the flare against height. */
+#define COCKPIT_DEBRIEF_PAGES 3
 typedef struct cockpit_debrief {
-    bool ready;          /* the job ran to its end (not cancelled) */
-    fly_picture page[2]; /* owned pixels, the window's size (px NULL: not drawn) */
-    bool flare;          /* page 1 exists */
-    char words[600];     /* the safe landing's, for the summary printed */
+    bool ready;                              /* the job ran to its end (not cancelled) */
+    fly_picture page[COCKPIT_DEBRIEF_PAGES]; /* owned pixels, the window's size (px NULL: not
+                                                drawn) */
+    int n_pages;
+    char words[600]; /* the safe landing's, for the summary printed */
 } cockpit_debrief;
 
 typedef struct cockpit_flight {
@@ -61,8 +65,11 @@ typedef struct cockpit_flight {
     double landed_s;         /* on the verdict */
     double random_failure_s; /* FLY_FAILURE_RANDOM: world time */
     recording_failure_source failure_source;
-    int page; /* the debrief's: 0 the time histories, 1 the flare against height */
+    int page; /* the debrief's shown, of db.n_pages */
     cockpit_debrief db;
+    /* A lesson's: its monitor fed every telemetry row as it is flown, and the callouts. */
+    lesson_monitor *mon;
+    lesson_callouts callouts;
 } cockpit_flight;
 
 /* The job that makes the next flight ready: the ghost's solve for a new scenario and the live
@@ -90,6 +97,7 @@ typedef struct finish_job {
     /* in (the flight's, handed over) */
     const fly_def *d;
     const scenario *sc;
+    const lesson *L;        /* the lesson flown (borrowed as sc), or NULL */
     const app_optimal *opt; /* borrowed: the model keeps it until the job is collected */
     fly_logbook *lb;
     logbook_entry entry;
@@ -100,7 +108,8 @@ typedef struct finish_job {
     live_ghost *retired; /* the flight's live ghost: destroyed first */
     json_t *summary;     /* the flight's keys so far; the job adds the rest */
     int scen_index, scen_count;
-    int width, height; /* the window's, for the debrief's pages */
+    char next_name[LESSON_NAME_MAX]; /* a lesson's: the next lesson's name, for the keys */
+    int width, height;               /* the window's, for the debrief's pages */
     /* out */
     int rc; /* 0, or 1: an output could not be written */
     char msg[4][COCKPIT_MSG_MAX];
@@ -135,6 +144,11 @@ struct cockpit {
     int n_scen, cur;
     scenario *own_sc;     /* loaded for "next" (NULL: the def's) */
     scenario *retired_sc; /* the last one, while an unused live ghost still points to it */
+    /* The lesson flown (the def's, or own_L loaded for "next"; NULL: free flights) and how many
+     * of its random failure times were drawn. */
+    const lesson *L;
+    lesson *own_L;
+    unsigned draws;
     /* The H-V inset for the scenario flown (fly_def.hv, or its hv_lookup's). */
     const render_hv_point *hv;
     int hv_n;

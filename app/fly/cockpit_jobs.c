@@ -16,6 +16,7 @@
 
 #include "app/cli/output.h"
 #include "app/debrief/debrief_figure.h"
+#include "app/lesson/lesson_fly.h"
 #include "app/run/run_io.h"
 #include "sim/base/clock.h"
 #include "sim/model/units.h"
@@ -168,30 +169,161 @@ static bool picture_alloc(fly_picture *p, int w, int h)
     return p->px != NULL;
 }
 
-/* The debrief's pages for the screen: the figure over most of the window and a band of text
- * (the verdict, the touchdown, the optimum, the safe landing, the keys). */
+/* The keys under a debrief page (D the next page's name when there are more). */
+static void page_keys(const finish_job *f, const char *next_page, char *out, size_t size)
+{
+    char next[LESSON_NAME_MAX + 64];
+    if (f->L)
+        snprintf(next, sizeof next, "N: the next lesson, %s (%d of %d)", f->next_name,
+                 f->scen_index + 2 > f->scen_count ? 1 : f->scen_index + 2, f->scen_count);
+    else
+        snprintf(next, sizeof next, "N: the next scenario (%d of %d)", f->scen_index + 1,
+                 f->scen_count);
+    snprintf(out, size, "%s%s%sR: fly it again    %s    Q: quit", next_page ? "D: " : "",
+             next_page ? next_page : "", next_page ? "    " : "", next);
+}
+
+/* A number of the grade as text: "0.635 s", "none" (null). */
+static void grade_value(const json_t *v, const char *unit, char *out, size_t size)
+{
+    if (!json_is_number(v)) {
+        snprintf(out, size, "none");
+        return;
+    }
+    snprintf(out, size, "%.4g%s%s", json_number_value(v), unit && unit[0] ? " " : "",
+             unit ? unit : "");
+}
+
+static const char *met_word(const json_t *met)
+{
+    return json_is_true(met) ? "met" : json_is_false(met) ? "MISSED" : "not graded";
+}
+
+static int met_mark(const json_t *met)
+{
+    return json_is_true(met) ? 1 : json_is_false(met) ? 0 : -1;
+}
+
+/* The lesson's page: the grade (lesson_grade's object) standard by standard, the gates and the
+ * ending, the overall grade on its scale, the tips. */
+static void draw_grade_page(finish_job *f, const json_t *g, fly_picture *pic, const char *keys)
+{
+    enum { ROWS = LESSON_STANDARDS_MAX + LESSON_GATES_MAX + 1 };
+    char cells[ROWS][4][COCKPIT_LINE]; /* 17 kB: the job's thread's stack */
+    fly_page_row rows[ROWS];
+    int n = 0;
+    const json_t *ss = json_object_get(g, "standards");
+    for (size_t i = 0; i < json_array_size(ss) && n < ROWS; i++, n++) {
+        const json_t *st = json_array_get(ss, i);
+        const json_t *tol = json_object_get(st, "tolerance");
+        snprintf(cells[n][0], COCKPIT_LINE, "%s", met_word(json_object_get(st, "met")));
+        snprintf(cells[n][1], COCKPIT_LINE, "%.80s",
+                 json_string_value(json_object_get(st, "name")));
+        grade_value(json_object_get(st, "measured"), json_string_value(json_object_get(st, "unit")),
+                    cells[n][2], COCKPIT_LINE);
+        snprintf(cells[n][3], COCKPIT_LINE, "%.100s",
+                 json_string_value(json_object_get(tol, "text")));
+        rows[n].mark = met_mark(json_object_get(st, "met"));
+    }
+    const json_t *gs = json_object_get(g, "gates");
+    for (size_t i = 0; i < json_array_size(gs) && n < ROWS; i++, n++) {
+        const json_t *gt = json_array_get(gs, i);
+        const bool reached = json_is_true(json_object_get(gt, "reached"));
+        snprintf(cells[n][0], COCKPIT_LINE, "%s", met_word(json_object_get(gt, "met")));
+        snprintf(cells[n][1], COCKPIT_LINE, "%.80s",
+                 json_string_value(json_object_get(gt, "name")));
+        snprintf(cells[n][2], COCKPIT_LINE, "%s",
+                 !reached                                           ? "not reached"
+                 : json_is_true(json_object_get(gt, "inside"))      ? "inside"
+                 : json_is_true(json_object_get(gt, "went_around")) ? "outside, went around"
+                                                                    : "outside");
+        snprintf(cells[n][3], COCKPIT_LINE, "%s",
+                 reached ? (json_is_true(json_object_get(gt, "inside")) ? "continue" : "go around")
+                         : "");
+        rows[n].mark = met_mark(json_object_get(gt, "met"));
+    }
+    const json_t *end = json_object_get(g, "ending");
+    if (json_is_object(end) && n < ROWS) {
+        snprintf(cells[n][0], COCKPIT_LINE, "%s", met_word(json_object_get(end, "met")));
+        snprintf(cells[n][1], COCKPIT_LINE, "the ending");
+        snprintf(cells[n][2], COCKPIT_LINE, "%.40s (%.20s)",
+                 json_string_value(json_object_get(end, "flown")),
+                 json_string_value(json_object_get(end, "verdict")));
+        snprintf(cells[n][3], COCKPIT_LINE, "%.60s",
+                 json_string_value(json_object_get(end, "expected")));
+        rows[n].mark = met_mark(json_object_get(end, "met"));
+        n++;
+    }
+    for (int i = 0; i < n; i++)
+        for (int k = 0; k < 4; k++) rows[i].cell[k] = cells[i][k];
+    char tips[LESSON_TIPS_MAX][COCKPIT_LINE];
+    const char *notes[LESSON_TIPS_MAX];
+    const json_t *ts = json_object_get(g, "tips");
+    int nt = 0;
+    for (size_t i = 0; i < json_array_size(ts) && nt < LESSON_TIPS_MAX; i++, nt++) {
+        snprintf(tips[nt], sizeof tips[nt], "Tip: %.190s",
+                 json_string_value(json_array_get(ts, i)));
+        notes[nt] = tips[nt];
+    }
+    const int grade = (int)json_integer_value(json_object_get(g, "grade"));
+    const bool passed = json_is_true(json_object_get(g, "passed"));
+    char title[COCKPIT_LINE], sub[2 * COCKPIT_LINE];
+    snprintf(title, sizeof title, "Grade %d: %.80s, %s", grade,
+             json_string_value(json_object_get(g, "grade_words")),
+             passed ? "passed" : "not passed");
+    snprintf(sub, sizeof sub, "%.120s, on %.230s", f->L->title, LESSON_GRADE_SCALE);
+    char sub_lines[3][COCKPIT_LINE];
+    const int n_sub = fly_screen_wrap(sub, f->width >= 1200 ? 130 : 90, sub_lines, 3);
+    const char *lines[3];
+    for (int i = 0; i < n_sub; i++) lines[i] = sub_lines[i];
+    const fly_page page = {.title = title,
+                           .title_mark = passed ? 1 : 0,
+                           .lines = lines,
+                           .n_lines = n_sub,
+                           .head = {"", "standard", "measured", "tolerance"},
+                           .col_x = {0.04, 0.15, 0.45, 0.63},
+                           .rows = rows,
+                           .n_rows = n,
+                           .notes = notes,
+                           .n_notes = nt,
+                           .keys = keys};
+    fly_screen_page(pic, &page);
+}
+
+/* The debrief's pages for the screen: a lesson's grade (g), then the figures over most of the
+ * window and a band of text (the verdict, the touchdown, the optimum, the safe landing, the
+ * keys). */
 static void draw_pages(finish_job *f, const debrief_figure_def *dd, const flare_debrief *fd,
-                       const char *words)
+                       const char *words, const json_t *g)
 {
     const session_summary *sum = &f->sum;
     const touchdown_result *td = &sum->touchdown;
     const bool flare = fd && flare_debrief_count(fd) == 1;
+    enum { GRADE, TIMES, FLARE };
+    static const char *const names[] = {"the grade", "the time histories", "the flare"};
+    int kinds[COCKPIT_DEBRIEF_PAGES], n_pages = 0;
+    if (g) kinds[n_pages++] = GRADE;
+    kinds[n_pages++] = TIMES;
+    if (flare) kinds[n_pages++] = FLARE;
     char keys[COCKPIT_LINE];
-    for (int page = 0; page < (flare ? 2 : 1); page++) {
+    for (int page = 0; page < n_pages; page++) {
         if (!picture_alloc(&f->db.page[page], f->width, f->height)) {
             say(f, "out of memory for the debrief's page");
             return;
+        }
+        f->db.n_pages = page + 1;
+        const int kind = kinds[page];
+        page_keys(f, n_pages > 1 ? names[kinds[(page + 1) % n_pages]] : NULL, keys, sizeof keys);
+        if (kind == GRADE) {
+            draw_grade_page(f, g, &f->db.page[page], keys);
+            continue;
         }
         char l[7][COCKPIT_LINE];
         int n = 0;
         snprintf(l[n++], sizeof l[0], "%s   %.140s", touchdown_verdict_name(td->verdict),
                  td->reason);
-        snprintf(keys, sizeof keys,
-                 "%sR: fly it again    N: the next scenario (%d of %d)    Q: quit",
-                 flare ? (page ? "D: the time histories    " : "D: the flare    ") : "",
-                 f->scen_index + 1, f->scen_count);
         char m[256] = "";
-        if (page == 1) {
+        if (kind == FLARE) {
             /* The flare's first sentence (the collective flare against the optimum's) under the
              * figure, which has the whole paragraph. */
             char first[600];
@@ -227,12 +359,50 @@ static void draw_pages(finish_job *f, const debrief_figure_def *dd, const flare_
         snprintf(l[n++], sizeof l[0], "%s", keys);
         const char *lines[7];
         for (int i = 0; i < n; i++) lines[i] = l[i];
-        if (page == 0)
-            (void)fly_screen_figure(&f->db.page[0], draw_time_figure, dd, lines, n, m, sizeof m);
+        if (kind == TIMES)
+            (void)fly_screen_figure(&f->db.page[page], draw_time_figure, dd, lines, n, m, sizeof m);
         else
-            (void)fly_screen_figure(&f->db.page[1], draw_flare_figure, fd, lines, n, m, sizeof m);
+            (void)fly_screen_figure(&f->db.page[page], draw_flare_figure, fd, lines, n, m,
+                                    sizeof m);
     }
-    f->db.flare = flare;
+}
+
+/* The lesson's grade of the flight from its recording into the summary ("lesson", the object
+ * `autorot grade` gives for it; "lesson_grading" says how it went). Returns the object (the
+ * summary's) or NULL. */
+static const json_t *grade_flight(finish_job *f, json_t *o, bool recorded)
+{
+    const char *state = "done";
+    char m[COCKPIT_MSG_MAX] = "";
+    json_t *g = NULL;
+    if (!f->complete) {
+        state = "not run (the flight was not finished)";
+    } else if (!recorded) {
+        state = "not run (no recording)";
+    } else {
+        file_error ferr;
+        int rc = world_thread_init() ? -1 : 0;
+        if (rc)
+            snprintf(m, sizeof m, "cannot set ODE up on the background thread");
+        else
+            rc = lesson_grade_recording(f->L, f->sc, f->d->aero, f->entry.recording,
+                                        lesson_needs_optimum(f->L) ? f->opt : NULL, &g, &ferr, m,
+                                        sizeof m);
+        world_thread_close();
+        if (rc == 2)
+            snprintf(m, sizeof m, "%.900s:%d: %.100s: %.500s", ferr.file, ferr.line, ferr.field,
+                     ferr.message);
+        if (rc) {
+            state = "failed";
+            say(f, "the lesson's grade of %s: %s", f->entry.recording, m);
+            f->rc = 1;
+        }
+    }
+    json_object_set_new(o, "lesson_grading", json_string(state));
+    if (m[0]) json_object_set_new(o, "lesson_grading_error", json_string(m));
+    if (!g) return NULL;
+    json_object_set_new(o, "lesson", g);
+    return g;
 }
 
 static int finish_run(job_ctx *ctx, void *arg)
@@ -275,6 +445,10 @@ static int finish_run(job_ctx *ctx, void *arg)
             f->rc = 1;
         }
     }
+    /* A lesson's grade: the recording flown again and graded as `autorot grade --pilot
+     * recorded:` does (quick, never cancelled: the logbook gets it whatever the trainee does). */
+    const json_t *grade = f->L ? grade_flight(f, o, recorded) : NULL;
+    job_set_progress(ctx, 0.1);
     /* The debrief's E*(t) and safe landing: the flight's own recording re-planned, as `autorot
      * sim --pilot recorded:REC --live-ghost` does. */
     live_replan rp = {0};
@@ -292,7 +466,7 @@ static int finish_run(job_ctx *ctx, void *arg)
     } else if (job_cancelled(ctx)) {
         state = "cancelled";
     } else {
-        replan_hooks_ctx hc = {.ctx = ctx, .lo = 0.05, .hi = 0.85};
+        replan_hooks_ctx hc = {.ctx = ctx, .lo = 0.1, .hi = 0.85};
         const live_replan_hooks hooks = {
             .ctx = &hc, .progress = replan_progress, .cancelled = replan_cancelled};
         file_error ferr;
@@ -387,7 +561,7 @@ static int finish_run(job_ctx *ctx, void *arg)
     job_set_progress(ctx, 0.95);
     /* The pages the screen shows. */
     if (f->complete && !f->cancelled) {
-        draw_pages(f, &dd, fd, words);
+        draw_pages(f, &dd, fd, words, grade);
         snprintf(f->db.words, sizeof f->db.words, "%s", words);
         f->db.ready = true;
     }
@@ -416,6 +590,7 @@ int cockpit_finish_hand_over(cockpit *c, json_t *summary)
     }
     f->d = c->d;
     f->sc = c->sc;
+    f->L = c->L;
     f->opt = &c->opt;
     f->lb = c->d->logbook;
     f->entry = fl->entry;
@@ -433,6 +608,11 @@ int cockpit_finish_hand_over(cockpit *c, json_t *summary)
     f->summary = summary;
     f->scen_index = c->cur;
     f->scen_count = c->n_scen;
+    if (c->L) { /* the next lesson's name, from its file's: scenarios/lessons/NAME.json */
+        const char *p = c->scen[(c->cur + 1) % c->n_scen], *slash = strrchr(p, '/');
+        snprintf(f->next_name, sizeof f->next_name, "%.*s",
+                 (int)strcspn(slash ? slash + 1 : p, "."), slash ? slash + 1 : p);
+    }
     f->width = c->d->width;
     f->height = c->d->height;
     job *j = job_start(c->runner, "finish", finish_run, f);
@@ -499,7 +679,6 @@ bool cockpit_collect(cockpit *c, bool wait)
 
 void cockpit_debrief_free(cockpit_debrief *db)
 {
-    free(db->page[0].px);
-    free(db->page[1].px);
+    for (int i = 0; i < COCKPIT_DEBRIEF_PAGES; i++) free(db->page[i].px);
     memset(db, 0, sizeof *db);
 }

@@ -71,6 +71,118 @@ static int show_picture(cockpit *c, cockpit_view *out)
 
 /* ---- Briefing ------------------------------------------------------------------------------ */
 
+/* The words of a lesson's failure and ending, for its briefing. */
+static void lesson_failure_words(const lesson *L, char *out, size_t size)
+{
+    const lesson_failure *f = &L->failure;
+    const char *how = f->simulated ? "simulated (the throttle closed to idle: the engine can come "
+                                     "back)"
+                                   : "real (the engine is gone)";
+    if (f->kind == LESSON_FAILURE_AT_TIME)
+        snprintf(out, size, "The power failure: %.1f s after the start, %s.", f->time_s, how);
+    else if (f->kind == LESSON_FAILURE_RANDOM)
+        snprintf(out, size,
+                 "The power failure: unannounced, between %.0f and %.0f s after the "
+                 "start, %s.",
+                 f->window_lo_s, f->window_hi_s, how);
+    else
+        snprintf(out, size, "The power failure: when the instructor presses F, %s.", how);
+}
+
+static void lesson_ending_words(const lesson *L, char *out, size_t size)
+{
+    if (L->ending == LESSON_END_TOUCHDOWN && L->has_point)
+        snprintf(out, size,
+                 "The end: a touchdown on the designated point, %.0f ft ahead (the "
+                 "pad on the ground).",
+                 units_ft(L->point_x_m));
+    else if (L->ending == LESSON_END_TOUCHDOWN)
+        snprintf(out, size, "The end: a touchdown.");
+    else if (L->ending == LESSON_END_HOVER)
+        snprintf(out, size,
+                 "The end: a power recovery to a hover at about %.0f ft (throttle up "
+                 "when called).",
+                 units_ft(L->recovery.hover_height_m));
+    else
+        snprintf(out, size,
+                 "The end: a power recovery, climbing away (throttle up when "
+                 "called).");
+}
+
+/* A lesson's briefing: its text, its standards and gates, its failure and ending. */
+static void lesson_briefing_draw(cockpit *c, bool ready)
+{
+    const lesson *L = c->L;
+    enum { ROWS = LESSON_STANDARDS_MAX + LESSON_GATES_MAX };
+    char cells[ROWS][4][COCKPIT_LINE];
+    fly_page_row rows[ROWS];
+    char gate_notes[LESSON_GATES_MAX][COCKPIT_LINE];
+    int n = 0, n_gate_notes = 0;
+    for (int i = 0; i < L->n_standards && n < ROWS; i++, n++) {
+        const lesson_standard *st = &L->standards[i];
+        snprintf(cells[n][0], COCKPIT_LINE, "%s", measure_phase_name(st->phase));
+        snprintf(cells[n][1], COCKPIT_LINE, "%s", st->name);
+        lesson_tolerance_text(&st->tol, st->measure, cells[n][2], COCKPIT_LINE);
+        if (st->allowance_s > 0.0)
+            snprintf(cells[n][3], COCKPIT_LINE, "%sa brief excursion up to %.3g s allowed",
+                     st->critical ? "critical; " : "", st->allowance_s);
+        else
+            snprintf(cells[n][3], COCKPIT_LINE, "%s", st->critical ? "critical" : "");
+    }
+    for (int g = 0; g < L->n_gates && n < ROWS; g++, n++) {
+        const lesson_gate *gt = &L->gates[g];
+        snprintf(cells[n][0], COCKPIT_LINE, "gate");
+        snprintf(cells[n][1], COCKPIT_LINE, "%s", gt->name);
+        snprintf(cells[n][2], COCKPIT_LINE, "at %.0f ft", units_ft(gt->height_m));
+        snprintf(cells[n][3], COCKPIT_LINE, "outside its conditions: go around");
+        /* Its conditions in a note under the table. */
+        if (n_gate_notes < LESSON_GATES_MAX) {
+            char *w = gate_notes[n_gate_notes++];
+            size_t used = (size_t)snprintf(w, COCKPIT_LINE, "The %s: ", gt->name);
+            for (int k = 0; k < gt->n_conditions && used < COCKPIT_LINE - 60; k++) {
+                const measure_id m = gt->conditions[k].measure;
+                char tol[64];
+                lesson_tolerance_text(&gt->conditions[k].tol, m, tol, sizeof tol);
+                used += (size_t)snprintf(w + used, COCKPIT_LINE - used, "%s%s %s", k ? ", " : "",
+                                         m == MEASURE_ROTOR      ? "rotor"
+                                         : m == MEASURE_AIRSPEED ? "airspeed"
+                                                                 : "descent",
+                                         tol);
+            }
+            snprintf(w + used, COCKPIT_LINE - used, "; outside them, go around.");
+        }
+    }
+    for (int i = 0; i < n; i++) {
+        for (int k = 0; k < 4; k++) rows[i].cell[k] = cells[i][k];
+        rows[i].mark = -1;
+    }
+    char text[LESSON_TEXT_MAX + 160];
+    snprintf(text, sizeof text, "Lesson %d of %d: %s (%s).\n%s", c->cur + 1, c->n_scen, L->name,
+             L->group, L->briefing);
+    char l[10][COCKPIT_LINE];
+    const int nl = fly_screen_wrap(text, c->pic.width >= 1200 ? 120 : 80, l, 10);
+    const char *lines[10];
+    for (int i = 0; i < nl; i++) lines[i] = l[i];
+    char fw[COCKPIT_LINE], ew[COCKPIT_LINE];
+    lesson_failure_words(L, fw, sizeof fw);
+    lesson_ending_words(L, ew, sizeof ew);
+    const char *notes[2 + LESSON_GATES_MAX] = {fw, ew};
+    for (int i = 0; i < n_gate_notes; i++) notes[2 + i] = gate_notes[i];
+    const fly_page page = {.title = L->title,
+                           .title_mark = -1,
+                           .lines = lines,
+                           .n_lines = nl,
+                           .head = {"phase", "standard", "tolerance", ""},
+                           .col_x = {0.04, 0.15, 0.42, 0.62},
+                           .rows = rows,
+                           .n_rows = n,
+                           .notes = notes,
+                           .n_notes = 2 + n_gate_notes,
+                           .keys = ready ? "Enter: fly     N: the next lesson     Q: quit"
+                                         : "Enter: fly (the ghost is being solved)     Q: quit"};
+    fly_screen_page(&c->pic, &page);
+}
+
 static void briefing_command(cockpit *c, cockpit_command cmd)
 {
     if (cmd == COCKPIT_CMD_RETRY) return; /* nothing flown yet */
@@ -90,7 +202,9 @@ static void briefing_update(cockpit *c, double dt)
 static int briefing_draw(cockpit *c, cockpit_view *out)
 {
     const bool ready = cockpit_ready(c);
-    if (picture_stale(c, COCKPIT_BRIEFING * 10 + ready)) {
+    if (c->L && picture_stale(c, COCKPIT_BRIEFING * 10 + ready)) {
+        lesson_briefing_draw(c, ready);
+    } else if (!c->L && picture_stale(c, COCKPIT_BRIEFING * 10 + ready)) {
         char text[FLY_BRIEFING_MAX];
         if (c->d->briefing_text)
             snprintf(text, sizeof text, "%s", c->d->briefing_text);
@@ -267,8 +381,14 @@ static void landed_update(cockpit *c, double dt)
 static void debrief_command(cockpit *c, cockpit_command cmd)
 {
     if (!moved_on(c, cmd, true) && cmd == COCKPIT_CMD_PAGE && c->screen == COCKPIT_DEBRIEF &&
-        c->fl.db.flare)
-        c->fl.page = !c->fl.page;
+        c->fl.db.n_pages > 1)
+        c->fl.page = (c->fl.page + 1) % c->fl.db.n_pages;
+}
+
+static const char *next_words(const cockpit *c)
+{
+    return c->L ? "R: fly it again     N: the next lesson     Q: quit"
+                : "R: fly it again     N: the next scenario     Q: quit";
 }
 
 static void debrief_computing_update(cockpit *c, double dt)
@@ -288,9 +408,9 @@ static int debrief_computing_draw(cockpit *c, cockpit_view *out)
         const char *lines[2] = {l0, c->d->live_ghost
                                         ? "the flight re-planned from its recording: where a safe "
                                           "landing existed, and when it was lost"
-                                        : "the debrief figures"};
-        fly_screen_progress(&c->pic, "Debrief", lines, 2, p,
-                            "R: fly it again     N: the next scenario     Q: quit");
+                                    : c->L ? "the lesson's grade and the debrief figures"
+                                           : "the debrief figures"};
+        fly_screen_progress(&c->pic, "Debrief", lines, 2, p, next_words(c));
     }
     return show_picture(c, out);
 }
@@ -298,7 +418,7 @@ static int debrief_computing_draw(cockpit *c, cockpit_view *out)
 static int debrief_draw(cockpit *c, cockpit_view *out)
 {
     const cockpit_debrief *db = &c->fl.db;
-    const int page = c->fl.page && db->flare ? 1 : 0;
+    const int page = c->fl.page < db->n_pages ? c->fl.page : 0;
     if (db->page[page].px) {
         out->scene = false;
         out->picture = &db->page[page];
@@ -306,8 +426,7 @@ static int debrief_draw(cockpit *c, cockpit_view *out)
     }
     if (picture_stale(c, COCKPIT_DEBRIEF * 10)) { /* no pages: what the finish could not draw */
         const char *lines[] = {"the debrief's pages could not be drawn (see the messages)"};
-        fly_screen_progress(&c->pic, "Debrief", lines, 1, -1.0,
-                            "R: fly it again     N: the next scenario     Q: quit");
+        fly_screen_progress(&c->pic, "Debrief", lines, 1, -1.0, next_words(c));
     }
     return show_picture(c, out);
 }

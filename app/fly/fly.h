@@ -67,6 +67,8 @@ typedef enum fly_failure {
 typedef void (*fly_hv_lookup_fn)(void *ctx, const scenario *sc, const render_hv_point **points,
                                  int *n, const char **note);
 
+struct lesson; /* app/lesson/lesson.h */
+
 /* Filled by fly_def_default, then changed field by field. */
 typedef struct fly_def {
     /* The first scenario, loaded and checked by the caller (the caller's; it must outlive the
@@ -102,6 +104,15 @@ typedef struct fly_def {
      * its own (lines separated by '\n'). */
     bool briefing;
     const char *briefing_text;
+    /* A lesson (app/lesson/lesson.h: lesson_open's, the caller's; scenario is its scenario with
+     * the lesson applied), or NULL (default): a free flight. The briefing shows its briefing
+     * and standards (briefing_text is not used); the engine fails as it says (at its time; at a
+     * time drawn in its window, the draw seed + 0, + 1, ... for the flights in turn; or on F);
+     * the HUD calls out its gates and exceedances as they come, a warning with the sound's cue;
+     * the finish grades the flight from its recording as `autorot grade` does (the summary's
+     * "lesson"), the debrief's first page; N flies the next lesson: scenarios then lists
+     * lesson files (the syllabus, lesson_list's order), scenario_path the lesson's. */
+    const struct lesson *lesson;
     input_choice input;
     int input_index;
     const input_script *script;   /* --input script:FILE, or NULL */
@@ -148,6 +159,9 @@ typedef struct fly_result {
     double flight_s, flight_wall_s; /* flight time flown, and the wall time it took (unpaused) */
     /* Frames that showed each notice (what the HUD told the trainee). */
     long notice_move, notice_pickup, notice_unplugged, notice_paused, notice_slow, notice_sound;
+    /* A lesson's callouts: the events called (every flight), the warnings cued with a sound,
+     * and the frames that showed one. */
+    long callouts, callout_cues, callout_frames;
     fly_audio_stats audio; /* the sound's device and figures */
     char device[192];
     char recording[1100];

@@ -68,6 +68,7 @@ void fly_audio_init(fly_audio *a, bool muted, double volume, const heli_params *
     a->key_s = -1.0;
     a->first_flight_s = -1.0;
     a->total.failure_frame = -1;
+    a->total.first_chime_frame = -1;
     audio_flight_init(&a->af);
     open_device(a, h);
 }
@@ -99,11 +100,17 @@ void fly_audio_update(fly_audio *a, const session *s, bool active)
     if (sum && a->heli && sum->steps > 0) {
         audio_params p;
         audio_flight_update(&a->af, session_last_row(s), a->heli, &sum->touchdown, &p);
-        if (a->dev && audio_device_publish(a->dev, &p) == 0 && p.engine_failed && !a->failed_seen) {
+        p.chime_count = a->chimes;
+        const bool chime = a->chimes > a->chimes_sent;
+        if (a->dev && audio_device_publish(a->dev, &p) == 0) {
             audio_device_stats st;
             audio_device_stats_get(a->dev, &st);
-            a->total.failure_frame = (int64_t)(a->total.frames + st.frames);
+            if (p.engine_failed && !a->failed_seen)
+                a->total.failure_frame = (int64_t)(a->total.frames + st.frames);
+            if (chime && a->total.first_chime_frame < 0)
+                a->total.first_chime_frame = (int64_t)(a->total.frames + st.frames);
         }
+        a->chimes_sent = a->chimes;
         if (p.engine_failed) a->failed_seen = true;
     }
     fly_audio_set_active(a, active);
@@ -128,6 +135,12 @@ void fly_audio_key(fly_audio *a, fly_audio_action action, double now_s)
     a->key_s = now_s;
     if (a->dev) audio_device_set_volume(a->dev, a->volume);
     fly_audio_set_active(a, a->active);
+}
+
+void fly_audio_chime(fly_audio *a)
+{
+    a->chimes++;
+    a->total.chimes = a->chimes;
 }
 
 bool fly_audio_notice(const fly_audio *a, double now_s, char *text, size_t text_size)

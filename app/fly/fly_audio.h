@@ -11,7 +11,8 @@
  *
  * The sound plays while a flight is on screen and running (flying, and the verdict's seconds
  * after the touchdown); paused, solving the ghost, calibrating and in the debrief it fades out
- * (the device's 20 ms mute ramp) and back. The trainee's mute (--mute, M) and volume (--volume,
+ * (the device's 20 ms mute ramp) and back. A lesson's warning callout adds the synthesis's
+ * chime (fly_audio_chime) to the next block. The trainee's mute (--mute, M) and volume (--volume,
  * '-' and '=' or the keypad's - and +, in 10 % steps) apply on top; a key shows the new setting
  * in a HUD notice for FLY_AUDIO_NOTICE_S.
  *
@@ -57,6 +58,10 @@ typedef struct fly_audio_stats {
     /* The frames the device had written when the last flight's first block with the engine
      * failed was published (it is heard from there, within one buffer); -1: none. */
     int64_t failure_frame;
+    /* A lesson's callout chimes asked for over the run, and the frames written when the first
+     * was published (-1: none). */
+    uint32_t chimes;
+    int64_t first_chime_frame;
 } fly_audio_stats;
 
 typedef struct fly_audio {
@@ -69,6 +74,8 @@ typedef struct fly_audio {
     double key_s;          /* clock time of the last volume or mute key (-1: none) */
     double first_flight_s; /* clock time the first flight started (-1: not yet) */
     bool failed_seen;
+    uint32_t chimes;       /* asked for so far (audio_params.chime_count) */
+    uint32_t chimes_sent;  /* published to the device */
     fly_audio_stats total; /* devices closed so far, and the run's figures */
 } fly_audio;
 
@@ -93,6 +100,9 @@ typedef enum fly_audio_action {
     FLY_AUDIO_LOUDER,   /* one up */
 } fly_audio_action;
 void fly_audio_key(fly_audio *a, fly_audio_action action, double now_s);
+
+/* A lesson's warning callout: its chime, with the next update's block (audio/synth.h). */
+void fly_audio_chime(fly_audio *a);
 
 /* The HUD notice to show now, if any (true, and its text). */
 bool fly_audio_notice(const fly_audio *a, double now_s, char *text, size_t text_size);

@@ -96,6 +96,88 @@ void fly_screen_progress(fly_picture *p, const char *title, const char *const *l
     screen_end(cr, s);
 }
 
+static void mark_colour(cairo_t *cr, int mark)
+{
+    if (mark > 0)
+        cairo_set_source_rgb(cr, 0.3, 0.85, 0.35);
+    else if (mark == 0)
+        cairo_set_source_rgb(cr, 1.0, 0.35, 0.3);
+    else
+        cairo_set_source_rgb(cr, 1, 1, 1);
+}
+
+void fly_screen_page(fly_picture *p, const fly_page *v)
+{
+    cairo_surface_t *s;
+    cairo_t *cr = screen_begin(p, &s);
+    /* The heights at 720 lines (design units), scaled down as a whole when they do not fit. */
+    const double title_h = 52, line_h = 28, head_h = 30, row_h = 25, note_h = 26, keys_h = 56,
+                 gap = 14;
+    const double W = p->width, x0 = 0.04 * W;
+    /* The notes wrapped to the width (DejaVu Sans averages about 0.55 em a character). */
+    char notes[12][FLY_SCREEN_LINE];
+    int n_notes = 0;
+    const int chars = (int)fmax(20.0, (W - 2.0 * x0) / (0.55 * 18.0 * scale_of(p)));
+    for (int i = 0; i < v->n_notes && n_notes < 12; i++)
+        n_notes += fly_screen_wrap(v->notes[i], chars, notes + n_notes, 12 - n_notes);
+    const double need = 30 + title_h + v->n_lines * line_h + gap +
+                        (v->n_rows ? head_h + v->n_rows * row_h : 0) + gap + n_notes * note_h +
+                        keys_h;
+    const double k = fmin(scale_of(p), p->height / need);
+    double y = 30 * k + 0.75 * title_h * k;
+    mark_colour(cr, v->title_mark);
+    text(cr, x0, y, 34 * k, true, -1, v->title);
+    y += 0.25 * title_h * k;
+    cairo_set_source_rgb(cr, 0.8, 0.84, 0.88);
+    for (int i = 0; i < v->n_lines; i++) {
+        y += line_h * k;
+        text(cr, x0, y, 19 * k, false, -1, v->lines[i]);
+    }
+    y += gap * k;
+    if (v->n_rows) {
+        y += head_h * k;
+        cairo_set_source_rgb(cr, 0.2, 0.8, 1.0);
+        for (int c = 0; c < FLY_PAGE_COLUMNS; c++)
+            if (v->head[c]) text(cr, v->col_x[c] * W, y, 18 * k, true, -1, v->head[c]);
+        for (int r = 0; r < v->n_rows; r++) {
+            y += row_h * k;
+            for (int c = 0; c < FLY_PAGE_COLUMNS; c++) {
+                const char *cell = v->rows[r].cell[c];
+                if (!cell || !cell[0]) continue;
+                /* Clipped at the next column with a cell in this row (empty ones lend it
+                 * their width), or the right margin. */
+                const double cx = v->col_x[c] * W;
+                double next = W - x0 * 0.5;
+                for (int d = c + 1; d < FLY_PAGE_COLUMNS; d++)
+                    if (v->rows[r].cell[d] && v->rows[r].cell[d][0] && v->col_x[d] > v->col_x[c]) {
+                        next = v->col_x[d] * W - 8 * k;
+                        break;
+                    }
+                cairo_save(cr);
+                cairo_rectangle(cr, cx, y - row_h * k, next - cx, row_h * k * 1.3);
+                cairo_clip(cr);
+                if (c == 0)
+                    mark_colour(cr, v->rows[r].mark);
+                else
+                    cairo_set_source_rgb(cr, 0.9, 0.92, 0.94);
+                text(cr, cx, y, 18 * k, c == 0, -1, cell);
+                cairo_restore(cr);
+            }
+        }
+    }
+    y += gap * k;
+    cairo_set_source_rgb(cr, 1.0, 0.82, 0.1);
+    for (int i = 0; i < n_notes; i++) {
+        y += note_h * k;
+        text(cr, x0, y, 18 * k, false, -1, notes[i]);
+    }
+    if (v->keys) {
+        cairo_set_source_rgb(cr, 0.2, 0.8, 1.0);
+        text(cr, 0.5 * W, p->height - 22 * k, 19 * k, false, 0, v->keys);
+    }
+    screen_end(cr, s);
+}
+
 void fly_screen_message(fly_picture *p, const char *title, const char *const *lines, int n)
 {
     fly_screen_progress(p, title, lines, n, -1.0, NULL);

@@ -33,6 +33,31 @@ void fly_screen_message(fly_picture *p, const char *title, const char *const *li
 void fly_screen_progress(fly_picture *p, const char *title, const char *const *lines, int n,
                          double progress, const char *keys);
 
+/* A page of text with a table: a title (coloured by title_mark: 1 green, 0 red, -1 white),
+ * lines under it, the table (a heading row, then rows of up to FLY_PAGE_COLUMNS cells, each
+ * column from col_x, a fraction of the width, and clipped at the next; a row's first cell
+ * coloured by its mark as the title), notes under it and the keys at the bottom: a lesson's
+ * briefing and its graded debrief. Everything shrinks to fit the picture's height. */
+#define FLY_PAGE_COLUMNS 4
+typedef struct fly_page_row {
+    const char *cell[FLY_PAGE_COLUMNS]; /* NULL: empty */
+    int mark;
+} fly_page_row;
+typedef struct fly_page {
+    const char *title;
+    int title_mark;
+    const char *const *lines;
+    int n_lines;
+    const char *head[FLY_PAGE_COLUMNS];
+    double col_x[FLY_PAGE_COLUMNS];
+    const fly_page_row *rows;
+    int n_rows;
+    const char *const *notes;
+    int n_notes;
+    const char *keys; /* NULL: none */
+} fly_page;
+void fly_screen_page(fly_picture *p, const fly_page *v);
+
 /* A calibration step: the instruction, the joystick's axes as bars (raw -32768..32767, with the
  * travel seen in this step from lo to hi), the axis it has picked marked. */
 typedef struct fly_calibration_view {

@@ -101,6 +101,12 @@ static void port_sound_command(void *ctx, cockpit_command cmd, double clock_s)
     fly_audio_key(&((shell *)ctx)->audio, a, clock_s);
 }
 
+static void port_sound_cue(void *ctx, double clock_s)
+{
+    (void)clock_s;
+    fly_audio_chime(&((shell *)ctx)->audio);
+}
+
 static bool port_sound_notice(void *ctx, double clock_s, char *text, size_t size)
 {
     return fly_audio_notice(&((shell *)ctx)->audio, clock_s, text, size);
@@ -347,7 +353,8 @@ int fly_run(const fly_def *d, fly_result *out)
                                  .sound_flight = port_sound_flight,
                                  .sound_update = port_sound_update,
                                  .sound_command = port_sound_command,
-                                 .sound_notice = port_sound_notice};
+                                 .sound_notice = port_sound_notice,
+                                 .sound_cue = port_sound_cue};
     s->c = cockpit_create(d, &ports, out); /* printed why not */
     if (!s->c) goto done;
     if (open_devices(s, false, s->msg, sizeof s->msg)) {

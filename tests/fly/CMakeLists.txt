@@ -1,7 +1,7 @@
 # The cockpit model headless (no display, no SDL linked): every screen driven by commands, and a
 # check that the executable needs no SDL library (the model is SDL-free by construction:
 # tests/boundaries checks its includes, this its link).
-autorot_test(test_cockpit SOURCES test_cockpit.c LIBS autorot_app_cockpit TIMEOUT 300)
+autorot_test(test_cockpit SOURCES test_cockpit.c LIBS autorot_app_cockpit autorot_app_lesson TIMEOUT 300)
 set_property(TEST test_cockpit APPEND PROPERTY ENVIRONMENT # fontconfig's caches (cairo's text)
   "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
 add_test(NAME test_cockpit_links_no_sdl

@@ -9,6 +9,14 @@
  * re-plan of its own recording ("done", the same flight, words that never claim "throughout"
  * when a re-plan failed), the abandoned one says why it has none.
  *
+ * A lesson (straight-in, from the syllabus): its briefing, the flight with the controls held
+ * (the entry never made: the late-entry callout on the HUD, its chime through the sound port,
+ * then a crash 29.6 s after the failure), the graded debrief page first (D through the others),
+ * the summary's grade byte for byte what app/lesson's grade of the recording gives (what
+ * `autorot grade --pilot recorded:` prints), the logbook's grade rows; R flies it again, N from
+ * the flight goes to the syllabus's next lesson's briefing, whose unannounced failure comes at
+ * the lesson's draw of the seed.
+ *
  * --clock steps, so that screens waiting for the background job wait within their frame: the
  * screens come in the same order on any machine. The flight is scenarios/level-40kt-100ft.json
  * with the controls left at the trim (a held collective: a crash 7 s after the failure, the
@@ -20,11 +28,16 @@
 
 #include <dirent.h>
 #include <jansson.h>
+#include <math.h>
 #include <stdlib.h>
 #include <sys/stat.h>
 
 #include "app/fly/cockpit.h"
 #include "app/fly/logbook.h"
+#include "app/lesson/lesson_fly.h"
+#include "app/lesson/lesson_grade.h"
+#include "app/lesson/lesson_list.h"
+#include "app/lesson/lesson_open.h"
 #include "input/mapping.h"
 #include "logbook/logbook.h"
 #include "sim/files/scenario.h"
@@ -33,7 +46,7 @@
 static char tmp[256];
 
 typedef struct fake_shell {
-    int controls_reset, helicopter, mapping, sound_flight, sound_update, sound_command;
+    int controls_reset, helicopter, mapping, sound_flight, sound_update, sound_command, sound_cue;
     input_mapping got_mapping;
     cockpit_devices dev;
 } fake_shell;
@@ -77,6 +90,12 @@ static void f_sound_command(void *ctx, cockpit_command cmd, double t)
     ((fake_shell *)ctx)->sound_command++;
 }
 
+static void f_sound_cue(void *ctx, double t)
+{
+    (void)t;
+    ((fake_shell *)ctx)->sound_cue++;
+}
+
 static cockpit_ports ports_for(fake_shell *s)
 {
     return (cockpit_ports){.ctx = s,
@@ -85,7 +104,8 @@ static cockpit_ports ports_for(fake_shell *s)
                            .mapping = f_mapping,
                            .sound_flight = f_sound_flight,
                            .sound_update = f_sound_update,
-                           .sound_command = f_sound_command};
+                           .sound_command = f_sound_command,
+                           .sound_cue = f_sound_cue};
 }
 
 /* One frame as the shell makes it: the devices, the update, the draw. */
@@ -95,6 +115,9 @@ typedef struct driver {
     long frames;
     bool seen[COCKPIT_SCREENS];
     bool scene_drawn, picture_drawn;
+    const fly_picture *picture; /* the last frame's, if a picture */
+    char callouts[2048];        /* every callout the HUD showed, once each, "|"-separated */
+    long callout_frames;
 } driver;
 
 static void frame(driver *d)
@@ -104,9 +127,20 @@ static void frame(driver *d)
     d->seen[cockpit_screen_now(d->c)] = true;
     cockpit_view v;
     CHECK(cockpit_draw(d->c, &v) == 0);
-    if (v.scene) d->scene_drawn = true;
+    d->picture = NULL;
+    if (v.scene) {
+        d->scene_drawn = true;
+        if (v.frame.hud.callout_count > 0) d->callout_frames++;
+        for (int i = 0; i < v.frame.hud.callout_count; i++) {
+            const char *t = v.frame.hud.callouts[i].text;
+            const size_t n = strlen(d->callouts);
+            if (!strstr(d->callouts, t) && n + strlen(t) + 2 < sizeof d->callouts)
+                snprintf(d->callouts + n, sizeof d->callouts - n, "%s|", t);
+        }
+    }
     if (!v.scene && v.picture) {
         d->picture_drawn = true;
+        d->picture = v.picture;
         CHECK(v.picture->px && v.picture->width == 320 && v.picture->height == 180);
     }
     d->frames++;
@@ -355,6 +389,189 @@ TEST(every_screen_headless)
     json_decref(res.last_flight);
 }
 
+/* The share of a picture's pixels that differ from its top-left one (the background). */
+static double drawn_fraction(const fly_picture *p)
+{
+    if (!p || !p->px) return 0.0;
+    long n = 0;
+    for (int y = 0; y < p->height; y++)
+        for (int x = 0; x < p->width; x++)
+            n += memcmp(p->px + (size_t)y * (size_t)p->stride + 4 * (size_t)x, p->px, 4) != 0;
+    return (double)n / ((double)p->width * p->height);
+}
+
+TEST(a_lesson_from_its_briefing_to_its_grade_and_the_next)
+{
+    char logfile[400], lmsg[1700];
+    snprintf(logfile, sizeof logfile, "%s/log-lesson/logbook.sqlite", tmp);
+    int lstatus;
+    fly_logbook *flb = fly_logbook_open(logfile, "trainee", lmsg, sizeof lmsg, &lstatus);
+    CHECK_MSG(flb != NULL, "%s", lmsg);
+    if (!flb) return;
+    lesson *L = malloc(sizeof *L);
+    scenario *sc = malloc(sizeof *sc);
+    file_error fe;
+    CHECK_MSG(lesson_open("straight-in", L, sc, &fe) == 0, "%s", fe.message);
+    /* The syllabus in its order (as cmd_fly gives it). */
+    lesson_entry *e = NULL;
+    int ne = 0;
+    CHECK_MSG(lesson_list(&e, &ne, &fe) == 0, "%s", fe.message);
+    const char *list[32];
+    int at_syllabus = -1;
+    for (int i = 0; i < ne && i < 32; i++) {
+        list[i] = e[i].file;
+        if (!strcmp(e[i].name, "straight-in")) at_syllabus = i;
+    }
+    CHECK(at_syllabus >= 0 && at_syllabus + 1 < ne);
+    input_mapping mapping;
+    input_mapping_default(&mapping);
+    fly_def def;
+    fly_def_default(&def);
+    def.scenario = sc;
+    def.scenario_path = sc->path;
+    def.lesson = L;
+    def.scenarios = list;
+    def.n_scenarios = ne < 32 ? ne : 32;
+    def.width = 320;
+    def.height = 180;
+    def.mapping = &mapping;
+    def.logbook = flb;
+    def.clock = FLY_CLOCK_STEPS;
+    def.ghost = false;      /* no standard of straight-in compares with the optimum */
+    def.live_ghost = false; /* the re-plan is not this test's */
+    def.seed = 7;
+    fake_shell sh = {0};
+    snprintf(sh.dev.name, sizeof sh.dev.name, "keyboard");
+    const cockpit_ports ports = ports_for(&sh);
+    fly_result res;
+    driver d = {.sh = &sh};
+    d.c = cockpit_create(&def, &ports, &res);
+    CHECK(d.c != NULL);
+    if (!d.c) goto out;
+    /* The briefing: the lesson's page (its text and standards), at its place in the syllabus. */
+    CHECK(cockpit_screen_now(d.c) == COCKPIT_BRIEFING);
+    frame(&d);
+    CHECK_MSG(drawn_fraction(d.picture) > 0.03, "%.3f", drawn_fraction(d.picture));
+    int at = -1, of = 0;
+    cockpit_list_position(d.c, &at, &of);
+    CHECK(at == at_syllabus && of == def.n_scenarios);
+    /* Enter: flying, the controls held at the trim: the failure at 3 s, no entry, the late
+     * entry called 1.5 s after it (the standard's tolerance) with its chime, a crash. */
+    command(&d, COCKPIT_CMD_GO);
+    frame(&d);
+    CHECK(cockpit_screen_now(d.c) == COCKPIT_FLYING);
+    CHECK(frames_until(&d, COCKPIT_LANDED, 60 * 40));
+    CHECK_MSG(strstr(d.callouts, "LOWER THE COLLECTIVE: 1.5 S SINCE THE POWER FAILURE"), "%s",
+              d.callouts);
+    printf("     callouts: %s\n", d.callouts);
+    CHECK(d.callout_frames >= 60); /* each callout held LESSON_CALLOUT_HOLD_S */
+    CHECK(res.callouts >= 1 && res.callout_cues >= 1);
+    CHECK(sh.sound_cue == res.callout_cues);
+    CHECK(frames_until(&d, COCKPIT_DEBRIEF_COMPUTING, 200));
+    CHECK(frames_until(&d, COCKPIT_DEBRIEF, 5));
+    /* The graded page first, then the figures, and back with D. */
+    frame(&d);
+    const fly_picture *grade_page = d.picture;
+    CHECK_MSG(drawn_fraction(grade_page) > 0.03, "%.3f", drawn_fraction(grade_page));
+    int pages = 0;
+    do {
+        command(&d, COCKPIT_CMD_PAGE);
+        frame(&d);
+        pages++;
+    } while (d.picture != grade_page && pages < 5);
+    CHECK_MSG(pages >= 2 && pages <= 3, "%d pages", pages);
+    /* The summary's grade: the recording graded again (lesson_grade_recording, `autorot
+     * grade`'s) gives the same bytes. */
+    const json_t *o = res.last_flight;
+    const json_t *g = json_object_get(o, "lesson");
+    CHECK(json_is_object(g));
+    CHECK_STR(json_string_value(json_object_get(o, "lesson_grading")), "done");
+    const char *rec = json_string_value(json_object_get(o, "recording"));
+    json_t *again = NULL;
+    char msg[400];
+    CHECK(rec &&
+          lesson_grade_recording(L, sc, def.aero, rec, NULL, &again, &fe, msg, sizeof msg) == 0);
+    char *a = g ? lesson_grade_dumps(g) : NULL, *b = again ? lesson_grade_dumps(again) : NULL;
+    CHECK_MSG(a && b && !strcmp(a, b), "window:\n%s\nagain:\n%s", a, b);
+    free(a);
+    free(b);
+    json_decref(again);
+    /* Never entered: the entry missed, a crash, grade 1 on the 4-point scale. */
+    CHECK(json_integer_value(json_object_get(g, "grade")) == 1);
+    CHECK(json_is_false(json_object_get(g, "passed")));
+    const json_t *entry = json_array_get(json_object_get(g, "standards"), 0);
+    CHECK_STR(json_string_value(json_object_get(entry, "name")), "entry");
+    CHECK(json_is_false(json_object_get(entry, "met")));
+    CHECK(json_array_size(json_object_get(g, "tips")) == LESSON_TIPS_MAX);
+    /* R: the lesson again; N in flight: abandoned, the next lesson's briefing. */
+    command(&d, COCKPIT_CMD_RETRY);
+    frame(&d);
+    CHECK(cockpit_screen_now(d.c) == COCKPIT_FLYING);
+    for (int i = 0; i < 30; i++) frame(&d);
+    command(&d, COCKPIT_CMD_NEXT);
+    CHECK(frames_until(&d, COCKPIT_BRIEFING, 10));
+    cockpit_list_position(d.c, &at, &of);
+    CHECK(at == at_syllabus + 1);
+    CHECK(strstr(cockpit_scenario(d.c)->name, e[at_syllabus + 1].name) != NULL);
+    /* The unannounced failure: at the lesson's draw 7 (the seed), after some seconds. */
+    lesson *next = malloc(sizeof *next);
+    scenario *nsc = malloc(sizeof *nsc);
+    CHECK(lesson_open(e[at_syllabus + 1].name, next, nsc, &fe) == 0);
+    const double t_fail = lesson_failure_time_s(next, 7);
+    CHECK(next->failure.kind == LESSON_FAILURE_RANDOM && t_fail >= next->failure.window_lo_s &&
+          t_fail <= next->failure.window_hi_s);
+    command(&d, COCKPIT_CMD_GO);
+    frame(&d);
+    CHECK(cockpit_screen_now(d.c) == COCKPIT_FLYING);
+    for (int i = 0; i < (int)(60 * (t_fail + 0.5)); i++) frame(&d);
+    command(&d, COCKPIT_CMD_QUIT);
+    CHECK(cockpit_screen_now(d.c) == COCKPIT_QUIT);
+    CHECK(cockpit_destroy(d.c) == 0);
+    o = res.last_flight;
+    CHECK_NEAR(json_number_value(json_object_get(o, "failure_time_s")), t_fail, 0.0011);
+    CHECK(json_integer_value(json_object_get(o, "failure_draw")) == 0);
+    CHECK_STR(json_string_value(json_object_get(o, "lesson_grading")),
+              "not run (the flight was not finished)");
+    CHECK(json_object_get(o, "lesson") == NULL);
+    CHECK(res.flights == 3);
+    free(next);
+    free(nsc);
+    /* The logbook: the graded flight's rows, the abandoned ones' lessons. */
+    CHECK_MSG(fly_logbook_close(flb, lmsg, sizeof lmsg) == 0, "%s", lmsg);
+    flb = NULL;
+    logbook_def ld;
+    logbook_def_default(&ld);
+    ld.path = logfile;
+    ld.create = false;
+    logbook_error lerr;
+    logbook *lb = logbook_open(&ld, &lerr);
+    CHECK_MSG(lb != NULL, "%s", lerr.message);
+    if (lb) {
+        logbook_progress p;
+        CHECK(logbook_progress_get(lb, "trainee", &p, &lerr) == 0);
+        int found = 0;
+        for (int i = 0; i < p.n_lessons; i++)
+            if (!strcmp(p.lessons[i].lesson, "straight-in")) {
+                found++;
+                CHECK(p.lessons[i].attempts == 2);
+                CHECK_STR(p.lessons[i].best_grade, "1");
+                CHECK(p.lessons[i].last_standards == L->n_standards);
+            }
+        CHECK(found == 1);
+        /* The entry delay's band is the entry standard's (at most 1.5 s), not a rotor's. */
+        CHECK(isnan(p.band_low[LOGBOOK_ENTRY_DELAY]));
+        CHECK_NEAR(p.band_high[LOGBOOK_ENTRY_DELAY], 1.5, 1e-9);
+        logbook_progress_free(&p);
+        logbook_close(lb);
+    }
+    lesson_list_free(e);
+out:
+    if (flb) fly_logbook_close(flb, lmsg, sizeof lmsg);
+    json_decref(res.last_flight);
+    free(L);
+    free(sc);
+}
+
 TEST(escape_quits_while_solving)
 {
     char logfile[400], lmsg[1700];
@@ -406,6 +623,7 @@ int main(void)
     snprintf(tmp, sizeof tmp, "/tmp/autorot-cockpit-XXXXXX");
     if (!mkdtemp(tmp) || world_system_init()) return 1;
     RUN(every_screen_headless);
+    RUN(a_lesson_from_its_briefing_to_its_grade_and_the_next);
     RUN(escape_quits_while_solving);
     char cmd[300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);
