@@ -440,8 +440,8 @@ static int grade_log(grade_job *j, const grade_run *r, bool *recorded)
     }
     if (skipped)
         fprintf(stderr,
-                "autorot grade: the logbook: %s: already there (its recording is a "
-                "flight's of the logbook)\n",
+                "autorot grade: the logbook: %s: already in the logbook (a flight there has "
+                "this recording: the same flight)\n",
                 r->choice);
     *recorded = !skipped;
     return 0;

@@ -15,6 +15,13 @@
  *   grade byte for byte; the replay names its callouts; the recording is refused for the bare
  *   scenario (the lesson is part of its hash).
  * - A format 2 recording (no throttle column) still replays to the same flight.
+ * - `autorot grade --logbook=FILE --trainee NAME`: each graded flight in the logbook with its
+ *   grade rows (a headless pilot's controls recorded for it; a recording already there, not
+ *   twice), `logbook progress` showing the lesson's attempts and the entry standard's band; the
+ *   logbook's key measures are the grader's measures by name (app/debrief/measures.h), and a
+ *   rotor standard of the entry is none of them.
+ * - `autorot fly --lesson` refuses a bad lesson (exit 2: file, line, field, allowed values)
+ *   before any window, as it does a lesson with a scenario or a --failure.
  * Flights of the flight-test and hold pilots, and the optimal pilot's hovering autorotation (one
  * solve and a 3 ft fall): a few seconds.
  */
@@ -29,6 +36,7 @@
 #include <stdbool.h>
 #include <stdlib.h>
 
+#include "app/debrief/measures.h"
 #include "app/lesson/lesson_grade.h"
 #include "app/lesson/lesson_open.h"
 #include "logbook/logbook.h"
@@ -488,6 +496,115 @@ TEST(format_2_recording_still_replays)
     json_decref(b);
 }
 
+/* The logbook's key measures are the lesson grader's by name: each names a measure of
+ * app/debrief/measures.h, which logbook_measure_of takes for it, and no other measure of the
+ * grader is a key one, whatever the standard's name ("rotor in the entry"). */
+TEST(the_logbooks_key_measures_are_the_graders)
+{
+    int keys = 0;
+    for (int k = 0; k < LOGBOOK_MEASURES; k++) {
+        const char *g = logbook_measure_grader((logbook_measure)k);
+        CHECK_MSG(measure_from_name(g) >= 0, "%s is no measure of the grader", g);
+        CHECK(logbook_measure_of(g, "rotor in the entry") == k);
+    }
+    for (int m = 0; m < MEASURE_COUNT; m++) {
+        const char *name = measure_info_of((measure_id)m)->name;
+        const int k = logbook_measure_of(name, "rotor in the entry");
+        if (k >= 0) {
+            keys++;
+            CHECK_STR(logbook_measure_grader((logbook_measure)k), name);
+        }
+    }
+    CHECK(keys == LOGBOOK_MEASURES);
+}
+
+/* grade --logbook: the flights with their grades, once; progress reads them. */
+TEST(grade_records_its_flights_in_the_logbook)
+{
+    char file[400], args[1200], err[8192];
+    snprintf(file, sizeof file, "%s/graded/logbook.sqlite", tmp);
+    snprintf(args, sizeof args,
+             "grade straight-in --pilot flight-test --pilot hold --logbook='%s' --trainee ann",
+             file);
+    json_t *g = cli_run_json(tmp, args, 0, err, sizeof err);
+    CHECK_MSG(strstr(err, "2 flight(s) of straight-in recorded for ann"), "%s", err);
+    json_decref(g);
+    logbook_def d;
+    logbook_def_default(&d);
+    d.path = file;
+    d.create = false;
+    logbook_error lerr;
+    logbook *lb = logbook_open(&d, &lerr);
+    CHECK_MSG(lb != NULL, "%s", lerr.message);
+    if (!lb) return;
+    logbook_flight *fl = NULL;
+    long n = 0;
+    const logbook_filter f = {0};
+    CHECK(logbook_list(lb, &f, &fl, &n, &lerr) == 0 && n == 2);
+    char rec[LOGBOOK_PATH_MAX] = "";
+    for (long i = 0; i < n; i++) {
+        CHECK_STR(fl[i].lesson, "straight-in");
+        CHECK_STR(fl[i].state, "done");
+        CHECK_STR(fl[i].trainee, "ann");
+        logbook_grade *gr = NULL;
+        int ng = 0;
+        CHECK(logbook_grades(lb, fl[i].id, &gr, &ng, &lerr) == 0);
+        CHECK(ng == 11); /* straight-in's standards */
+        for (int k = 0; k < ng; k++)
+            if (!strcmp(gr[k].standard, "entry")) CHECK_NEAR(gr[k].high, 1.5, 1e-9);
+        free(gr);
+        /* The flight-test pilot's controls, recorded for it: a recording that replays. */
+        if (!strcmp(fl[i].verdict, "safe")) snprintf(rec, sizeof rec, "%s", fl[i].recording);
+    }
+    free(fl);
+    logbook_progress p;
+    CHECK(logbook_progress_get(lb, "ann", &p, &lerr) == 0);
+    CHECK(p.n_lessons == 1 && p.lessons[0].attempts == 2 && p.lessons[0].passed == 1);
+    CHECK_STR(p.lessons[0].best_grade, "4");
+    /* The entry delay's trend: the flight-test pilot's 0.6 s (the hold pilot never entered),
+     * its band the entry standard's (at most 1.5 s), not the entry's rotor band. */
+    int measured = 0;
+    for (long i = 0; i < p.n_points; i++)
+        if (!isnan(p.points[i].value[LOGBOOK_ENTRY_DELAY])) {
+            measured++;
+            CHECK_NEAR(p.points[i].value[LOGBOOK_ENTRY_DELAY], 0.635, 0.01);
+        }
+    CHECK(measured == 1);
+    CHECK_NEAR(p.band_high[LOGBOOK_ENTRY_DELAY], 1.5, 1e-9);
+    CHECK_STR(p.band_standard[LOGBOOK_ENTRY_DELAY], "entry");
+    logbook_progress_free(&p);
+    logbook_close(lb);
+    /* The same recording graded again: already there, nothing added. */
+    CHECK(rec[0] != '\0');
+    snprintf(args, sizeof args, "grade straight-in --pilot 'recorded:%s' --logbook '%s'", rec,
+             file);
+    json_t *again = cli_run_json(tmp, args, 0, err, sizeof err);
+    CHECK_MSG(strstr(err, "already in the logbook") && strstr(err, "0 flight(s)"), "%s", err);
+    const json_t *ag = json_array_get(json_object_get(again, "pilots"), 0);
+    CHECK(json_integer_value(json_object_get(ag, "grade")) == 4);
+    json_decref(again);
+    /* Bad input, before any flight: --trainee alone, a file that is not a logbook. */
+    cli_bad(tmp, "grade straight-in --pilot hold --trainee ann", "--trainee", "--logbook");
+    snprintf(args, sizeof args,
+             "grade straight-in --pilot hold --logbook=%s/scenarios/default.json",
+             getenv("AUTOROT_SOURCE_DIR") ? getenv("AUTOROT_SOURCE_DIR") : ".");
+    cli_bad(tmp, args, "--logbook", "not an autorot logbook");
+}
+
+/* fly --lesson: bad input is found before any window (no display is needed to see it). */
+TEST(fly_refuses_a_bad_lesson_before_its_window)
+{
+    char path[400], args[1200];
+    cli_bad(tmp, "fly --lesson no-such-lesson", "field 'lesson' = no-such-lesson",
+            "the lessons found: glide");
+    mutated("fly-meas.json", "\"measure\": \"rotor_percent\"", "\"measure\": \"rotor_pct\"", path,
+            sizeof path);
+    snprintf(args, sizeof args, "fly --lesson '%s'", path);
+    cli_bad(tmp, args, "fly-meas.json:", "field 'standards[1].measure' = \"rotor_pct\"");
+    cli_bad(tmp, "fly scenarios/default.json --lesson straight-in", "--lesson", "not both");
+    cli_bad(tmp, "fly --lesson straight-in --failure key", "--lesson", "not both");
+}
+
 int main(int argc, char **argv)
 {
     TESTKIT_ONLY(argc, argv);
@@ -501,6 +618,9 @@ int main(int argc, char **argv)
     RUN(grade_the_reference_pilots);
     RUN(recording_graded_headless_gives_the_same_grade);
     RUN(format_2_recording_still_replays);
+    RUN(the_logbooks_key_measures_are_the_graders);
+    RUN(grade_records_its_flights_in_the_logbook);
+    RUN(fly_refuses_a_bad_lesson_before_its_window);
     char cmd[300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);
     if (system(cmd) != 0) return 1;

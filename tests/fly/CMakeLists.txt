@@ -32,8 +32,12 @@ if(XVFB_RUN)
     a_broken_scenario_in_the_list_exits_2 a_debrief_figure_that_cannot_be_written_is_said
     the_window_answers_while_the_ghost_solves)
   set(fly_dive dive_debrief_names_the_loss_or_the_unknown_span)
+  # A lesson from its briefing to its graded debrief (heavy: 30 s of flight at --clock steps
+  # and the disk driver, 40-60 s loaded; test_cockpit flies the same lesson through the same
+  # model in a second, and test_lessons_cli its bad input).
+  set(fly_lesson a_lesson_from_the_briefing_to_the_graded_debrief)
   set(fly_rest "")
-  foreach(t ${fly_first} ${fly_debrief} ${fly_dive})
+  foreach(t ${fly_first} ${fly_debrief} ${fly_dive} ${fly_lesson})
     list(APPEND fly_rest "-${t}")
   endforeach()
   add_test(NAME test_fly
@@ -48,7 +52,10 @@ if(XVFB_RUN)
   add_test(NAME test_fly_dive
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:test_fly> ${fly_dive}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(test_fly test_fly_sound_clock test_fly_debrief test_fly_dive PROPERTIES
-    TIMEOUT 900 ENVIRONMENT "${fly_env}")
-  set_property(TEST test_fly_dive APPEND PROPERTY LABELS heavy)
+  add_test(NAME test_fly_lesson
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:test_fly> ${fly_lesson}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(test_fly test_fly_sound_clock test_fly_debrief test_fly_dive
+    test_fly_lesson PROPERTIES TIMEOUT 900 ENVIRONMENT "${fly_env}")
+  set_property(TEST test_fly_dive test_fly_lesson APPEND PROPERTY LABELS heavy)
 endif()

@@ -20,7 +20,11 @@
  *  - the honest debrief: a dive and a held collective flown to a crash, their debrief words,
  *    summary and logbook entry exactly what `autorot sim --live-ghost` says of the recording;
  *  - a broken scenario in the list (exit 2), a debrief figure that cannot be written (said,
- *    exit 1), the window answering events while the ghost is solved.
+ *    exit 1), the window answering events while the ghost is solved;
+ *  - a lesson (straight-in) from its briefing (Enter) to its graded debrief: the callouts on
+ *    the HUD, a warning's chime under the disk driver, the summary's grade byte for byte what
+ *    `autorot grade --pilot recorded:` gives its recording, the logbook's grade rows and
+ *    progress.
  * AUTOROT_REGEN_GOLDEN=1 rewrites the golden screenshot (look at it before committing). */
 #define _POSIX_C_SOURCE 200809L
 #include "testkit.h"
@@ -1437,6 +1441,167 @@ TEST(the_window_answers_while_the_ghost_solves)
     free(r);
 }
 
+/* ---- A lesson ------------------------------------------------------------------------------ */
+
+/* The JSON text of a grade as lesson_grade_dumps writes it (compact, in order, 10 digits). */
+static char *grade_text(const json_t *g)
+{
+    return json_dumps(g, JSON_COMPACT | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(10));
+}
+
+/* straight-in flown in the window through its briefing (Enter at 0.5 s: the flight's first
+ * 1/60 s is frame 30's), by the flight-test pilot's controls on the virtual stick, one second
+ * late: the pilot's own 0.5 s and its lowering put the entry 1.0 s after the flight-test
+ * pilot's 0.64 s, past the standard's 1.5 s, so that the HUD calls the late entry (a warning:
+ * the chime). The controls come from `autorot grade --pilot flight-test --logbook`, which
+ * records them; flown open loop a second late they meet another flight than theirs (it ends in
+ * a crash): the test is the window's lesson, not the flying. Under SDL's disk driver the chime's first note (1568 Hz) is heard from the
+ * block the window handed it in. Then the verdict's 2 s and the graded debrief; the summary's
+ * "lesson" is byte for byte what `autorot grade --pilot recorded:` gives the window's
+ * recording, and the logbook has the flight's grade rows and its progress. */
+TEST(a_lesson_from_the_briefing_to_the_graded_debrief)
+{
+    char ref[400], log[400], rec[600], script[400], raw[400], args[2400];
+    fresh_dir(ref, sizeof ref, "lesson-ref");
+    fresh_dir(log, sizeof log, "lesson-log");
+    snprintf(args, sizeof args,
+             "grade straight-in --pilot flight-test --logbook='%s/logbook.sqlite' --trainee "
+             "reference -o '%s/grade.json'",
+             ref, ref);
+    cli_result *r = malloc(sizeof *r);
+    cli_run(r, tmp, args);
+    CHECK_MSG(r->status == 0, "%s", r->err);
+    CHECK(logbook_recording(ref, rec, sizeof rec) == 1);
+    rows ft;
+    CHECK(read_rows(rec, &ft) == 0 && ft.n > 25000);
+    snprintf(script, sizeof script, "%s/lesson-script.json", tmp);
+    FILE *f = fopen(script, "w");
+    CHECK(f != NULL);
+    if (!f || ft.n == 0) {
+        free(r);
+        return;
+    }
+    /* Flight time t at frame k >= 30: (k - 29)/60 at its end, (k - 30)/60 at its start. */
+    const double late_s = 1.0, fail_s = 3.0;
+    fprintf(f, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+               " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": 4},\n"
+               " \"events\": [{\"t_s\": 0.5, \"key\": \"Return\"}");
+#define AXC(k) (2.0 * (ft.coll[k] - COLL_MIN) / (COLL_MAX - COLL_MIN) - 1.0)
+#define AXY(k) (2.0 * (ft.cyc[k] - CYC_MIN) / (CYC_MAX - CYC_MIN) - 1.0)
+    /* Off the trim at the flight's second frame (the device takes the controls over once it
+     * moves onto them), then the controls. */
+    fprintf(f, ",\n  {\"t_s\": %.9f, \"axis\": 2, \"value\": %.6f}", 31.0 / 60.0, AXC(0) - 0.2);
+    fprintf(f, ",\n  {\"t_s\": %.9f, \"axis\": 1, \"value\": %.6f}", 31.0 / 60.0, AXY(0) - 0.2);
+    long frames = 0;
+    for (long k = 32;; k++) {
+        const double t = (double)(k - 30) / 60.0;
+        const double t_ft = t < fail_s ? t : (t < fail_s + late_s ? fail_s : t - late_s);
+        const long step = (long)(t_ft * 1000.0 + 1e-9);
+        if (step >= ft.n) break;
+        fprintf(f, ",\n  {\"t_s\": %.9f, \"axis\": 2, \"value\": %.6f}", k / 60.0, AXC(step));
+        fprintf(f, ",\n  {\"t_s\": %.9f, \"axis\": 1, \"value\": %.6f}", k / 60.0, AXY(step));
+        frames = k;
+    }
+#undef AXC
+#undef AXY
+    fprintf(f, "]}\n");
+    fclose(f);
+    free_rows(&ft);
+    /* The briefing, the flight (the session ends at the touchdown or the flight-test pilot's
+     * last step, whichever first), the verdict's 120 frames, the debrief's first frames. */
+    snprintf(raw, sizeof raw, "%s/lesson.raw", tmp);
+    setenv("SDL_AUDIODRIVER", "disk", 1);
+    setenv("SDL_DISKAUDIOFILE", raw, 1);
+    snprintf(args, sizeof args,
+             "fly --lesson straight-in --input 'script:%s' --mapping '%s' --clock steps "
+             "--logbook '%s/logbook.sqlite' --trainee ann --max-frames %ld --size 320x180 "
+             "--no-ghost --no-live-ghost",
+             script, mapping_linear, log, frames + 60 + 120 + 20);
+    json_t *j = fly_json(args, 0, r);
+    setenv("SDL_AUDIODRIVER", "dummy", 1);
+    unsetenv("SDL_DISKAUDIOFILE");
+    const json_t *g = json_object_get(j, "lesson");
+    CHECK_MSG(json_is_object(g), "no lesson in the summary: %s", r->err);
+    if (!j || !json_is_object(g)) {
+        json_decref(j);
+        free(r);
+        return;
+    }
+    CHECK_STR(str(j, "last_screen"), "debrief");
+    CHECK_STR(str(j, "lesson_grading"), "done");
+    CHECK(json_is_true(json_object_get(j, "complete")));
+    CHECK_STR(str(g, "lesson"), "straight-in");
+    /* The late entry: measured 1.0 s after the flight-test pilot's, missed; called on the HUD
+     * with its chime. */
+    const json_t *entry = json_array_get(json_object_get(g, "standards"), 0);
+    CHECK_STR(str(entry, "name"), "entry");
+    CHECK_NEAR(num(entry, "measured"), 0.635 + late_s, 0.03); /* two frames */
+    CHECK(json_is_false(json_object_get(entry, "met")));
+    CHECK(num(j, "callouts_called") >= 1 && num(j, "callout_chimes") >= 1);
+    CHECK(num(json_object_get(j, "notice_frames"), "callouts") >= 60);
+    printf("     grade %.0f (%s), verdict %s; %.0f callouts, %.0f chimes\n", num(g, "grade"),
+           str(g, "grade_words"), str(j, "verdict"), num(j, "callouts_called"),
+           num(j, "callout_chimes"));
+    /* The chime under the disk driver: its first note in the 100 ms after the block that
+     * started it (within one 512-frame buffer), 20 dB over that band before it. */
+    const json_t *a = audio_of(j);
+    CHECK_STR(str(a, "device"), "disk");
+    CHECK(num(a, "chimes") == num(j, "callout_chimes"));
+    const double cf = num(a, "first_chime_frame"), fs = num(a, "sample_rate_hz");
+    size_t n = 0;
+    bool same = false;
+    float *x = read_disk_audio(raw, 2, &n, &same);
+    CHECK(x != NULL);
+    if (x && cf > 0.5 * fs && cf + 512 + 0.1 * fs < (double)n) {
+        const size_t w = (size_t)(0.1 * fs);
+        const double on = tk_tone(x + (size_t)cf + 512, w, fs, 1568.0);
+        const double off = tk_tone(x + (size_t)(cf - 0.35 * fs), w, fs, 1568.0);
+        printf("     chime at 1568 Hz: %.4f, the 100 ms before it a quarter second: %.5f\n", on,
+               off);
+        CHECK(on > 0.05 && on > 10.0 * off);
+    } else {
+        CHECK_MSG(false, "the chime at frame %.0f of %zu: its window does not fit", cf, n);
+    }
+    free(x);
+    /* The grade of the window's recording headless: the same bytes. */
+    char rec2[600];
+    CHECK(logbook_recording(log, rec2, sizeof rec2) == 1);
+    snprintf(args, sizeof args, "grade straight-in --pilot 'recorded:%s'", rec2);
+    cli_result *h = malloc(sizeof *h);
+    json_t *hj = fly_json(args, 0, h);
+    json_t *p = json_deep_copy(json_array_get(json_object_get(hj, "pilots"), 0));
+    if (p) {
+        json_object_del(p, "pilot");
+        json_object_del(p, "run");
+    }
+    char *ta = grade_text(g), *tb = p ? grade_text(p) : NULL;
+    CHECK_MSG(ta && tb && !strcmp(ta, tb), "window:\n%s\nautorot grade:\n%s", ta, tb);
+    free(ta);
+    free(tb);
+    json_decref(p);
+    json_decref(hj);
+    /* The logbook: the flight with its lesson, grade and one row a standard; progress. */
+    snprintf(args, sizeof args, "logbook show 1 --json --no-remake --logbook '%s/logbook.sqlite'",
+             log);
+    json_t *shown = fly_json(args, 0, h);
+    const json_t *flight = json_object_get(shown, "flight");
+    CHECK_STR(str(flight, "lesson"), "straight-in");
+    CHECK_STR(str(flight, "trainee"), "ann");
+    const json_t *grades = json_object_get(shown, "grades");
+    CHECK_MSG(json_array_size(grades) == json_array_size(json_object_get(g, "standards")),
+              "%zu grade rows", json_array_size(grades));
+    json_decref(shown);
+    snprintf(args, sizeof args, "logbook progress --json --logbook '%s/logbook.sqlite'", log);
+    json_t *pr = fly_json(args, 0, h);
+    const json_t *l0 = json_array_get(json_object_get(pr, "lessons"), 0);
+    CHECK_STR(str(l0, "lesson"), "straight-in");
+    CHECK(num(l0, "attempts") == 1);
+    json_decref(pr);
+    json_decref(j);
+    free(h);
+    free(r);
+}
+
 int main(int argc, char **argv)
 {
     TESTKIT_ONLY(argc, argv); /* ctest runs the file as two entries side by side */
@@ -1468,6 +1633,7 @@ int main(int argc, char **argv)
     RUN(a_broken_scenario_in_the_list_exits_2);
     RUN(a_debrief_figure_that_cannot_be_written_is_said);
     RUN(the_window_answers_while_the_ghost_solves);
+    RUN(a_lesson_from_the_briefing_to_the_graded_debrief);
     char cmd[300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);
     if (system(cmd)) return 1;
