@@ -63,7 +63,9 @@ static const cli_opt fly_opts[] = {
      "for each scenario, as replay and debrief compute it)"},
     {"no-hv", false, "no H-V inset"},
     {"failure", true, "scenario, key (F fails the engine) or random:MIN-MAX (s after the start)"},
-    {"seed", true, "seed of the random failure time, 0 to 2^53 (default: from the clock, printed)"},
+    {"seed", true,
+     "seed of the random failure time (a lesson's unannounced failure: its draw), 0 to 2^53 "
+     "(default: from the clock, printed)"},
     {"record", true, "also copy each flight's recording to FILE.csv (the last flight stays)"},
     {"logbook", true,
      "the logbook FILE every flight goes into (default $XDG_DATA_HOME/autorot/logbook.sqlite; "

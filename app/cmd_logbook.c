@@ -5,7 +5,8 @@
  * opens it the same way: a file that is not a logbook or of a newer schema is refused by name
  * (exit 2), an older one migrated, and the flights of windows that died marked interrupted.
  * `replay` hands the flight to `autorot replay` (its recording flown again, rendered headless
- * with its ghost); `show` remakes missing debrief figures the same way, in a child process.
+ * with its ghost; a lesson's flight with --lesson, its scenario being the lesson's); `show`
+ * remakes missing debrief figures the same way, in a child process.
  */
 #define _GNU_SOURCE /* mkdtemp, posix_spawn file actions */
 #include <dirent.h>
@@ -25,6 +26,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/output.h"
 #include "app/commands.h"
+#include "app/lesson/lesson_open.h"
 #include "app/logbook/logbook_figure.h"
 #include "app/logbook/logbook_report.h"
 #include "logbook/logbook.h"
@@ -344,6 +346,23 @@ static int run_self(char *const *args)
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
+/* Whether the flight was flown as its lesson (its recording's scenario hash is the lesson's
+ * scenario with the lesson applied), so that replay flies it with --lesson; an imported or
+ * older flight that only names a lesson flies its scenario. */
+static bool flown_as_lesson(const logbook_flight *f)
+{
+    if (!f->lesson[0] || !f->scenario_hash[0]) return false;
+    lesson *L = malloc(sizeof *L);
+    scenario *sc = malloc(sizeof *sc);
+    file_error err;
+    char hash[24] = "";
+    if (L && sc && lesson_open(f->lesson, L, sc, &err) == 0)
+        snprintf(hash, sizeof hash, "%016llx", (unsigned long long)sc->hash);
+    free(L);
+    free(sc);
+    return !strcmp(hash, f->scenario_hash);
+}
+
 /* The debrief figures made again from the recording (autorot replay --debrief at 1 frame a
  * second, 64x64, into a scratch directory), as figures/UID.png and UID-flare.png. */
 static int remake_figures(logbook *lb, const logbook_flight *f, const json_t *summary,
@@ -354,19 +373,24 @@ static int remake_figures(logbook *lb, const logbook_flight *f, const json_t *su
         snprintf(msg, msg_size, "cannot make a scratch directory: %s", strerror(errno));
         return -1;
     }
-    char figures[LOGBOOK_PATH_MAX + 16], fig[LOGBOOK_PATH_MAX + 100], pilot[LOGBOOK_PATH_MAX + 16];
+    char figures[LOGBOOK_PATH_MAX + 16], fig[LOGBOOK_PATH_MAX + 100], who[LOGBOOK_PATH_MAX + 16];
     snprintf(figures, sizeof figures, "%s/figures", logbook_dir(lb));
     mkdir(figures, 0777);
     snprintf(fig, sizeof fig, "%s/%s.png", figures, f->uid);
-    snprintf(pilot, sizeof pilot, "recorded:%s", f->recording);
+    snprintf(who, sizeof who, "recorded:%s", f->recording);
     const char *aero = json_string_value(json_object_get(summary, "aero"));
     char *args[24];
     int k = 0;
     args[k++] = "autorot";
     args[k++] = "replay";
-    args[k++] = (char *)f->scenario;
+    if (flown_as_lesson(f)) { /* its scenario with the lesson applied */
+        args[k++] = "--lesson";
+        args[k++] = (char *)f->lesson;
+    } else {
+        args[k++] = (char *)f->scenario;
+    }
     args[k++] = "--pilot";
-    args[k++] = pilot;
+    args[k++] = who;
     args[k++] = "--frames";
     args[k++] = dir;
     args[k++] = "--fps";
@@ -509,9 +533,16 @@ static int logbook_show_cmd(int argc, char **argv)
                    f.passed == 1   ? "passed"
                    : f.passed == 0 ? "not passed"
                                    : "?");
-        for (int i = 0; i < ng; i++)
+        for (int i = 0; i < ng; i++) {
+            /* The grader's tolerance object says itself in words ("at most 1.5 s"). */
+            json_error_t je;
+            json_t *t = json_loads(g[i].tolerance, JSON_DECODE_ANY, &je);
+            const char *said = json_string_value(json_object_get(t, "text"));
             printf("    %-6s %-40.100s %s %s (tolerance %s)\n", g[i].met ? "met" : "MISSED",
-                   g[i].standard, cell(g[i].measured, 2, a, sizeof a), g[i].unit, g[i].tolerance);
+                   g[i].standard, cell(g[i].measured, 2, a, sizeof a), g[i].unit,
+                   said ? said : g[i].tolerance);
+            json_decref(t);
+        }
         printf("  recording  %s%s\n", f.recording[0] ? f.recording : "-",
                f.recording_partial == 1 ? " (partial: the flight was cut short)" : "");
         printf("  debrief    %s\n", f.debrief[0] ? f.debrief : "-");
@@ -907,8 +938,9 @@ static int logbook_replay_cmd(int argc, char **argv)
         .pos_names = "flight id",
         .usage = "ID --frames DIR [autorot replay's options]",
         .what = "A flight of the logbook rendered headless with its ghost: its recording flown\n"
-                "again (autorot replay SCENARIO --pilot recorded:RECORDING), also a partial one\n"
-                "of an interrupted flight.\n"
+                "again (autorot replay SCENARIO --pilot recorded:RECORDING; a lesson's flight\n"
+                "autorot replay --lesson LESSON ...), also a partial one of an interrupted\n"
+                "flight.\n"
                 "example: autorot logbook replay 12 --frames out/frames --live-ghost"};
     cli c;
     int status;
@@ -929,13 +961,19 @@ static int logbook_replay_cmd(int argc, char **argv)
         json_decref(summary);
         return 1;
     }
-    char pilot[LOGBOOK_PATH_MAX + 16];
-    snprintf(pilot, sizeof pilot, "recorded:%s", f.recording);
+    char who[LOGBOOK_PATH_MAX + 16];
+    snprintf(who, sizeof who, "recorded:%s", f.recording);
     char *args[64];
     int k = 0;
-    args[k++] = f.scenario;
+    const bool as_lesson = flown_as_lesson(&f);
+    if (as_lesson) { /* its scenario with the lesson applied */
+        args[k++] = "--lesson";
+        args[k++] = f.lesson;
+    } else {
+        args[k++] = f.scenario;
+    }
     args[k++] = "--pilot";
-    args[k++] = pilot;
+    args[k++] = who;
     const char *aero = json_string_value(json_object_get(summary, "aero"));
     if (aero) {
         args[k++] = "--aero";
@@ -949,7 +987,8 @@ static int logbook_replay_cmd(int argc, char **argv)
         if (replay_opts[i].takes_value) args[k++] = (char *)cli_str(&c, replay_opts[i].name, "");
     }
     args[k] = NULL;
-    fprintf(stderr, "autorot logbook replay: flight %lld, %s --pilot %s\n", id, f.scenario, pilot);
+    fprintf(stderr, "autorot logbook replay: flight %lld, %s%s --pilot %s\n", id,
+            as_lesson ? "--lesson " : "", as_lesson ? f.lesson : f.scenario, who);
     const int rc = cmd_replay(k, args);
     json_decref(summary);
     return rc;
