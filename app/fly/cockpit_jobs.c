@@ -273,7 +273,7 @@ static void draw_grade_page(finish_job *f, const json_t *g, fly_picture *pic, co
              passed ? "passed" : "not passed");
     snprintf(sub, sizeof sub, "%.120s, on %.230s", f->L->title, LESSON_GRADE_SCALE);
     char sub_lines[3][COCKPIT_LINE];
-    const int n_sub = fly_screen_wrap(sub, f->width >= 1200 ? 130 : 90, sub_lines, 3);
+    const int n_sub = fly_screen_wrap(sub, f->width >= 1200 ? 115 : 80, sub_lines, 3);
     const char *lines[3];
     for (int i = 0; i < n_sub; i++) lines[i] = sub_lines[i];
     const fly_page page = {.title = title,
