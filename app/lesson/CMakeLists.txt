@@ -7,6 +7,7 @@
 add_library(autorot_app_lesson STATIC lesson_file.c lesson_find.c lesson_open.c lesson_list.c
   lesson_grade.c lesson_callouts.c lesson_fly.c)
 target_include_directories(autorot_app_lesson PUBLIC ${PROJECT_SOURCE_DIR})
+# render/render.h's types only, as app/view: no GL, no SDL linked (the cockpit model links it).
 target_link_libraries(autorot_app_lesson PUBLIC autorot_app_cli autorot_app_run
-  autorot_app_debrief autorot_pilots autorot_render autorot_files autorot_model PkgConfig::JANSSON)
+  autorot_app_debrief autorot_pilots autorot_files autorot_model PkgConfig::JANSSON)
 autorot_warnings(autorot_app_lesson)
