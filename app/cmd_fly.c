@@ -360,7 +360,8 @@ static int fly_scenario_list(const char *first, cli_find_origin origin, char ***
     return *out ? 0 : -1;
 }
 
-/* The syllabus N flies in turn (lesson_list's order: the files, L's among them). A syllabus
+/* The syllabus N flies in turn: the lessons of L's helicopter in lesson_list's order (the
+ * files, L's among them; N after the last flies the first, as lesson_list_next). A syllabus
  * with a bad lesson file elsewhere is said, and N flies L again (the bad one is bad input when
  * `autorot lessons` or its own --lesson reads it). A new array of paths (free each and it). */
 static int fly_lesson_list(const lesson *L, char ***out, int *n)
@@ -374,6 +375,12 @@ static int fly_lesson_list(const lesson *L, char ***out, int *n)
         fprintf(stderr, "autorot fly: the syllabus: %s; N flies %s again\n",
                 file_error_format(&err, buf, sizeof buf), L->name);
         ne = 0;
+    }
+    const int at = lesson_list_find(e, ne, L->name);
+    if (at >= 0) {
+        char heli[LESSON_NAME_MAX];
+        snprintf(heli, sizeof heli, "%s", e[at].helicopter);
+        ne = lesson_list_keep_helicopter(e, ne, heli);
     }
     *out = calloc((size_t)ne + 1, sizeof **out);
     for (int i = 0; *out && i < ne; i++)

@@ -99,12 +99,14 @@ static double next_uniform(uint64_t *s)
     return (double)(z >> 11) * 0x1.0p-53;
 }
 
-/* Whether path is the file of the lesson named name (scenarios/lessons/NAME.json). */
+/* Whether path is the file of the lesson named name (scenarios/lessons/NAME.json, NAME
+ * "straight-in" or, in a helicopter's folder, "r22/straight-in"). */
 static bool lesson_file_of(const char *path, const char *name)
 {
-    const char *slash = strrchr(path, '/'), *stem = slash ? slash + 1 : path;
-    const size_t n = strlen(name);
-    return !strncmp(stem, name, n) && !strcmp(stem + n, ".json");
+    const size_t n = strlen(name), len = strlen(path);
+    if (len < n + 5 || strcmp(path + len - 5, ".json") != 0) return false;
+    const char *stem = path + len - 5 - n;
+    return !strncmp(stem, name, n) && (stem == path || stem[-1] == '/');
 }
 
 /* The scenarios for "next" (fly_def's list, in its order), the first the one flown; a lesson's:

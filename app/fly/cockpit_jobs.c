@@ -609,9 +609,13 @@ int cockpit_finish_hand_over(cockpit *c, json_t *summary)
     f->scen_index = c->cur;
     f->scen_count = c->n_scen;
     if (c->L) { /* the next lesson's name, from its file's: scenarios/lessons/NAME.json */
-        const char *p = c->scen[(c->cur + 1) % c->n_scen], *slash = strrchr(p, '/');
+        const char *p = c->scen[(c->cur + 1) % c->n_scen], *at = NULL;
+        for (const char *q = strstr(p, "/lessons/"); q; q = strstr(q + 1, "/lessons/")) at = q;
+        const char *slash = strrchr(p, '/');
+        const char *name = at ? at + 9 : (slash ? slash + 1 : p);
+        const size_t len = strlen(name);
         snprintf(f->next_name, sizeof f->next_name, "%.*s",
-                 (int)strcspn(slash ? slash + 1 : p, "."), slash ? slash + 1 : p);
+                 (int)(len > 5 && !strcmp(name + len - 5, ".json") ? len - 5 : len), name);
     }
     f->width = c->d->width;
     f->height = c->d->height;

@@ -412,17 +412,18 @@ TEST(a_lesson_from_its_briefing_to_its_grade_and_the_next)
     scenario *sc = malloc(sizeof *sc);
     file_error fe;
     CHECK_MSG(lesson_open("straight-in", L, sc, &fe) == 0, "%s", fe.message);
-    /* The syllabus in its order (as cmd_fly gives it). */
+    /* The S-58's syllabus in its order (as cmd_fly gives it: the lesson's helicopter's). */
     lesson_entry *e = NULL;
     int ne = 0;
     CHECK_MSG(lesson_list(&e, &ne, &fe) == 0, "%s", fe.message);
+    ne = lesson_list_keep_helicopter(e, ne, "s58");
     const char *list[32];
     int at_syllabus = -1;
     for (int i = 0; i < ne && i < 32; i++) {
         list[i] = e[i].file;
         if (!strcmp(e[i].name, "straight-in")) at_syllabus = i;
     }
-    CHECK(at_syllabus >= 0 && at_syllabus + 1 < ne);
+    CHECK(at_syllabus >= 0 && lesson_list_next(e, ne, at_syllabus) == at_syllabus + 1);
     input_mapping mapping;
     input_mapping_default(&mapping);
     fly_def def;
