@@ -15,8 +15,14 @@
  *      json PATH = VALUE          json PATH ~ NUMBER +- TOLERANCE
  *      json@FILE PATH = VALUE     json@FILE PATH ~ NUMBER +- TOLERANCE
  *      file PATH                  (exists and is not empty)
+ *      json keys documented       json@FILE keys documented
  *    PATH is `.key.key[0]` into the JSON the block printed on stdout (or FILE); VALUE is a JSON
- *    literal. Every figure the text quotes beside an example is pinned this way.
+ *    literal. Every figure the text quotes beside an example is pinned this way. `keys
+ *    documented`: every key of the JSON, at any depth, is defined in docs/glossary.md (a
+ *    backticked name in the first cell of one of its tables: `a.b` a key inside an object,
+ *    `a[].b` inside the objects of an array, `*` any one key, `**` any keys below), so that a
+ *    command that gains a summary key fails the test until the glossary defines it. An `xvfb`
+ *    example runs with SDL's video driver left to find the X server.
  * 2. References resolve (and none is to the team's issue numbers): every Markdown link to a local
  * file, and every name of a Markdown file
  *    (`docs/model.md`, `formats.md`) in the text, must exist; so must every `path` in backticks
@@ -59,6 +65,9 @@ typedef struct harness {
     bool fixture;
     finding *found;
     int n_found, cap_found;
+    char **glossary; /* the key patterns of docs/glossary.md, loaded on first use */
+    int n_glossary;
+    bool glossary_loaded;
     int examples, checks;
 } harness;
 
@@ -270,6 +279,86 @@ static void check_line_refs(harness *h, const char *file, const char *doc_dir, i
     }
 }
 
+/* ---- The glossary's keys -------------------------------------------------------------------- */
+
+/* The key patterns of docs/glossary.md: every backticked name in the first cell of a table row
+ * (header and separator rows hold none that match a key). */
+static void load_glossary(harness *h)
+{
+    h->glossary_loaded = true;
+    char path[1100];
+    snprintf(path, sizeof path, "%s/docs/glossary.md", h->root);
+    char *text = read_file(path, NULL);
+    if (!text) return;
+    for (char *line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
+        const char *s = line;
+        while (*s == ' ') s++;
+        if (*s != '|') continue;
+        const char *end = strchr(s + 1, '|');
+        if (!end) continue;
+        for (const char *b = strchr(s + 1, '`'); b && b < end;) {
+            const char *e = strchr(b + 1, '`');
+            if (!e || e > end) break;
+            char **g = realloc(h->glossary, (size_t)(h->n_glossary + 1) * sizeof *g);
+            if (!g) abort();
+            h->glossary = g;
+            h->glossary[h->n_glossary++] = strndup(b + 1, (size_t)(e - b - 1));
+            b = strchr(e + 1, '`');
+        }
+    }
+    free(text);
+}
+
+/* Whether the key path (components split by '.', "a[]" an array's objects) matches the pattern:
+ * `*` is any one component, `**` one or more. */
+static bool key_matches(const char *pat, const char *key)
+{
+    if (!*pat) return !*key;
+    if (!*key) return false;
+    const size_t pn = strcspn(pat, "."), kn = strcspn(key, ".");
+    const char *prest = pat[pn] ? pat + pn + 1 : pat + pn;
+    const char *krest = key[kn] ? key + kn + 1 : key + kn;
+    if (pn == 2 && !strncmp(pat, "**", 2))
+        return key_matches(prest, krest) || (*krest && key_matches(pat, krest));
+    if (!(pn == 1 && *pat == '*') && (pn != kn || strncmp(pat, key, pn))) return false;
+    if (!pat[pn] != !key[kn]) return false;
+    return key_matches(prest, krest);
+}
+
+static bool documented(const harness *h, const char *key)
+{
+    for (int i = 0; i < h->n_glossary; i++)
+        if (key_matches(h->glossary[i], key)) return true;
+    return false;
+}
+
+/* Appends to missing (up to size) every key path under v the glossary lacks. */
+static void undocumented_keys(const harness *h, const json_t *v, const char *path, char *missing,
+                              size_t size, int *n)
+{
+    if (json_is_object(v)) {
+        const char *k;
+        const json_t *x;
+        json_object_foreach((json_t *)v, k, x)
+        {
+            char p[1024];
+            snprintf(p, sizeof p, "%s%s%s", path, *path ? "." : "", k);
+            if (!documented(h, p)) {
+                const size_t len = strlen(missing);
+                if (*n < 12) snprintf(missing + len, size - len, "%s%s", *n ? ", " : "", p);
+                (*n)++;
+            }
+            undocumented_keys(h, x, p, missing, size, n);
+        }
+    } else if (json_is_array(v)) {
+        char p[1024];
+        snprintf(p, sizeof p, "%s[]", path);
+        size_t i;
+        const json_t *x;
+        json_array_foreach((json_t *)v, i, x) undocumented_keys(h, x, p, missing, size, n);
+    }
+}
+
 /* ---- Examples ------------------------------------------------------------------------------ */
 
 typedef struct example {
@@ -381,6 +470,17 @@ static void check_expect(harness *h, const char *file, int ln, const char *tmp, 
             return;
         }
         c = skip_ws(c);
+        if (starts_with(c, "keys documented")) {
+            if (!h->glossary_loaded) load_glossary(h);
+            char missing[2048] = "";
+            int n = 0;
+            undocumented_keys(h, doc, "", missing, sizeof missing, &n);
+            if (n)
+                report(h, file, ln, "the example's %s has %d key%s docs/glossary.md lacks: %s%s",
+                       src, n, n == 1 ? "" : "s", missing, n > 12 ? ", ..." : "");
+            json_decref(doc);
+            return;
+        }
         const size_t pn = strcspn(c, " \t");
         char path[256];
         snprintf(path, sizeof path, "%.*s", (int)pn, c);
@@ -439,10 +539,10 @@ static void run_commands(const harness *h, const char *tmp, const char *commands
     shell_quote(err, qe, sizeof qe);
     char cmd[16384];
     snprintf(cmd, sizeof cmd,
-             "cd %s && env PATH=%s:\"$PATH\" HOME=%s/home XDG_DATA_HOME=%s/home/.local/share "
+             "cd %s && env %s PATH=%s:\"$PATH\" HOME=%s/home XDG_DATA_HOME=%s/home/.local/share "
              "XDG_CONFIG_HOME=%s/home/.config XDG_CACHE_HOME=%s/home/.cache "
              "XDG_DATA_DIRS=/nonexistent timeout %d %s sh -e %s >%s 2>%s </dev/null",
-             qt, qb, qt, qt, qt, qt, timeout_s,
+             qt, xvfb ? "-u SDL_VIDEODRIVER" : "", qb, qt, qt, qt, qt, timeout_s,
              xvfb ? "xvfb-run -a -s '-screen 0 1280x720x24'" : "", qs, qo, qe);
     const int st = system(cmd);
     r->status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
@@ -710,5 +810,7 @@ int main(int argc, char **argv)
         free(paths[i]);
     }
     free(h.found);
+    for (int i = 0; i < h.n_glossary; i++) free(h.glossary[i]);
+    free(h.glossary);
     return rc;
 }
