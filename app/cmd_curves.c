@@ -20,7 +20,7 @@ static const cli_opt curves_opts[] = {
     {"aero", true, "modified (default) or simple"},
     {"step", true, "descent-ratio step, 0.001 to 0.5 (default 0.01)"},
     {"helicopter", true,
-     "torque: helicopter file or name (default: the built-in S-58 of MODEL.md)"},
+     "torque: helicopter file or name (default: the built-in S-58 of docs/model.md)"},
     {"output", true, "write the CSV to FILE instead of stdout (also -o)"},
 };
 

@@ -1,5 +1,5 @@
 /* cmd_hv.c: `autorot hv HELI -o FILE.json [--plot FILE]`: the height-velocity diagram from the
- * optimal landing (MODEL.md 15.4-15.6): the high- and low-hover points, the knee and the
+ * optimal landing (docs/model.md 15.4-15.6): the high- and low-hover points, the knee and the
  * low-speed boundary; on request the four model combinations of the paper's Fig. 7 or the
  * flight-path-angle family of its Fig. 8 on one plot. Progress on stderr. */
 #define _POSIX_C_SOURCE 200809L /* dprintf */
@@ -294,7 +294,7 @@ const cli_command cmd_hv_cli = {
     .usage = "HELI -o FILE.json [--plot FILE.png] [options]  |  --scenario SCENARIO -o FILE.json",
     .what = "The height-velocity diagram: the smallest safe hover height above the\n"
             "unsafe region (high hover), the largest below it (low hover), the knee and\n"
-            "the boundary between, from the optimal landing (MODEL.md 15).\n"
+            "the boundary between, from the optimal landing (docs/model.md, section 15).\n"
             "HELI is a file or a name (autorot helicopters lists them); --scenario takes\n"
             "the helicopter, weight, density altitude and touchdown limits of a scenario\n"
             "(the HUD inset's diagram: fly, replay and debrief keep it in the H-V cache).\n"

@@ -33,9 +33,9 @@ const cli_command cmd_trim_cli = {
     .max_pos = 1,
     .pos_names = "helicopter file or name",
     .usage = "HELI --speed-kt V [options]",
-    .what = "Steady flight of the helicopter (MODEL.md 14): powered trim at a speed and\n"
-            "flight-path angle (collective, cyclic, attitude, power required against\n"
-            "power available), or steady autorotation (collective, rate of descent).\n"
+    .what = "Steady flight of the helicopter (docs/model.md, section 14): powered trim at a\n"
+            "speed and flight-path angle (collective, cyclic, attitude, power required\n"
+            "against power available), or steady autorotation (collective, rate of descent).\n"
             "HELI is a file or a name (autorot helicopters lists them).\n"
             "example: autorot trim s58 --speed-kt 60 --json",
     .summary = "steady flight: powered trim or steady autorotation",

@@ -75,9 +75,10 @@ static const cli_doc_section sections[] = {
      "whole or not at all."},
     {"SEE ALSO",
      "The README and docs/ (installed in /usr/share/doc/autorot or PREFIX/share/doc/autorot):\n"
-     "the file formats with every field's unit and range (formats.md), the model (model.md),\n"
-     "the debrief's figures (debrief.md), the lessons and their grade (lessons.md), installing\n"
-     "(install.md)."},
+     "every command (commands.md), the cockpit (fly.md), every summary key with its unit and\n"
+     "E, E* and the verdicts (glossary.md), the file formats with every field's unit and range\n"
+     "(formats.md), the model (model.md), the debrief's figures (debrief.md), the lessons and\n"
+     "their grade (lessons.md), installing (install.md)."},
 };
 
 static const char description[] =
