@@ -20,8 +20,8 @@
  *    literal. Every figure the text quotes beside an example is pinned this way. `keys
  *    documented`: every key of the JSON, at any depth, is defined in docs/glossary.md (a
  *    backticked name in the first cell of one of its tables: `a.b` a key inside an object,
- *    `a[].b` inside the objects of an array, `*` any one key, `**` any keys below), so that a
- *    command that gains a summary key fails the test until the glossary defines it. An `xvfb`
+ *    `a[].b` inside the objects of an array, `*` any one key, `**` any keys, none included), so
+ * that a command that gains a summary key fails the test until the glossary defines it. An `xvfb`
  *    example runs with SDL's video driver left to find the X server.
  * 2. References resolve (and none is to the team's issue numbers): every Markdown link to a local
  * file, and every name of a Markdown file
@@ -310,18 +310,18 @@ static void load_glossary(harness *h)
 }
 
 /* Whether the key path (components split by '.', "a[]" an array's objects) matches the pattern:
- * `*` is any one component, `**` one or more. */
+ * `*` is any one component, `**` any number of them (none included). */
 static bool key_matches(const char *pat, const char *key)
 {
     if (!*pat) return !*key;
-    if (!*key) return false;
-    const size_t pn = strcspn(pat, "."), kn = strcspn(key, ".");
+    const size_t pn = strcspn(pat, ".");
     const char *prest = pat[pn] ? pat + pn + 1 : pat + pn;
+    const size_t kn = strcspn(key, ".");
     const char *krest = key[kn] ? key + kn + 1 : key + kn;
     if (pn == 2 && !strncmp(pat, "**", 2))
-        return key_matches(prest, krest) || (*krest && key_matches(pat, krest));
+        return key_matches(prest, key) || (*key && key_matches(pat, krest));
+    if (!*key) return false;
     if (!(pn == 1 && *pat == '*') && (pn != kn || strncmp(pat, key, pn))) return false;
-    if (!pat[pn] != !key[kn]) return false;
     return key_matches(prest, krest);
 }
 
