@@ -6,7 +6,7 @@
  * 1 open, sim/model/drivetrain.h). Each control starts at the powered trim (the throttle open)
  * and is driven by whatever the trainee uses, without ever jumping:
  *  - A device axis is not trusted until it reports motion: SDL reports a resting axis that was
- *    never moved as 0 on many drivers (COCKPIT.md 2). Until then (INPUT_WAIT_MOTION) the control
+ *    never moved as 0 on many drivers. Until then (INPUT_WAIT_MOTION) the control
  *    holds its value and the HUD asks the trainee to move it. Once moved (INPUT_WAIT_PICKUP)
  *    the device takes over when its position crosses the control's present value, or comes
  *    within INPUT_PICKUP_TOLERANCE of it (INPUT_LIVE): the blades do not jump to wherever the

@@ -1,9 +1,10 @@
 /* mapping.h: which device axes and keys drive the trainee's collective, cyclic and throttle, and
  * how a raw axis value becomes a lever or stick position; the mapping file (JSON) that holds it.
  *
- * Positions are normalised as everywhere in autorot (DESIGN.md, "Coordinates"): the collective
- * lever 0 full down to 1 full up, the cyclic stick -1 full forward to +1 full aft; the rigging
- * (sim/model/heli.h) turns them into blade angles. Raw axis values are SDL's, -32768 to 32767.
+ * Positions are normalised as everywhere in autorot (docs/formats.md, "Input mapping"): the
+ * collective lever 0 full down to 1 full up, the cyclic stick -1 full forward to +1 full aft; the
+ * rigging (sim/model/heli.h) turns them into blade angles. Raw axis values are SDL's, -32768 to
+ * 32767.
  *
  * An axis drives its control in one of two ways:
  *  - position: the lever or stick follows the axis (a throttle lever as the collective, a

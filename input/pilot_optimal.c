@@ -137,7 +137,7 @@
  * that much (without it the tail wheel met the ground at 5 deg nose-up). */
 #define TOUCHDOWN_ATTITUDE_LEAD_S 0.5
 /* The collective never takes the blade angle of attack at 0.75R past 0.5 deg below its limit
- * (Eq. 22c): the simulator's stall model has folds there (MODEL.md 6.5), and crossing one
+ * (Eq. 22c): the simulator's stall model has folds there (docs/model.md 6.5), and crossing one
  * halved the thrust within 50 ms while the ghost rode the limit itself. */
 #define STALL_MARGIN_RAD (0.5 * UNITS_RAD_PER_DEG)
 

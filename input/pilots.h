@@ -1,7 +1,7 @@
 /* pilots.h: the non-human pilots for headless runs (the interface is sim/world/pilot.h).
  *
  * hold:        the controls frozen at the initial trim, whatever happens (the paper's
- *              frozen-control case of MODEL.md 16.5).
+ *              frozen-control case of docs/model.md 16.5).
  * schedule:    piecewise-linear control histories against time since the failure, from the
  *              scenario; trim before the failure and where a history is empty.
  * flight-test: flies like the paper's test pilot (input/pilot_flight_test.c documents the

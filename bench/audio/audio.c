@@ -2,8 +2,8 @@
  * shell's 512-sample blocks (cruise, the failure, the horn, a flare with slap, the touchdown,
  * the crash: every source sounding at some time; a new parameter block every 512 samples as
  * the SDL callback takes them) and prints its cost as a share of one core in real time
- * (budget, DESIGN.md: at most 2 %), with the thread's CPU time beside the wall time (the CPU
- * time is what the budget means and is less disturbed by other jobs). The floor, measured in
+ * (budget, docs/performance.md: at most 2 %), with the thread's CPU time beside the wall time (the
+ * CPU time is what the budget means and is less disturbed by other jobs). The floor, measured in
  * the same run over the same buffer: a bare sine oscillator (phase accumulation and sin() a
  * sample, as the cheapest useful synthesis), and the ratio to it. Best and median of 7 runs.
  *

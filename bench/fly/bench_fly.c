@@ -6,8 +6,8 @@
  * run: the same loop drawing an empty frame (clear and present only); the sound's callbacks, late
  * callbacks (underruns) and longest callback (SDL_AUDIODRIVER=disk SDL_DISKAUDIOFILE=/dev/null
  * plays it without a sound card). Budgets on the
- * development machine (DESIGN.md): frame p99 <= 33 ms with llvmpipe, lag p99 <= 5 ms, an event
- * flown by the next physics step after the frame that read it. The scene runs twice: with the
+ * development machine (docs/performance.md): frame p99 <= 33 ms with llvmpipe, lag p99 <= 5 ms, an
+ * event flown by the next physics step after the frame that read it. The scene runs twice: with the
  * live ghost (its planner on its own thread, the window's default) and without it
  * (--no-live-ghost), in --rounds (default 3) of each, alternating, and the frame times pooled
  * over the rounds: the frame time p99 with it is printed against the one without (issue 12's

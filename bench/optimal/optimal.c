@@ -6,8 +6,8 @@
  * 50 ft lower, each from the last; continuation starts (OCP_WARM, as the H-V sweep uses them)
  * over the same states; cold and re-plans again for the ghost's problem (the same with the
  * control rate limits); then the S-58's H-V diagram (three key points and a 12-point boundary
- * at 30 Hermite-Simpson intervals, two worker processes). Budgets (DESIGN.md): 0.5 s cold,
- * 50 ms for a warm re-plan from a nearby state, 20 s for the diagram. Prints the figures; the
+ * at 30 Hermite-Simpson intervals, two worker processes). Budgets (docs/performance.md): 0.5 s
+ * cold, 50 ms for a warm re-plan from a nearby state, 20 s for the diagram. Prints the figures; the
  * machine's load matters, so run it on a quiet machine.
  */
 #include <stdbool.h>

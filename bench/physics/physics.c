@@ -5,7 +5,7 @@
  * flapping, rigid body in ODE) at 1 kHz: powered trim at 60 kt and 3000 ft, failure at t = 0,
  * the flight-test pilot gliding (no touchdown within the 30 s). Each run goes through the
  * session exactly as `autorot sim` does (pilot, world step, telemetry row and hash), without
- * writing a file. Prints the best and median of 7 runs. Budget (DESIGN.md): >= 500x.
+ * writing a file. Prints the best and median of 7 runs. Budget (docs/performance.md): >= 500x.
  */
 #include <stdio.h>
 #include <stdlib.h>

@@ -13,7 +13,8 @@
  * short or stale. The floor, measured in the same run: one warm re-plan of a fixed nearby state
  * (the default failure's state 1 kt faster, from the plan of the state itself), the median of
  * ten; latency is printed as a ratio to it. Then the deterministic mode's iterations over the
- * same flights (re-plans every 0.1 s, no wall clock in them). Budgets (DESIGN.md): latency p50
+ * same flights (re-plans every 0.1 s, no wall clock in them). Budgets (docs/performance.md):
+ * latency p50
  * <= 50 ms and p99 <= 150 ms, gauge age <= 0.3 s at p99, on the 2-core development machine;
  * run it on a quiet machine (wall-clock figures). The plans are on the live ghost's 60
  * intervals (app/view/live_ghost.h); `bench_planner 100` plans on the optimal pilot's 100 (E*

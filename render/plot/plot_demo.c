@@ -2,7 +2,7 @@
  *
  * Usage: plot_demo DIR [png|svg|both]   (default both; DIR is made if missing)
  *
- * The numbers are made up to look like the paper's S-58 results (MODEL.md 15.7 gives the
+ * The numbers are made up to look like the paper's S-58 results (docs/model.md 15.7 gives the
  * plausible ranges); they are not solutions of the model. For reviewers to look at the
  * figures, and for the plot tests' manual counterpart.
  */
@@ -285,7 +285,7 @@ static void demo_landing(demo *d)
     emit(d, "debrief_flare", write_flare, &fd);
 
     /* Fig. 13: the locus of the optimal landing, with alpha_R ~ atan(w/u) and the normal
-     * descent rate over v_h = 10.16 m/s (MODEL.md 16.1). */
+     * descent rate over v_h = 10.16 m/s (docs/model.md 16.1). */
     static double ratio[TH_N], alpha[TH_N];
     const double v_h = 10.160;
     size_t n = 0;
@@ -323,11 +323,11 @@ static void demo_landing(demo *d)
     emit(d, "fig09_paths", write_path, &pd);
 }
 
-/* ---- Model curves: the induced-flow model of MODEL.md 5 ------------------------------------ */
+/* ---- Model curves: the induced-flow model of docs/model.md 5 ------------------------------- */
 
 #define MC_N 301
 
-/* Residual F(chi) of MODEL.md 5.2 in descent (w_c = 1); simple: C1 = 1, C2 = 0. */
+/* Residual F(chi) of docs/model.md 5.2 in descent (w_c = 1); simple: C1 = 1, C2 = 0. */
 static double inflow_residual(double chi, double mu, double nu, double s2, bool simple)
 {
     double c1 = simple ? 1.0 : 0.5, c2 = simple ? 0.0 : pow(1.0 + sqrt(2.0), -4.0);
@@ -338,7 +338,7 @@ static double inflow_residual(double chi, double mu, double nu, double s2, bool 
 }
 
 /* chi = v / v-bar: the modified model's unique root; for the simple model the normal-state
- * (largest) root below nu = 2 and the windmill (smallest) root from 2 on (MODEL.md 5.6). */
+ * (largest) root below nu = 2 and the windmill (smallest) root from 2 on (docs/model.md 5.6). */
 static double inflow_chi(double mu, double nu, bool simple)
 {
     double s2 = nu * nu / (mu * mu + nu * nu + 0.0025);
@@ -442,7 +442,7 @@ static void demo_models(demo *d)
     fd.test_label = "test data (synthetic scatter)";
     emit(d, "fig04_inflow", write_inflow, &fd);
 
-    /* Fig. 6 analogue: MODEL.md 16.9, C_Q / sigma at C_T(W) in vertical descent, through the
+    /* Fig. 6 analogue: docs/model.md 16.9, C_Q / sigma at C_T(W) in vertical descent, through the
      * table's points by monotone cubic interpolation. The simple model jumps at nu = 2. */
     static const double nu[11] = {0.0, 0.5, 1.0, 1.3, 1.6, 1.8, 1.9, 2.0, 2.2, 2.6, 3.0};
     static const double rb_mod[11] = {50.00,  46.19,  48.13,  49.20,  43.01, 13.64,

@@ -22,7 +22,7 @@
 #define DEFAULT_PILOT_DELAY_S      0.5 /* the paper's reaction delay */
 #define DEFAULT_TIME_LIMIT_S       120.0
 #define DEFAULT_PHYSICS_STEP_S     0.001
-#define DEFAULT_FT_COLLECTIVE_DEG  4.0 /* about steady-autorotation collective (MODEL.md 16.7) */
+#define DEFAULT_FT_COLLECTIVE_DEG  4.0 /* near steady autorotation's (docs/model.md 16.7) */
 #define DEFAULT_FT_LOWER_TIME_S    1.0
 #define DEFAULT_FT_FLARE_HEIGHT_FT 80.0
 #define DEFAULT_FT_PULL_HEIGHT_FT  35.0

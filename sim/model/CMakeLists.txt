@@ -1,4 +1,4 @@
-# autorot_model: the pure physics (MODEL.md). No ODE, no I/O.
+# autorot_model: the pure physics (docs/model.md). No ODE, no I/O.
 add_library(autorot_model STATIC
   heli.c
   atmos.c

@@ -1,4 +1,4 @@
-/* heli.c: the S-58-class example and the derived rotor constants (MODEL.md 2, 7, 16.1). */
+/* heli.c: the S-58-class example and the derived rotor constants (docs/model.md 2, 7, 16.1). */
 #include "sim/model/heli.h"
 #include "sim/model/units.h"
 
@@ -26,12 +26,12 @@ void heli_params_s58(heli_params *p)
     p->stall_angle_rad = 12.0 * DEG;
     p->stall_lift_factor = 0.5;
 
-    /* MODEL.md 2.2 estimates. */
+    /* docs/model.md 2.2 estimates. */
     p->pitch_inertia_kg_m2 = 35000.0;
     p->blade_twist_rad = -8.0 * DEG;
     p->profile_drag_coeff = 0.010;
     p->stall_drag_coeff = 0.10;
-    p->hinge_offset_ratio = 0.0357; /* e = 0.305 m; MODEL.md works with the rounded ratio */
+    p->hinge_offset_ratio = 0.0357; /* e = 0.305 m; docs/model.md works with the rounded ratio */
     p->blade_mass_kg = 80.0;
     p->blade_cg_ratio = 0.45;
     p->flap_inertia_kg_m2 = 1508.0;
@@ -52,7 +52,7 @@ void heli_params_s58(heli_params *p)
     p->load_factor_max = 1.5;
     p->pitch_min_rad = -15.0 * DEG;
     p->pitch_max_rad = 20.0 * DEG;
-    /* MODEL.md estimates 0.80; docs/model-notes.md says why 0.75 (5 % above the touchdown
+    /* docs/model.md estimates 0.80; docs/model-notes.md says why 0.75 (5 % above the touchdown
      * minimum). */
     p->rotor_speed_min_ratio = 0.75;
     p->rotor_speed_max_ratio = 1.10;
@@ -237,7 +237,7 @@ const char *heli_params_check(const heli_params *p)
     POS(rotor_inertia_kg_m2);
     POS(lift_slope_per_rad);
     if (!(p->tip_loss_factor > 0.8 && p->tip_loss_factor <= 1.0)) return "tip_loss_factor";
-    /* MODEL.md 6.2 requires a negative twist of at least 1 degree for the stall edges. */
+    /* docs/model.md 6.2 requires a negative twist of at least 1 degree for the stall edges. */
     if (!(p->blade_twist_rad <= -UNITS_PI / 180.0 && p->blade_twist_rad > -0.5))
         return "blade_twist_rad";
     POS(profile_drag_coeff);

@@ -1,9 +1,9 @@
 /* heli.h: the helicopter's parameters and the constants derived from them.
  *
  * Everything is SI with angles in radians (file formats convert at the edge). The symbols are
- * those of the paper (Okuno et al. 1991) and of MODEL.md, named beside each field. A heli_params
- * is plain data owned by whoever holds it (a scenario, a test); nothing here allocates.
- * heli_derived holds the constants of MODEL.md Section 16.1 that depend on the parameters and
+ * those of the paper (Okuno et al. 1991) and of docs/model.md, named beside each field. A
+ * heli_params is plain data owned by whoever holds it (a scenario, a test); nothing here allocates.
+ * heli_derived holds the constants of docs/model.md Section 16.1 that depend on the parameters and
  * the air density, so that the right-hand side never recomputes them.
  */
 #ifndef AUTOROT_HELI_H
@@ -13,7 +13,7 @@
 
 #define HELI_NAME_MAX 64
 
-/* Standard gravity (MODEL.md: g = 9.80665 m/s^2). */
+/* Standard gravity (docs/model.md: g = 9.80665 m/s^2). */
 #define HELI_G_MPS2 9.80665
 
 /* What the helicopter sounds like (audio/ synthesises it; docs/audio.md has the formulas).
@@ -83,7 +83,7 @@ typedef struct heli_params {
     double mass_kg;             /* m = W/g; the scenario's gross weight replaces it */
     double pitch_inertia_kg_m2; /* I_BY, about the c.g. */
 
-    /* Main rotor (Table 1 and MODEL.md 2.2). */
+    /* Main rotor (Table 1 and docs/model.md 2.2). */
     double rotor_radius_m;          /* R */
     double blade_chord_m;           /* c */
     int blade_count;                /* b */
@@ -174,7 +174,7 @@ typedef struct heli_params {
     heli_look look;
 } heli_params;
 
-/* Constants that follow from the parameters and the air density (MODEL.md 16.1). */
+/* Constants that follow from the parameters and the air density (docs/model.md 16.1). */
 typedef struct heli_derived {
     double rho_kg_m3;     /* air density they were computed for */
     double disk_area_m2;  /* S = pi R^2 */
@@ -187,7 +187,7 @@ typedef struct heli_derived {
     double weight_n;      /* m g */
 } heli_derived;
 
-/* Fills p with the S-58-class example of MODEL.md (Table 1 and Section 2.2 estimates). */
+/* Fills p with the S-58-class example of docs/model.md (Table 1 and Section 2.2 estimates). */
 void heli_params_s58(heli_params *p);
 
 /* Fills s with the S-58's sound (also the helicopter file's defaults for a file without them). */
@@ -197,7 +197,7 @@ void heli_sound_s58(heli_sound *s);
 void heli_derive(const heli_params *p, double rho_kg_m3, heli_derived *d);
 
 /* The rigging: the pilot's lever and stick positions and the blade angles they command,
- * linearly over the rigging ranges (DESIGN.md, "Coordinates"). Collective lever 0 full down
+ * linearly over the rigging ranges (docs/formats.md, "Input mapping"). Collective lever 0 full down
  * (collective_min_rad) to 1 full up; cyclic stick -1 full forward (cyclic_min_rad) to +1 full
  * aft. Positions outside those ranges map outside the rigging (callers clamp). */
 double heli_collective_position(const heli_params *p, double collective_rad);

@@ -1,4 +1,4 @@
-/* kernel.inc: the explicit right-hand side given the induced velocity (MODEL.md 4-11).
+/* kernel.inc: the explicit right-hand side given the induced velocity (docs/model.md 4-11).
  *
  * Written once, compiled twice: kernel_real.c includes it with KR = double and
  * kernel_cplx.c with KR = double complex (complex-step derivatives for the optimizer). The
@@ -9,7 +9,7 @@
  *   KSQRT KSIN KCOS KPOW(x, p) KATAN2(y, x)   functions on KR
  *   KRE(x)          the real part, used for every comparison (so branches follow the real
  *                   path, as complex step requires)
- * Equation numbers are the paper's; section numbers are MODEL.md's.
+ * Equation numbers are the paper's; section numbers are docs/model.md's.
  */
 
 static KR k_sq(KR x) { return x * x; }

@@ -6,7 +6,7 @@
  * low_rotor_hysteresis_ratio or more (both from the helicopter file, heli_params). The
  * hysteresis keeps a rotor that hovers at the threshold, as it does in a flare, from chattering
  * the horn on and off. It is silent on the ground (after the first gear contact), like the
- * weight-on-wheels inhibit of the MH-60K's (COCKPIT.md 4), and when the rotor speed is not a
+ * weight-on-wheels inhibit of the MH-60K's, and when the rotor speed is not a
  * finite number.
  *
  * The state is one flag owned by the caller (one per flight: the replay's samples, the window's

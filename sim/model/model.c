@@ -1,4 +1,4 @@
-/* model.c: model construction, option names and the induced-flow functions of MODEL.md 5. */
+/* model.c: model construction, option names and the induced-flow functions of docs/model.md 5. */
 #include "sim/model/model.h"
 
 #include <math.h>

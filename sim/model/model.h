@@ -1,8 +1,8 @@
-/* model.h: the paper's helicopter model as a pure right-hand side (MODEL.md 3-12).
+/* model.h: the paper's helicopter model as a pure right-hand side (docs/model.md 3-12).
  *
  * A `model` bundles the parameters, the derived constants for one air density and the
  * run-time choices (aerodynamics modified or simple, dynamics rigid or point-mass, and the
- * paper-literal switches of MODEL.md). It is plain data: make one with model_init and pass it
+ * paper-literal switches of docs/model.md). It is plain data: make one with model_init and pass it
  * by const pointer; nothing here allocates, prints or keeps state between calls.
  *
  * State (SI, the paper's axes): z height loss (down +), u forward speed, w rate of descent
@@ -10,7 +10,7 @@
  * Controls: collective theta_0 at 0.75R and longitudinal cyclic theta_s (nose-up +); for the
  * point mass the second control is the tip-path-plane attitude phi instead of theta_s.
  *
- * The induced velocity v (over Omega R) is the one implicit unknown (MODEL.md 5.7): given v
+ * The induced velocity v (over Omega R) is the one implicit unknown (docs/model.md 5.7): given v
  * everything is explicit. model_eval_given_v is that explicit kernel (also compiled for
  * complex numbers, for the optimizer's complex-step derivatives: model_eval_given_v_c); its
  * `residual` is R_v, zero at the consistent v. model_eval solves R_v = 0 first.
@@ -29,10 +29,10 @@ typedef enum model_aero {
 
 typedef enum model_dyn {
     MODEL_DYN_RIGID = 0,  /* states z,u,w,Theta,q,Omega; controls theta_0, theta_s */
-    MODEL_DYN_POINT_MASS, /* states z,u,w,Omega; controls theta_0, phi (MODEL.md 11) */
+    MODEL_DYN_POINT_MASS, /* states z,u,w,Omega; controls theta_0, phi (docs/model.md 11) */
 } model_dyn;
 
-/* Run-time choices. Zero-initialised means the normative model of MODEL.md; each `literal_`
+/* Run-time choices. Zero-initialised means the normative model of docs/model.md; each `literal_`
  * or `_off` switch gives the paper-literal (or other named) alternative. */
 typedef struct model_opts {
     model_aero aero;
@@ -79,7 +79,7 @@ const char *const *model_dyn_names(void);
 enum { MODEL_U = 0, MODEL_W, MODEL_PITCH, MODEL_Q, MODEL_OMEGA, MODEL_NX_KERNEL };
 enum { MODEL_COLLECTIVE = 0, MODEL_CYCLIC, MODEL_NU }; /* MODEL_CYCLIC is phi for the point mass */
 
-/* Everything one evaluation computes (the log outputs of MODEL.md 10). Angles in rad, forces
+/* Everything one evaluation computes (the log outputs of docs/model.md 10). Angles in rad, forces
  * in N, moments in N m, ratios over Omega R. Derivatives are in the paper's axes. */
 #define MODEL_EVAL_FIELDS(T)                                                                       \
     T mu_h, nu_h, lambda_h;         /* hub plane */                                                \

@@ -1,4 +1,4 @@
-/* trim.c: Newton on the steady-flight residuals (MODEL.md 14). */
+/* trim.c: Newton on the steady-flight residuals (docs/model.md 14). */
 #include "sim/model/trim.h"
 
 #include <math.h>

@@ -1,4 +1,4 @@
-/* trim.h: steady flight of the model (MODEL.md 14), the initial condition of every run.
+/* trim.h: steady flight of the model (docs/model.md 14), the initial condition of every run.
  *
  * Powered trim at horizontal speed u and flight-path angle gamma (w = -u tan gamma, q = 0,
  * Omega given): unknowns pitch attitude, collective, cyclic and engine torque (point mass:

@@ -1,4 +1,4 @@
-/* hv.h: the height-velocity diagram from the optimal landing (MODEL.md 15.4-15.6).
+/* hv.h: the height-velocity diagram from the optimal landing (docs/model.md 15.4-15.6).
  *
  * Everything is built on E*(h, u), the least touchdown ellipse of the landing problem from
  * powered flight at height h and speed u (safe iff E* <= 1), solved with warm starts along
@@ -8,8 +8,8 @@
  *   it, each refined by bisection;
  * - the boundary: at log-spaced heights between them, the least safe speed
  *   u_b(h) = min{u : E* <= 1} by regula falsi on E* - 1, each height continued from the last;
- * - the knee: the largest u_b (the bilevel problem of Eq. 16c solved as a sweep, as MODEL.md
- *   15.6 allows), refined with a parabola and one more solve. With MODEL.md's estimates the
+ * - the knee: the largest u_b (the bilevel problem of Eq. 16c solved as a sweep, as docs/model.md
+ *   15.6 allows), refined with a parabola and one more solve. With docs/model.md's estimates the
  *   boundary speed keeps growing below the 40 kt plateau at 50-90 ft, because a low, fast
  *   failure cannot shed its speed below the 30 mph limit in time (the paper says its S-58 has
  *   no such high-speed region), so the knee sits low, near the low-hover point; see

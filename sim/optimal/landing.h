@@ -1,4 +1,4 @@
-/* landing.h: the optimal landing from a power failure (Eqs. 19-21, MODEL.md 15.3).
+/* landing.h: the optimal landing from a power failure (Eqs. 19-21, docs/model.md 15.3).
  *
  * From powered trim at height h0, horizontal speed u0 and flight-path angle gamma0, the engine
  * fails at t = 0; for the pilot's delay (phase A) the controls stay at trim, which landing.c

@@ -24,7 +24,7 @@
 #define NODE_NIN    (NODE_NX_MAX + NODE_NU + 1)
 
 /* Outputs: f[0..nx-1], the blade angle of attack, dw/dt, and (explicit form only) the
- * induced-flow residual R_v of MODEL.md 5.7, scaled by lambda_ref^4. */
+ * induced-flow residual R_v of docs/model.md 5.7, scaled by lambda_ref^4. */
 enum { NODE_OUT_ALPHA_E = NODE_NX_MAX, NODE_OUT_DW, NODE_OUT_RESID, NODE_NOUT };
 
 typedef struct node_eval {
@@ -55,7 +55,7 @@ model_status node_hessian(const model *m, const double *x, const double *u, cons
                           const model_guess *guess, const node_eval *base,
                           double hess[NODE_NIN][NODE_NIN]);
 
-/* The explicit form (MODEL.md 5.7's "optimizer with v as an algebraic variable"): outputs at
+/* The explicit form (docs/model.md 5.7's "optimizer with v as an algebraic variable"): outputs at
  * (x, u, v) with v given, including the residual; the Jacobian has v in column NODE_COL_V.
  * No root is solved, so nothing here is singular as the thrust goes to zero. */
 model_status node_evaluate_v(const model *m, const double *x, const double *u, double v,

@@ -1,6 +1,6 @@
 /* ocp.h: the optimal landing after the power failure by direct collocation, solved by IPOPT.
  *
- * Phase B of MODEL.md 15.2: from a given state at the end of the pilot's delay (t_start since
+ * Phase B of docs/model.md 15.2: from a given state at the end of the pilot's delay (t_start since
  * the failure) to the touchdown at a free final time, engine torque 0, controls free within
  * their rigging, minimising the touchdown ellipse E = (u/u_s)^2 + (w/w_s)^2 (Eq. 19) subject to
  * z(t_f) = h0, Theta(t_f) = 0 (the point mass: phi(t_f) = -i_s), u(t_f) >= 0, z <= h0 on the
@@ -17,7 +17,7 @@
  * Hessian of the Lagrangian per node by central differences of those exact gradients, each
  * node's block made positive definite while the cold barrier is large (convexify_mu), or
  * IPOPT's limited-memory approximation. The kinks of the model are smoothed for the optimizer
- * (model_opts.smooth, MODEL.md 6.2 and 9).
+ * (model_opts.smooth, docs/model.md 6.2 and 9).
  *
  * An ocp is created once for a problem (its bounds are fixed then, as IPOPT requires) and can
  * be solved many times: the initial state and the touchdown height enter through constraints,
@@ -92,7 +92,7 @@ typedef struct ocp_def {
      * a rate, the control starts from its value at the end of the delay (ocp_set_start) and
      * moves no faster than this anywhere (Hermite-Simpson: the slope of each interval's control
      * quadratic at both its ends): the optimum then no longer flicks the cyclic
-     * between its stops on the arcs where the pitch rides its limit (MODEL.md 11's optional
+     * between its stops on the arcs where the pitch rides its limit (docs/model.md 11's optional
      * rate bound, applied to both controls). */
     double control_rate_max_rad_s[2];
     double mesh_grading; /* 0 uniform; a in [0, 1): the end intervals (1-a)/(1+a) of the

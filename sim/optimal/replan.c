@@ -59,7 +59,7 @@ void replan_def_from_scenario(replan_def *d, const scenario *sc)
     d->ocp = ld.ocp;
     d->ocp.tolerance = tol;
     d->ocp.max_iterations = iters;
-    d->ocp.threads = 1; /* the planner's thread is the solver's (DESIGN.md) */
+    d->ocp.threads = 1; /* the planner's thread is the solver's */
 }
 
 const char *replan_status_name(replan_status s)

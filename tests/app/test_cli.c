@@ -157,7 +157,7 @@ TEST(trim_contract)
 {
     json_t *j = good_json("trim scenarios/helicopters/s58.json --speed-kt 0 --json", 0);
     if (!j) return;
-    /* MODEL.md 16.5: hover 9.40 deg collective, 1.86 deg cyclic, 1.09 deg pitch, 773 kW. */
+    /* docs/model.md 16.5: hover 9.40 deg collective, 1.86 deg cyclic, 1.09 deg pitch, 773 kW. */
     CHECK_NEAR(num(j, "collective_deg"), 9.40, 0.01);
     CHECK_NEAR(num(j, "cyclic_deg"), 1.86, 0.01);
     CHECK_NEAR(num(j, "pitch_deg"), 1.09, 0.01);

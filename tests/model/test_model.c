@@ -1,4 +1,4 @@
-/* test_model.c: the model against MODEL.md Section 16 (an independent implementation of the
+/* test_model.c: the model against docs/model.md Section 16 (an independent implementation of the
  * same page, reproduced by a second one). The tables print 4-5 significant figures; each check
  * allows one unit of the last printed digit (half a unit of rounding in the table and half a
  * unit for the other implementation's rounding). */

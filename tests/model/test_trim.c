@@ -1,4 +1,4 @@
-/* test_trim.c: trim, autorotation, energy balance and the model curves against MODEL.md
+/* test_trim.c: trim, autorotation, energy balance and the model curves against docs/model.md
  * 16.5-16.9. Tolerances are one unit of the table's last printed digit unless stated. */
 #include "testkit.h"
 

@@ -611,7 +611,7 @@ TEST(hv_key_points_and_climb)
     CHECK(units_ft(climb.knee_height_m) < units_ft(level.knee_height_m) - 3.0);
     /* Hover points do not depend on the flight-path angle (there is none in hover). */
     CHECK_NEAR(climb.high_hover_m, level.high_hover_m, 0.5);
-    /* Both inside MODEL.md 15.7's (low-confidence) plausibility ranges where they overlap:
+    /* Both inside docs/model.md 15.7's (low-confidence) plausibility ranges where they overlap:
      * low hover 13-17 ft and the knee at 32-42 kt, with some room for the estimate. */
     CHECK(units_ft(level.low_hover_m) > 8.0 && units_ft(level.low_hover_m) < 20.0);
     CHECK(units_kt(level.knee_speed_mps) > 30.0 && units_kt(level.knee_speed_mps) < 45.0);
