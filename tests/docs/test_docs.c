@@ -541,10 +541,9 @@ static void run_commands(const harness *h, const char *tmp, const char *commands
     snprintf(cmd, sizeof cmd,
              "cd %s && env %s PATH=%s:\"$PATH\" HOME=%s/home XDG_DATA_HOME=%s/home/.local/share "
              "XDG_CONFIG_HOME=%s/home/.config XDG_CACHE_HOME=%s/home/.cache "
-             "XDG_DATA_DIRS=/nonexistent %stimeout %d %s sh -e %s >%s 2>%s </dev/null",
-             qt, qb, qt, qt, qt, qt,
-             xvfb ? "SDL_VIDEODRIVER=x11 " : "", /* the tests' dummy would open no window */
-             timeout_s, xvfb ? "xvfb-run -a -s '-screen 0 1280x720x24'" : "", qs, qo, qe);
+             "XDG_DATA_DIRS=/nonexistent timeout %d %s sh -e %s >%s 2>%s </dev/null",
+             qt, xvfb ? "-u SDL_VIDEODRIVER" : "", qb, qt, qt, qt, qt, timeout_s,
+             xvfb ? "xvfb-run -a -s '-screen 0 1280x720x24'" : "", qs, qo, qe);
     const int st = system(cmd);
     r->status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     r->out = read_file(out, NULL);
