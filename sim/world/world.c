@@ -38,9 +38,11 @@ struct world {
     dGeomID ground;
     dBodyID body;
     dJointID plane;
+    bool plane_on; /* the Plane2D joint is enabled (world_step says when) */
     dJointGroupID contacts;
-    int n_wheels; /* contacts: 2 (wheels) or 3 (skids: toes, heels, tail-rotor guard) */
-    double mu;    /* the gear's friction coefficient */
+    int n_wheels;      /* contacts: 2 (wheels) or 3 (skids: toes, heels, tail-rotor guard) */
+    double mu;         /* the gear's friction coefficient */
+    double gear_reach; /* the farthest a contact's sphere reaches below the c.g., m */
     dGeomID wheel[HELI_CONTACTS_MAX];
     double wheel_k[HELI_CONTACTS_MAX], wheel_c[HELI_CONTACTS_MAX];
     dJointFeedback feedback[HELI_CONTACTS_MAX];
@@ -149,6 +151,15 @@ static void world_read_body(const world *w, model_state *s, double *cg_y)
     *cg_y = pos[1];
 }
 
+/* The body exactly in the vertical plane: no sideways position or speed, no roll or yaw rate. */
+static bool world_in_plane(const world *w)
+{
+    const dReal *pos = dBodyGetPosition(w->body);
+    const dReal *vel = dBodyGetLinearVel(w->body);
+    const dReal *ang = dBodyGetAngularVel(w->body);
+    return pos[2] == 0.0 && vel[2] == 0.0 && ang[0] == 0.0 && ang[1] == 0.0;
+}
+
 static void world_wheel(world *w, int i, double x_fwd, double z_down, double lateral, double radius,
                         double k, double c)
 {
@@ -157,6 +168,9 @@ static void world_wheel(world *w, int i, double x_fwd, double z_down, double lat
     dGeomSetOffsetPosition(w->wheel[i], x_fwd, -z_down, lateral);
     w->wheel_k[i] = k;
     w->wheel_c[i] = c;
+    /* However the body turns, the sphere's bottom is at most this far below the c.g. */
+    const double reach = sqrt(x_fwd * x_fwd + z_down * z_down + lateral * lateral) + radius;
+    if (reach > w->gear_reach) w->gear_reach = reach;
 }
 
 world *world_create(const world_def *def, char *err, size_t err_size)
@@ -206,6 +220,7 @@ world *world_create(const world_def *def, char *err, size_t err_size)
     dBodySetGyroscopicMode(w->body, 0);
     w->plane = dJointCreatePlane2D(w->ode, 0);
     dJointAttach(w->plane, w->body, 0);
+    dJointDisable(w->plane);
 
     heli_contact gear[HELI_CONTACTS_MAX];
     w->n_wheels = heli_gear_contacts(p, gear);
@@ -272,6 +287,9 @@ static void world_contacts(world *w, int *n_main, int *n_tail, int *n_guard, dou
 {
     *n_main = *n_tail = *n_guard = 0;
     *depth = 0.0;
+    /* No sphere can reach the ground: nothing to collide (dCollide would find nothing). The
+     * centimetre covers the rounding of ODE's geom positions, many orders over. */
+    if (dBodyGetPosition(w->body)[1] - w->ground_y > w->gear_reach + 0.01) return;
     for (int i = 0; i < w->n_wheels; i++) {
         dContact ct;
         memset(&ct, 0, sizeof ct);
@@ -375,6 +393,20 @@ world_status world_step(world *w, double collective_rad, double cyclic_rad)
     int n_main, n_tail, n_guard;
     double depth;
     world_contacts(w, &n_main, &n_tail, &n_guard, &depth);
+    /* The Plane2D joint only while a contact touches or the body is not exactly in the plane.
+     * In the air nothing takes it out of the plane (the model's forces lie in it, its torque is
+     * about z, the inertia is the same about every axis and the gyroscopic term off), so the
+     * joint's rows there carry exact zeros, and ODE's step without them gives the same bits at
+     * half the cost (its LCP is most of a step: bench_physics, floor b against floor a). On the
+     * ground it holds the body against the contacts' friction, as before. */
+    const bool plane = n_main + n_tail + n_guard > 0 || !world_in_plane(w);
+    if (plane != w->plane_on) {
+        if (plane)
+            dJointEnable(w->plane);
+        else
+            dJointDisable(w->plane);
+        w->plane_on = plane;
+    }
 
     const int msgs = ode_message_count;
     world_status st = WORLD_OK;

@@ -1,9 +1,10 @@
 /* world.h: the helicopter flying in ODE, on a fixed step.
  *
- * The fuselage is one ODE body held in the vertical plane by a Plane2D joint (ODE: x forward,
- * y up, pitch about +z, nose up). Each step the rotor, stabilizer and fuselage forces of the
- * model (sim/model) are computed from the state at the start of the step and applied as
- * custom forces at the c.g.; ODE integrates the body, and the rotor speed is integrated
+ * The fuselage is one ODE body in the vertical plane (ODE: x forward, y up, pitch about +z,
+ * nose up), held there on the ground by a Plane2D joint (in the air nothing takes it out of
+ * the plane, and the joint is off: world.c says why). Each step the rotor, stabilizer and fuselage
+ * forces of the model (sim/model) are computed from the state at the start of the step and applied
+ * as custom forces at the c.g.; ODE integrates the body, and the rotor speed is integrated
  * alongside with the same step. The ground is a plane; the wheels are sphere geoms whose
  * contact stiffness and damping come from the gear parameters through ERP and CFM (the two
  * main wheels, which the plane keeps level, as one sphere on the centre line). Skids are the
