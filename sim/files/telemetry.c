@@ -83,12 +83,16 @@ int telemetry_write_row_gauge(FILE *f, const telemetry_row *r, const telemetry_g
     return fputc('\n', f) == EOF ? -1 : 0;
 }
 
+/* The row is its doubles in column order with nothing between them, so its bytes are the
+ * columns' bytes in order: one call over the whole row hashes the same bytes as one a column. */
+#define TELEMETRY_COUNT(field, name, scale) +1
+_Static_assert(sizeof(telemetry_row) == sizeof(double) * (0 TELEMETRY_COLUMNS(TELEMETRY_COUNT)),
+               "telemetry_row has padding");
+#undef TELEMETRY_COUNT
+
 uint64_t telemetry_hash_row(uint64_t h, const telemetry_row *r)
 {
-#define TELEMETRY_HASH(field, name, scale) h = hash_fnv1a(h, &r->field, sizeof r->field);
-    TELEMETRY_COLUMNS(TELEMETRY_HASH)
-#undef TELEMETRY_HASH
-    return h;
+    return hash_fnv1a(h, r, sizeof *r);
 }
 
 /* Keeps the first write error in the atomic_file so that its message names it. */

@@ -356,6 +356,20 @@ TEST(fnv1a_vectors)
     uint64_t h = hash_fnv1a(hash_fnv1a(HASH_FNV1A_INIT, "foo", 3), "bar", 3);
     CHECK(h == UINT64_C(0x85944171f73967e8));
     CHECK(hash_fnv1a(HASH_FNV1A_INIT, NULL, 0) == HASH_FNV1A_INIT);
+    /* Eight bytes a turn (hash.c) against one byte a call, over every length to 40 at every
+     * alignment: the same bytes in the same order, whatever the split. */
+    unsigned char buf[48];
+    uint64_t x = 88172645463325252u;
+    for (size_t i = 0; i < sizeof buf; i++) {
+        x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+        buf[i] = (unsigned char)x;
+    }
+    for (size_t off = 0; off < 8; off++)
+        for (size_t n = 0; n <= 40; n++) {
+            uint64_t one = HASH_FNV1A_INIT;
+            for (size_t i = 0; i < n; i++) one = hash_fnv1a(one, buf + off + i, 1);
+            CHECK_MSG(hash_fnv1a(HASH_FNV1A_INIT, buf + off, n) == one, "%zu bytes at %zu", n, off);
+        }
 }
 
 TEST(error_format)
