@@ -12,7 +12,10 @@
  * Equation numbers are the paper's; section numbers are MODEL.md's.
  */
 
-static KR k_sq(KR x) { return x * x; }
+static KR k_sq(KR x)
+{
+    return x * x;
+}
 
 static KR k_clamp(KR x, double lo, double hi)
 {
@@ -22,11 +25,20 @@ static KR k_clamp(KR x, double lo, double hi)
 }
 
 /* Smooth max and min (MODEL 6.2): within eps/2 of the exact ones, C-infinity. */
-static KR k_smax(KR a, KR b, double eps) { return 0.5 * (a + b + KSQRT(k_sq(a - b) + eps * eps)); }
-static KR k_smin(KR a, KR b, double eps) { return 0.5 * (a + b - KSQRT(k_sq(a - b) + eps * eps)); }
+static KR k_smax(KR a, KR b, double eps)
+{
+    return 0.5 * (a + b + KSQRT(k_sq(a - b) + eps * eps));
+}
+static KR k_smin(KR a, KR b, double eps)
+{
+    return 0.5 * (a + b - KSQRT(k_sq(a - b) + eps * eps));
+}
 
 /* |x| following the real part's sign (exact for complex step away from 0). */
-static KR k_abs(KR x) { return KRE(x) < 0.0 ? -x : x; }
+static KR k_abs(KR x)
+{
+    return KRE(x) < 0.0 ? -x : x;
+}
 
 /* The C1 power x^(c1) for x >= 0, with the two values the models use done without pow. */
 static KR k_pow_c1(KR x, double c1)
@@ -62,8 +74,10 @@ static void k_stall_edges(const model *m, KR lambda, KR theta0, KR *xa, KR *xb)
     /* Each root has two algebraically equal forms; take the one with the larger denominator
      * so that neither cancels (r_out = (D - sq)/(2 tt) = -2 lambda/(D + sq), and r_in alike). */
     const KR den_out = D + sq, den_in = D - sq;
-    const KR r_out = fabs(KRE(den_out)) > fabs(2.0 * tt) ? -2.0 * lambda / den_out : (D - sq) / (2.0 * tt);
-    const KR r_in = fabs(KRE(den_in)) > fabs(2.0 * tt) ? -2.0 * lambda / den_in : (D + sq) / (2.0 * tt);
+    const KR r_out =
+        fabs(KRE(den_out)) > fabs(2.0 * tt) ? -2.0 * lambda / den_out : (D - sq) / (2.0 * tt);
+    const KR r_in =
+        fabs(KRE(den_in)) > fabs(2.0 * tt) ? -2.0 * lambda / den_in : (D + sq) / (2.0 * tt);
     if (m->opts.smooth) {
         const double ex = m->smooth_eps_x;
         *xa = m->opts.stall_literal ? (KR)0.0 : k_smin(k_smax(r_in, 0.0, ex), B, ex);
@@ -184,12 +198,61 @@ static KR k_inflow_residual(const model *m, KR v, KR mu_t, KR nu_t, KR c_t, KR *
     return r / l4;
 }
 
-/* The part of an evaluation that does not depend on v. */
+/* The part of an evaluation that does not depend on v. The airframe's terms are the state's
+ * alone: computed here, before the rotor's solve, the processor works them out alongside the
+ * solve's long chain of dependent operations instead of after it (the same operations on the
+ * same values, so the same bits). */
 typedef struct k_pre {
     KR omega_r, qbar, kbeta, th0, ths_in;
     KR mu_h, nu_h;
     bool rigid;
+    KR gamma, fuselage_drag, stab_aoa, stab_lift; /* the KEVAL fields of the same names */
+    KR cth, sth;       /* rigid: cos and sin of the pitch; point mass: of the control plane */
+    KR sg, cg, cos_pg; /* rigid: sin and cos of gamma (stab_lift_in_forces), cos(pitch - gamma) */
+    double cs, ss;     /* cos and sin of the shaft tilt */
 } k_pre;
+
+/* Airframe (Eqs. 3-4, MODEL 9): the flight path, the fuselage drag and the stabilizer. */
+static void k_airframe(const model *m, const KR *x, const KR *c, k_pre *pre)
+{
+    const heli_params *p = &m->p;
+    const KR u = x[MODEL_U], w = x[MODEL_W], pitch = x[MODEL_PITCH], q = x[MODEL_Q];
+    const double rho = m->d.rho_kg_m3;
+    const KR vel2 = u * u + w * w;
+    pre->gamma = (KRE(u) == 0.0 && KRE(w) == 0.0) ? (KR)0.0 : KATAN2(-w, u);
+    const KR uabs = m->opts.smooth ? KSQRT(u * u + 0.01) : k_abs(u);
+    pre->fuselage_drag = 0.5 * rho * p->fuselage_drag_area_m2 * u * uabs;
+    if (pre->rigid) {
+        const KR wq = w + p->stab_aft_of_cg_m * q;
+        const KR flow = (KRE(u) == 0.0 && KRE(wq) == 0.0) ? (KR)0.0 : KATAN2(wq, u);
+        pre->stab_aoa = pitch + p->stab_incidence_rad + flow;
+        const double L = p->stab_stall_rad;
+        KR sat;
+        if (m->opts.smooth) {
+            const double e = 0.01;
+            sat = 0.5 *
+                  (KSQRT(k_sq(pre->stab_aoa + L) + e * e) - KSQRT(k_sq(pre->stab_aoa - L) + e * e));
+        } else {
+            sat = k_clamp(pre->stab_aoa, -L, L);
+        }
+        pre->stab_lift = 0.5 * rho * vel2 * p->stab_area_m2 * p->stab_lift_slope_per_rad * sat;
+        pre->cs = cos(p->shaft_tilt_rad);
+        pre->ss = sin(p->shaft_tilt_rad);
+        pre->cth = KCOS(pitch);
+        pre->sth = KSIN(pitch);
+        pre->sg = m->opts.stab_lift_in_forces ? KSIN(pre->gamma) : (KR)0.0;
+        pre->cg = m->opts.stab_lift_in_forces ? KCOS(pre->gamma) : (KR)0.0;
+        pre->cos_pg = KCOS(pitch - pre->gamma);
+    } else {
+        pre->stab_aoa = 0.0;
+        pre->stab_lift = 0.0;
+        pre->sg = pre->cg = pre->cos_pg = 0.0;
+        pre->cs = pre->ss = 0.0;
+        const KR phi = c[MODEL_CYCLIC];
+        pre->cth = KCOS(phi);
+        pre->sth = KSIN(phi);
+    }
+}
 
 static void k_prepare(const model *m, const KR *x, const KR *c, k_pre *pre)
 {
@@ -201,8 +264,8 @@ static void k_prepare(const model *m, const KR *x, const KR *c, k_pre *pre)
     pre->ths_in = c[MODEL_CYCLIC];
     pre->omega_r = omega * p->rotor_radius_m;
     pre->qbar = pre->rigid ? q / omega : (KR)0.0;
-    pre->kbeta = p->flap_spring_n_m_per_rad / (p->flap_inertia_kg_m2 * omega * omega) +
-                 m->d.k_beta_offset;
+    pre->kbeta =
+        p->flap_spring_n_m_per_rad / (p->flap_inertia_kg_m2 * omega * omega) + m->d.k_beta_offset;
     /* Hub velocity (Eq. 12, the paper's small-angle lumping) and the hub plane (MODEL 4);
      * for the point mass the control plane phi is the TPP and there is no hub offset. */
     const KR uh = pre->rigid ? u - p->hub_above_cg_m * q : u;
@@ -211,6 +274,7 @@ static void k_prepare(const model *m, const KR *x, const KR *c, k_pre *pre)
     const KR cph = KCOS(phi_h), sph = KSIN(phi_h);
     pre->mu_h = (uh * cph - wh * sph) / pre->omega_r;
     pre->nu_h = (uh * sph + wh * cph) / pre->omega_r;
+    k_airframe(m, x, c, pre);
 }
 
 /* The rotor given v: flapping, TPP, stall, C_T and the induced-flow residual. Leaves the
@@ -282,12 +346,12 @@ static KR KRESID(const model *m, const k_pre *pre, KR v, KEVAL *o)
 #endif
 
 /* Everything else given the rotor: H, Q, hub moment, loads, airframe, right-hand side. */
-static void k_finish(const model *m, const KR *x, const KR *c, const k_pre *pre, KR qe,
-                     KEVAL *o, k_coeffs *k, KR mu_bem, KR lam_bem)
+static void k_finish(const model *m, const KR *x, const k_pre *pre, KR qe, KEVAL *o, k_coeffs *k,
+                     KR mu_bem, KR lam_bem)
 {
     const heli_params *p = &m->p;
     const heli_derived *d = &m->d;
-    const KR u = x[MODEL_U], w = x[MODEL_W], pitch = x[MODEL_PITCH], q = x[MODEL_Q];
+    const KR q = x[MODEL_Q];
     const KR th0 = pre->th0, bc = o->beta_c, ths = o->theta_s_eff, qbar = pre->qbar;
     const double R = p->rotor_radius_m, rho = d->rho_kg_m3;
     const bool rigid = pre->rigid;
@@ -299,8 +363,8 @@ static void k_finish(const model *m, const KR *x, const KR *c, const k_pre *pre,
     if (rigid) {
         const double B = p->tip_loss_factor, kk = p->stall_lift_factor, xb = p->hinge_offset_ratio;
         const double sa2 = 0.5 * d->solidity * p->lift_slope_per_rad;
-        const double xoff = m->opts.hub_offset_consistent ? xb * (p->blade_cg_ratio - xb)
-                                                          : xb * p->blade_cg_ratio;
+        const double xoff =
+            m->opts.hub_offset_consistent ? xb * (p->blade_cg_ratio - xb) : xb * p->blade_cg_ratio;
         const KR omega = x[MODEL_OMEGA];
         const KR kf = p->flap_spring_n_m_per_rad / (p->blade_mass_kg * R * R * omega * omega);
         KR cmy = -0.5 * xoff * d->mass_ratio * bc - 0.5 * d->mass_ratio * kf * bc;
@@ -319,52 +383,35 @@ static void k_finish(const model *m, const KR *x, const KR *c, const k_pre *pre,
 
     o->alpha_e_rad = th0 - 4.0 / 3.0 * lam_bem;
 
-    /* Airframe (Eqs. 3-4, MODEL 9). */
-    const KR vel2 = u * u + w * w;
-    o->gamma_rad = (KRE(u) == 0.0 && KRE(w) == 0.0) ? (KR)0.0 : KATAN2(-w, u);
-    const KR uabs = m->opts.smooth ? KSQRT(u * u + 0.01) : k_abs(u);
-    o->fuselage_drag_n = 0.5 * rho * p->fuselage_drag_area_m2 * u * uabs;
+    /* Airframe (k_airframe, computed before the solve). */
+    o->gamma_rad = pre->gamma;
+    o->fuselage_drag_n = pre->fuselage_drag;
+    o->stab_aoa_rad = pre->stab_aoa;
+    o->stab_lift_n = pre->stab_lift;
 
     const double g = HELI_G_MPS2, mass = p->mass_kg;
+    const KR cth = pre->cth, sth = pre->sth;
     if (rigid) {
-        const KR wq = w + p->stab_aft_of_cg_m * q;
-        const KR flow = (KRE(u) == 0.0 && KRE(wq) == 0.0) ? (KR)0.0 : KATAN2(wq, u);
-        o->stab_aoa_rad = pitch + p->stab_incidence_rad + flow;
-        const double L = p->stab_stall_rad;
-        KR sat;
-        if (m->opts.smooth) {
-            const double e = 0.01;
-            sat = 0.5 * (KSQRT(k_sq(o->stab_aoa_rad + L) + e * e) -
-                         KSQRT(k_sq(o->stab_aoa_rad - L) + e * e));
-        } else {
-            sat = k_clamp(o->stab_aoa_rad, -L, L);
-        }
-        o->stab_lift_n = 0.5 * rho * vel2 * p->stab_area_m2 * p->stab_lift_slope_per_rad * sat;
-
         /* Rotor forces in body axes (Eq. 2) and the equations of motion (1b-1f). */
-        const double cs = cos(p->shaft_tilt_rad), ss = sin(p->shaft_tilt_rad);
+        const double cs = pre->cs, ss = pre->ss;
         o->t_b_n = o->thrust_n * cs + o->hforce_n * ss;
         o->h_b_n = -o->thrust_n * ss + o->hforce_n * cs;
-        const KR cth = KCOS(pitch), sth = KSIN(pitch);
         o->du = -(o->t_b_n * sth + o->h_b_n * cth + o->fuselage_drag_n) / mass;
         o->dw = -(o->t_b_n * cth - o->h_b_n * sth) / mass + g;
         if (m->opts.stab_lift_in_forces) {
-            o->du += -o->stab_lift_n * KSIN(o->gamma_rad) / mass;
-            o->dw += -o->stab_lift_n * KCOS(o->gamma_rad) / mass;
+            o->du += -o->stab_lift_n * pre->sg / mass;
+            o->dw += -o->stab_lift_n * pre->cg / mass;
         }
         o->dpitch = q;
         o->dq = (o->hub_moment_n_m - o->t_b_n * p->hub_aft_of_cg_m + o->h_b_n * p->hub_above_cg_m -
-                 o->stab_lift_n * KCOS(pitch - o->gamma_rad) * p->stab_aft_of_cg_m) /
+                 o->stab_lift_n * pre->cos_pg * p->stab_aft_of_cg_m) /
                 p->pitch_inertia_kg_m2;
     } else {
-        o->stab_aoa_rad = 0.0;
-        o->stab_lift_n = 0.0;
         o->t_b_n = o->thrust_n;
         o->h_b_n = o->hforce_n;
-        const KR phi = c[MODEL_CYCLIC];
-        const KR cp = KCOS(phi), sp = KSIN(phi);
-        o->du = -(o->thrust_n * sp + o->hforce_n * cp + o->fuselage_drag_n) / mass;
-        o->dw = -(o->thrust_n * cp - o->hforce_n * sp) / mass + g;
+        /* cth, sth: of the control plane phi */
+        o->du = -(o->thrust_n * sth + o->hforce_n * cth + o->fuselage_drag_n) / mass;
+        o->dw = -(o->thrust_n * cth - o->hforce_n * sth) / mass + g;
         o->dpitch = 0.0;
         o->dq = 0.0;
     }
@@ -378,5 +425,5 @@ void KENTRY(const model *m, const KR *x, const KR *c, KR v, KR qe, KEVAL *o)
     KR mu_bem, lam_bem;
     k_prepare(m, x, c, &pre);
     k_rotor(m, &pre, v, o, &k, &mu_bem, &lam_bem);
-    k_finish(m, x, c, &pre, qe, o, &k, mu_bem, lam_bem);
+    k_finish(m, x, &pre, qe, o, &k, mu_bem, lam_bem);
 }

@@ -167,7 +167,7 @@ model_status model_eval_full(const model *m, const double *x, const double *c, d
     k_coeffs k;
     double mu_bem, lam_bem;
     k_rotor(m, &pre, v, out, &k, &mu_bem, &lam_bem);
-    k_finish(m, x, c, &pre, qe, out, &k, mu_bem, lam_bem);
+    k_finish(m, x, &pre, qe, out, &k, mu_bem, lam_bem);
     if (!isfinite(out->du) || !isfinite(out->dw) || !isfinite(out->dq) || !isfinite(out->domega))
         return MODEL_NONFINITE;
     return MODEL_OK;
