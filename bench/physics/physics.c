@@ -29,6 +29,7 @@
 #include "input/pilots.h"
 #include "sim/base/clock.h"
 #include "sim/files/scenario.h"
+#include "sim/files/telemetry.h"
 #include "sim/model/units.h"
 #include "sim/world/session.h"
 
@@ -137,6 +138,23 @@ static void run_floor(const heli_params *p, double step_s, long steps, int plane
     dWorldDestroy(w);
 }
 
+/* The telemetry hash alone over `steps` rows (each row one bit different): what its chain of
+ * 216 dependent multiplies costs a step on its own, for the split of the figure. */
+static void run_hash(long steps, timing *t, volatile uint64_t *sink)
+{
+    telemetry_row row;
+    memset(&row, 0, sizeof row);
+    uint64_t h = TELEMETRY_HASH_INIT;
+    const double w0 = clock_monotonic_s(), c0 = clock_process_cpu_s();
+    for (long k = 0; k < steps; k++) {
+        row.time_s = 1e-3 * (double)k;
+        h = telemetry_hash_row(h, &row);
+    }
+    t->cpu_s = clock_process_cpu_s() - c0;
+    t->wall_s = clock_monotonic_s() - w0;
+    *sink = h;
+}
+
 /* The two floors under their own names, for a profile's split (callgrind_annotate --inclusive
  * shows session_run, floor_a and floor_b: the figure's and the floors' instructions). */
 __attribute__((noinline)) static void floor_a(const heli_params *p, double dt, long n, timing *t)
@@ -176,7 +194,8 @@ int main(int argc, char **argv)
     if (world_system_init()) return 1;
     enum { MAX_ROUNDS = 101 };
     if (rounds > MAX_ROUNDS) rounds = MAX_ROUNDS;
-    double cpu[3][MAX_ROUNDS], wall[3][MAX_ROUNDS];
+    double cpu[4][MAX_ROUNDS], wall[4][MAX_ROUNDS];
+    volatile uint64_t sink = 0; /* keeps the hash loop */
     long steps = 0;
     unsigned long long hash = 0;
     int rc = 0;
@@ -193,14 +212,17 @@ int main(int argc, char **argv)
             cpu[1 + f][r] = t.cpu_s / (double)steps;
             wall[1 + f][r] = t.wall_s / (double)steps;
         }
+        run_hash(steps, &t, &sink);
+        cpu[3][r] = t.cpu_s / (double)steps;
+        wall[3][r] = t.wall_s / (double)steps;
     }
     world_system_close();
     if (rc) {
         free(sc);
         return rc;
     }
-    double c[3], wl[3];
-    for (int k = 0; k < 3; k++) {
+    double c[4], wl[4];
+    for (int k = 0; k < 4; k++) {
         c[k] = median(cpu[k], rounds);
         wl[k] = median(wall[k], rounds);
     }
@@ -214,6 +236,9 @@ int main(int argc, char **argv)
     printf("us_per_step: %.3f (%.3f)\n", 1e6 * c[0], 1e6 * wl[0]);
     printf("ratio_to_floor_a: %.2f (moonshot <= 3)\n", c[0] / c[1]);
     printf("ratio_to_floor_b: %.2f\n", c[0] / c[2]);
+    printf("hash_alone_us: %.3f (%.3f)  the step's telemetry hash of a row on its own (FNV-1a: 216 "
+           "dependent multiplies)\n",
+           1e6 * c[3], 1e6 * wl[3]);
     printf("realtime_factor: %.0f (budget >= 500, moonshot >= 1000)\n", sc->physics_step_s / c[0]);
     free(sc);
     return 0;
