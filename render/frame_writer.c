@@ -29,7 +29,7 @@ struct render_frame_writer {
     render_png_opts png;
     int next_index;
     int written;
-    double encode_ms;
+    double encode_ms, encode_cpu_ms;
     bool closing;
     char error[512];
     pthread_mutex_t lock;
@@ -53,7 +53,10 @@ void render_frame_writer_def_default(render_frame_writer_def *d)
 static void *fw_worker(void *arg)
 {
     render_frame_writer *w = arg;
+    render_png_encoder *enc = render_png_encoder_create(&w->png); /* this worker's own */
     pthread_mutex_lock(&w->lock);
+    if (!enc && !w->error[0])
+        snprintf(w->error, sizeof w->error, "frame writer: no PNG encoder (out of memory)");
     for (;;) {
         /* The ready slot with the lowest index, so that frames come out roughly in order. */
         fw_slot *s = NULL;
@@ -66,22 +69,23 @@ static void *fw_worker(void *arg)
             continue;
         }
         s->state = SLOT_BUSY;
-        bool skip = w->error[0] != 0; /* after an error, drain without writing */
+        bool skip = w->error[0] != 0 || !enc; /* after an error, drain without writing */
         pthread_mutex_unlock(&w->lock);
 
         char path[FW_PATH_MAX + 96], err[512] = "";
         int rc = 0;
-        double t0 = 1e3 * clock_monotonic_s();
+        const double t0 = clock_monotonic_s(), c0 = clock_thread_cpu_s();
         if (!skip) {
             snprintf(path, sizeof path, "%s/%s%05d.png", w->dir, w->prefix, s->index);
-            rc = render_png_write(path, s->pixels, s->width, s->height, s->width * 4, &w->png, err,
-                                  sizeof err);
+            rc = render_png_encode_file(enc, path, s->pixels, s->width, s->height, s->width * 4,
+                                        err, sizeof err);
         }
-        double dt = 1e3 * clock_monotonic_s() - t0;
+        const double dt = 1e3 * (clock_monotonic_s() - t0), dc = 1e3 * (clock_thread_cpu_s() - c0);
 
         pthread_mutex_lock(&w->lock);
         if (!skip) {
             w->encode_ms += dt;
+            w->encode_cpu_ms += dc;
             if (rc == 0)
                 w->written++;
             else if (!w->error[0])
@@ -91,6 +95,7 @@ static void *fw_worker(void *arg)
         pthread_cond_broadcast(&w->freed);
     }
     pthread_mutex_unlock(&w->lock);
+    render_png_encoder_destroy(enc);
     return NULL;
 }
 
@@ -221,6 +226,14 @@ double render_frame_writer_encode_ms(render_frame_writer *w)
 {
     pthread_mutex_lock(&w->lock);
     double ms = w->encode_ms;
+    pthread_mutex_unlock(&w->lock);
+    return ms;
+}
+
+double render_frame_writer_encode_cpu_ms(render_frame_writer *w)
+{
+    pthread_mutex_lock(&w->lock);
+    double ms = w->encode_cpu_ms;
     pthread_mutex_unlock(&w->lock);
     return ms;
 }

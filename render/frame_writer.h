@@ -45,8 +45,10 @@ int render_frame_writer_finish(render_frame_writer *w);
 int render_frame_writer_count(render_frame_writer *w);
 const char *render_frame_writer_error(render_frame_writer *w);
 
-/* Wall-clock milliseconds the workers spent encoding and writing, summed over frames. */
+/* Milliseconds the workers spent encoding and writing, summed over frames: wall clock, and
+ * their processor time. */
 double render_frame_writer_encode_ms(render_frame_writer *w);
+double render_frame_writer_encode_cpu_ms(render_frame_writer *w);
 
 /* Finishes (if not yet) and frees; the error is lost, so call finish() first to see it. */
 void render_frame_writer_destroy(render_frame_writer *w);

@@ -1,37 +1,240 @@
-/* png_io.c: libpng writer (atomic) and reader. */
+/* png_io.c: the PNG writer (libdeflate, atomic) and reader (libpng). */
 #define _POSIX_C_SOURCE 200809L
 #include "render/png_io.h"
 
 #include "sim/files/atomic_file.h"
 
 #include <errno.h>
+#include <libdeflate.h>
 #include <png.h>
 #include <setjmp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 void render_png_opts_default(render_png_opts *o)
 {
-    o->zlib_level = 2;
+    o->deflate_level = 1;
     o->filter = RENDER_PNG_FILTER_NONE;
 }
 
-static const char *const filter_names[] = {"none", "sub", "up", "avg", "paeth", "all"};
+static const char *const filter_names[RENDER_PNG_FILTER_COUNT] = {"none", "sub", "up", "avg",
+                                                                  "paeth"};
 
 int render_png_filter_from_name(const char *name)
 {
-    for (int i = 0; i < (int)(sizeof filter_names / sizeof filter_names[0]); i++)
+    for (int i = 0; i < RENDER_PNG_FILTER_COUNT; i++)
         if (strcmp(name, filter_names[i]) == 0) return i;
     return -1;
 }
 
 const char *render_png_filter_name(render_png_filter f)
 {
-    return (f >= 0 && f <= RENDER_PNG_FILTER_ALL) ? filter_names[f] : "?";
+    return (f >= 0 && f < RENDER_PNG_FILTER_COUNT) ? filter_names[f] : "?";
 }
+
+/* ---- The writer: the PNG specification's chunks around one libdeflate zlib stream. ---- */
+
+struct render_png_encoder {
+    render_png_opts opts;
+    struct libdeflate_compressor *deflate;
+    uint8_t *raw; /* the filtered scanlines: a filter byte and 3 * width bytes a row */
+    size_t raw_cap;
+    uint8_t *rows; /* this row and the one above in RGB (the filters but none) */
+    size_t rows_cap;
+    uint8_t *png; /* the file */
+    size_t png_cap;
+};
+
+render_png_encoder *render_png_encoder_create(const render_png_opts *opts)
+{
+    render_png_opts def;
+    if (!opts) {
+        render_png_opts_default(&def);
+        opts = &def;
+    }
+    if (opts->deflate_level < 0 || opts->deflate_level > 12 || opts->filter < 0 ||
+        opts->filter >= RENDER_PNG_FILTER_COUNT)
+        return NULL;
+    render_png_encoder *e = calloc(1, sizeof *e);
+    if (!e) return NULL;
+    e->opts = *opts;
+    e->deflate = libdeflate_alloc_compressor(opts->deflate_level);
+    if (!e->deflate) {
+        free(e);
+        return NULL;
+    }
+    return e;
+}
+
+void render_png_encoder_destroy(render_png_encoder *e)
+{
+    if (!e) return;
+    libdeflate_free_compressor(e->deflate);
+    free(e->raw);
+    free(e->rows);
+    free(e->png);
+    free(e);
+}
+
+static int grow(uint8_t **buf, size_t *cap, size_t need)
+{
+    if (need <= *cap) return 0;
+    uint8_t *p = realloc(*buf, need);
+    if (!p) return -1;
+    *buf = p;
+    *cap = need;
+    return 0;
+}
+
+static void put_u32(uint8_t *p, uint32_t v)
+{
+    p[0] = (uint8_t)(v >> 24);
+    p[1] = (uint8_t)(v >> 16);
+    p[2] = (uint8_t)(v >> 8);
+    p[3] = (uint8_t)v;
+}
+
+/* A chunk's frame around len bytes of data already at p + 8: length, type, and the CRC of the
+ * type and data after them. Returns the chunk's size. */
+static size_t chunk(uint8_t *p, const char type[4], size_t len)
+{
+    put_u32(p, (uint32_t)len);
+    memcpy(p + 4, type, 4);
+    put_u32(p + 8 + len, (uint32_t)libdeflate_crc32(0, p + 4, 4 + len));
+    return 12 + len;
+}
+
+static void bgrx_to_rgb(uint8_t *dst, const uint8_t *src, int width)
+{
+    for (int x = 0; x < width; x++) {
+        dst[3 * x] = src[4 * x + 2];
+        dst[3 * x + 1] = src[4 * x + 1];
+        dst[3 * x + 2] = src[4 * x];
+    }
+}
+
+/* One row through a filter of the PNG specification (3 bytes a pixel): cur minus its
+ * prediction from a (the byte a pixel to the left), b (the byte above) and c (above-left). */
+static void filter_row(render_png_filter f, uint8_t *out, const uint8_t *cur, const uint8_t *up,
+                       size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        const int a = i >= 3 ? cur[i - 3] : 0, b = up[i], c = i >= 3 ? up[i - 3] : 0;
+        int pred = 0;
+        switch (f) {
+        case RENDER_PNG_FILTER_SUB:
+            pred = a;
+            break;
+        case RENDER_PNG_FILTER_UP:
+            pred = b;
+            break;
+        case RENDER_PNG_FILTER_AVG:
+            pred = (a + b) / 2;
+            break;
+        case RENDER_PNG_FILTER_PAETH: {
+            const int p = a + b - c, pa = abs(p - a), pb = abs(p - b), pc = abs(p - c);
+            pred = (pa <= pb && pa <= pc) ? a : pb <= pc ? b : c;
+            break;
+        }
+        default:
+            break;
+        }
+        out[i] = (uint8_t)(cur[i] - pred);
+    }
+}
+
+int render_png_encode(render_png_encoder *e, const uint8_t *bgrx, int width, int height,
+                      int stride_bytes, const uint8_t **png, size_t *png_bytes, char *err,
+                      size_t err_size)
+{
+    if (width <= 0 || height <= 0 || width > 65535 || height > 65535 || stride_bytes < 4 * width) {
+        if (err) snprintf(err, err_size, "bad image size %dx%d", width, height);
+        return -1;
+    }
+    const size_t row = 1 + 3 * (size_t)width, raw = row * (size_t)height;
+    const size_t bound = libdeflate_zlib_compress_bound(e->deflate, raw);
+    const size_t head = 8 + 12 + 13; /* the signature and IHDR */
+    if (grow(&e->raw, &e->raw_cap, raw) ||
+        (e->opts.filter != RENDER_PNG_FILTER_NONE && grow(&e->rows, &e->rows_cap, 2 * (row - 1))) ||
+        grow(&e->png, &e->png_cap, head + 12 + bound + 12)) {
+        if (err) snprintf(err, err_size, "out of memory");
+        return -1;
+    }
+    uint8_t *cur = e->rows, *up = e->rows + (row - 1);
+    if (e->opts.filter != RENDER_PNG_FILTER_NONE) memset(up, 0, row - 1);
+    for (int y = 0; y < height; y++) {
+        uint8_t *out = e->raw + (size_t)y * row;
+        const uint8_t *src = bgrx + (size_t)y * (size_t)stride_bytes;
+        out[0] = (uint8_t)e->opts.filter;
+        if (e->opts.filter == RENDER_PNG_FILTER_NONE) {
+            bgrx_to_rgb(out + 1, src, width);
+            continue;
+        }
+        bgrx_to_rgb(cur, src, width);
+        filter_row(e->opts.filter, out + 1, cur, up, row - 1);
+        uint8_t *t = up;
+        up = cur;
+        cur = t;
+    }
+    uint8_t *p = e->png;
+    memcpy(p, "\x89PNG\r\n\x1a\n", 8);
+    uint8_t *ihdr = p + 8 + 8;
+    put_u32(ihdr, (uint32_t)width);
+    put_u32(ihdr + 4, (uint32_t)height);
+    ihdr[8] = 8;  /* bits a sample */
+    ihdr[9] = 2;  /* colour type: RGB */
+    ihdr[10] = 0; /* deflate */
+    ihdr[11] = 0; /* the adaptive filter method (each row names its filter) */
+    ihdr[12] = 0; /* no interlace */
+    size_t n = 8 + chunk(p + 8, "IHDR", 13);
+    const size_t z = libdeflate_zlib_compress(e->deflate, e->raw, raw, p + n + 8, bound);
+    if (z == 0 || z > 0x7fffffffu) {
+        if (err) snprintf(err, err_size, "compression failed");
+        return -1;
+    }
+    n += chunk(p + n, "IDAT", z);
+    n += chunk(p + n, "IEND", 0);
+    *png = p;
+    *png_bytes = n;
+    return 0;
+}
+
+int render_png_encode_file(render_png_encoder *e, const char *path, const uint8_t *bgrx, int width,
+                           int height, int stride_bytes, char *err, size_t err_size)
+{
+    const uint8_t *png;
+    size_t n;
+    char why[256];
+    if (render_png_encode(e, bgrx, width, height, stride_bytes, &png, &n, why, sizeof why)) {
+        if (err) snprintf(err, err_size, "%s: %s", path, why);
+        return -1;
+    }
+    /* The one atomic writer of the project: a temporary beside the target, renamed into
+     * place once whole. */
+    atomic_file f;
+    if (atomic_file_write_all(path, png, n, &f)) {
+        if (err) atomic_file_message(&f, err, err_size);
+        return -1;
+    }
+    return 0;
+}
+
+int render_png_write(const char *path, const uint8_t *bgrx, int width, int height, int stride_bytes,
+                     const render_png_opts *opts, char *err, size_t err_size)
+{
+    render_png_encoder *e = render_png_encoder_create(opts);
+    if (!e) {
+        if (err) snprintf(err, err_size, "%s: bad PNG options or out of memory", path);
+        return -1;
+    }
+    const int rc =
+        render_png_encode_file(e, path, bgrx, width, height, stride_bytes, err, err_size);
+    render_png_encoder_destroy(e);
+    return rc;
+}
+
+/* ---- The reader (libpng). ---- */
 
 /* libpng reports errors through this callback; the message goes to the caller's buffer. */
 typedef struct png_err_ctx {
@@ -41,14 +244,7 @@ typedef struct png_err_ctx {
 static void on_png_error(png_structp png, png_const_charp msg)
 {
     png_err_ctx *e = png_get_error_ptr(png);
-    /* libpng says "Write Error" when fwrite falls short; errno (this thread's) says why. */
-    if (strcmp(msg, "Write Error") == 0 && errno) {
-        char reason[128] = "";
-        if (strerror_r(errno, reason, sizeof reason) != 0) snprintf(reason, sizeof reason, "?");
-        snprintf(e->msg, sizeof e->msg, "%s: %s", msg, reason);
-    } else {
-        snprintf(e->msg, sizeof e->msg, "%s", msg);
-    }
+    snprintf(e->msg, sizeof e->msg, "%s", msg);
     png_longjmp(png, 1);
 }
 
@@ -56,95 +252,6 @@ static void on_png_warning(png_structp png, png_const_charp msg)
 {
     (void)png;
     (void)msg;
-}
-
-static int png_filter_flags(render_png_filter f)
-{
-    switch (f) {
-    case RENDER_PNG_FILTER_NONE:
-        return PNG_FILTER_NONE;
-    case RENDER_PNG_FILTER_SUB:
-        return PNG_FILTER_SUB;
-    case RENDER_PNG_FILTER_UP:
-        return PNG_FILTER_UP;
-    case RENDER_PNG_FILTER_AVG:
-        return PNG_FILTER_AVG;
-    case RENDER_PNG_FILTER_PAETH:
-        return PNG_FILTER_PAETH;
-    case RENDER_PNG_FILTER_ALL:
-    default:
-        return PNG_ALL_FILTERS;
-    }
-}
-
-/* Encodes into an open stream; returns 0 or -1 with e->msg. */
-static int encode(FILE *fp, const uint8_t *bgrx, int width, int height, int stride,
-                  const render_png_opts *o, png_err_ctx *e)
-{
-    png_structp png =
-        png_create_write_struct(PNG_LIBPNG_VER_STRING, e, on_png_error, on_png_warning);
-    if (!png) {
-        snprintf(e->msg, sizeof e->msg, "png_create_write_struct failed");
-        return -1;
-    }
-    png_infop info = png_create_info_struct(png);
-    if (!info) {
-        png_destroy_write_struct(&png, NULL);
-        snprintf(e->msg, sizeof e->msg, "png_create_info_struct failed");
-        return -1;
-    }
-    if (setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        return -1;
-    }
-    png_init_io(png, fp);
-    png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, 8, PNG_COLOR_TYPE_RGB,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_set_compression_level(png, o->zlib_level);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, png_filter_flags(o->filter));
-    png_write_info(png, info);
-    png_set_bgr(png);                         /* memory order B,G,R */
-    png_set_filler(png, 0, PNG_FILLER_AFTER); /* and a fourth byte to drop */
-    for (int y = 0; y < height; y++)
-        png_write_row(png, (png_const_bytep)(bgrx + (size_t)y * (size_t)stride));
-    png_write_end(png, NULL);
-    png_destroy_write_struct(&png, &info);
-    return 0;
-}
-
-int render_png_write(const char *path, const uint8_t *bgrx, int width, int height, int stride_bytes,
-                     const render_png_opts *opts, char *err, size_t err_size)
-{
-    render_png_opts def;
-    if (!opts) {
-        render_png_opts_default(&def);
-        opts = &def;
-    }
-    if (width <= 0 || height <= 0 || stride_bytes < 4 * width || opts->zlib_level < 0 ||
-        opts->zlib_level > 9) {
-        if (err) snprintf(err, err_size, "%s: bad image size or zlib level", path);
-        return -1;
-    }
-    /* The one atomic writer of the project: a temporary beside the target, renamed into
-     * place once whole. */
-    atomic_file f;
-    if (atomic_file_open(&f, path)) {
-        if (err) atomic_file_message(&f, err, err_size);
-        return -1;
-    }
-    char buf[1 << 16];
-    setvbuf(f.fp, buf, _IOFBF, sizeof buf);
-    png_err_ctx e = {""};
-    if (encode(f.fp, bgrx, width, height, stride_bytes, opts, &e) != 0) {
-        atomic_file_abort(&f);
-        if (err) snprintf(err, err_size, "%s: %s", path, e.msg);
-        return -1;
-    }
-    if (atomic_file_commit(&f) != 0) {
-        if (err) atomic_file_message(&f, err, err_size);
-        return -1;
-    }
-    return 0;
 }
 
 int render_png_read(const char *path, uint8_t **bgra, int *width, int *height, char *err,

@@ -1,15 +1,21 @@
 /* bench_render: renders N frames of the synthetic flight (render/synthetic.h) including PNG
  * encoding on the frame writer's threads, and prints frames per second with the per-stage
- * milliseconds; then the floor of an empty scene (clear + read-back + encode only).
+ * milliseconds; then the floors measured in the same run: an empty scene (clear + read-back +
+ * encode only), and the PNG encode of a blank frame (one colour) on one thread.
  *
  *   bench_render [--frames N] [--size WxH] [--camera side|chase|cockpit] [--msaa S]
  *                [--hud cpu|gl|off] [--threads T] [--level L] [--filter F] [--out DIR]
- *                [--no-floor] [--no-png] [--window]
+ *                [--no-floor] [--no-png] [--window] [--encode-table]
  *
  * --window draws into an SDL2 GL window instead (no PNG; needs a display, e.g. xvfb-run) and
  * times render_present as well: the budget of `autorot fly` is 16 ms a frame.
+ * --encode-table renders 8 frames spread over the flight and encodes each at levels 0 to 6 with
+ * every filter on one thread: processor time and size a frame (no file written), beside the blank
+ * frame's.
  *
- * Frames go to DIR (default: a fresh directory under /tmp, removed afterwards). */
+ * "cpu" is the whole process's processor time a frame (all threads): on a machine of C free
+ * cores the rate can be at most 1000 C / cpu frames a second. Frames go to DIR (default: a
+ * fresh directory under /tmp, removed afterwards). */
 #define _POSIX_C_SOURCE 200809L
 #include "render/frame_writer.h"
 #include "sim/base/clock.h"
@@ -17,7 +23,6 @@
 #include "render/synthetic.h"
 
 #include <dirent.h>
-#include <sys/resource.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,10 +33,35 @@
 /* CPU time of the whole process (all threads, user + system), ms. */
 static double cpu_ms(void)
 {
-    struct rusage ru;
-    getrusage(RUSAGE_SELF, &ru);
-    return 1e3 * (double)(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-           1e-3 * (double)(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+    return 1e3 * clock_process_cpu_s();
+}
+
+/* The encoder's floor: one blank 1280x720-like frame (width x height of one colour) encoded
+ * `reps` times on this thread; processor ms a frame, and its bytes. */
+static double blank_encode_ms(const render_png_opts *png, int width, int height, size_t *bytes)
+{
+    uint8_t *px = malloc((size_t)width * height * 4);
+    render_png_encoder *e = render_png_encoder_create(png);
+    double ms = -1.0;
+    if (px && e) {
+        for (size_t i = 0; i < (size_t)width * height; i++) {
+            px[4 * i] = 230; /* the sky's blue, more or less */
+            px[4 * i + 1] = 190;
+            px[4 * i + 2] = 150;
+            px[4 * i + 3] = 255;
+        }
+        enum { REPS = 10 };
+        const uint8_t *out;
+        double c0 = 0.0;
+        for (int r = 0; r <= REPS; r++) {
+            if (r == 1) c0 = clock_thread_cpu_s(); /* the first one warms the buffers */
+            if (render_png_encode(e, px, width, height, 4 * width, &out, bytes, NULL, 0)) break;
+            if (r == REPS) ms = 1e3 * (clock_thread_cpu_s() - c0) / REPS;
+        }
+    }
+    render_png_encoder_destroy(e);
+    free(px);
+    return ms;
 }
 
 static void remove_frames(const char *dir)
@@ -54,11 +84,10 @@ typedef struct bench_opts {
     int hud; /* 0 off, 1 cpu, 2 gl */
     render_png_opts png;
     const char *out;
-    bool floor, png_on, window;
+    bool floor, png_on, window, encode_table;
 } bench_opts;
 
-/* Renders opts->frames frames (empty: the floor) and prints one result line. */
-static int run(const bench_opts *o, const heli_params *hp, bool empty, const char *dir)
+static render_ctx *make_ctx(const bench_opts *o, const heli_params *hp, bool empty)
 {
     render_def d;
     render_def_default(&d);
@@ -72,10 +101,94 @@ static int run(const bench_opts *o, const heli_params *hp, bool empty, const cha
     d.hud_mode = (o->hud == 2 || o->window) ? RENDER_HUD_GL : RENDER_HUD_CPU;
     char err[512];
     render_ctx *ctx = render_create(&d, hp, err, sizeof err);
-    if (!ctx) {
-        fprintf(stderr, "bench_render: %s\n", err);
-        return 1;
+    if (!ctx) fprintf(stderr, "bench_render: %s\n", err);
+    return ctx;
+}
+
+/* The synthetic flight and its ghost (flaring lower, a little ahead). */
+static void make_flight(const heli_params *hp, render_synth *pilot, render_synth *ghost)
+{
+    render_synth_def sd;
+    render_synth_def_default(&sd);
+    render_synth_create(pilot, &sd, hp);
+    sd.flare_height_m = 28.0;
+    sd.x0_m = 6.0;
+    render_synth_create(ghost, &sd, hp);
+}
+
+/* --encode-table: 8 frames of the flight, each encoded at every level and filter. */
+static int encode_table(const bench_opts *o, const heli_params *hp)
+{
+    enum { FRAMES = 8 };
+    render_ctx *ctx = make_ctx(o, hp, false);
+    if (!ctx) return 1;
+    render_synth pilot, ghost;
+    make_flight(hp, &pilot, &ghost);
+    const size_t size = (size_t)o->width * o->height * 4;
+    uint8_t *px = malloc(FRAMES * size);
+    int rc = px ? 0 : 1;
+    for (int i = 0; i < FRAMES && rc == 0; i++) {
+        render_frame f;
+        render_synth_frame(&pilot, &ghost, -2.0 + (pilot.touchdown_s + 4.0) * i / (FRAMES - 1), &f);
+        int stride;
+        const uint8_t *p = render_draw(ctx, &f) == 0 ? render_pixels(ctx, &stride) : NULL;
+        if (!p) {
+            fprintf(stderr, "bench_render: %s\n", render_error(ctx));
+            rc = 1;
+            break;
+        }
+        for (int y = 0; y < o->height; y++)
+            memcpy(px + i * size + (size_t)y * o->width * 4, p + (size_t)y * stride,
+                   (size_t)o->width * 4);
     }
+    printf("PNG encode on one thread, %d frames of the flight %dx%d: cpu ms and KB a frame "
+           "(blank frame: cpu ms, bytes)\n",
+           FRAMES, o->width, o->height);
+    static const int levels[] = {0, 1, 2, 3, 4, 6}; /* 9: 10x the CPU of 1 for 25 % less */
+    for (int li = 0; li < (int)(sizeof levels / sizeof levels[0]) && rc == 0; li++)
+        for (int f = 0; f < RENDER_PNG_FILTER_COUNT && rc == 0; f++) {
+            const render_png_opts opts = {levels[li], (render_png_filter)f};
+            render_png_encoder *e = render_png_encoder_create(&opts);
+            if (!e) {
+                rc = 1;
+                break;
+            }
+            const uint8_t *out;
+            size_t n = 0, bytes = 0;
+            render_png_encode(e, px, o->width, o->height, 4 * o->width, &out, &n, NULL, 0);
+            const double c0 = clock_thread_cpu_s();
+            for (int i = 0; i < FRAMES; i++) {
+                render_png_encode(e, px + i * size, o->width, o->height, 4 * o->width, &out, &n,
+                                  NULL, 0);
+                bytes += n;
+            }
+            const double ms = 1e3 * (clock_thread_cpu_s() - c0) / FRAMES;
+            render_png_encoder_destroy(e);
+            size_t blank_bytes = 0;
+            const double blank = blank_encode_ms(&opts, o->width, o->height, &blank_bytes);
+            printf("level %2d %-5s: cpu %6.2f ms %6zu KB  (blank %5.2f ms, %6zu bytes)\n",
+                   levels[li], render_png_filter_name(opts.filter), ms, bytes / FRAMES / 1024,
+                   blank, blank_bytes);
+            fflush(stdout);
+        }
+    free(px);
+    render_synth_free(&pilot);
+    render_synth_free(&ghost);
+    render_destroy(ctx);
+    return rc;
+}
+
+typedef struct run_result {
+    double fps, cpu_ms, encode_cpu_ms;
+} run_result;
+
+/* Renders opts->frames frames (empty: the floor) and prints one result line; res may be NULL. */
+static int run(const bench_opts *o, const heli_params *hp, bool empty, const char *dir,
+               run_result *res)
+{
+    render_ctx *ctx = make_ctx(o, hp, empty);
+    if (!ctx) return 1;
+    char err[512];
     render_frame_writer_def wd;
     render_frame_writer_def_default(&wd);
     wd.dir = dir;
@@ -88,13 +201,8 @@ static int run(const bench_opts *o, const heli_params *hp, bool empty, const cha
         render_destroy(ctx);
         return 1;
     }
-    render_synth_def sd;
-    render_synth_def_default(&sd);
     render_synth pilot, ghost;
-    render_synth_create(&pilot, &sd, hp);
-    sd.flare_height_m = 28.0;
-    sd.x0_m = 6.0;
-    render_synth_create(&ghost, &sd, hp);
+    make_flight(hp, &pilot, &ghost);
 
     /* The flight from 2 s before the failure to 2 s after touchdown, spread over the frames;
      * one warm-up frame first (shader compilation). */
@@ -135,11 +243,17 @@ static int run(const bench_opts *o, const heli_params *hp, bool empty, const cha
     if (rc != 0 && w) fprintf(stderr, "bench_render: %s\n", render_frame_writer_error(w));
     const int n = o->frames;
     const double enc = w ? render_frame_writer_encode_ms(w) / n : 0.0;
+    const double enc_cpu = w ? render_frame_writer_encode_cpu_ms(w) / n : 0.0;
     printf("%s: fps: %.1f  (ms/frame: wall %.1f, render %.1f, hud %.1f, readback %.1f, "
-           "encode %.1f on %d thread(s), %s %.1f; cpu %.1f, all threads)\n",
+           "encode %.1f (cpu %.1f) on %d thread(s), %s %.1f; cpu %.1f, all threads)\n",
            empty ? "floor (empty scene)" : "scene", 1e3 * n / total, total / n, scene / n, hud / n,
-           readback / n, enc, o->threads, o->window ? "present" : "submit/wait", submit / n,
-           cpu / n);
+           readback / n, enc, enc_cpu, o->threads, o->window ? "present" : "submit/wait",
+           submit / n, cpu / n);
+    if (res) {
+        res->fps = 1e3 * n / total;
+        res->cpu_ms = cpu / n;
+        res->encode_cpu_ms = enc_cpu;
+    }
     render_frame_writer_destroy(w);
     render_synth_free(&pilot);
     render_synth_free(&ghost);
@@ -171,7 +285,7 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--threads") && v)
             o.threads = atoi(argv[++i]);
         else if (!strcmp(a, "--level") && v)
-            o.png.zlib_level = atoi(argv[++i]);
+            o.png.deflate_level = atoi(argv[++i]);
         else if (!strcmp(a, "--filter") && v) {
             int f = render_png_filter_from_name(argv[++i]);
             if (f < 0) goto usage;
@@ -190,13 +304,15 @@ int main(int argc, char **argv)
             o.floor = false;
         else if (!strcmp(a, "--no-png"))
             o.png_on = false;
+        else if (!strcmp(a, "--encode-table"))
+            o.encode_table = true;
         else if (!strcmp(a, "--window")) {
             o.window = true;
             o.png_on = false;
         } else
             goto usage;
     }
-    if (o.frames < 1) goto usage;
+    if (o.frames < 1 || o.png.deflate_level < 0 || o.png.deflate_level > 12) goto usage;
     char tmpdir[] = "/tmp/bench_render_XXXXXX";
     const char *dir = o.out;
     if (!dir) {
@@ -208,16 +324,33 @@ int main(int argc, char **argv)
     }
     heli_params hp;
     heli_params_s58(&hp);
-    printf("bench_render: %d frames %dx%d%s, msaa %d, hud %s, png level %d filter %s, %d encoder "
+    printf("bench_render: %d frames %dx%d%s, msaa %d, hud %s, png deflate level %d filter %s, %d "
+           "encoder "
            "thread(s)%s\n",
            o.frames, o.width, o.height, o.window ? " in an SDL window" : "", o.msaa,
            o.hud == 0                 ? "off"
            : (o.hud == 2 || o.window) ? "gl"
                                       : "cpu",
-           o.png.zlib_level, render_png_filter_name(o.png.filter), o.threads,
+           o.png.deflate_level, render_png_filter_name(o.png.filter), o.threads,
            o.png_on ? "" : ", no png");
-    int rc = run(&o, &hp, false, dir);
-    if (rc == 0 && o.floor) rc = run(&o, &hp, true, dir);
+    if (o.encode_table) {
+        const int rc = encode_table(&o, &hp);
+        if (!o.out) rmdir(dir);
+        return rc;
+    }
+    run_result scene = {0}, empty = {0};
+    int rc = run(&o, &hp, false, dir, &scene);
+    if (rc == 0 && o.floor) rc = run(&o, &hp, true, dir, &empty);
+    if (rc == 0 && o.floor) {
+        size_t blank_bytes = 0;
+        const double blank = blank_encode_ms(&o.png, o.width, o.height, &blank_bytes);
+        printf("floor (blank-frame PNG encode): cpu %.2f ms, %zu bytes, one thread\n", blank,
+               blank_bytes);
+        printf("ratios: scene cpu/frame %.1fx the empty scene's", scene.cpu_ms / empty.cpu_ms);
+        if (o.png_on && blank > 0.0)
+            printf(", encode cpu/frame %.1fx the blank frame's", scene.encode_cpu_ms / blank);
+        printf("; at most %.0f frames/s on 2 free cores (2000 / cpu)\n", 2000.0 / scene.cpu_ms);
+    }
     if (!o.out) {
         remove_frames(dir);
         rmdir(dir);
@@ -226,7 +359,7 @@ int main(int argc, char **argv)
 usage:
     fprintf(stderr, "usage: bench_render [--frames N] [--size WxH] [--camera side|chase|cockpit] "
                     "[--msaa S] [--hud cpu|gl|off] [--threads T] [--level L] "
-                    "[--filter none|sub|up|avg|paeth|all] [--out DIR] [--no-floor] [--no-png] "
-                    "[--window]\n");
+                    "[--filter none|sub|up|avg|paeth] [--out DIR] [--no-floor] [--no-png] "
+                    "[--window] [--encode-table]\n");
     return 2;
 }

@@ -453,8 +453,10 @@ TEST(png_round_trip_and_atomic_names)
     char dir[1024], path[1100], err[512];
     tmpdir_make(dir, sizeof dir);
     snprintf(path, sizeof path, "%s/x.png", dir);
-    for (int f = RENDER_PNG_FILTER_NONE; f <= RENDER_PNG_FILTER_ALL; f++) {
-        render_png_opts o = {1 + f % 3, (render_png_filter)f};
+    /* Every filter at a few levels, stored (0) among them: libpng reads back the same pixels,
+     * so the chunks, their CRCs, the zlib stream and the filters are right. */
+    for (int f = RENDER_PNG_FILTER_NONE; f < 3 * RENDER_PNG_FILTER_COUNT; f++) {
+        render_png_opts o = {(f * 5) % 13, (render_png_filter)(f % RENDER_PNG_FILTER_COUNT)};
         CHECK_MSG(render_png_write(path, px, w, h, 4 * w, &o, err, sizeof err) == 0, "%s", err);
         uint8_t *back = NULL;
         int bw = 0, bh = 0;
@@ -463,8 +465,8 @@ TEST(png_round_trip_and_atomic_names)
         bool same = back != NULL;
         for (int i = 0; same && i < w * h; i++)
             same = memcmp(back + 4 * i, px + 4 * i, 3) == 0 && back[4 * i + 3] == 255;
-        CHECK_MSG(same, "filter %s: pixels differ after a round trip",
-                  render_png_filter_name((render_png_filter)f));
+        CHECK_MSG(same, "filter %s, level %d: pixels differ after a round trip",
+                  render_png_filter_name(o.filter), o.deflate_level);
         free(back);
     }
     /* Only the target remains: no temporary file beside it. */
