@@ -115,32 +115,35 @@ static void bgrx_to_rgb(uint8_t *dst, const uint8_t *src, int width)
 }
 
 /* One row through a filter of the PNG specification (3 bytes a pixel): cur minus its
- * prediction from a (the byte a pixel to the left), b (the byte above) and c (above-left). */
+ * prediction from a (the byte a pixel to the left), b (the byte above) and c (above-left), 0
+ * beyond the row's start. A loop each, so that the compiler vectorizes them. */
 static void filter_row(render_png_filter f, uint8_t *out, const uint8_t *cur, const uint8_t *up,
                        size_t n)
 {
-    for (size_t i = 0; i < n; i++) {
-        const int a = i >= 3 ? cur[i - 3] : 0, b = up[i], c = i >= 3 ? up[i - 3] : 0;
-        int pred = 0;
-        switch (f) {
-        case RENDER_PNG_FILTER_SUB:
-            pred = a;
-            break;
-        case RENDER_PNG_FILTER_UP:
-            pred = b;
-            break;
-        case RENDER_PNG_FILTER_AVG:
-            pred = (a + b) / 2;
-            break;
-        case RENDER_PNG_FILTER_PAETH: {
+    const size_t k = n < 3 ? n : 3; /* the first pixel: a = c = 0 */
+    switch (f) {
+    case RENDER_PNG_FILTER_SUB:
+        memcpy(out, cur, k);
+        for (size_t i = 3; i < n; i++) out[i] = (uint8_t)(cur[i] - cur[i - 3]);
+        break;
+    case RENDER_PNG_FILTER_UP:
+        for (size_t i = 0; i < n; i++) out[i] = (uint8_t)(cur[i] - up[i]);
+        break;
+    case RENDER_PNG_FILTER_AVG:
+        for (size_t i = 0; i < k; i++) out[i] = (uint8_t)(cur[i] - up[i] / 2);
+        for (size_t i = 3; i < n; i++) out[i] = (uint8_t)(cur[i] - (cur[i - 3] + up[i]) / 2);
+        break;
+    case RENDER_PNG_FILTER_PAETH:
+        for (size_t i = 0; i < k; i++) out[i] = (uint8_t)(cur[i] - up[i]); /* Paeth(0, b, 0) = b */
+        for (size_t i = 3; i < n; i++) {
+            const int a = cur[i - 3], b = up[i], c = up[i - 3];
             const int p = a + b - c, pa = abs(p - a), pb = abs(p - b), pc = abs(p - c);
-            pred = (pa <= pb && pa <= pc) ? a : pb <= pc ? b : c;
-            break;
+            out[i] = (uint8_t)(cur[i] - (pa <= pb && pa <= pc ? a : pb <= pc ? b : c));
         }
-        default:
-            break;
-        }
-        out[i] = (uint8_t)(cur[i] - pred);
+        break;
+    default:
+        memcpy(out, cur, n);
+        break;
     }
 }
 
