@@ -98,39 +98,6 @@ typedef struct debrief_job {
     char msg[1600];
 } debrief_job;
 
-/* Every --pilot value in argv, in order (cli keeps the last one only). Returns the count, or -1
- * after filling c->err (more than the maximum). */
-static int collect_pilots(cli *c, int argc, char **argv, const char **out)
-{
-    int n = 0;
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i], *v = NULL;
-        if (!strcmp(a, "--pilot") && i + 1 < argc)
-            v = argv[++i];
-        else if (!strncmp(a, "--pilot=", 8))
-            v = a + 8;
-        else if (a[0] == '-') {
-            /* Skip the value of another option that takes one. */
-            const char *name = !strcmp(a, "-o") ? "output" : a + 2;
-            for (int k = 0; k < DEBRIEF_NOPTS; k++)
-                if (a[1] && debrief_opts[k].takes_value && !strchr(a, '=') &&
-                    !strcmp(name, debrief_opts[k].name))
-                    i++;
-            continue;
-        }
-        if (!v) continue;
-        if (n == FLARE_DEBRIEF_FLIGHTS_MAX) {
-            char count[32];
-            snprintf(count, sizeof count, "%d or more", n + 1);
-            return file_error_set(&c->err, "command line", 0, "--pilot", count, "1 to 7 flights",
-                                  "at most %d flights in one debrief (the figure's lines)",
-                                  FLARE_DEBRIEF_FLIGHTS_MAX);
-        }
-        out[n++] = v;
-    }
-    return n;
-}
-
 /* A flight's label: the pilot's name, a recording's file name without its directory and .csv;
  * a repeated label gets its flight's number. */
 static void run_label(debrief_job *j, int i)
@@ -163,7 +130,8 @@ static int debrief_check(debrief_job *j, int argc, char **argv)
     int status;
     if (cli_start(c, &cmd_debrief_cli, argc, argv, &status)) return status ? status : -1;
     j->scenario_path = c->pos[0];
-    const int np = collect_pilots(c, argc, argv, pilots);
+    const int np = app_pilot_collect(c, debrief_opts, DEBRIEF_NOPTS, argc, argv, pilots,
+                                     FLARE_DEBRIEF_FLIGHTS_MAX, "flights");
     static const char *const json_ext[] = {".json", NULL};
     j->json_path = cli_str(c, "output", NULL);
     j->plot_path = cli_str(c, "plot", NULL);
@@ -238,42 +206,8 @@ static int debrief_fly(debrief_job *j, debrief_run *r)
         if (prc == 1) fprintf(stderr, "autorot debrief: %s: %s\n", r->label, j->msg);
         if (prc) return prc;
     }
-    session_def d;
-    session_def_default(&d);
-    d.sc = j->sc;
-    d.opts = j->m.opts;
-    d.pilot = &r->ap.pl;
-    d.telemetry_every = app_telemetry_every(100.0, j->sc->physics_step_s);
-    d.on_row = telemetry_rows_keep;
-    d.row_ctx = &r->kept;
-    app_pilot_session_setup(&r->ap, &d);
-    file_error start_err;
-    file_error_clear(&start_err);
-    d.bad_input = &start_err;
-    session *s = session_create(&d, j->msg, sizeof j->msg);
-    if (!s) {
-        if (start_err.message[0]) {
-            cli_report("debrief", &start_err);
-            return 2;
-        }
-        fprintf(stderr, "autorot debrief: %s: %s\n", r->label, j->msg);
-        return 1;
-    }
-    r->status = session_run(s);
-    r->summary = *session_get_summary(s);
-    session_destroy(s);
-    const file_error *rec_err = pilot_recorded_input_error(&r->ap.pl);
-    if (rec_err) { /* a recording too short for the run: bad input */
-        cli_report("debrief", rec_err);
-        return 2;
-    }
-    if (r->kept.oom) {
-        fprintf(stderr, "autorot debrief: %s: out of memory keeping the telemetry\n", r->label);
-        return 1;
-    }
-    if (r->summary.message[0])
-        fprintf(stderr, "autorot debrief: %s: %s\n", r->label, r->summary.message);
-    return 0;
+    return app_run_kept("debrief", r->label, j->sc, &j->m.opts, &r->ap, &r->kept, &r->status,
+                        &r->summary);
 }
 
 /* Where the failure of a flight was against the H-V diagram: its height and speed at the

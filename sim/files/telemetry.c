@@ -10,7 +10,7 @@
 
 static const char *const telemetry_names[] = {
 #define TELEMETRY_NAME(field, name, scale) name,
-    TELEMETRY_COLUMNS(TELEMETRY_NAME)
+    TELEMETRY_COLUMNS(TELEMETRY_NAME) TELEMETRY_ENGINE_COLUMNS(TELEMETRY_NAME)
 #undef TELEMETRY_NAME
 };
 
@@ -54,6 +54,7 @@ static int telemetry_row_columns(FILE *f, const telemetry_row *r)
     if (fprintf(f, "%s%.9g", first ? "" : ",", r->field * (scale)) < 0) return -1;                 \
     first = 0;
     TELEMETRY_COLUMNS(TELEMETRY_OUT)
+    TELEMETRY_ENGINE_COLUMNS(TELEMETRY_OUT)
 #undef TELEMETRY_OUT
     return 0;
 }
@@ -83,16 +84,22 @@ int telemetry_write_row_gauge(FILE *f, const telemetry_row *r, const telemetry_g
     return fputc('\n', f) == EOF ? -1 : 0;
 }
 
-/* The row is its doubles in column order with nothing between them, so its bytes are the
- * columns' bytes in order: one call over the whole row hashes the same bytes as one a column. */
+/* The physics' columns come first in the row (telemetry.h declares them first), doubles in
+ * column order with nothing between them (the size says so), so their bytes are the columns'
+ * bytes in order: one call over them hashes the same bytes as one a column. The engine's
+ * columns after them stay outside the hash. */
 #define TELEMETRY_COUNT(field, name, scale) +1
-_Static_assert(sizeof(telemetry_row) == sizeof(double) * (0 TELEMETRY_COLUMNS(TELEMETRY_COUNT)),
-               "telemetry_row has padding");
+enum {
+    TELEMETRY_HASHED_BYTES = sizeof(double) * (0 TELEMETRY_COLUMNS(TELEMETRY_COUNT)),
+    TELEMETRY_ENGINE_BYTES = sizeof(double) * (0 TELEMETRY_ENGINE_COLUMNS(TELEMETRY_COUNT))
+};
 #undef TELEMETRY_COUNT
+_Static_assert(sizeof(telemetry_row) == TELEMETRY_HASHED_BYTES + TELEMETRY_ENGINE_BYTES,
+               "telemetry_row has padding");
 
 uint64_t telemetry_hash_row(uint64_t h, const telemetry_row *r)
 {
-    return hash_fnv1a(h, r, sizeof *r);
+    return hash_fnv1a(h, r, TELEMETRY_HASHED_BYTES);
 }
 
 /* Keeps the first write error in the atomic_file so that its message names it. */

@@ -12,6 +12,10 @@ autorot_test(test_pilot_optimal SOURCES test_pilot_optimal.c LIBS autorot_pilots
 autorot_test(test_pilot_optimal_live SOURCES test_pilot_optimal_live.c LIBS autorot_pilots
   TIMEOUT 600)
 
+# The throttle and the power recovery: the drivetrain's spool-up and needles, and a straight-in
+# autorotation from 400 ft ending in a hover (about 30 s of flight, a second or two).
+autorot_test(test_power_recovery SOURCES test_power_recovery.c LIBS autorot_pilots)
+
 # The live optimal pilot on the light trainer's shipped failures outside its unsafe region: the
 # two nearest its edge here (seconds), the four long glides in an entry of their own, heavy (the
 # live pilot's code runs under ASan here and in test_pilot_optimal_live).
