@@ -50,6 +50,7 @@ pkg_check_modules(CAIRO   REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(OSMESA  REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PNG     REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate) # the PNG writer's compression
+pkg_check_modules(ISAL    REQUIRED IMPORTED_TARGET libisal)    # its default compressor
 pkg_check_modules(SDL2    REQUIRED IMPORTED_TARGET sdl2)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3) # the logbook
 find_library(MATH_LIB m REQUIRED)

@@ -21,7 +21,7 @@ add_library(autorot_render STATIC
 target_include_directories(autorot_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(autorot_render
   PUBLIC autorot_model autorot_files
-  PRIVATE PkgConfig::OSMESA PkgConfig::CAIRO PkgConfig::PNG PkgConfig::DEFLATE PkgConfig::SDL2
+  PRIVATE PkgConfig::OSMESA PkgConfig::CAIRO PkgConfig::PNG PkgConfig::DEFLATE PkgConfig::ISAL PkgConfig::SDL2
           Threads::Threads
           ${MATH_LIB})
 autorot_warnings(autorot_render)

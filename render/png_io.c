@@ -1,10 +1,11 @@
-/* png_io.c: the PNG writer (libdeflate, atomic) and reader (libpng). */
+/* png_io.c: the PNG writer (ISA-L or libdeflate, atomic) and reader (libpng). */
 #define _POSIX_C_SOURCE 200809L
 #include "render/png_io.h"
 
 #include "sim/files/atomic_file.h"
 
 #include <errno.h>
+#include <isa-l/igzip_lib.h>
 #include <libdeflate.h>
 #include <png.h>
 #include <setjmp.h>
@@ -16,6 +17,7 @@ void render_png_opts_default(render_png_opts *o)
 {
     o->deflate_level = 1;
     o->filter = RENDER_PNG_FILTER_NONE;
+    o->codec = RENDER_PNG_CODEC_ISAL;
 }
 
 static const char *const filter_names[RENDER_PNG_FILTER_COUNT] = {"none", "sub", "up", "avg",
@@ -33,11 +35,48 @@ const char *render_png_filter_name(render_png_filter f)
     return (f >= 0 && f < RENDER_PNG_FILTER_COUNT) ? filter_names[f] : "?";
 }
 
-/* ---- The writer: the PNG specification's chunks around one libdeflate zlib stream. ---- */
+static const char *const codec_names[RENDER_PNG_CODEC_COUNT] = {"isal", "libdeflate"};
+
+int render_png_codec_from_name(const char *name)
+{
+    for (int i = 0; i < RENDER_PNG_CODEC_COUNT; i++)
+        if (strcmp(name, codec_names[i]) == 0) return i;
+    return -1;
+}
+
+const char *render_png_codec_name(render_png_codec c)
+{
+    return (c >= 0 && c < RENDER_PNG_CODEC_COUNT) ? codec_names[c] : "?";
+}
+
+int render_png_codec_max_level(render_png_codec c)
+{
+    return c == RENDER_PNG_CODEC_ISAL         ? ISAL_DEF_MAX_LEVEL
+           : c == RENDER_PNG_CODEC_LIBDEFLATE ? 12
+                                              : -1;
+}
+
+/* ---- The writer: the PNG specification's chunks around one zlib stream. ---- */
+
+/* ISA-L's working memory a level (its suggested sizes; level 0 needs none). */
+static size_t isal_level_buf_size(int level)
+{
+    switch (level) {
+    case 1:
+        return ISAL_DEF_LVL1_DEFAULT;
+    case 2:
+        return ISAL_DEF_LVL2_DEFAULT;
+    case 3:
+        return ISAL_DEF_LVL3_DEFAULT;
+    default:
+        return 0;
+    }
+}
 
 struct render_png_encoder {
     render_png_opts opts;
-    struct libdeflate_compressor *deflate;
+    struct libdeflate_compressor *deflate; /* the libdeflate codec's */
+    uint8_t *isal_buf;                     /* the ISA-L codec's level buffer (level >= 1) */
     uint8_t *raw; /* the filtered scanlines: a filter byte and 3 * width bytes a row */
     size_t raw_cap;
     uint8_t *rows; /* this row and the one above in RGB (the filters but none) */
@@ -53,16 +92,25 @@ render_png_encoder *render_png_encoder_create(const render_png_opts *opts)
         render_png_opts_default(&def);
         opts = &def;
     }
-    if (opts->deflate_level < 0 || opts->deflate_level > 12 || opts->filter < 0 ||
-        opts->filter >= RENDER_PNG_FILTER_COUNT)
+    const int max_level = render_png_codec_max_level(opts->codec);
+    if (max_level < 0 || opts->deflate_level < 0 || opts->deflate_level > max_level ||
+        opts->filter < 0 || opts->filter >= RENDER_PNG_FILTER_COUNT)
         return NULL;
     render_png_encoder *e = calloc(1, sizeof *e);
     if (!e) return NULL;
     e->opts = *opts;
-    e->deflate = libdeflate_alloc_compressor(opts->deflate_level);
-    if (!e->deflate) {
-        free(e);
-        return NULL;
+    if (opts->codec == RENDER_PNG_CODEC_LIBDEFLATE) {
+        e->deflate = libdeflate_alloc_compressor(opts->deflate_level);
+        if (!e->deflate) {
+            free(e);
+            return NULL;
+        }
+    } else if (isal_level_buf_size(opts->deflate_level) > 0) {
+        e->isal_buf = malloc(isal_level_buf_size(opts->deflate_level));
+        if (!e->isal_buf) {
+            free(e);
+            return NULL;
+        }
     }
     return e;
 }
@@ -70,7 +118,8 @@ render_png_encoder *render_png_encoder_create(const render_png_opts *opts)
 void render_png_encoder_destroy(render_png_encoder *e)
 {
     if (!e) return;
-    libdeflate_free_compressor(e->deflate);
+    if (e->deflate) libdeflate_free_compressor(e->deflate);
+    free(e->isal_buf);
     free(e->raw);
     free(e->rows);
     free(e->png);
@@ -147,6 +196,37 @@ static void filter_row(render_png_filter f, uint8_t *out, const uint8_t *cur, co
     }
 }
 
+/* The codec's worst case; ISA-L's: stored blocks (5 bytes of header each 65535 bytes at most),
+ * the zlib header and trailer, and its largest block header, with room to spare. */
+static size_t zlib_bound(const render_png_encoder *e, size_t raw)
+{
+    if (e->opts.codec == RENDER_PNG_CODEC_LIBDEFLATE)
+        return libdeflate_zlib_compress_bound(e->deflate, raw);
+    return raw + 5 * (raw / 65535 + 1) + 6 + ISAL_DEF_MAX_HDR_SIZE + 64;
+}
+
+/* The zlib stream of raw into out (cap bytes); its size, or 0 if it failed. */
+static size_t compress_zlib(render_png_encoder *e, const uint8_t *raw, size_t n, uint8_t *out,
+                            size_t cap)
+{
+    if (e->opts.codec == RENDER_PNG_CODEC_LIBDEFLATE)
+        return libdeflate_zlib_compress(e->deflate, raw, n, out, cap);
+    if (n > UINT32_MAX || cap > UINT32_MAX) return 0;
+    struct isal_zstream s;
+    isal_deflate_stateless_init(&s);
+    s.level = (uint32_t)e->opts.deflate_level;
+    s.level_buf = e->isal_buf;
+    s.level_buf_size = (uint32_t)isal_level_buf_size(e->opts.deflate_level);
+    s.gzip_flag = IGZIP_ZLIB;
+    s.end_of_stream = 1;
+    s.flush = NO_FLUSH;
+    s.next_in = (uint8_t *)raw; /* ISA-L's field is not const; it only reads */
+    s.avail_in = (uint32_t)n;
+    s.next_out = out;
+    s.avail_out = (uint32_t)cap;
+    return isal_deflate_stateless(&s) == COMP_OK ? s.total_out : 0;
+}
+
 int render_png_encode(render_png_encoder *e, const uint8_t *bgrx, int width, int height,
                       int stride_bytes, const uint8_t **png, size_t *png_bytes, char *err,
                       size_t err_size)
@@ -156,7 +236,7 @@ int render_png_encode(render_png_encoder *e, const uint8_t *bgrx, int width, int
         return -1;
     }
     const size_t row = 1 + 3 * (size_t)width, raw = row * (size_t)height;
-    const size_t bound = libdeflate_zlib_compress_bound(e->deflate, raw);
+    const size_t bound = zlib_bound(e, raw);
     const size_t head = 8 + 12 + 13; /* the signature and IHDR */
     if (grow(&e->raw, &e->raw_cap, raw) ||
         (e->opts.filter != RENDER_PNG_FILTER_NONE && grow(&e->rows, &e->rows_cap, 2 * (row - 1))) ||
@@ -191,7 +271,7 @@ int render_png_encode(render_png_encoder *e, const uint8_t *bgrx, int width, int
     ihdr[11] = 0; /* the adaptive filter method (each row names its filter) */
     ihdr[12] = 0; /* no interlace */
     size_t n = 8 + chunk(p + 8, "IHDR", 13);
-    const size_t z = libdeflate_zlib_compress(e->deflate, e->raw, raw, p + n + 8, bound);
+    const size_t z = compress_zlib(e, e->raw, raw, p + n + 8, bound);
     if (z == 0 || z > 0x7fffffffu) {
         if (err) snprintf(err, err_size, "compression failed");
         return -1;

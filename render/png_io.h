@@ -7,11 +7,12 @@
  * target's name). Functions return 0, or -1 with a message in err; nothing prints. Thread-safe:
  * no shared state (an encoder is used by one thread at a time).
  *
- * The writer compresses the whole frame at once with libdeflate and frames it in the PNG's
- * three chunks (IHDR, one IDAT, IEND) itself; the reader is libpng's. libpng compresses through
- * zlib a row at a time: 18 ms of CPU a 1280x720 frame at zlib level 2 where libdeflate at level
- * 1 takes 7 ms for a smaller file (docs/performance.md, "The replay", has the table; bench/render
- * --encode-table measures it again).
+ * The writer compresses the whole frame at once and frames it in the PNG's three chunks (IHDR,
+ * one IDAT, IEND) itself; the reader is libpng's. Two compressors: ISA-L's igzip (the default,
+ * levels 0-3) and libdeflate (levels 0-12: smaller files for more CPU). A 1280x720 frame of the
+ * synthetic flight: libpng through zlib at level 2 took 18 ms of CPU, libdeflate at level 1
+ * takes 7 ms (253 KB), ISA-L at level 1 about 3.5 ms (296 KB): docs/performance.md, "The
+ * replay"; bench/render --encode-table measures them again.
  */
 #ifndef AUTOROT_RENDER_PNG_IO_H
 #define AUTOROT_RENDER_PNG_IO_H
@@ -29,12 +30,21 @@ typedef enum render_png_filter {
     RENDER_PNG_FILTER_COUNT
 } render_png_filter;
 
+/* The compressor of the zlib stream. */
+typedef enum render_png_codec {
+    RENDER_PNG_CODEC_ISAL = 0,   /* ISA-L's igzip: levels 0 .. 3 */
+    RENDER_PNG_CODEC_LIBDEFLATE, /* libdeflate: levels 0 (stored) .. 12 */
+    RENDER_PNG_CODEC_COUNT
+} render_png_codec;
+
 /* Defaults chosen by measurement on 1280x720 frames of the synthetic flight (bench/render
- * --encode-table): level 1 without a filter is the cheapest and, on these frames (a large
- * smooth sky, a textured ground), about as small as any; the filters cost CPU and save little. */
+ * --encode-table): ISA-L at level 1 without a filter is the cheapest (half libdeflate's level 1
+ * for a file 17 % larger); on these frames (a large smooth sky, a textured ground) the filters
+ * cost CPU and save little. */
 typedef struct render_png_opts {
-    int deflate_level;        /* libdeflate's 0 (stored) .. 12; default 1 */
+    int deflate_level;        /* the codec's level (above); default 1 */
     render_png_filter filter; /* default NONE */
+    render_png_codec codec;   /* default ISAL */
 } render_png_opts;
 
 void render_png_opts_default(render_png_opts *o);
@@ -67,5 +77,10 @@ int render_png_read(const char *path, uint8_t **bgra, int *width, int *height, c
 /* Names used on the command line: "none", "sub", "up", "avg", "paeth"; -1 if unknown. */
 int render_png_filter_from_name(const char *name);
 const char *render_png_filter_name(render_png_filter f);
+
+/* The same for the codecs: "isal", "libdeflate"; and a codec's highest level. */
+int render_png_codec_from_name(const char *name);
+const char *render_png_codec_name(render_png_codec c);
+int render_png_codec_max_level(render_png_codec c);
 
 #endif

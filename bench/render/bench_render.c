@@ -4,14 +4,15 @@
  * encode only), and the PNG encode of a blank frame (one colour) on one thread.
  *
  *   bench_render [--frames N] [--size WxH] [--camera side|chase|cockpit] [--msaa S]
- *                [--hud cpu|gl|off] [--threads T] [--level L] [--filter F] [--out DIR]
+ *                [--hud cpu|gl|off] [--threads T] [--codec isal|libdeflate] [--level L]
+ *                [--filter F] [--out DIR]
  *                [--no-floor] [--no-png] [--window] [--encode-table]
  *
  * --window draws into an SDL2 GL window instead (no PNG; needs a display, e.g. xvfb-run) and
  * times render_present as well: the budget of `autorot fly` is 16 ms a frame.
- * --encode-table renders 8 frames spread over the flight and encodes each at levels 0 to 6 with
- * every filter on one thread: processor time and size a frame (no file written), beside the blank
- * frame's.
+ * --encode-table renders 8 frames spread over the flight and encodes each at ISA-L's levels 0 to
+ * 3 and libdeflate's 0 to 6 with every filter on one thread: processor time and size a frame (no
+ * file written), beside the blank frame's.
  *
  * "cpu" is the whole process's processor time a frame (all threads): on a machine of C free
  * cores the rate can be at most 1000 C / cpu frames a second. Frames go to DIR (default: a
@@ -144,10 +145,18 @@ static int encode_table(const bench_opts *o, const heli_params *hp)
     printf("PNG encode on one thread, %d frames of the flight %dx%d: cpu ms and KB a frame "
            "(blank frame: cpu ms, bytes)\n",
            FRAMES, o->width, o->height);
-    static const int levels[] = {0, 1, 2, 3, 4, 6}; /* 9: 10x the CPU of 1 for 25 % less */
-    for (int li = 0; li < (int)(sizeof levels / sizeof levels[0]) && rc == 0; li++)
+    /* ISA-L's levels 0-3, then libdeflate's 0-4 and 6 (9: 10x the CPU of 1 for 25 % less) */
+    static const struct {
+        render_png_codec codec;
+        int level;
+    } runs[] = {{RENDER_PNG_CODEC_ISAL, 0},       {RENDER_PNG_CODEC_ISAL, 1},
+                {RENDER_PNG_CODEC_ISAL, 2},       {RENDER_PNG_CODEC_ISAL, 3},
+                {RENDER_PNG_CODEC_LIBDEFLATE, 0}, {RENDER_PNG_CODEC_LIBDEFLATE, 1},
+                {RENDER_PNG_CODEC_LIBDEFLATE, 2}, {RENDER_PNG_CODEC_LIBDEFLATE, 3},
+                {RENDER_PNG_CODEC_LIBDEFLATE, 4}, {RENDER_PNG_CODEC_LIBDEFLATE, 6}};
+    for (int li = 0; li < (int)(sizeof runs / sizeof runs[0]) && rc == 0; li++)
         for (int f = 0; f < RENDER_PNG_FILTER_COUNT && rc == 0; f++) {
-            const render_png_opts opts = {levels[li], (render_png_filter)f};
+            const render_png_opts opts = {runs[li].level, (render_png_filter)f, runs[li].codec};
             render_png_encoder *e = render_png_encoder_create(&opts);
             if (!e) {
                 rc = 1;
@@ -166,9 +175,10 @@ static int encode_table(const bench_opts *o, const heli_params *hp)
             render_png_encoder_destroy(e);
             size_t blank_bytes = 0;
             const double blank = blank_encode_ms(&opts, o->width, o->height, &blank_bytes);
-            printf("level %2d %-5s: cpu %6.2f ms %6zu KB  (blank %5.2f ms, %6zu bytes)\n",
-                   levels[li], render_png_filter_name(opts.filter), ms, bytes / FRAMES / 1024,
-                   blank, blank_bytes);
+            printf("%-10s level %2d %-5s: cpu %6.2f ms %6zu KB  (blank %5.2f ms, %6zu bytes)\n",
+                   render_png_codec_name(opts.codec), opts.deflate_level,
+                   render_png_filter_name(opts.filter), ms, bytes / FRAMES / 1024, blank,
+                   blank_bytes);
             fflush(stdout);
         }
     free(px);
@@ -286,7 +296,11 @@ int main(int argc, char **argv)
             o.threads = atoi(argv[++i]);
         else if (!strcmp(a, "--level") && v)
             o.png.deflate_level = atoi(argv[++i]);
-        else if (!strcmp(a, "--filter") && v) {
+        else if (!strcmp(a, "--codec") && v) {
+            int c = render_png_codec_from_name(argv[++i]);
+            if (c < 0) goto usage;
+            o.png.codec = (render_png_codec)c;
+        } else if (!strcmp(a, "--filter") && v) {
             int f = render_png_filter_from_name(argv[++i]);
             if (f < 0) goto usage;
             o.png.filter = (render_png_filter)f;
@@ -312,7 +326,9 @@ int main(int argc, char **argv)
         } else
             goto usage;
     }
-    if (o.frames < 1 || o.png.deflate_level < 0 || o.png.deflate_level > 12) goto usage;
+    if (o.frames < 1 || o.png.deflate_level < 0 ||
+        o.png.deflate_level > render_png_codec_max_level(o.png.codec))
+        goto usage;
     char tmpdir[] = "/tmp/bench_render_XXXXXX";
     const char *dir = o.out;
     if (!dir) {
@@ -324,15 +340,14 @@ int main(int argc, char **argv)
     }
     heli_params hp;
     heli_params_s58(&hp);
-    printf("bench_render: %d frames %dx%d%s, msaa %d, hud %s, png deflate level %d filter %s, %d "
-           "encoder "
-           "thread(s)%s\n",
+    printf("bench_render: %d frames %dx%d%s, msaa %d, hud %s, png %s level %d filter %s, %d "
+           "encoder thread(s)%s\n",
            o.frames, o.width, o.height, o.window ? " in an SDL window" : "", o.msaa,
            o.hud == 0                 ? "off"
            : (o.hud == 2 || o.window) ? "gl"
                                       : "cpu",
-           o.png.deflate_level, render_png_filter_name(o.png.filter), o.threads,
-           o.png_on ? "" : ", no png");
+           render_png_codec_name(o.png.codec), o.png.deflate_level,
+           render_png_filter_name(o.png.filter), o.threads, o.png_on ? "" : ", no png");
     if (o.encode_table) {
         const int rc = encode_table(&o, &hp);
         if (!o.out) rmdir(dir);
@@ -358,7 +373,8 @@ int main(int argc, char **argv)
     return rc;
 usage:
     fprintf(stderr, "usage: bench_render [--frames N] [--size WxH] [--camera side|chase|cockpit] "
-                    "[--msaa S] [--hud cpu|gl|off] [--threads T] [--level L] "
+                    "[--msaa S] [--hud cpu|gl|off] [--threads T] [--codec isal|libdeflate] "
+                    "[--level L] "
                     "[--filter none|sub|up|avg|paeth] [--out DIR] [--no-floor] [--no-png] "
                     "[--window] [--encode-table]\n");
     return 2;

@@ -463,10 +463,14 @@ TEST(png_round_trip_and_atomic_names)
     char dir[1024], path[1100], err[512];
     tmpdir_make(dir, sizeof dir);
     snprintf(path, sizeof path, "%s/x.png", dir);
-    /* Every filter at a few levels, stored (0) among them: libpng reads back the same pixels,
-     * so the chunks, their CRCs, the zlib stream and the filters are right. */
-    for (int f = RENDER_PNG_FILTER_NONE; f < 3 * RENDER_PNG_FILTER_COUNT; f++) {
-        render_png_opts o = {(f * 5) % 13, (render_png_filter)(f % RENDER_PNG_FILTER_COUNT)};
+    /* Every filter at a few levels of each codec, libdeflate's stored (0) and ISA-L's four among
+     * them: libpng reads back the same pixels, so the chunks, their CRCs, the zlib stream and the
+     * filters are right. */
+    for (int f = RENDER_PNG_FILTER_NONE; f < 4 * RENDER_PNG_FILTER_COUNT; f++) {
+        const render_png_codec codec =
+            f < 2 * RENDER_PNG_FILTER_COUNT ? RENDER_PNG_CODEC_LIBDEFLATE : RENDER_PNG_CODEC_ISAL;
+        const int level = (f * 5) % (render_png_codec_max_level(codec) + 1);
+        render_png_opts o = {level, (render_png_filter)(f % RENDER_PNG_FILTER_COUNT), codec};
         CHECK_MSG(render_png_write(path, px, w, h, 4 * w, &o, err, sizeof err) == 0, "%s", err);
         uint8_t *back = NULL;
         int bw = 0, bh = 0;
@@ -475,9 +479,37 @@ TEST(png_round_trip_and_atomic_names)
         bool same = back != NULL;
         for (int i = 0; same && i < w * h; i++)
             same = memcmp(back + 4 * i, px + 4 * i, 3) == 0 && back[4 * i + 3] == 255;
-        CHECK_MSG(same, "filter %s, level %d: pixels differ after a round trip",
-                  render_png_filter_name(o.filter), o.deflate_level);
+        CHECK_MSG(same, "%s, filter %s, level %d: pixels differ after a round trip",
+                  render_png_codec_name(o.codec), render_png_filter_name(o.filter),
+                  o.deflate_level);
         free(back);
+    }
+    /* Noise (an LCG's high bytes) compresses to nothing: each codec's stored fallback must fit
+     * the encoder's bound, at each of ISA-L's levels and libdeflate's 1. */
+    {
+        const int nw = 257, nh = 131;
+        uint8_t *noise = malloc((size_t)nw * nh * 4);
+        uint32_t x = 12345u;
+        for (int i = 0; noise && i < nw * nh * 4; i++) {
+            x = x * 1664525u + 1013904223u;
+            noise[i] = (uint8_t)(x >> 24);
+        }
+        for (int k = 0; noise && k < 5; k++) {
+            const render_png_opts o = {k < 4 ? k : 1, RENDER_PNG_FILTER_NONE,
+                                       k < 4 ? RENDER_PNG_CODEC_ISAL : RENDER_PNG_CODEC_LIBDEFLATE};
+            CHECK_MSG(render_png_write(path, noise, nw, nh, 4 * nw, &o, err, sizeof err) == 0, "%s",
+                      err);
+            uint8_t *back = NULL;
+            int bw = 0, bh = 0;
+            CHECK_MSG(render_png_read(path, &back, &bw, &bh, err, sizeof err) == 0, "%s", err);
+            bool same = back != NULL && bw == nw && bh == nh;
+            for (int i = 0; same && i < nw * nh; i++)
+                same = memcmp(back + 4 * i, noise + 4 * i, 3) == 0;
+            CHECK_MSG(same, "noise, %s level %d: pixels differ after a round trip",
+                      render_png_codec_name(o.codec), o.deflate_level);
+            free(back);
+        }
+        free(noise);
     }
     /* Only the target remains: no temporary file beside it. */
     int entries = 0;
