@@ -15,10 +15,10 @@
  * recovery:    the power recovery of a practice autorotation around another pilot (which flies
  *              the autorotation): at a height after a simulated failure it opens the throttle
  *              and flies to a hover or a climb (input/pilot_recovery.c documents the law).
- * human:       the trainee in the window: flies the positions of input/controls.h, advancing
- *              its keys and rate axes one physics step at a time (the loop feeds the devices
- *              between frames), through the helicopter's rigging; no reaction delay is
- *              imposed (the trainee has their own).
+ * human:       the trainee in the window: flies the controls' positions
+ *              (input/control_state.h), advancing its keys and rate axes one physics step at a
+ *              time (the loop feeds the devices between frames), through the helicopter's
+ *              rigging; no reaction delay is imposed (the trainee has their own).
  * Each create function fills a pilot whose self it allocates; pilot_destroy frees it.
  * Returns 0, or -1 with msg filled.
  */
@@ -27,7 +27,7 @@
 
 #include <stddef.h>
 
-#include "input/controls.h"
+#include "input/control_state.h"
 #include "sim/files/scenario.h"
 #include "sim/model/model.h"
 #include "sim/optimal/planner.h"

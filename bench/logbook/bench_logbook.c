@@ -21,7 +21,7 @@
 #include <jansson.h>
 
 #include "app/fly/logbook.h"
-#include "bench/common/series.h"
+#include "sim/base/series.h"
 #include "logbook/logbook.h"
 #include "sim/files/scenario.h"
 
