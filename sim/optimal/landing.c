@@ -22,6 +22,13 @@ void landing_def_default(landing_def *d)
     memset(d, 0, sizeof *d);
     d->stamp = DEF_STAMP;
     ocp_def_default(&d->ocp);
+    /* MUMPS's solve of the regularised KKT system needs no check here: the cold landing at 100
+     * intervals takes 9 % fewer instructions (callgrind) in the same 53 iterations to the same
+     * E*, the H-V diagram's key points stay the same to the fourth digit
+     * (docs/performance.md, "The optimal landing and the H-V diagram"). The re-plans keep the
+     * check (replan_def_from_scenario: the gauge's chain of warm re-plans in test_replan took
+     * up to 32 iterations without it, against 24). */
+    d->ocp.fast_steps = true;
     d->pilot_delay_s = 0.5;
 }
 

@@ -602,6 +602,7 @@ static int ocp_make_ipopt(ocp *o)
      * failures (50-1000 ft, 0-100 kt): cold solves 24 s in all instead of 81 s (the worst 5.8 s
      * instead of 37 s), the same iterations; the H-V diagram 7.1 s instead of 9.3 s. */
     AddIpoptStrOption(o->prob, "perturb_always_cd", "yes");
+    if (def->fast_steps) AddIpoptStrOption(o->prob, "fast_step_computation", "yes");
     AddIpoptNumOption(o->prob, "tol", def->tolerance);
     /* The acceptable stop: ocp_solve sets it for each solve. */
     AddIpoptNumOption(o->prob, "max_cpu_time", def->max_cpu_s);

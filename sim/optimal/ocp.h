@@ -80,6 +80,9 @@ typedef struct ocp_def {
     char output_file[512];       /* IPOPT's output file, empty: none */
     bool derivative_test;        /* run IPOPT's first-order derivative test before solving */
     bool exact_hessian;          /* default true; false: IPOPT's limited-memory approximation */
+    bool fast_steps;             /* default false; true: IPOPT's fast_step_computation (no
+                                    residual check of the search direction, so no iterative
+                                    refinement): the landing's and the H-V's solves */
     bool wheel_clearance;        /* [C] no wheel touches the ground before the touchdown (the
                                     gear geometry at the pitch attitude); false: the paper's
                                     z <= h0 on the c.g. reference */

@@ -60,6 +60,8 @@ void replan_def_from_scenario(replan_def *d, const scenario *sc)
     d->ocp.tolerance = tol;
     d->ocp.max_iterations = iters;
     d->ocp.threads = 1; /* the planner's thread is the solver's (DESIGN.md) */
+    /* Not the landing's shortcut: without the residual check warm re-plans take more steps. */
+    d->ocp.fast_steps = false;
 }
 
 const char *replan_status_name(replan_status s)
