@@ -84,12 +84,22 @@ int telemetry_write_row_gauge(FILE *f, const telemetry_row *r, const telemetry_g
     return fputc('\n', f) == EOF ? -1 : 0;
 }
 
+/* The physics' columns come first in the row (telemetry.h declares them first), doubles in
+ * column order with nothing between them (the size says so), so their bytes are the columns'
+ * bytes in order: one call over them hashes the same bytes as one a column. The engine's
+ * columns after them stay outside the hash. */
+#define TELEMETRY_COUNT(field, name, scale) +1
+enum {
+    TELEMETRY_HASHED_BYTES = sizeof(double) * (0 TELEMETRY_COLUMNS(TELEMETRY_COUNT)),
+    TELEMETRY_ENGINE_BYTES = sizeof(double) * (0 TELEMETRY_ENGINE_COLUMNS(TELEMETRY_COUNT))
+};
+#undef TELEMETRY_COUNT
+_Static_assert(sizeof(telemetry_row) == TELEMETRY_HASHED_BYTES + TELEMETRY_ENGINE_BYTES,
+               "telemetry_row has padding");
+
 uint64_t telemetry_hash_row(uint64_t h, const telemetry_row *r)
 {
-#define TELEMETRY_HASH(field, name, scale) h = hash_fnv1a(h, &r->field, sizeof r->field);
-    TELEMETRY_COLUMNS(TELEMETRY_HASH)
-#undef TELEMETRY_HASH
-    return h;
+    return hash_fnv1a(h, r, TELEMETRY_HASHED_BYTES);
 }
 
 /* Keeps the first write error in the atomic_file so that its message names it. */
