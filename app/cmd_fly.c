@@ -9,8 +9,8 @@
  * Files by name (app/cli/cli_find.h): the scenario (default "default"), the scenarios N flies
  * in turn (all found by name when it was given by name, else its directory's), the shipped
  * input mapping. The H-V inset: --hv FILE for every scenario, --no-hv none, else each
- * scenario's diagram from the H-V cache (app/view/hv_source.h), looked up, never computed here:
- * the window must not wait (see the HOOK below).
+ * scenario's diagram from the H-V cache (app/view/hv_source.h), looked up, and computed in the
+ * background when it is not there (app/view/hv_background.h): the window never waits for it.
  */
 #define _GNU_SOURCE /* RTLD_NODELETE, for the sanitizer build below */
 #include <SDL.h>
@@ -31,13 +31,20 @@
 #include "app/fly/cockpit.h"
 #include "app/fly/fly.h"
 #include "app/fly/logbook.h"
+#include "app/lesson/lesson_list.h"
+#include "app/lesson/lesson_open.h"
 #include "app/run/run_io.h"
 #include "app/cli/cli_find.h"
+#include "app/view/hv_background.h"
 #include "app/view/hv_source.h"
+#include "sim/base/clock.h"
 #include "sim/world/world.h"
 
 static const cli_opt fly_opts[] = {
     {"input", true, "auto, keyboard, joystick[:N], gamepad[:N] or script:FILE.json (default auto)"},
+    {"lesson", true,
+     "fly the lesson NAME (autorot lessons) instead of a scenario: its briefing, callouts and "
+     "graded debrief; N flies the next lesson"},
     {"mapping", true,
      "input mapping FILE.json or name (default: $XDG_CONFIG_HOME/autorot/input.json, "
      "else the shipped assets/input/default.json)"},
@@ -55,10 +62,12 @@ static const cli_opt fly_opts[] = {
     {"no-briefing", false, "fly at once: no briefing screen before a scenario's first flight"},
     {"hv", true,
      "H-V diagram FILE.json (autorot hv's output) for the HUD inset (default: the H-V cache's "
-     "for each scenario, as replay and debrief compute it)"},
+     "for each scenario, computed in the background the first time)"},
     {"no-hv", false, "no H-V inset"},
     {"failure", true, "scenario, key (F fails the engine) or random:MIN-MAX (s after the start)"},
-    {"seed", true, "seed of the random failure time, 0 to 2^53 (default: from the clock, printed)"},
+    {"seed", true,
+     "seed of the random failure time (a lesson's unannounced failure: its draw), 0 to 2^53 "
+     "(default: from the clock, printed)"},
     {"record", true, "also copy each flight's recording to FILE.csv (the last flight stays)"},
     {"logbook", true,
      "the logbook FILE every flight goes into (default $XDG_DATA_HOME/autorot/logbook.sqlite; "
@@ -215,34 +224,85 @@ static json_t *audio_summary(const fly_audio_stats *a)
     json_object_set_new(o, "buffer_frames", json_integer(a->buffer_frames));
     json_object_set_new(o, "failure_frame",
                         a->failure_frame >= 0 ? json_integer(a->failure_frame) : json_null());
+    json_object_set_new(o, "chimes", json_integer((json_int_t)a->chimes));
+    json_object_set_new(o, "first_chime_frame",
+                        a->first_chime_frame >= 0 ? json_integer(a->first_chime_frame)
+                                                  : json_null());
     return o;
 }
 
 /* ---- The H-V inset ---------------------------------------------------------------------- */
 
-/* What the window's inset shows for the scenario flown (fly_def.hv_lookup). */
+/* What the window's inset shows for the scenario flown (fly_def.hv_lookup and hv_poll). */
 typedef struct fly_hv {
     const char *hv_path; /* --hv: the same file for every scenario */
     bool off;            /* --no-hv */
     model_aero aero;
-    hv_source src; /* the last scenario's */
+    bool coarse;     /* test hook: 10 trapezoidal intervals (the cache's key says so) */
+    const char *exe; /* test hook: what computes it (NULL: this autorot's `hv`) */
+    hv_source src;   /* the scenario's: read, or computed in the background */
+    /* The background (app/view/hv_background.h), made at its first computation. */
+    hv_background *bg;
+    bool computing;                /* src's diagram is the one computing: the note follows it */
+    hv_background_state last;      /* the last computation's end (IDLE: none ended) */
+    int started;                   /* computations started over the run */
+    long frames;                   /* frames drawn while one computed */
+    double gap_max_s, last_poll_s; /* the longest gap between two of those frames (0: none
+                                      yet) */
+    double wall_s;                 /* the last that ended: its wall time */
+    double started_s;              /* when the one in hand started (clock_monotonic_s) */
+    char progress[96];
 } fly_hv;
 
-/* HOOK (the cockpit's background job runner): when the cache has no diagram for sc, this is
- * where the window should start computing it without waiting:
- *     hv_cache_def cd; hv_cache_def_default(&cd);
- *     cd.scenario_path = sc->path; cd.aero = h->aero; cd.nice = 10;
- *     hv_cache_compute(&cd, progress, ctx, &cancel, &entry, msg, sizeof msg);
- * on the runner's thread (hv_cache_compute is safe there: the diagram runs in a child
- * process, never beside the live ghost's IPOPT), the inset saying "H-V diagram: computing
- * (STAGE DONE/TOTAL)" meanwhile and showing entry.boundary when it is done; cancel on quit or
- * on the next scenario. Until it is wired, the window leaves the diagram out and says so, and
- * replay or debrief of the scenario fill the cache. Returns true when it started a job. */
+/* The cache's definition of the window's diagram of sc. */
+static void fly_hv_def(const fly_hv *h, const scenario *sc, hv_cache_def *cd)
+{
+    hv_cache_def_default(cd);
+    cd->scenario_path = sc->path;
+    cd->aero = h->aero;
+    cd->nice = 10; /* the window's threads first */
+    cd->exe = h->exe;
+    if (h->coarse) {
+        cd->intervals = 10;
+        cd->method = OCP_TRAPEZOIDAL;
+    }
+}
+
+/* The cache has no diagram for sc: compute it in the background (a runner of its own, the
+ * diagram in a child process at nice 10: the cockpit's runner, which solves the ghost and
+ * finishes each flight, never waits behind it), the inset saying how far it is until
+ * fly_hv_poll hands it over. Returns true when it computes. */
 static bool fly_hv_compute_in_background(fly_hv *h, const scenario *sc)
 {
-    (void)h;
-    (void)sc;
-    return false;
+    char msg[1600];
+    if (!h->bg && !(h->bg = hv_background_create(msg, sizeof msg))) {
+        fprintf(stderr, "autorot fly: no H-V diagram for the inset: %s\n", msg);
+        return false;
+    }
+    hv_cache_def cd;
+    fly_hv_def(h, sc, &cd);
+    const int rc = hv_background_start(h->bg, &cd, msg, sizeof msg);
+    if (rc < 0) {
+        fprintf(stderr, "autorot fly: no H-V diagram for the inset: %s\n", msg);
+        snprintf(h->src.note, sizeof h->src.note, "no H-V diagram (it could not be computed)");
+        return false;
+    }
+    if (rc > 0) {
+        char dir[HV_CACHE_PATH_MAX] = "";
+        hv_cache_dir(&cd, dir, sizeof dir);
+        fprintf(stderr,
+                "autorot fly: computing the H-V diagram of the inset in the background, once for "
+                "this helicopter, weight and density altitude (kept in %s; --no-hv goes "
+                "without)\n",
+                dir);
+        h->started++;
+        h->started_s = clock_monotonic_s();
+        h->progress[0] = '\0';
+        h->last_poll_s = 0.0; /* the gaps are measured from the next frame on */
+    }
+    snprintf(h->src.note, sizeof h->src.note, "H-V diagram: computing%s%s%s",
+             h->progress[0] ? " (" : "", h->progress, h->progress[0] ? ")" : "");
+    return true;
 }
 
 static void fly_hv_lookup(void *ctx, const scenario *sc, const render_hv_point **points, int *n,
@@ -251,19 +311,99 @@ static void fly_hv_lookup(void *ctx, const scenario *sc, const render_hv_point *
     fly_hv *h = ctx;
     if (h->hv_path || h->off) return; /* fly_def.hv holds it, for every scenario */
     hv_source_free(&h->src);
+    hv_cache_def cd;
+    fly_hv_def(h, sc, &cd);
     const hv_source_def d = {
-        .cmd = "fly", .scenario_path = sc->path, .aero = h->aero, .compute = false};
+        .cmd = "fly", .scenario_path = sc->path, .aero = h->aero, .cache = &cd};
     hv_source_open(&h->src, &d); /* only a --hv file is bad input, and there is none */
-    if (h->src.kind == HV_SOURCE_NONE && fly_hv_compute_in_background(h, sc))
-        snprintf(h->src.note, sizeof h->src.note, "H-V diagram: computing");
-    else if (h->src.kind == HV_SOURCE_NONE && hv_source_may_compute())
-        fprintf(stderr,
-                "autorot fly: %s: its H-V diagram is not in the cache yet (`autorot replay` or "
-                "`autorot debrief` of it computes it, once)\n",
-                sc->name);
+    h->computing = h->src.kind == HV_SOURCE_NONE && hv_source_may_compute() &&
+                   fly_hv_compute_in_background(h, sc);
+    if (!h->computing && h->bg) hv_background_cancel(h->bg); /* the last scenario's */
     *points = h->src.boundary;
     *n = h->src.n;
     *note = h->src.note[0] ? h->src.note : NULL;
+}
+
+static bool fly_hv_poll(void *ctx, const render_hv_point **points, int *n, const char **note)
+{
+    fly_hv *h = ctx;
+    if (!h->bg) return false;
+    hv_background_report *r = malloc(sizeof *r);
+    if (!r) return false;
+    hv_background_poll(h->bg, r);
+    bool finished = false;
+    if (r->state == HV_BACKGROUND_COMPUTING) {
+        const double now = clock_monotonic_s();
+        if (h->last_poll_s > 0.0) h->gap_max_s = fmax(h->gap_max_s, now - h->last_poll_s);
+        h->last_poll_s = now;
+        h->frames++;
+        if (h->computing && strcmp(r->progress, h->progress) != 0) {
+            snprintf(h->progress, sizeof h->progress, "%s", r->progress);
+            snprintf(h->src.note, sizeof h->src.note, "H-V diagram: computing (%s)", h->progress);
+        }
+    } else if (r->finished) {
+        h->last = r->state;
+        h->wall_s = r->wall_s;
+        if (r->state == HV_BACKGROUND_DONE && h->computing) {
+            hv_source_free(&h->src);
+            h->src.kind = HV_SOURCE_COMPUTED;
+            h->src.boundary = r->entry.boundary; /* ours now */
+            h->src.n = r->entry.n;
+            h->src.compute_s = r->entry.compute_s;
+            snprintf(h->src.path, sizeof h->src.path, "%s", r->entry.path);
+            h->src.note[0] = '\0';
+            memset(&r->entry, 0, sizeof r->entry);
+            fprintf(stderr,
+                    "autorot fly: the H-V diagram took %.1f s in the background (%ld frames "
+                    "meanwhile); kept as %s\n",
+                    h->src.compute_s, h->frames, h->src.path);
+            finished = true;
+        } else if (r->state == HV_BACKGROUND_FAILED && h->computing) {
+            fprintf(stderr, "autorot fly: no H-V diagram for the inset: %s\n", r->msg);
+            snprintf(h->src.note, sizeof h->src.note, "no H-V diagram (it could not be computed)");
+            finished = true;
+        }
+        if (r->state != HV_BACKGROUND_CANCELLED) h->computing = false;
+        hv_cache_entry_free(&r->entry); /* another scenario's, when not taken above */
+    }
+    free(r);
+    *points = h->src.boundary;
+    *n = h->src.n;
+    *note = h->src.note[0] ? h->src.note : NULL;
+    return finished;
+}
+
+/* The run is over: a computation still going is stopped (its child and temporary gone). */
+static void fly_hv_end(fly_hv *h)
+{
+    if (!h->bg) return;
+    hv_background_report r;
+    hv_background_poll(h->bg, &r);
+    if (r.state == HV_BACKGROUND_COMPUTING) {
+        h->last = HV_BACKGROUND_CANCELLED;
+        h->wall_s = clock_monotonic_s() - h->started_s;
+        fprintf(stderr, "autorot fly: the H-V diagram's computation was cancelled at quit%s%s%s\n",
+                r.progress[0] ? " (at " : "", r.progress, r.progress[0] ? ")" : "");
+    } else if (r.finished) {
+        h->last = r.state;
+        hv_cache_entry_free(&r.entry);
+    }
+    hv_background_destroy(h->bg);
+    h->bg = NULL;
+}
+
+/* The summary's "hv_background": null when the window computed nothing. */
+static json_t *fly_hv_summary(const fly_hv *h)
+{
+    if (!h->started) return json_null();
+    json_t *o = json_object();
+    json_object_set_new(o, "computations", json_integer(h->started));
+    json_object_set_new(o, "state", json_string(hv_background_state_name(h->last)));
+    json_object_set_new(o, "frames", json_integer(h->frames));
+    json_object_set_new(o, "frame_gap_max_ms", output_real(1e3 * h->gap_max_s));
+    json_object_set_new(o, "wall_s", output_real(h->wall_s));
+    json_object_set_new(o, "progress", json_string(h->progress)); /* the inset's last */
+    return o;
 }
 
 static json_t *fly_summary(const fly_result *r, const char *logbook_file, const char *trainee,
@@ -295,8 +435,19 @@ static json_t *fly_summary(const fly_result *r, const char *logbook_file, const 
     json_object_set_new(n, "paused", json_integer(r->notice_paused));
     json_object_set_new(n, "slow_motion", json_integer(r->notice_slow));
     json_object_set_new(n, "sound", json_integer(r->notice_sound));
+    json_object_set_new(n, "callouts", json_integer(r->callout_frames));
     json_object_set_new(o, "notice_frames", n);
+    json_object_set_new(o, "callouts_called", json_integer(r->callouts));
+    json_object_set_new(o, "callout_chimes", json_integer(r->callout_cues));
     json_object_set_new(o, "input_device", json_string(r->device));
+    json_t *fb = json_null();
+    if (r->input_asked[0]) { /* --input's device missing at the start: the keyboard flew */
+        fb = json_object();
+        json_object_set_new(fb, "asked", json_string(r->input_asked));
+        json_object_set_new(fb, "used", json_string("keyboard"));
+        json_object_set_new(fb, "reason", json_string(r->input_fallback_reason));
+    }
+    json_object_set_new(o, "input_fallback", fb);
     json_object_set_new(o, "audio", audio_summary(&r->audio));
     json_object_set_new(o, "recording", r->recording[0] ? json_string(r->recording) : json_null());
     json_object_set_new(o, "logbook", json_string(logbook_file));
@@ -304,6 +455,7 @@ static json_t *fly_summary(const fly_result *r, const char *logbook_file, const 
     if (r->calibrated) json_object_set_new(o, "calibration", json_string(r->calibration_path));
     json_object_set_new(o, "last_screen", json_string(r->quit_screen));
     hv_source_summary_add(&hv->src, o); /* the last scenario's inset */
+    json_object_set_new(o, "hv_background", fly_hv_summary(hv));
     json_object_set_new(o, "wall_time_s", output_real(r->wall_s));
     return o;
 }
@@ -346,6 +498,35 @@ static int fly_scenario_list(const char *first, cli_find_origin origin, char ***
     return *out ? 0 : -1;
 }
 
+/* The syllabus N flies in turn: the lessons of L's helicopter in lesson_list's order (the
+ * files, L's among them; N after the last flies the first, as lesson_list_next). A syllabus
+ * with a bad lesson file elsewhere is said, and N flies L again (the bad one is bad input when
+ * `autorot lessons` or its own --lesson reads it). A new array of paths (free each and it). */
+static int fly_lesson_list(const lesson *L, char ***out, int *n)
+{
+    lesson_entry *e = NULL;
+    int ne = 0;
+    file_error err;
+    *n = 0;
+    if (lesson_list(&e, &ne, &err)) {
+        char buf[1600];
+        fprintf(stderr, "autorot fly: the syllabus: %s; N flies %s again\n",
+                file_error_format(&err, buf, sizeof buf), L->name);
+        ne = 0;
+    }
+    const int at = lesson_list_find(e, ne, L->name);
+    if (at >= 0) {
+        char heli[LESSON_NAME_MAX];
+        snprintf(heli, sizeof heli, "%s", e[at].helicopter);
+        ne = lesson_list_keep_helicopter(e, ne, heli);
+    }
+    *out = calloc((size_t)ne + 1, sizeof **out);
+    for (int i = 0; *out && i < ne; i++)
+        if (((*out)[*n] = strdup(e[i].file))) (*n)++;
+    lesson_list_free(e);
+    return *out ? 0 : -1;
+}
+
 const cli_command cmd_fly_cli = {
     .name = "fly",
     .opts = fly_opts,
@@ -353,7 +534,8 @@ const cli_command cmd_fly_cli = {
     .min_pos = 0,
     .max_pos = 1,
     .pos_names = "scenario file or name",
-    .usage = "[SCENARIO] [--input auto|keyboard|joystick[:N]|gamepad[:N]] [options]",
+    .usage = "[SCENARIO | --lesson NAME] [--input auto|keyboard|joystick[:N]|gamepad[:N]] "
+             "[options]",
     .what = "The trainee's cockpit: flies a power failure in real time in a window, with a\n"
             "joystick, a gamepad or the keyboard, beside the ghost (the optimal landing,\n"
             "re-planned from the helicopter as it flies) and the survivability gauge,\n"
@@ -366,8 +548,12 @@ const cli_command cmd_fly_cli = {
             "again, N next scenario, C camera, G ghost, D the debrief's page, M sound, - and\n"
             "= volume, Esc pause or quit, Q quit; the controls' keys (PageUp/PageDown or W/S\n"
             "collective, arrows cyclic, Home centre) are the mapping's, and may not be the\n"
-            "window's own. The H-V inset shows the scenario's diagram from the H-V cache\n"
-            "(autorot replay and debrief compute it). Without a display it says so:\n"
+            "window's own. The H-V inset shows the scenario's diagram from the H-V cache,\n"
+            "computed in the background the first time. --input joystick or gamepad with no\n"
+            "such device flies on the keyboard and says so. --lesson NAME flies a lesson of\n"
+            "the syllabus (autorot lessons): its briefing and standards, its callouts on the\n"
+            "HUD with a chime, its graded debrief (the grade autorot grade gives the\n"
+            "recording), N the next lesson. Without a display it says so:\n"
             "`autorot replay` renders headless. The sound plays through SDL audio (none:\n"
             "silence).\n"
             "example: autorot fly hover-600ft --input joystick",
@@ -382,10 +568,19 @@ int cmd_fly(int argc, char **argv)
     if (cli_start(&c, &cmd_fly_cli, argc, argv, &status)) return status;
     fly_def d;
     fly_def_default(&d);
-    /* The scenario, by path or name (from any directory: "default"). */
-    char scen_path[CLI_FIND_PATH_MAX];
-    cli_find_origin scen_origin;
-    {
+    /* The scenario, by path or name (from any directory: "default"), or the lesson's. */
+    const char *lesson_name = cli_str(&c, "lesson", NULL);
+    if (lesson_name && (c.n_pos || cli_has(&c, "failure"))) {
+        file_error_set(&c.err, "command line", 0, "--lesson", lesson_name,
+                       "--lesson NAME alone: no SCENARIO, no --failure",
+                       "a lesson flies its own scenario and failure: give --lesson or a scenario "
+                       "(with --failure), not both");
+        cli_print_error(&c);
+        return 2;
+    }
+    char scen_path[CLI_FIND_PATH_MAX] = "";
+    cli_find_origin scen_origin = CLI_FIND_PATH;
+    if (!lesson_name) {
         cli_find_roots *roots = malloc(sizeof *roots);
         file_error ferr;
         if (!roots) {
@@ -466,11 +661,41 @@ int cmd_fly(int argc, char **argv)
     const char *slow_solve = getenv("AUTOROT_FLY_TEST_SLOW_SOLVE_S");
     d.slow_solve_s = slow_solve ? fmax(atof(slow_solve), 0.0) : 0.0;
     d.async_gauge = getenv("AUTOROT_FLY_TEST_ASYNC_GAUGE") != NULL;
+    /* An input script's virtual device beside a device --input chose (`--input joystick` with
+     * the script's joystick plugged in, or none: the fallback to the keyboard). */
+    const char *test_script = getenv("AUTOROT_FLY_TEST_INPUT_SCRIPT");
+    if (!script_path && test_script && test_script[0]) script_path = test_script;
+    /* And the background H-V diagram's: a coarse one (quick, and its own cache entry), computed
+     * by a stand-in (AUTOROT_FLY_TEST_HV_EXE: the sanitizer build's tests, whose instrumented
+     * child takes 45 s), and the run ended once it is done (the first fly computes, the second
+     * reads). */
+    d.quit_after_hv = getenv("AUTOROT_FLY_TEST_QUIT_AFTER_HV") != NULL;
 
-    /* Files: the scenario (parsed here once: the window flies it), the mapping, the script, the
-     * logbook. */
-    scenario *sc;
-    if (app_load_scenario("fly", d.scenario_path, &sc)) return 2;
+    /* Files: the scenario (parsed here once: the window flies it) or the lesson and its
+     * scenario, the mapping, the script, the logbook. */
+    scenario *sc = NULL;
+    lesson *L = NULL;
+    if (lesson_name) {
+        file_error ferr;
+        L = malloc(sizeof *L);
+        sc = malloc(sizeof *sc);
+        if (!L || !sc) {
+            fprintf(stderr, "autorot fly: out of memory\n");
+            free(L);
+            free(sc);
+            return 1;
+        }
+        if (lesson_open(lesson_name, L, sc, &ferr)) { /* file, line, field, allowed values */
+            cli_report("fly", &ferr);
+            free(L);
+            free(sc);
+            return 2;
+        }
+        d.lesson = L;
+        d.scenario_path = sc->path;
+    } else if (app_load_scenario("fly", d.scenario_path, &sc)) {
+        return 2;
+    }
     d.scenario = sc;
     if (d.failure == FLY_FAILURE_RANDOM && d.failure_max_s >= sc->time_limit_s) {
         char v[64], allowed[96];
@@ -483,13 +708,22 @@ int cmd_fly(int argc, char **argv)
         free(sc);
         return 2;
     }
+    if (d.record_path && L && !strcmp(d.record_path, L->path)) {
+        file_error_set(&c.err, "command line", 0, "--record", d.record_path,
+                       "a file other than the lesson", "would overwrite the lesson file");
+        cli_print_error(&c);
+        free(sc);
+        free(L);
+        return 2;
+    }
     /* The files it reads and writes (cli_files.h), the outputs before the flight that writes
      * them: --record is copied after each flight, --screenshot on exit. */
     static const char *const png[] = {".png", NULL};
     const char *mapping_given = cli_str(&c, "mapping", NULL);
     cli_files *files = calloc(1, sizeof *files);
     const int bad_file =
-        !files || cli_files_scenario(&c, files, sc) ||
+        !files || (L && cli_files_input(&c, files, "--lesson", L->path)) ||
+        cli_files_scenario(&c, files, sc) ||
         (d.hv_path && cli_files_input(&c, files, "--hv", d.hv_path)) ||
         (script_path && cli_files_input(&c, files, "--input", script_path)) ||
         (mapping_given && !d.calibrate && cli_files_input(&c, files, "--mapping", mapping_given)) ||
@@ -499,12 +733,17 @@ int cmd_fly(int argc, char **argv)
     if (bad_file) {
         cli_print_error(&c);
         free(sc);
+        free(L);
         return 2;
     }
     /* The H-V inset: --hv's file read now rather than at the window (one yet to be written is
      * left out, with a note), --no-hv none, else each scenario's from the cache (fly_hv_lookup,
      * when the window loads it). */
-    fly_hv hv = {.hv_path = d.hv_path, .off = cli_has(&c, "no-hv"), .aero = d.aero};
+    fly_hv hv = {.hv_path = d.hv_path,
+                 .off = cli_has(&c, "no-hv"),
+                 .aero = d.aero,
+                 .coarse = getenv("AUTOROT_FLY_TEST_HV_COARSE") != NULL,
+                 .exe = getenv("AUTOROT_FLY_TEST_HV_EXE")};
     fly_logbook *flb = NULL; /* open from below: closed on every way out */
     d.hv_inset = true;
     if (d.hv_path || hv.off) {
@@ -512,6 +751,7 @@ int cmd_fly(int argc, char **argv)
             .cmd = "fly", .hv_path = d.hv_path, .off = hv.off, .scenario_path = d.scenario_path};
         if (hv_source_open(&hv.src, &hd)) {
             free(sc);
+            free(L);
             return 2;
         }
         d.hv_inset = hv.src.kind != HV_SOURCE_OFF;
@@ -519,6 +759,7 @@ int cmd_fly(int argc, char **argv)
         d.hv_n = hv.src.n;
     }
     d.hv_lookup = fly_hv_lookup;
+    d.hv_poll = fly_hv_poll;
     d.hv_lookup_ctx = &hv;
     int rc = 1;
     input_mapping mapping;
@@ -532,7 +773,8 @@ int cmd_fly(int argc, char **argv)
     }
     d.mapping = &mapping;
     d.mapping_out = mapping_out;
-    if (fly_scenario_list(d.scenario_path, scen_origin, &next, &n_next)) {
+    if (L ? fly_lesson_list(L, &next, &n_next)
+          : fly_scenario_list(d.scenario_path, scen_origin, &next, &n_next)) {
         fprintf(stderr, "autorot fly: out of memory\n");
         goto done;
     }
@@ -580,7 +822,8 @@ int cmd_fly(int argc, char **argv)
     fprintf(stderr, "autorot fly: logbook %s, trainee %s\n", fly_logbook_path(flb),
             fly_logbook_trainee(flb));
     d.logbook = flb;
-    if (d.failure == FLY_FAILURE_RANDOM && !cli_has(&c, "seed"))
+    if ((d.failure == FLY_FAILURE_RANDOM || (L && L->failure.kind == LESSON_FAILURE_RANDOM)) &&
+        !cli_has(&c, "seed"))
         fprintf(stderr, "autorot fly: random failure seed %llu (--seed to fly it again)\n",
                 (unsigned long long)d.seed);
 
@@ -624,6 +867,7 @@ int cmd_fly(int argc, char **argv)
     }
     fly_result res;
     rc = fly_run(&d, &res);
+    fly_hv_end(&hv); /* a diagram still computing is stopped at quit */
     /* What the window queued for the logbook written before the summary says where. */
     char lb_path[LOGBOOK_PATH_MAX], lb_trainee[LOGBOOK_TEXT_MAX];
     snprintf(lb_path, sizeof lb_path, "%s", fly_logbook_path(flb));
@@ -647,7 +891,9 @@ done:
     input_script_free(&script);
     for (int i = 0; i < n_next; i++) free(next[i]);
     free(next);
+    fly_hv_end(&hv);
     hv_source_free(&hv.src);
     free(sc);
+    free(L);
     return rc;
 }

@@ -14,14 +14,21 @@
  *   QUIT from anywhere (Q, Esc where it is not pause or back, the window closed)
  *
  * RETRY (R) and NEXT (N) end the flight wherever it is and go through SOLVING (NEXT through the
- * next scenario's BRIEFING first); SOLVING waits for the background job (the ghost's solve for
- * a new scenario, the live ghost's planner for every flight, the finish of the flight before)
- * with its progress on screen, and Escape quits from it. The job runs while the briefing is
- * read, and the flight's finish (its recording committed, the deterministic re-plan of that
- * recording for the E*(t) history and the safe landing's loss, the debrief figures, the
- * logbook entry) from its touchdown on, behind the verdict; DEBRIEF_COMPUTING shows what is
- * left of it. With --clock steps (tests) a screen that waits for the job waits within its
- * frame: the frames are the same on any machine.
+ * next scenario's, or the syllabus's next lesson's, BRIEFING first); SOLVING waits for the
+ * background job (the ghost's solve for a new scenario, the live ghost's planner for every flight,
+ * the finish of the flight before) with its progress on screen, and Escape quits from it. The job
+ * runs while the briefing is read, and the flight's finish (its recording committed, the
+ * deterministic re-plan of that recording for the E*(t) history and the safe landing's loss, the
+ * debrief figures, the logbook entry) from its touchdown on, behind the verdict; DEBRIEF_COMPUTING
+ * shows what is left of it. With --clock steps (tests) a screen that waits for the job waits within
+ * its frame: the frames are the same on any machine.
+ *
+ * A lesson (fly_def.lesson) changes what the screens show, not their table: the BRIEFING its
+ * briefing and standards, FLYING its callouts (app/lesson/lesson_callouts.h, fed each telemetry
+ * row as it is flown, a warning with the sound_cue port), DEBRIEF a first page with its grade
+ * (each standard measured against its tolerance, met or missed, the grade on its scale, at most
+ * three tips), made on the finish job from the flight's recording (app/lesson/lesson_fly.h, as
+ * `autorot grade --pilot recorded:` makes it) before the re-plan; N the syllabus's next lesson.
  *
  * The shell (app/fly/fly_shell.c, or a test) drives it each frame:
  *     cockpit_handle(c, cmd)  for each command of the frame's events (cockpit_key_command);
@@ -30,6 +37,8 @@
  *     cockpit_draw(c, &view)  a picture (pixels) or a 3D frame (render_frame) to present.
  * and reaches the SDL side through the ports it gives at create (the devices' reset at a new
  * flight, a new helicopter for the scene, a new mapping after the calibration, the sound).
+ * The H-V inset's diagram comes from fly_def's hooks: hv_lookup at each scenario, hv_poll at
+ * each cockpit_advance (cmd_fly computes a missing one on a runner of its own).
  * Adding a screen: a value in cockpit_screen and its row in cockpit_screens.c (name, command,
  * update, draw); go to it from another row's entries with cockpit_go.
  *
@@ -107,6 +116,7 @@ typedef struct cockpit_devices {
     char keys[INPUT_KEY_ACTIONS][32]; /* each action's first key, as SDL names it */
     int axes;                         /* the open joystick's raw axes (calibration) */
     int raw[INPUT_JOYSTICK_AXES];
+    char fallback[96]; /* "no joystick found": --input's device missing, the keyboard flies */
 } cockpit_devices;
 
 /* The SDL side's services. ctx is the shell's; every entry may be NULL (a test: nothing). */
@@ -125,6 +135,9 @@ typedef struct cockpit_ports {
     void (*sound_update)(void *ctx, const session *s, bool active);
     void (*sound_command)(void *ctx, cockpit_command cmd, double clock_s);
     bool (*sound_notice)(void *ctx, double clock_s, char *text, size_t text_size);
+    /* A lesson's warning called out on the HUD (a gate outside, an exceedance held, a late
+     * entry, the recovery call): its chime. */
+    void (*sound_cue)(void *ctx, double clock_s);
 } cockpit_ports;
 
 /* What to present this frame: a picture the size of the window, or the 3D scene and HUD. */

@@ -66,6 +66,14 @@ typedef enum fly_failure {
  * the run; NULL and 0 for none) and *note (the inset's words when there is none, or NULL). */
 typedef void (*fly_hv_lookup_fn)(void *ctx, const scenario *sc, const render_hv_point **points,
                                  int *n, const char **note);
+/* Asked each frame (the window's thread, the same ctx): what the background computation of the
+ * scenario's diagram has brought (cmd_fly's, app/view/hv_background.h). Sets *points, *n and
+ * *note as the lookup does when they change ("H-V diagram: computing (boundary 0/12)", then the
+ * diagram); returns true on the frame the computation finished (done or failed). */
+typedef bool (*fly_hv_poll_fn)(void *ctx, const render_hv_point **points, int *n,
+                               const char **note);
+
+struct lesson; /* app/lesson/lesson.h */
 
 /* Filled by fly_def_default, then changed field by field. */
 typedef struct fly_def {
@@ -96,12 +104,22 @@ typedef struct fly_def {
     bool hv_inset; /* false: no inset (--no-hv, or --hv names a file not written yet; default
                       true) */
     fly_hv_lookup_fn hv_lookup; /* NULL: hv for every scenario */
-    void *hv_lookup_ctx;
+    fly_hv_poll_fn hv_poll;     /* NULL: nothing computed in the background */
+    void *hv_lookup_ctx;        /* both's */
     /* The briefing shown before a scenario's first flight (default true), until Enter. Its
      * text: NULL (default) for the scenario's name, description and the keys; a lesson sets
      * its own (lines separated by '\n'). */
     bool briefing;
     const char *briefing_text;
+    /* A lesson (app/lesson/lesson.h: lesson_open's, the caller's; scenario is its scenario with
+     * the lesson applied), or NULL (default): a free flight. The briefing shows its briefing
+     * and standards (briefing_text is not used); the engine fails as it says (at its time; at a
+     * time drawn in its window, the draw seed + 0, + 1, ... for the flights in turn; or on F);
+     * the HUD calls out its gates and exceedances as they come, a warning with the sound's cue;
+     * the finish grades the flight from its recording as `autorot grade` does (the summary's
+     * "lesson"), the debrief's first page; N flies the next lesson: scenarios then lists
+     * lesson files (the syllabus, lesson_list's order), scenario_path the lesson's. */
+    const struct lesson *lesson;
     input_choice input;
     int input_index;
     const input_script *script;   /* --input script:FILE, or NULL */
@@ -121,6 +139,7 @@ typedef struct fly_def {
     bool async_gauge;    /* test hook: the in-flight gauge's planner on its own thread, as the
                             real clock's, beside a --clock steps flight */
     bool empty_scene;    /* bench_fly's floor: clear and present only, no scene, no HUD */
+    bool quit_after_hv;  /* test hook: quit on the frame the background H-V diagram finished */
     bool mute;           /* --mute: start with the sound off (M turns it on) */
     double volume;       /* --volume: the sound's volume, 0 to 1 (default 1) */
 } fly_def;
@@ -148,8 +167,16 @@ typedef struct fly_result {
     double flight_s, flight_wall_s; /* flight time flown, and the wall time it took (unpaused) */
     /* Frames that showed each notice (what the HUD told the trainee). */
     long notice_move, notice_pickup, notice_unplugged, notice_paused, notice_slow, notice_sound;
+    /* A lesson's callouts: the events called (every flight), the warnings cued with a sound,
+     * and the frames that showed one. */
+    long callouts, callout_cues, callout_frames;
     fly_audio_stats audio; /* the sound's device and figures */
     char device[192];
+    /* --input joystick or gamepad found no such device at the start: the keyboard flew (a
+     * device plugged in later takes over). asked is what --input chose ("joystick",
+     * "gamepad:1"); empty without a fallback. */
+    char input_asked[32];
+    char input_fallback_reason[160];
     char recording[1100];
     bool calibrated;
     char calibration_path[1024];

@@ -28,7 +28,7 @@
  * per plan, and the plans that failed, were too short, or said "no safe landing" without a
  * solve (the height-rate bound). The floor, measured in the same run: one warm re-plan of a
  * fixed nearby state (the default failure's state 1 kt faster, from the plan of the state
- * itself), the median of ten; latency is printed as a ratio to it. Budgets (DESIGN.md):
+ * itself), the median of ten; latency is printed as a ratio to it. Budgets (docs/performance.md):
  * latency p50 <= 50 ms and p99 <= 150 ms, gauge age <= 0.3 s at p99, unknown time <= 0.3 s in
  * any flight, on the 2-core development machine; the async figures are wall-clock ones, so run
  * it on a quiet machine, or read the emulated ones. The plans are on the live ghost's 60

@@ -57,14 +57,23 @@ set_property(TEST test_live_ghost_crashes APPEND PROPERTY ENVIRONMENT
   "AUTOROT_BIN=$<TARGET_FILE:autorot>")
 set_property(TEST test_live_ghost_crashes APPEND PROPERTY LABELS heavy)
 
-# The syllabus and the grade through the executable and the lesson library: every lesson file
-# loads and sources its numbers, bad lessons exit 2, the reference pilots' grades, a lesson's
-# recording graded headless to the replay's grade byte for byte, a format 2 recording replayed
-# (flight-test and hold pilots, and the optimal pilot's 3 ft hovering autorotation: one solve; a
-# few seconds).
+# The syllabi and the grade through the executable and the lesson library: every lesson file
+# of both helicopters loads and sources its numbers, the list grouped by helicopter, bad lessons
+# exit 2, the reference pilots' grades (the S-58's and the R22's rows), a lesson's recording
+# graded headless to the replay's grade byte for byte, a format 2 recording replayed
+# (flight-test and hold pilots, and the optimal pilot's 3 ft hovering autorotations: one solve
+# each; a few seconds).
 autorot_test(test_lessons_cli SOURCES test_lessons_cli.c LIBS autorot_app_lesson autorot_logbook
-  PkgConfig::JANSSON TIMEOUT 300)
-set_property(TEST test_lessons_cli APPEND PROPERTY ENVIRONMENT "AUTOROT_BIN=$<TARGET_FILE:autorot>")
+  PkgConfig::JANSSON TIMEOUT 300 ARGS -grade_the_r22_optimal_pilot)
+# The optimal pilot's rows of the R22's table: three lessons flown by the live planner (about
+# 35 s of processor time in release). Label "heavy": the live optimal pilot's grading runs in
+# test_lessons_cli's hovering autorotations, under ASan too.
+autorot_test_entry(test_lessons_cli_r22_optimal test_lessons_cli TIMEOUT 600
+  ARGS grade_the_r22_optimal_pilot)
+set_property(TEST test_lessons_cli_r22_optimal APPEND PROPERTY LABELS heavy)
+foreach(t test_lessons_cli test_lessons_cli_r22_optimal)
+  set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "AUTOROT_BIN=$<TARGET_FILE:autorot>")
+endforeach()
 add_dependencies(test_lessons_cli autorot)
 
 # autorot logbook through the executable: import, list, show (figures remade: one ghost solve),
@@ -78,14 +87,15 @@ add_dependencies(test_logbook_cli autorot)
 # The H-V cache (app/view/hv_cache.h): its logic against tests/app/fake_hv.sh (milliseconds), a
 # real coarse diagram through the executable (about 2.5 s of processor time in release), and
 # replay and debrief reading a seeded cache (two debriefs' solves, a few seconds). The cancel
-# from a worker thread is its own executable of the same source, labelled "threads" (so that
-# ThreadSanitizer's build makes it without the autorot executable).
+# from a worker thread and the window's background (hv_background.h: its own runner) are their
+# own entry of the same source, labelled "threads" (so that ThreadSanitizer's build makes it
+# without the autorot executable).
 autorot_test(test_hv_cache SOURCES test_hv_cache.c LIBS autorot_app_view PkgConfig::JANSSON
-  TIMEOUT 600 ARGS -cancelled_from_another_thread)
+  TIMEOUT 600 ARGS -cancelled_from_another_thread -the_background_computes_cancels_and_moves_on)
 set_property(TEST test_hv_cache APPEND PROPERTY ENVIRONMENT "AUTOROT_BIN=$<TARGET_FILE:autorot>")
 add_dependencies(test_hv_cache autorot)
 autorot_test(test_hv_cache_thread SOURCES test_hv_cache.c LIBS autorot_app_view PkgConfig::JANSSON
-  TIMEOUT 120 ARGS cancelled_from_another_thread)
+  TIMEOUT 120 ARGS cancelled_from_another_thread the_background_computes_cancels_and_moves_on)
 set_property(TEST test_hv_cache_thread APPEND PROPERTY LABELS threads)
 add_dependencies(autorot_threaded_tests test_hv_cache_thread)
 

@@ -20,7 +20,11 @@
  *  - the honest debrief: a dive and a held collective flown to a crash, their debrief words,
  *    summary and logbook entry exactly what `autorot sim --live-ghost` says of the recording;
  *  - a broken scenario in the list (exit 2), a debrief figure that cannot be written (said,
- *    exit 1), the window answering events while the ghost is solved.
+ *    exit 1), the window answering events while the ghost is solved;
+ *  - a lesson (straight-in) from its briefing (Enter) to its graded debrief: the callouts on
+ *    the HUD, a warning's chime under the disk driver, the summary's grade byte for byte what
+ *    `autorot grade --pilot recorded:` gives its recording, the logbook's grade rows and
+ *    progress.
  * AUTOROT_REGEN_GOLDEN=1 rewrites the golden screenshot (look at it before committing). */
 #define _POSIX_C_SOURCE 200809L
 #include "testkit.h"
@@ -622,6 +626,181 @@ TEST(keyboard_fallback)
     }
     json_decref(j);
     free_rows(&rw);
+    free(r);
+}
+
+/* --input joystick or gamepad with no such device: the keyboard flies, said on stderr and in
+ * the summary's input_fallback; with the device there (SDL's virtual joystick, attached by an
+ * input script beside --input's choice: AUTOROT_FLY_TEST_INPUT_SCRIPT), no fallback. */
+TEST(input_device_fallback_is_said)
+{
+    char log[400], none[400], stick[400], args[2000];
+    fresh_dir(log, sizeof log, "log-fallback");
+    snprintf(none, sizeof none, "%s/no-device.json", tmp);
+    snprintf(stick, sizeof stick, "%s/stick.json", tmp);
+    write_text(none, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                     " \"device\": {\"kind\": \"none\"}, \"events\": []}\n");
+    write_text(stick, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                      " \"device\": {\"kind\": \"joystick\"}, \"events\": []}\n");
+    static const struct {
+        const char *input, *script, *reason; /* reason NULL: no fallback */
+    } cases[] = {
+        {"joystick", "none", "no joystick found"},
+        {"gamepad:1", "none", "no gamepad 1 found"},
+        {"joystick", "stick", NULL},
+        /* A joystick SDL knows no game-controller layout for is not a gamepad. */
+        {"gamepad", "stick", "no gamepad found (1 other device plugged in)"},
+    };
+    cli_result *r = malloc(sizeof *r);
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        setenv("AUTOROT_FLY_TEST_INPUT_SCRIPT", strcmp(cases[i].script, "none") ? stick : none, 1);
+        snprintf(args, sizeof args,
+                 "fly scenarios/default.json --no-briefing --input %s --clock steps --logbook "
+                 "'%s/logbook.sqlite' --max-frames 20 --size 320x180 --no-ghost --no-live-ghost "
+                 "--no-hv --mute",
+                 cases[i].input, log);
+        json_t *j = fly_json(args, 0, r);
+        const json_t *fb = json_object_get(j, "input_fallback");
+        if (cases[i].reason) {
+            CHECK_MSG(strstr(r->err, cases[i].reason) && strstr(r->err, "flying on the keyboard"),
+                      "--input %s: %s", cases[i].input, r->err);
+            CHECK_MSG(json_is_object(fb), "--input %s: no input_fallback", cases[i].input);
+            CHECK_STR(json_string_value(json_object_get(fb, "asked")), cases[i].input);
+            CHECK_STR(json_string_value(json_object_get(fb, "used")), "keyboard");
+            CHECK_STR(json_string_value(json_object_get(fb, "reason")), cases[i].reason);
+            if (j) CHECK_STR(str(j, "input_device"), "keyboard");
+        } else {
+            CHECK_MSG(json_is_null(fb), "--input %s: a fallback with the device there",
+                      cases[i].input);
+            CHECK(!strstr(r->err, "flying on the keyboard"));
+            if (j) CHECK(strstr(str(j, "input_device"), "joystick 0: autorot script") != NULL);
+        }
+        json_decref(j);
+    }
+    unsetenv("AUTOROT_FLY_TEST_INPUT_SCRIPT");
+    free(r);
+}
+
+/* The H-V inset's diagram computed in the background the first time (an empty cache; a coarse
+ * diagram, 10 trapezoidal intervals, its own cache entry: AUTOROT_FLY_TEST_HV_COARSE), the
+ * window flying on meanwhile, the run ended once it is kept (AUTOROT_FLY_TEST_QUIT_AFTER_HV);
+ * the second window reads it and computes nothing; a truncated entry is not trusted: computed
+ * again in the background, and cancelled at the quit with nothing left behind. */
+TEST(the_hv_diagram_is_computed_in_the_background)
+{
+    char log[400], cache[400], script[400], args[2000];
+    fresh_dir(log, sizeof log, "log-hv");
+    fresh_dir(cache, sizeof cache, "cache-hv");
+    snprintf(script, sizeof script, "%s/hv-keys.json", tmp);
+    write_text(script, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+                       " \"device\": {\"kind\": \"none\"}, \"events\": []}\n");
+    /* ctest's own (an empty cache, AUTOROT_HV_COMPUTE=0) given back at the end. */
+    char was_cache[600] = "", was_compute[16] = "";
+    if (getenv("XDG_CACHE_HOME"))
+        snprintf(was_cache, sizeof was_cache, "%s", getenv("XDG_CACHE_HOME"));
+    if (getenv("AUTOROT_HV_COMPUTE"))
+        snprintf(was_compute, sizeof was_compute, "%s", getenv("AUTOROT_HV_COMPUTE"));
+    /* Mesa keeps its compiled shaders in the XDG cache too: they stay in ctest's (a cold one
+     * makes the window's first frame a second long, which is not the diagram's doing). */
+    char mesa[700];
+    snprintf(mesa, sizeof mesa, "%s", was_cache[0] ? was_cache : tmp);
+    setenv("MESA_SHADER_CACHE_DIR", mesa, 1);
+    setenv("XDG_CACHE_HOME", cache, 1);
+    setenv("AUTOROT_HV_COMPUTE", "1", 1); /* ctest's 0 computes nothing */
+    setenv("AUTOROT_FLY_TEST_HV_COARSE", "1", 1);
+    setenv("AUTOROT_FLY_TEST_QUIT_AFTER_HV", "1", 1);
+    /* The sanitizer build: the diagram's child is tests/app/fake_hv.sh taking 3 s (the real,
+     * instrumented one takes 45 s there; test_hv_cache runs it), the window's side as it is. */
+    const char *fake = getenv("AUTOROT_TEST_FAKE_HV");
+    if (fake && fake[0]) {
+        char diagram[600];
+        snprintf(diagram, sizeof diagram, "%s/tests/app/data/hv-s58.json",
+                 getenv("AUTOROT_SOURCE_DIR") ? getenv("AUTOROT_SOURCE_DIR") : ".");
+        setenv("AUTOROT_FLY_TEST_HV_EXE", fake, 1);
+        setenv("FAKE_HV_MODE", "wait", 1);
+        setenv("FAKE_HV_WAIT_S", "3", 1);
+        setenv("FAKE_HV_DIAGRAM", diagram, 1);
+    }
+    /* The real clock: the frames the display paces, whatever the diagram takes (2 to 20 s
+     * here); at most 20000 of them (a bound the test's timeout would meet first). */
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --no-briefing --input 'script:%s' --clock real "
+             "--logbook '%s/logbook.sqlite' --max-frames 20000 --size 320x180 --no-ghost "
+             "--no-live-ghost --mute",
+             script, log);
+    cli_result *r = malloc(sizeof *r);
+    json_t *j = fly_json(args, 0, r);
+    unsetenv("AUTOROT_FLY_TEST_QUIT_AFTER_HV");
+    char entry[1000] = "";
+    if (j) {
+        const json_t *bg = json_object_get(j, "hv_background");
+        const double wall = num(bg, "wall_s"), frames = num(bg, "frames");
+        const double gap_ms = num(bg, "frame_gap_max_ms");
+        printf("     computed in %.1f s, %.0f frames meanwhile (%.0f a second), longest gap "
+               "%.0f ms, the inset's last words: computing (%s)\n",
+               wall, frames, frames / wall, gap_ms, str(bg, "progress"));
+        CHECK_STR(str(j, "hv_source"), "computed");
+        CHECK_STR(str(bg, "state"), "done");
+        CHECK(num(bg, "computations") == 1);
+        snprintf(entry, sizeof entry, "%s", str(j, "hv"));
+        CHECK_MSG(strncmp(entry, cache, strlen(cache)) == 0, "the entry %s", entry);
+        CHECK(num(j, "hv_boundary_points") >= 12); /* the two hover points and 12 heights */
+        CHECK(num(j, "hv_compute_s") == wall);
+        /* The window answered throughout: a diagram computed on the window's thread, or queued
+         * behind it, would give a frame or two and a gap as long as the computation. 10 frames
+         * a second is a sixth of the display's 60 on a loaded machine; the longest gap (the
+         * flight's first frame, loaded) well under half the computation. */
+        CHECK_MSG(frames >= 10.0 * wall, "%.0f frames in %.1f s", frames, wall);
+        CHECK_MSG(gap_ms < 0.5e3 * wall, "a %.0f ms gap in %.1f s", gap_ms, wall);
+        /* The inset followed the child's stages ("hover points 0/2", "boundary 0/12"...). */
+        CHECK(strstr(str(bg, "progress"), "/") != NULL);
+        CHECK(strstr(r->err, "computing the H-V diagram of the inset in the background"));
+        CHECK(strstr(r->err, "kept as"));
+    }
+    json_decref(j);
+    /* The second window: from the cache, nothing computed. */
+    snprintf(args, sizeof args,
+             "fly scenarios/default.json --no-briefing --input 'script:%s' --clock steps "
+             "--logbook '%s/logbook.sqlite' --max-frames 30 --size 320x180 --no-ghost "
+             "--no-live-ghost --mute",
+             script, log);
+    j = fly_json(args, 0, r);
+    if (j) {
+        CHECK_STR(str(j, "hv_source"), "cache");
+        CHECK_STR(str(j, "hv"), entry);
+        CHECK(json_is_null(json_object_get(j, "hv_background")));
+        CHECK(!strstr(r->err, "computing the H-V diagram"));
+    }
+    json_decref(j);
+    /* A truncated entry: not used, said so, computed again, and the computation cancelled at
+     * the quit (30 frames, well before the diagram): no temporary left, the entry as it was. */
+    char cmd[1200];
+    snprintf(cmd, sizeof cmd, "truncate -s 1000 '%s'", entry);
+    CHECK(system(cmd) == 0);
+    j = fly_json(args, 0, r);
+    if (j) {
+        CHECK_MSG(strstr(r->err, "not whole JSON"), "%s", r->err);
+        CHECK(strstr(r->err, "computing the H-V diagram of the inset in the background"));
+        CHECK(strstr(r->err, "cancelled at quit"));
+        CHECK_STR(str(j, "hv_source"), "none");
+        const json_t *bg = json_object_get(j, "hv_background");
+        CHECK_STR(str(bg, "state"), "cancelled");
+    }
+    json_decref(j);
+    snprintf(cmd, sizeof cmd, "test \"$(ls -A '%s/autorot')\" = \"$(basename '%s')\"", cache,
+             entry);
+    CHECK_MSG(system(cmd) == 0, "the cache holds more than its entry");
+    unsetenv("AUTOROT_FLY_TEST_HV_COARSE");
+    unsetenv("AUTOROT_FLY_TEST_HV_EXE");
+    unsetenv("MESA_SHADER_CACHE_DIR");
+    if (was_compute[0])
+        setenv("AUTOROT_HV_COMPUTE", was_compute, 1);
+    else
+        unsetenv("AUTOROT_HV_COMPUTE");
+    if (was_cache[0])
+        setenv("XDG_CACHE_HOME", was_cache, 1);
+    else
+        unsetenv("XDG_CACHE_HOME");
     free(r);
 }
 
@@ -1444,6 +1623,167 @@ TEST(the_window_answers_while_the_ghost_solves)
     free(r);
 }
 
+/* ---- A lesson ------------------------------------------------------------------------------ */
+
+/* The JSON text of a grade as lesson_grade_dumps writes it (compact, in order, 10 digits). */
+static char *grade_text(const json_t *g)
+{
+    return json_dumps(g, JSON_COMPACT | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(10));
+}
+
+/* straight-in flown in the window through its briefing (Enter at 0.5 s: the flight's first
+ * 1/60 s is frame 30's), by the flight-test pilot's controls on the virtual stick, one second
+ * late: the pilot's own 0.5 s and its lowering put the entry 1.0 s after the flight-test
+ * pilot's 0.64 s, past the standard's 1.5 s, so that the HUD calls the late entry (a warning:
+ * the chime). The controls come from `autorot grade --pilot flight-test --logbook`, which
+ * records them; flown open loop a second late they meet another flight than theirs (it ends in
+ * a crash): the test is the window's lesson, not the flying. Under SDL's disk driver the chime's first note (1568 Hz) is heard from the
+ * block the window handed it in. Then the verdict's 2 s and the graded debrief; the summary's
+ * "lesson" is byte for byte what `autorot grade --pilot recorded:` gives the window's
+ * recording, and the logbook has the flight's grade rows and its progress. */
+TEST(a_lesson_from_the_briefing_to_the_graded_debrief)
+{
+    char ref[400], log[400], rec[600], script[400], raw[400], args[2400];
+    fresh_dir(ref, sizeof ref, "lesson-ref");
+    fresh_dir(log, sizeof log, "lesson-log");
+    snprintf(args, sizeof args,
+             "grade straight-in --pilot flight-test --logbook='%s/logbook.sqlite' --trainee "
+             "reference -o '%s/grade.json'",
+             ref, ref);
+    cli_result *r = malloc(sizeof *r);
+    cli_run(r, tmp, args);
+    CHECK_MSG(r->status == 0, "%s", r->err);
+    CHECK(logbook_recording(ref, rec, sizeof rec) == 1);
+    rows ft;
+    CHECK(read_rows(rec, &ft) == 0 && ft.n > 25000);
+    snprintf(script, sizeof script, "%s/lesson-script.json", tmp);
+    FILE *f = fopen(script, "w");
+    CHECK(f != NULL);
+    if (!f || ft.n == 0) {
+        free(r);
+        return;
+    }
+    /* Flight time t at frame k >= 30: (k - 29)/60 at its end, (k - 30)/60 at its start. */
+    const double late_s = 1.0, fail_s = 3.0;
+    fprintf(f, "{\"format\": \"autorot-input-script\", \"format_version\": 1,\n"
+               " \"device\": {\"kind\": \"joystick\", \"axes\": 4, \"buttons\": 4},\n"
+               " \"events\": [{\"t_s\": 0.5, \"key\": \"Return\"}");
+#define AXC(k) (2.0 * (ft.coll[k] - COLL_MIN) / (COLL_MAX - COLL_MIN) - 1.0)
+#define AXY(k) (2.0 * (ft.cyc[k] - CYC_MIN) / (CYC_MAX - CYC_MIN) - 1.0)
+    /* Off the trim at the flight's second frame (the device takes the controls over once it
+     * moves onto them), then the controls. */
+    fprintf(f, ",\n  {\"t_s\": %.9f, \"axis\": 2, \"value\": %.6f}", 31.0 / 60.0, AXC(0) - 0.2);
+    fprintf(f, ",\n  {\"t_s\": %.9f, \"axis\": 1, \"value\": %.6f}", 31.0 / 60.0, AXY(0) - 0.2);
+    long frames = 0;
+    for (long k = 32;; k++) {
+        const double t = (double)(k - 30) / 60.0;
+        const double t_ft = t < fail_s ? t : (t < fail_s + late_s ? fail_s : t - late_s);
+        const long step = (long)(t_ft * 1000.0 + 1e-9);
+        if (step >= ft.n) break;
+        fprintf(f, ",\n  {\"t_s\": %.9f, \"axis\": 2, \"value\": %.6f}", k / 60.0, AXC(step));
+        fprintf(f, ",\n  {\"t_s\": %.9f, \"axis\": 1, \"value\": %.6f}", k / 60.0, AXY(step));
+        frames = k;
+    }
+#undef AXC
+#undef AXY
+    fprintf(f, "]}\n");
+    fclose(f);
+    free_rows(&ft);
+    /* The briefing, the flight (the session ends at the touchdown or the flight-test pilot's
+     * last step, whichever first), the verdict's 120 frames, the debrief's first frames. */
+    snprintf(raw, sizeof raw, "%s/lesson.raw", tmp);
+    setenv("SDL_AUDIODRIVER", "disk", 1);
+    setenv("SDL_DISKAUDIOFILE", raw, 1);
+    snprintf(args, sizeof args,
+             "fly --lesson straight-in --input 'script:%s' --mapping '%s' --clock steps "
+             "--logbook '%s/logbook.sqlite' --trainee ann --max-frames %ld --size 320x180 "
+             "--no-ghost --no-live-ghost",
+             script, mapping_linear, log, frames + 60 + 120 + 20);
+    json_t *j = fly_json(args, 0, r);
+    setenv("SDL_AUDIODRIVER", "dummy", 1);
+    unsetenv("SDL_DISKAUDIOFILE");
+    const json_t *g = json_object_get(j, "lesson");
+    CHECK_MSG(json_is_object(g), "no lesson in the summary: %s", r->err);
+    if (!j || !json_is_object(g)) {
+        json_decref(j);
+        free(r);
+        return;
+    }
+    CHECK_STR(str(j, "last_screen"), "debrief");
+    CHECK_STR(str(j, "lesson_grading"), "done");
+    CHECK(json_is_true(json_object_get(j, "complete")));
+    CHECK_STR(str(g, "lesson"), "straight-in");
+    /* The late entry: measured 1.0 s after the flight-test pilot's, missed; called on the HUD
+     * with its chime. */
+    const json_t *entry = json_array_get(json_object_get(g, "standards"), 0);
+    CHECK_STR(str(entry, "name"), "entry");
+    CHECK_NEAR(num(entry, "measured"), 0.635 + late_s, 0.03); /* two frames */
+    CHECK(json_is_false(json_object_get(entry, "met")));
+    CHECK(num(j, "callouts_called") >= 1 && num(j, "callout_chimes") >= 1);
+    CHECK(num(json_object_get(j, "notice_frames"), "callouts") >= 60);
+    printf("     grade %.0f (%s), verdict %s; %.0f callouts, %.0f chimes\n", num(g, "grade"),
+           str(g, "grade_words"), str(j, "verdict"), num(j, "callouts_called"),
+           num(j, "callout_chimes"));
+    /* The chime under the disk driver: its first note in the 100 ms after the block that
+     * started it (within one 512-frame buffer), 20 dB over that band before it. */
+    const json_t *a = audio_of(j);
+    CHECK_STR(str(a, "device"), "disk");
+    CHECK(num(a, "chimes") == num(j, "callout_chimes"));
+    const double cf = num(a, "first_chime_frame"), fs = num(a, "sample_rate_hz");
+    size_t n = 0;
+    bool same = false;
+    float *x = read_disk_audio(raw, 2, &n, &same);
+    CHECK(x != NULL);
+    if (x && cf > 0.5 * fs && cf + 512 + 0.1 * fs < (double)n) {
+        const size_t w = (size_t)(0.1 * fs);
+        const double on = tk_tone(x + (size_t)cf + 512, w, fs, 1568.0);
+        const double off = tk_tone(x + (size_t)(cf - 0.35 * fs), w, fs, 1568.0);
+        printf("     chime at 1568 Hz: %.4f, the 100 ms before it a quarter second: %.5f\n", on,
+               off);
+        CHECK(on > 0.05 && on > 10.0 * off);
+    } else {
+        CHECK_MSG(false, "the chime at frame %.0f of %zu: its window does not fit", cf, n);
+    }
+    free(x);
+    /* The grade of the window's recording headless: the same bytes. */
+    char rec2[600];
+    CHECK(logbook_recording(log, rec2, sizeof rec2) == 1);
+    snprintf(args, sizeof args, "grade straight-in --pilot 'recorded:%s'", rec2);
+    cli_result *h = malloc(sizeof *h);
+    json_t *hj = fly_json(args, 0, h);
+    json_t *p = json_deep_copy(json_array_get(json_object_get(hj, "pilots"), 0));
+    if (p) {
+        json_object_del(p, "pilot");
+        json_object_del(p, "run");
+    }
+    char *ta = grade_text(g), *tb = p ? grade_text(p) : NULL;
+    CHECK_MSG(ta && tb && !strcmp(ta, tb), "window:\n%s\nautorot grade:\n%s", ta, tb);
+    free(ta);
+    free(tb);
+    json_decref(p);
+    json_decref(hj);
+    /* The logbook: the flight with its lesson, grade and one row a standard; progress. */
+    snprintf(args, sizeof args, "logbook show 1 --json --no-remake --logbook '%s/logbook.sqlite'",
+             log);
+    json_t *shown = fly_json(args, 0, h);
+    const json_t *flight = json_object_get(shown, "flight");
+    CHECK_STR(str(flight, "lesson"), "straight-in");
+    CHECK_STR(str(flight, "trainee"), "ann");
+    const json_t *grades = json_object_get(shown, "grades");
+    CHECK_MSG(json_array_size(grades) == json_array_size(json_object_get(g, "standards")),
+              "%zu grade rows", json_array_size(grades));
+    json_decref(shown);
+    snprintf(args, sizeof args, "logbook progress --json --logbook '%s/logbook.sqlite'", log);
+    json_t *pr = fly_json(args, 0, h);
+    const json_t *l0 = json_array_get(json_object_get(pr, "lessons"), 0);
+    CHECK_STR(str(l0, "lesson"), "straight-in");
+    CHECK(num(l0, "attempts") == 1);
+    json_decref(pr);
+    json_decref(j);
+    free(h);
+    free(r);
+}
+
 int main(int argc, char **argv)
 {
     TESTKIT_ONLY(argc, argv); /* ctest runs the file as two entries side by side */
@@ -1461,6 +1801,8 @@ int main(int argc, char **argv)
     RUN(unplugged_in_flight_and_plugged_back);
     RUN(gamepad_through_the_game_controller_api);
     RUN(keyboard_fallback);
+    RUN(input_device_fallback_is_said);
+    RUN(the_hv_diagram_is_computed_in_the_background);
     RUN(live_sound_under_the_disk_driver);
     RUN(mute_is_silence_and_the_volume_keys);
     RUN(no_audio_device_flies_silently_and_says_so_once);
@@ -1475,6 +1817,7 @@ int main(int argc, char **argv)
     RUN(a_broken_scenario_in_the_list_exits_2);
     RUN(a_debrief_figure_that_cannot_be_written_is_said);
     RUN(the_window_answers_while_the_ghost_solves);
+    RUN(a_lesson_from_the_briefing_to_the_graded_debrief);
     char cmd[300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);
     if (system(cmd)) return 1;
