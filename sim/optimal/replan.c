@@ -365,7 +365,8 @@ double replan_lost_bound(const replan_def *d, double h_m, double w_mps, double l
 static replan_status replan_lost(replan *r, trajectory *pa, double t_b, const double *xb,
                                  double bound, replan_result *res)
 {
-    const model_state s = state_of(xb);
+    const model_state s = state_of(xb); /* xb is pa's: read before pa is freed */
+    const double sink_mps = xb[TRAJ_W], height_m = r->height_ref - xb[TRAJ_Z];
     trajectory glide;
     if (landing_guess_flight(r->m, r->have_glide ? &r->glide : NULL, t_b, &s, r->height_ref,
                              &glide)) {
@@ -382,7 +383,7 @@ static replan_status replan_lost(replan *r, trajectory *pa, double t_b, const do
     snprintf(res->message, sizeof res->message,
              "no safe landing: %.1f m/s of sink %.1f m above the ground cannot be stopped within "
              "the load factor limit (E* at least %.2f, no solve)",
-             xb[TRAJ_W], r->height_ref - xb[TRAJ_Z], bound);
+             sink_mps, height_m, bound);
     return REPLAN_LOST;
 }
 

@@ -255,6 +255,39 @@ TEST(the_dives_gauge_keeps_up)
     planner_destroy(p);
 }
 
+TEST(a_hopeless_re_plan_keeps_its_verdict_within_its_budget)
+{
+    /* The 30 ft hover with the lever held: no safe landing from the failure on (E* above 2, the
+     * lost regime). A re-plan 1.2 s on (the lever still held where the plan lowered it) shares
+     * max_iterations_lost_total among its attempts (here made 3, too few to converge: the
+     * gauge's is 145, 0.83 s at 5.7 ms an iteration) and, past it, answers REPLAN_KEPT: the
+     * last verdict stands, with no trajectory of its own and no more iterations than the
+     * budget. */
+    replan_state s0, s1;
+    if (!flight_state(fx.hover30, true, 0.001, &s0) || !flight_state(fx.hover30, true, 1.2, &s1))
+        return;
+    replan_def d;
+    gauge_def(fx.hover30, false, &d);
+    replan *r = make(&d);
+    if (!r) return;
+    replan_result res;
+    CHECK(replan_solve(r, &s0, &res) == REPLAN_OK && res.e_star > 2.0);
+    const double e0 = res.e_star;
+    replan_result_free(&res);
+    replan_destroy(r);
+    /* The same chain with a budget of 3. */
+    d.max_iterations_lost_total = 3;
+    r = make(&d);
+    if (!r) return;
+    CHECK(replan_solve(r, &s0, &res) == REPLAN_OK && fabs(res.e_star - e0) < 1e-12);
+    replan_result_free(&res);
+    const replan_status k = replan_solve(r, &s1, &res);
+    printf("1.2 s later, 3 iterations: %s: %s\n", replan_status_name(k), res.message);
+    CHECK(k == REPLAN_KEPT && res.iterations <= 3 && res.traj.n == 0);
+    replan_result_free(&res);
+    replan_destroy(r);
+}
+
 TEST(a_delay_that_ends_on_the_ground_is_the_landing)
 {
     /* The 30 ft hover with the pilot 3 s late (the flight-test pilot's delay made 3 s), the
@@ -313,6 +346,7 @@ int main(int argc, char **argv)
     RUN(a_dive_past_its_limits_is_planned);
     RUN(no_safe_landing_is_answered_fast);
     RUN(the_dives_gauge_keeps_up);
+    RUN(a_hopeless_re_plan_keeps_its_verdict_within_its_budget);
     RUN(a_delay_that_ends_on_the_ground_is_the_landing);
     free(fx.def);
     free(fx.dive);

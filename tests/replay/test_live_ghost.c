@@ -88,6 +88,15 @@ TEST(gauge_rules_and_words)
     gauge_text(&p, true, &t);
     CHECK_STR(t.gauge, "E* 3.20");
     CHECK_STR(t.gauge_words, "NO SAFE LANDING LEFT");
+    /* A hopeless re-plan that kept the last verdict: that plan, while current (its age), then
+     * unknown like any plan. */
+    p = plan_of(REPLAN_KEPT, 11.43, false);
+    gauge_text(&p, true, &t);
+    CHECK_STR(t.gauge, "E* 11.43");
+    CHECK_STR(t.gauge_words, "NO SAFE LANDING LEFT");
+    p = plan_of(REPLAN_KEPT, 11.43, true);
+    gauge_text(&p, true, &t);
+    CHECK_STR(t.gauge_words, "E* UNKNOWN");
     /* The telemetry columns say the same. */
     telemetry_gauge tg;
     p = plan_of(REPLAN_FAILED, 0.42, true);
