@@ -54,23 +54,29 @@ void planner_def_default(planner_def *d)
     replan_def_default(&d->replan);
     d->mode = PLANNER_ASYNC;
     d->max_age_s = 0.5;
-    /* Why a lost verdict lasts longer: by the principle of optimality, from a state with no safe
-     * landing a flight that keeps within the limits reaches only states with none (any safe
-     * landing from where it arrives, joined to the way it came, would be one from where it
-     * started), so "no safe landing" stays true while the next plan is on its way; only a flight
-     * beyond the limits (a pull past the load factor limit, a pitch beyond the attitude limits)
-     * could find one again, which that plan shows. Holding such a verdict errs only on the
-     * cautious side (it may say "no safe landing" a moment after a pilot beyond the limits found
-     * one, never the reverse). The re-plans of a hopeless state take the longest (a cold solve
-     * at each change of the optimum's character, 100 to 180 iterations from a low hover with
-     * the lever held, each within replan_def.max_iterations_lost_total, 145 in the gauge's:
-     * 0.83 s at 5.7 ms an iteration), and some in a row do not converge (the R22's 100 ft hover:
-     * three, the last verdict kept, REPLAN_KEPT): 3 s covers a verdict and three such. */
-    d->max_age_lost_s = 3.0;
+    /* Why a lost verdict stays current until the next plan: by the principle of optimality,
+     * from a state with no safe landing a flight that keeps within the limits reaches only
+     * states with none (any safe landing from where it arrives, joined to the way it came, would
+     * be one from where it started), so "no safe landing" stays true while the next plan is on
+     * its way, however long it takes; only a flight beyond the limits (a pull past the load
+     * factor limit, a pitch beyond the attitude limits) could find one again, which that plan
+     * shows. Holding such a verdict errs only on the cautious side (it may say "no safe landing"
+     * a moment after a pilot beyond the limits found one, never the reverse). The re-plans of a
+     * hopeless state are the longest (a cold solve at each change of the optimum's character,
+     * 100 to 180 iterations from a low hover with the lever held, each within
+     * replan_def.max_iterations_lost_total, 145 in the gauge's: 1.2 s at the quiet machine's
+     * 8.5 ms an iteration), and some in a row do not converge (the R22's 100 ft hover: three,
+     * the last verdict kept, REPLAN_KEPT); with a verdict that lapsed after 3 s, the 300 ft
+     * hover flown by the flight-test pilot (no safe landing from the failure on) showed the
+     * gauge unknown 1.9 s of its flight. */
+    d->max_age_lost_s = INFINITY;
     d->thread_nice = 10;
     d->replan_every_s = 0.1;
     d->latency_s = 0.1;
-    d->emulated_s_per_iteration = 0.0057;
+    /* The 2-core development machine, quiet (load 0.5): a solve's processor time per iteration
+     * over bench_planner's hard flights, 8.3 ms for the plans of 20 iterations or more (7 to 11
+     * by flight; the warm re-plan floor 22.9 ms for 3). */
+    d->emulated_s_per_iteration = 0.0085;
 }
 
 void planner_def_from_scenario(planner_def *d, const scenario *sc)

@@ -77,7 +77,9 @@ typedef struct planner_def {
     planner_mode mode;     /* default PLANNER_ASYNC */
     double max_age_s;      /* a plan whose state is older than this is stale (default 0.5 s) */
     double max_age_lost_s; /* a plan that found no safe landing (E* > 1) stays current up to
-                              this old (default 3 s, at least max_age_s): see planner.c */
+                              this old (default INFINITY: until the next plan, since no safe
+                              landing does not come back within the limits: planner.c; at
+                              least max_age_s) */
     int thread_nice;       /* ASYNC, Linux: the solver thread's nice value, 0 to 19 (default 10:
                               on two cores with llvmpipe the window's frame time p99 with the
                               planner was 1.05-1.08x its figure without, against 1.12-1.17x at
@@ -87,8 +89,8 @@ typedef struct planner_def {
     double latency_s;      /* DETERMINISTIC: a plan is shown this long after its state
                               (default 0.1 s, about a re-plan's latency on two cores) */
     double emulated_s_per_iteration; /* EMULATED: a solve's time per IPOPT iteration (at
-                                        least 1 ms a solve; default 5.7 ms, the development
-                                        machine's quiet warm re-plan: 28.5 ms for 5) */
+                                        least 1 ms a solve; default 8.5 ms, the quiet
+                                        development machine's: planner.c) */
 } planner_def;
 
 void planner_def_default(planner_def *d);

@@ -52,9 +52,9 @@ void replan_def_gauge(replan_def *d)
     d->warm_stop_at_restoration = true;
     d->max_iterations_lost = 25;
     d->max_iterations_lost_cold = 120;
-    /* The warm and the cold attempt, no third: at the quiet development machine's 5.7 ms an
-     * iteration 0.83 s, so that two such re-plans in a row stay within the lost verdict's 2 s
-     * (planner_def.max_age_lost_s) and the gauge is not unknown meanwhile. */
+    /* The warm and the cold attempt, no third: at the quiet development machine's 8.5 ms an
+     * iteration 1.2 s: the lost verdict stays current meanwhile (planner_def.max_age_lost_s),
+     * and the next state's bound or verdict comes no later than that. */
     d->max_iterations_lost_total = 145;
     d->certify_lost = true;
     d->retry_held = true;

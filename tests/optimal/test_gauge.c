@@ -260,7 +260,7 @@ TEST(a_hopeless_re_plan_keeps_its_verdict_within_its_budget)
     /* The 30 ft hover with the lever held: no safe landing from the failure on (E* above 2, the
      * lost regime). A re-plan 1.2 s on (the lever still held where the plan lowered it) shares
      * max_iterations_lost_total among its attempts (here made 3, too few to converge: the
-     * gauge's is 145, 0.83 s at 5.7 ms an iteration) and, past it, answers REPLAN_KEPT: the
+     * gauge's is 145, 1.2 s at 8.5 ms an iteration) and, past it, answers REPLAN_KEPT: the
      * last verdict stands, with no trajectory of its own and no more iterations than the
      * budget. */
     replan_state s0, s1;

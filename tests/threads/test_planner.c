@@ -262,8 +262,9 @@ TEST(a_lost_verdict_stays_current_longer)
     /* The gauge's planner (replan_def_gauge) from a state that cannot land safely: the dive of
      * tests/scenarios/dive-400ft.json 4.5 s after the failure, 60 m up and sinking at 36 m/s.
      * The height-rate bound answers it (REPLAN_LOST, no solve), a good plan whose E* (> 1) is a
-     * lower bound; it stays current past max_age_s, up to max_age_lost_s (a safe landing does
-     * not come back by itself: planner.c), then ages like any plan. */
+     * lower bound; it stays current past max_age_s until the next plan by default (a safe
+     * landing does not come back by itself within the limits: planner.c), and up to
+     * max_age_lost_s when that is set. */
     scenario *dive = tk_scenario("tests/scenarios/dive-400ft.json");
     if (!dive) return;
     pilot pl;
@@ -300,9 +301,17 @@ TEST(a_lost_verdict_stays_current_longer)
     CHECK(pp->has_trajectory && pp->e_star > 1.0 && !pp->stale);
     pp = planner_latest(p, t0 + d.max_age_s + 0.01);
     CHECK(!pp->stale);
-    pp = planner_latest(p, t0 + d.max_age_lost_s + 0.01);
-    CHECK(pp->stale);
+    pp = planner_latest(p, t0 + 60.0);
+    CHECK(!pp->stale && pp->seq == 1);
     planner_destroy(p);
+    d.max_age_lost_s = 3.0;
+    p = make(&d);
+    if (p) {
+        CHECK(planner_post(p, &st) == 1);
+        CHECK(!planner_latest(p, t0 + 2.9)->stale);
+        CHECK(planner_latest(p, t0 + 3.01)->stale);
+        planner_destroy(p);
+    }
     free(dive);
 }
 
