@@ -40,7 +40,8 @@ struct planner {
      * ASYNC); ASYNC: the instant's state still in the mailbox, refreshed by planner_offer. */
     double next_instant_s;
     bool refreshing;
-    /* DETERMINISTIC: the plans solved but not yet shown. */
+    double busy_until_s; /* EMULATED: the solver's end of its solve (flight time) */
+    /* DETERMINISTIC and EMULATED: the plans solved but not yet shown. */
     int n_pending;
     planner_plan pending[PLANNER_PENDING_MAX];
     double visible_at_s[PLANNER_PENDING_MAX];
@@ -53,9 +54,29 @@ void planner_def_default(planner_def *d)
     replan_def_default(&d->replan);
     d->mode = PLANNER_ASYNC;
     d->max_age_s = 0.5;
+    /* Why a lost verdict stays current until the next plan: by the principle of optimality,
+     * from a state with no safe landing a flight that keeps within the limits reaches only
+     * states with none (any safe landing from where it arrives, joined to the way it came, would
+     * be one from where it started), so "no safe landing" stays true while the next plan is on
+     * its way, however long it takes; only a flight beyond the limits (a pull past the load
+     * factor limit, a pitch beyond the attitude limits) could find one again, which that plan
+     * shows. Holding such a verdict errs only on the cautious side (it may say "no safe landing"
+     * a moment after a pilot beyond the limits found one, never the reverse). The re-plans of a
+     * hopeless state are the longest (a cold solve at each change of the optimum's character,
+     * 100 to 180 iterations from a low hover with the lever held, each within
+     * replan_def.max_iterations_lost_total, 145 in the gauge's: 1.2 s at the quiet machine's
+     * 8.5 ms an iteration), and some in a row do not converge (the R22's 100 ft hover: three,
+     * the last verdict kept, REPLAN_KEPT); with a verdict that lapsed after 3 s, the 300 ft
+     * hover flown by the flight-test pilot (no safe landing from the failure on) showed the
+     * gauge unknown 1.9 s of its flight. */
+    d->max_age_lost_s = INFINITY;
     d->thread_nice = 10;
     d->replan_every_s = 0.1;
     d->latency_s = 0.1;
+    /* The 2-core development machine, quiet (load 0.5): a solve's processor time per iteration
+     * over bench_planner's hard flights, 8.3 ms for the plans of 20 iterations or more (7 to 11
+     * by flight; the warm re-plan floor 22.9 ms for 3). */
+    d->emulated_s_per_iteration = 0.0085;
 }
 
 void planner_def_from_scenario(planner_def *d, const scenario *sc)
@@ -87,7 +108,7 @@ static void planner_forget_good(planner *p)
  * from before otherwise. */
 static void planner_fill(planner *p, replan_result *res, planner_plan *pl)
 {
-    if (res->status == REPLAN_OK) {
+    if (res->status == REPLAN_OK || res->status == REPLAN_LOST) {
         trajectory_free(&p->good_traj);
         p->good_traj = res->traj; /* taken over */
         memset(&res->traj, 0, sizeof res->traj);
@@ -169,16 +190,26 @@ planner *planner_create(const planner_def *def, char *err, size_t err_size)
         snprintf(err, err_size, "the planner_def was not filled by planner_def_default");
         return NULL;
     }
-    if (def->mode != PLANNER_ASYNC && def->mode != PLANNER_DETERMINISTIC) {
-        snprintf(err, err_size, "planner mode %d is neither async nor deterministic", def->mode);
+    if (def->mode != PLANNER_ASYNC && def->mode != PLANNER_DETERMINISTIC &&
+        def->mode != PLANNER_EMULATED) {
+        snprintf(err, err_size, "planner mode %d is not async, deterministic or emulated",
+                 def->mode);
+        return NULL;
+    }
+    if (def->mode == PLANNER_EMULATED &&
+        (!(def->emulated_s_per_iteration > 0.0) || !(def->replan_every_s >= 0.01))) {
+        snprintf(err, err_size,
+                 "emulated_s_per_iteration %g must be positive, replan_every_s %g at least 0.01 s",
+                 def->emulated_s_per_iteration, def->replan_every_s);
         return NULL;
     }
     if (def->thread_nice < 0 || def->thread_nice > 19) {
         snprintf(err, err_size, "thread_nice %d out of range (0 to 19)", def->thread_nice);
         return NULL;
     }
-    if (!(def->max_age_s > 0.0)) {
-        snprintf(err, err_size, "max_age_s %g must be positive", def->max_age_s);
+    if (!(def->max_age_s > 0.0) || !(def->max_age_lost_s >= def->max_age_s)) {
+        snprintf(err, err_size, "max_age_s %g must be positive, max_age_lost_s %g at least that",
+                 def->max_age_s, def->max_age_lost_s);
         return NULL;
     }
     if (def->mode == PLANNER_DETERMINISTIC &&
@@ -198,7 +229,7 @@ planner *planner_create(const planner_def *def, char *err, size_t err_size)
     p->def = *def;
     replan_def rd = def->replan;
     /* The same plans on any machine: the iteration limits bound the solves, not the clock. */
-    if (def->mode == PLANNER_DETERMINISTIC) rd.ocp.max_cpu_s = 1e9;
+    if (def->mode != PLANNER_ASYNC) rd.ocp.max_cpu_s = 1e9;
     p->r = replan_create(&rd, err, err_size);
     if (!p->r) {
         free(p);
@@ -251,8 +282,29 @@ static double instant_after(const planner *p, double t)
     return (floor(t / every + 1e-9) + 1.0) * every;
 }
 
+/* EMULATED: the solver, if free at st's time, takes the mailbox and solves it; its plan is
+ * shown, and the solver free again, its emulated time later. Returns 1 when it solved. */
+static int planner_emulate(planner *p, const replan_state *st)
+{
+    const double t = st->time_since_failure_s;
+    if (!p->has_mail || t < p->busy_until_s - 1e-9 || p->n_pending == PLANNER_PENDING_MAX) return 0;
+    p->has_mail = false;
+    planner_plan *pl = &p->pending[p->n_pending];
+    planner_solve(p, &p->mail, pl);
+    const double cost = fmax(1e-3, pl->iterations * p->def.emulated_s_per_iteration);
+    p->busy_until_s = t + cost;
+    p->visible_at_s[p->n_pending] = t + cost;
+    p->n_pending++;
+    return 1;
+}
+
 int planner_post(planner *p, const replan_state *st)
 {
+    if (p->def.mode == PLANNER_EMULATED) {
+        p->mail = *st;
+        p->has_mail = true;
+        return planner_emulate(p, st);
+    }
     if (p->def.mode == PLANNER_ASYNC) {
         pthread_mutex_lock(&p->lock);
         p->mail = *st;
@@ -309,13 +361,25 @@ const planner_plan *planner_latest(planner *p, double now_s)
     }
     planner_plan *pl = p->front;
     pl->age_s = pl->seq ? now_s - pl->state_time_s : 0.0;
+    const double max_age = pl->e_star > 1.0 ? p->def.max_age_lost_s : p->def.max_age_s;
     pl->stale = pl->seq == 0 || !pl->has_trajectory || pl->status == REPLAN_FAILED ||
-                pl->status == REPLAN_BAD_STATE || pl->age_s > p->def.max_age_s;
+                pl->status == REPLAN_BAD_STATE || pl->age_s > max_age;
     return pl;
 }
 
 int planner_offer(planner *p, const replan_state *st)
 {
+    if (p->def.mode == PLANNER_EMULATED) { /* the ASYNC mailbox, on flight time */
+        const double t = st->time_since_failure_s;
+        if (t >= p->next_instant_s - 1e-9) {
+            p->next_instant_s = instant_after(p, t);
+            p->refreshing = true;
+            return planner_post(p, st);
+        }
+        if (p->refreshing && p->has_mail) p->mail = *st;
+        if (!p->has_mail) p->refreshing = false;
+        return planner_emulate(p, st);
+    }
     if (p->def.mode != PLANNER_ASYNC) return planner_post(p, st);
     const double t = st->time_since_failure_s;
     if (t >= p->next_instant_s - 1e-9) {
@@ -349,6 +413,8 @@ void planner_reset(planner *p)
         for (int i = 0; i < p->n_pending; i++) plan_clear(&p->pending[i]);
         p->n_pending = 0;
         p->next_instant_s = 0.0;
+        p->has_mail = p->refreshing = false;
+        p->busy_until_s = 0.0;
     }
     plan_clear(p->front);
 }

@@ -5,12 +5,16 @@
  * means a safe landing still exists), its state's time, its age, the solve's status and
  * iterations, and the trajectory the ghost flies from that state. A solve that fails (or a
  * state that cannot be planned) is published as such: the plan keeps the last good trajectory
- * and E* but is marked stale, as is a plan older than max_age_s. REPLAN_TOO_SHORT (the last
- * second of the flare) keeps the last good plan too, without marking it stale: only its age
- * does. Times are flight seconds since the failure; the plan's heights are height_ref_m - z and
- * its distances are from its state's position (replan.h).
+ * and E* but is marked stale, as is a plan older than max_age_s (max_age_lost_s for one that
+ * found no safe landing). REPLAN_TOO_SHORT (the last second of the flare) keeps the last good
+ * plan too, without marking it stale: only its age does. REPLAN_LOST (no safe landing,
+ * certified without a solve) is a good plan whose E* is a lower bound; REPLAN_KEPT (no safe
+ * landing still, the re-plan unconverged within its budget) keeps the last plan, which ages as
+ * if no re-plan had come. Times are flight seconds
+ * since the failure; the plan's heights are height_ref_m - z and its distances are from its state's
+ * position (replan.h).
  *
- * Two modes:
+ * Three modes:
  * - PLANNER_ASYNC (the window): a solver thread of the planner's own owns the replan; the
  *   flight loop posts every state it likes (planner_post: a mailbox of one, the newest state
  *   wins) and takes the newest plan between frames (planner_latest). Neither call waits for a
@@ -22,6 +26,7 @@
  *   solve had taken exactly that long. Nothing depends on the wall clock (the iteration limits
  *   bound the solves, not a time limit), so the same flight gives the same plans on any machine,
  *   bit for bit; only solve_time_s and solve_cpu_s differ.
+ * - PLANNER_EMULATED (benches): the ASYNC chain with the solver's time emulated (planner_mode).
  *
  * Threading contract: a planner is used from one thread, its owner's (the flight loop), which
  * calls every function below; in PLANNER_ASYNC the planner's own solver thread is the only
@@ -56,6 +61,12 @@
 typedef enum planner_mode {
     PLANNER_ASYNC = 0,     /* a solver thread; the newest state wins */
     PLANNER_DETERMINISTIC, /* solves at fixed flight times, shown a fixed time later */
+    PLANNER_EMULATED,      /* the window's ASYNC chain on flight time, for benches: no thread;
+                              offered states (planner_offer) go to a mailbox as in ASYNC, and a
+                              solve starts when the emulated solver is free, blocking in the
+                              caller, its plan shown emulated_s_per_iteration per iteration
+                              later, the solver busy until then: what the window's gauge would
+                              show on a processor of that speed, whatever the machine's load */
 } planner_mode;
 
 /* Fill with planner_def_default (or planner_def_from_scenario), then change fields
@@ -65,6 +76,10 @@ typedef struct planner_def {
     replan_def replan;     /* the landing problem (replan_def_from_scenario's) */
     planner_mode mode;     /* default PLANNER_ASYNC */
     double max_age_s;      /* a plan whose state is older than this is stale (default 0.5 s) */
+    double max_age_lost_s; /* a plan that found no safe landing (E* > 1) stays current up to
+                              this old (default INFINITY: until the next plan, since no safe
+                              landing does not come back within the limits: planner.c; at
+                              least max_age_s) */
     int thread_nice;       /* ASYNC, Linux: the solver thread's nice value, 0 to 19 (default 10:
                               on two cores with llvmpipe the window's frame time p99 with the
                               planner was 1.05-1.08x its figure without, against 1.12-1.17x at
@@ -73,6 +88,9 @@ typedef struct planner_def {
     double replan_every_s; /* DETERMINISTIC: re-plan at multiples of this (default 0.1 s) */
     double latency_s;      /* DETERMINISTIC: a plan is shown this long after its state
                               (default 0.1 s, about a re-plan's latency on two cores) */
+    double emulated_s_per_iteration; /* EMULATED: a solve's time per IPOPT iteration (at
+                                        least 1 ms a solve; default 8.5 ms, the quiet
+                                        development machine's: planner.c) */
 } planner_def;
 
 void planner_def_default(planner_def *d);

@@ -26,12 +26,12 @@ if(XVFB_RUN)
     unplugged_in_flight_and_plugged_back gamepad_through_the_game_controller_api keyboard_fallback)
   # The honest debrief (a held collective's crash against sim), a broken list, a figure that
   # cannot be written, the window answering while the ghost solves; and the dive alone (heavy:
-  # its last seconds' re-plans fail after 300 iterations each until the landing problem accepts
-  # such starts, a minute and more; the held collective covers the same code).
+  # its flight in the window with the gauge, the debrief's re-plan of its recording and sim's;
+  # the held collective covers the same code).
   set(fly_debrief held_collective_from_600ft_debrief_names_the_loss
     a_broken_scenario_in_the_list_exits_2 a_debrief_figure_that_cannot_be_written_is_said
     the_window_answers_while_the_ghost_solves)
-  set(fly_dive dive_debrief_names_the_loss_or_the_unknown_span)
+  set(fly_dive dive_debrief_names_the_loss_before_the_impact)
   # A lesson from its briefing to its graded debrief (heavy: 30 s of flight at --clock steps
   # and the disk driver, 40-60 s loaded; test_cockpit flies the same lesson through the same
   # model in a second, and test_lessons_cli its bad input).

@@ -83,6 +83,20 @@ TEST(gauge_rules_and_words)
     gauge_text(&p, true, &t);
     CHECK_STR(t.gauge, "E* ---");
     CHECK_STR(t.gauge_words, "LAST PLAN KEPT");
+    /* No safe landing by the height-rate bound, unsolved: its lower bound, as a live plan. */
+    p = plan_of(REPLAN_LOST, 3.2, false);
+    gauge_text(&p, true, &t);
+    CHECK_STR(t.gauge, "E* 3.20");
+    CHECK_STR(t.gauge_words, "NO SAFE LANDING LEFT");
+    /* A hopeless re-plan that kept the last verdict: that plan, while current (its age), then
+     * unknown like any plan. */
+    p = plan_of(REPLAN_KEPT, 11.43, false);
+    gauge_text(&p, true, &t);
+    CHECK_STR(t.gauge, "E* 11.43");
+    CHECK_STR(t.gauge_words, "NO SAFE LANDING LEFT");
+    p = plan_of(REPLAN_KEPT, 11.43, true);
+    gauge_text(&p, true, &t);
+    CHECK_STR(t.gauge_words, "E* UNKNOWN");
     /* The telemetry columns say the same. */
     telemetry_gauge tg;
     p = plan_of(REPLAN_FAILED, 0.42, true);
@@ -95,6 +109,27 @@ TEST(gauge_rules_and_words)
     live_ghost_telemetry_gauge(NULL, false, &tg);
     CHECK(isnan(tg.e_star) && isnan(tg.plan_age_s));
     CHECK_STR(tg.plan_status, "none");
+}
+
+TEST(lost_verdicts_alone_are_words_of_their_own)
+{
+    /* Every re-plan answered "no safe landing" without a solve (the height-rate bound, or a
+     * pilot's delay that ends on the ground): no plan was solved, but the loss is known from
+     * the first on, and the words say so rather than "unknown". */
+    live_ghost_stats st;
+    memset(&st, 0, sizeof st);
+    st.plans = st.lost_certified = 28;
+    st.lost = st.lost_at_first_plan = true;
+    st.lost_e_star = 13.0;
+    st.e_star_min = st.e_star_max = st.e_star_last = NAN;
+    char words[400];
+    live_ghost_lost_words(&st, words, sizeof words);
+    CHECK_STR(words, "no safe landing from the failure on (E* 13.00)");
+    st.lost = st.lost_at_first_plan = false;
+    st.lost_certified = 0;
+    st.failed = 28;
+    live_ghost_lost_words(&st, words, sizeof words);
+    CHECK(strstr(words, "no re-plan was solved (28 of 28 failed)") == words);
 }
 
 /* The debrief figure with and without E*(t) (its panel, the loss's line, the words): both
@@ -228,6 +263,7 @@ TEST(late_collective_loses_the_safe_landing)
 int main(void)
 {
     RUN(gauge_rules_and_words);
+    RUN(lost_verdicts_alone_are_words_of_their_own);
     RUN(late_collective_loses_the_safe_landing);
     return TESTKIT_DONE();
 }
