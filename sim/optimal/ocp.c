@@ -548,6 +548,13 @@ static Bool cb_iter(Index alg_mod, Index iter, Number obj, Number inf_pr, Number
         o->stopped_at_restoration = true;
         return FALSE;
     }
+    /* IPOPT's obj and inf_pr here are the unscaled objective (E, the limits' costs and the
+     * smoothing term: at least E and the costs) and the largest constraint violation. */
+    if (o->stop_below_e > 0.0 && alg_mod == 0 && iter >= o->stop_below_min_iterations &&
+        inf_pr <= o->stop_below_viol && obj <= o->stop_below_e) {
+        o->stopped_below = true;
+        return FALSE;
+    }
     return TRUE;
 }
 
@@ -1102,6 +1109,13 @@ void ocp_set_stop_at_restoration(ocp *o, bool on)
     o->stop_at_restoration = on;
 }
 
+void ocp_set_stop_below(ocp *o, double e_max, double max_violation, int min_iterations)
+{
+    o->stop_below_e = e_max;
+    o->stop_below_viol = max_violation;
+    o->stop_below_min_iterations = min_iterations;
+}
+
 void ocp_set_max_iterations(ocp *o, int max_iterations)
 {
     o->max_iterations = max_iterations > 0 ? max_iterations : o->def.max_iterations;
@@ -1296,6 +1310,7 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
     o->have_vals = o->have_jac = false;
     o->stop_restoration_now = start == OCP_REPLAN && o->stop_at_restoration;
     o->stopped_at_restoration = false;
+    o->stopped_below = false;
     const double t0 = clock_monotonic_s();
     double obj = 0.0;
     const int st = IpoptSolve(o->prob, o->y, o->g, &obj, o->mult_g, o->mult_l, o->mult_u, o);
@@ -1321,6 +1336,18 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
         if (o->g[i] > o->gu[i]) viol = fmax(viol, o->g[i] - o->gu[i]);
     }
     res->max_constraint_violation = viol;
+    res->bounded = false;
+    if (o->stopped_below) {
+        /* The point IPOPT returned, checked on its own: feasible and within the bound, a witness;
+         * else the stop found none (counted as the iteration limit: the caller's fallbacks). */
+        res->bounded = viol <= o->stop_below_viol && res->objective <= o->stop_below_e;
+        res->status = res->bounded ? OCP_ACCEPTABLE : OCP_MAX_ITERATIONS;
+        snprintf(res->message, sizeof res->message,
+                 "IPOPT: %s at iteration %d (E %.4f, violation %.1e)",
+                 res->bounded ? "stopped at a landing within the bound"
+                              : "stopped, the point not within the bound",
+                 o->iterations, res->objective, viol);
+    }
     o->have_solution = res->status == OCP_SUCCESS || res->status == OCP_ACCEPTABLE;
     return res->status;
 }

@@ -165,6 +165,7 @@ typedef struct ocp_result {
     double touchdown_time_s;   /* since the failure */
     double touchdown_u_mps, touchdown_w_mps;
     double max_constraint_violation; /* scaled, at the returned point */
+    bool bounded; /* stopped at a point within ocp_set_stop_below's bound, not the optimum */
 } ocp_result;
 
 /* Returns NULL with a message if the definition is out of range, was not filled by
@@ -216,6 +217,17 @@ void ocp_set_blend_start(ocp *o, bool on);
  * iterations, 20 to 60 where the warm start then failed anyway, go to the cold solve. Default
  * off. */
 void ocp_set_stop_at_restoration(ocp *o, bool on);
+
+/* From the next solve on, until set again: a solve that has made at least min_iterations
+ * iterations stops at the first iterate feasible within max_violation (the largest constraint
+ * violation, in the problem's own units as IPOPT reports it) whose objective is at most e_max,
+ * if the point it returns is so too (checked again from its constraints, E and the limits'
+ * costs): a landing that reaches E at most e_max exists, though the best is not found, so the
+ * optimum E* is at most it. The result is then OCP_ACCEPTABLE with `bounded` set and E of that
+ * point as its objective. Why: the gauge's verdict (E* <= 1: a safe landing exists) needs a
+ * witness, not the optimum, and its long re-plans (the dive's: 24 to 58 iterations) make it
+ * unknown meanwhile. e_max <= 0: off (the default). */
+void ocp_set_stop_below(ocp *o, double e_max, double max_violation, int min_iterations);
 
 /* A copy of the point now (the last solution, or whatever the last solve left), its
  * multipliers and start, which ocp_restore puts back (-1: no copy): a re-plan whose warm and

@@ -177,8 +177,11 @@ struct ocp {
     int iterations;
     double mu; /* IPOPT's barrier at the last iteration reported (the solve's start: mu_init) */
     IpoptProblem prob;
-    bool blend_start;                                  /* ocp_set_blend_start */
-    bool stop_at_restoration;                          /* ocp_set_stop_at_restoration */
+    bool blend_start;                     /* ocp_set_blend_start */
+    bool stop_at_restoration;             /* ocp_set_stop_at_restoration */
+    double stop_below_e, stop_below_viol; /* ocp_set_stop_below (e <= 0: off) */
+    int stop_below_min_iterations;
+    bool stopped_below;                                /* this solve's */
     bool stop_restoration_now, stopped_at_restoration; /* this solve's */
 };
 

@@ -58,6 +58,7 @@ void replan_def_gauge(replan_def *d)
     d->max_iterations_lost_total = 145;
     d->certify_lost = true;
     d->retry_held = true;
+    d->certify_safe_iterations = 8;
 }
 
 void replan_def_from_scenario(replan_def *d, const scenario *sc)
@@ -129,12 +130,12 @@ replan *replan_create(const replan_def *def, char *err, size_t err_size)
         return NULL;
     }
     if (def->max_iterations_lost < 0 || def->max_iterations_lost_cold < 0 ||
-        def->max_iterations_lost_total < 0) {
+        def->max_iterations_lost_total < 0 || def->certify_safe_iterations < 0) {
         snprintf(err, err_size,
-                 "max_iterations_lost %d, max_iterations_lost_cold %d and "
-                 "max_iterations_lost_total %d must be 0 or more",
+                 "max_iterations_lost %d, max_iterations_lost_cold %d, "
+                 "max_iterations_lost_total %d and certify_safe_iterations %d must be 0 or more",
                  def->max_iterations_lost, def->max_iterations_lost_cold,
-                 def->max_iterations_lost_total);
+                 def->max_iterations_lost_total, def->certify_safe_iterations);
         return NULL;
     }
     if (def->acceptable_iterations_warm < 0 || !(def->acceptable_tol_warm > 0.0) ||
@@ -537,6 +538,10 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
     int tried = TRY_WARM;
     /* In the lost regime, all the attempts' iterations together (0: no limit). */
     const int budget = lost ? r->def.max_iterations_lost_total : 0;
+    /* Outside the lost regime a long solve may stop at a witness: a feasible landing with E at
+     * most 1 says that a safe landing exists, which is the gauge's verdict. */
+    ocp_set_stop_below(r->o, !lost && r->def.certify_safe_iterations > 0 ? 1.0 : 0.0,
+                       r->def.acceptable_constr_viol_tol_warm, r->def.certify_safe_iterations);
     for (int a = warm ? TRY_WARM : TRY_GLIDE; a <= TRY_HELD; a++) {
         if (a > TRY_WARM && !r->def.retry_cold && warm) break;
         int cap = 0;
@@ -598,9 +603,12 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
     trajectory_free(&pa);
     if (rc) return replan_fail(res, REPLAN_FAILED, "out of memory");
     res->e_star = res->ocp.objective;
+    res->bounded = res->ocp.bounded;
     r->last_e = res->e_star;
     res->status = REPLAN_OK;
-    snprintf(res->message, sizeof res->message, "E* %.3f, %s%s, %d iterations", res->e_star, log,
-             tries[tried], res->iterations);
+    snprintf(res->message, sizeof res->message, "E* %s%.3f%s, %s%s, %d iterations",
+             res->bounded ? "at most " : "", res->e_star,
+             res->bounded ? " (a safe landing, not the best)" : "", log, tries[tried],
+             res->iterations);
     return REPLAN_OK;
 }

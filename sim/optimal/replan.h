@@ -76,6 +76,10 @@ typedef struct replan_def {
     bool retry_held;               /* with no plan to shift and the cold start failed, one more
                                       from the controls held to the ground (at most
                                       max_iterations_lost_cold) */
+    int certify_safe_iterations;   /* outside the lost regime, a solve past this many
+                                      iterations stops at the first feasible point with E* at
+                                      most 1 (ocp_set_stop_below: a safe landing certified, E*
+                                      an upper bound; 0: off) */
 } replan_def;
 
 /* ocp_def_default but tolerance 1e-4 and 300 iterations, 1 m, 1 s, retry cold, 1.5 s
@@ -151,6 +155,8 @@ typedef struct replan_result {
     int iterations;      /* over this call's solves (a warm one and its cold retry) */
     double solve_time_s; /* likewise, the solver's wall time */
     bool warm;           /* the kept solve started from the shifted previous plan */
+    bool bounded;        /* REPLAN_OK by a safe landing found, not the best: e_star is an upper
+                            bound (replan_def.certify_safe_iterations) */
     double height_ref_m; /* the plan's heights are height_ref_m - z */
     double reload_s;     /* how long the plan reloads an unloaded rotor before it is optimal
                             (replan_solve; 0: the rotor was loaded) */
