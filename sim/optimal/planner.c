@@ -22,6 +22,7 @@ struct planner {
      * solves, and the publication counter. */
     bool have_good;
     double good_e, good_t, good_href;
+    bool good_bounded;
     trajectory good_traj;
     uint64_t seq;
     /* The owner's. */
@@ -114,6 +115,7 @@ static void planner_fill(planner *p, replan_result *res, planner_plan *pl)
         memset(&res->traj, 0, sizeof res->traj);
         p->have_good = true;
         p->good_e = res->e_star;
+        p->good_bounded = res->status == REPLAN_OK && res->bounded;
         p->good_t = res->state_time_s;
         p->good_href = res->height_ref_m;
     }
@@ -127,6 +129,7 @@ static void planner_fill(planner *p, replan_result *res, planner_plan *pl)
     snprintf(pl->message, sizeof pl->message, "%s", res->message);
     pl->has_trajectory = p->have_good && trajectory_copy(&pl->traj, &p->good_traj) == 0;
     pl->e_star = pl->has_trajectory ? p->good_e : -1.0;
+    pl->e_star_bounded = pl->has_trajectory && p->good_bounded;
     pl->state_time_s = pl->has_trajectory ? p->good_t : res->state_time_s;
     pl->height_ref_m = pl->has_trajectory ? p->good_href : 0.0;
     pl->stale = true; /* until planner_latest ages it */
@@ -230,6 +233,10 @@ planner *planner_create(const planner_def *def, char *err, size_t err_size)
     replan_def rd = def->replan;
     /* The same plans on any machine: the iteration limits bound the solves, not the clock. */
     if (def->mode != PLANNER_ASYNC) rd.ocp.max_cpu_s = 1e9;
+    /* The deterministic plans (the debrief's, sim --live-ghost's) have no clock to beat: each
+     * goes to its optimum, where the live ones may stop at a safe landing found on the way
+     * (replan_def.certify_safe_iterations). */
+    if (def->mode == PLANNER_DETERMINISTIC) rd.certify_safe_iterations = 0;
     p->r = replan_create(&rd, err, err_size);
     if (!p->r) {
         free(p);

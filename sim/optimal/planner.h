@@ -103,6 +103,8 @@ typedef struct planner_plan {
     bool has_trajectory;  /* a good plan exists: this solve's or the last good one's */
     bool stale;           /* no plan, a failed solve or bad state, or older than max_age_s */
     double e_star;        /* the good plan's E* (-1 without one) */
+    bool e_star_bounded;  /* ASYNC and EMULATED: that E* is an upper bound, a safe landing found
+                             on the way to the optimum (replan_def.certify_safe_iterations) */
     double state_time_s;  /* the good plan's state's time since the failure */
     double age_s;         /* the now of planner_latest minus state_time_s */
     double solved_time_s; /* the latest solve's state's time (the good plan's, or later) */

@@ -58,7 +58,7 @@ void replan_def_gauge(replan_def *d)
     d->max_iterations_lost_total = 145;
     d->certify_lost = true;
     d->retry_held = true;
-    d->certify_safe_iterations = 8;
+    d->certify_safe_iterations = 15;
 }
 
 void replan_def_from_scenario(replan_def *d, const scenario *sc)
@@ -538,10 +538,6 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
     int tried = TRY_WARM;
     /* In the lost regime, all the attempts' iterations together (0: no limit). */
     const int budget = lost ? r->def.max_iterations_lost_total : 0;
-    /* Outside the lost regime a long solve may stop at a witness: a feasible landing with E at
-     * most 1 says that a safe landing exists, which is the gauge's verdict. */
-    ocp_set_stop_below(r->o, !lost && r->def.certify_safe_iterations > 0 ? 1.0 : 0.0,
-                       r->def.acceptable_constr_viol_tol_warm, r->def.certify_safe_iterations);
     for (int a = warm ? TRY_WARM : TRY_GLIDE; a <= TRY_HELD; a++) {
         if (a > TRY_WARM && !r->def.retry_cold && warm) break;
         int cap = 0;
@@ -569,6 +565,14 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
         }
         ocp_set_start(r->o, t_b, x0, c);
         ocp_set_max_iterations(r->o, cap);
+        /* Outside the lost regime a long warm re-plan may stop at a witness: a feasible landing
+         * with E at most 1 says that a safe landing exists, the gauge's verdict, and from the
+         * shifted plan the first such point is close to the optimum (the dive's warm re-plans:
+         * E within 1 % of the chain's; a cold solve's first is not: 0.456 against 0.291 down the
+         * held glide, so the cold ones go to the optimum). */
+        const bool witness = a == TRY_WARM && !lost && r->def.certify_safe_iterations > 0;
+        ocp_set_stop_below(r->o, witness ? 1.0 : 0.0, r->def.acceptable_constr_viol_tol_warm,
+                           r->def.certify_safe_iterations);
         const ocp_start how = a == TRY_WARM ? OCP_REPLAN : a == TRY_PLAN ? OCP_WARM : OCP_COLD;
         os = ocp_solve(r->o, how, &res->ocp);
         tried = a;

@@ -76,8 +76,8 @@ typedef struct replan_def {
     bool retry_held;               /* with no plan to shift and the cold start failed, one more
                                       from the controls held to the ground (at most
                                       max_iterations_lost_cold) */
-    int certify_safe_iterations;   /* outside the lost regime, a solve past this many
-                                      iterations stops at the first feasible point with E* at
+    int certify_safe_iterations;   /* outside the lost regime, a warm re-plan past this many
+                                      iterations stops at the first feasible point with E at
                                       most 1 (ocp_set_stop_below: a safe landing certified, E*
                                       an upper bound; 0: off) */
 } replan_def;

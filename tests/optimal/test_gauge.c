@@ -83,6 +83,53 @@ typedef struct fixture {
 
 static fixture fx;
 
+TEST(a_long_warm_re_plan_stops_at_a_safe_landing)
+{
+    /* The dive of tests/scenarios/dive-400ft.json: the plan of its state 2.4 s after the
+     * failure shifted to the state 0.6 s on (a late plan, as the window's solver gives when it
+     * is behind), re-planned warm. With certify_safe_iterations the re-plan stops at the first
+     * point past them that is feasible within the gauge's 1e-3 and reaches E at most 1: a safe
+     * landing that exists (bounded), its E an upper bound on E*, within 2 % of the converged
+     * re-plan's (a point of the same problem, close to the optimum from the shifted plan), in
+     * fewer iterations (measured: 14 against 22, E* 0.2921 against 0.2909). A cold solve is
+     * never stopped so (its first such point is far from the optimum). */
+    replan_state s0, s1;
+    if (!flight_state(fx.dive, false, 2.4, &s0) || !flight_state(fx.dive, false, 3.0, &s1)) return;
+    replan_def dw, df;
+    gauge_def(fx.dive, false, &dw);
+    df = dw;
+    df.certify_safe_iterations = 0;
+    dw.certify_safe_iterations = 5;
+    replan *rw = make(&dw), *rf = make(&df);
+    if (!rw || !rf) {
+        CHECK(rw && rf);
+        replan_destroy(rw);
+        replan_destroy(rf);
+        return;
+    }
+    replan_result w0, f0, w, f;
+    CHECK(replan_solve(rw, &s0, &w0) == REPLAN_OK && !w0.bounded); /* cold: the optimum */
+    CHECK(replan_solve(rf, &s0, &f0) == REPLAN_OK && !f0.bounded);
+    CHECK_NEAR(w0.e_star, f0.e_star, 1e-9);
+    CHECK_MSG(replan_solve(rw, &s1, &w) == REPLAN_OK, "%s", w.message);
+    CHECK_MSG(replan_solve(rf, &s1, &f) == REPLAN_OK, "%s", f.message);
+    printf("the dive 3.0 s from the plan of 2.4 s: %s E* %.5f in %d iterations (violation "
+           "%.1e), converged %.5f in %d\n",
+           w.bounded ? "stopped at a safe landing" : "at the optimum", w.e_star, w.iterations,
+           w.ocp.max_constraint_violation, f.e_star, f.iterations);
+    CHECK(w.bounded && !f.bounded && w.warm && f.warm);
+    CHECK(w.e_star <= 1.0 && fabs(w.e_star - f.e_star) <= 0.02 * f.e_star);
+    CHECK(w.ocp.max_constraint_violation <= dw.acceptable_constr_viol_tol_warm);
+    CHECK(w.iterations >= 5 && w.iterations < f.iterations);
+    CHECK(strstr(w.message, "at most") != NULL);
+    replan_result_free(&w0);
+    replan_result_free(&f0);
+    replan_result_free(&w);
+    replan_result_free(&f);
+    replan_destroy(rw);
+    replan_destroy(rf);
+}
+
 TEST(within_the_limits_it_is_the_strict_problem)
 {
     /* From states the strict problem solves (the default failure, the lever held for the
@@ -97,6 +144,7 @@ TEST(within_the_limits_it_is_the_strict_problem)
         replan_def de, ds;
         gauge_def(fx.def, false, &de);
         gauge_def(fx.def, true, &ds);
+        de.certify_safe_iterations = ds.certify_safe_iterations = 0; /* the optima */
         replan_result e, s;
         CHECK_MSG(plan_once(&de, &st, &e) == REPLAN_OK, "%s", e.message);
         CHECK_MSG(plan_once(&ds, &st, &s) == REPLAN_OK, "%s", s.message);
@@ -342,6 +390,7 @@ int main(int argc, char **argv)
     fx.dive = tk_scenario("tests/scenarios/dive-400ft.json");
     fx.hover30 = tk_scenario("scenarios/hover-30ft.json");
     if (!fx.def || !fx.dive || !fx.hover30) return 1;
+    RUN(a_long_warm_re_plan_stops_at_a_safe_landing);
     RUN(within_the_limits_it_is_the_strict_problem);
     RUN(a_dive_past_its_limits_is_planned);
     RUN(no_safe_landing_is_answered_fast);

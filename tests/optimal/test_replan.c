@@ -314,7 +314,9 @@ TEST(the_gauges_warm_replans_stop_on_a_flat_optimum)
     session_destroy(s);
     pilot_destroy(&pl);
     replan_destroy(r);
-    replan *c = make(&d);
+    replan_def dc = d; /* the optimum, not a safe landing found on the way */
+    dc.certify_safe_iterations = 0;
+    replan *c = make(&dc);
     replan_result cold = {0};
     if (c) replan_solve(c, &st_53, &cold);
     printf("chain: %d plans, the worst warm re-plan %d iterations (at %.1f s); E* at 5.3 s %.4f "
