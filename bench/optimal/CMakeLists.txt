@@ -1,5 +1,5 @@
 add_executable(bench_optimal optimal.c)
-target_link_libraries(bench_optimal PRIVATE autorot_optimal)
+target_link_libraries(bench_optimal PRIVATE autorot_optimal autorot_base)
 autorot_warnings(bench_optimal)
 add_executable(bench_optimal_pilot optimal_pilot.c)
 target_link_libraries(bench_optimal_pilot PRIVATE autorot_optimal autorot_pilots)

@@ -25,6 +25,7 @@
 #include <IpStdCInterface.h>
 
 #include "sim/base/clock.h"
+#include "sim/base/series.h"
 #include "sim/model/units.h"
 #include "sim/optimal/hv.h"
 #include "sim/optimal/landing.h"
@@ -109,12 +110,6 @@ static Bool floor_count(Index mode, Index it, Number f, Number ip, Number id, Nu
     return TRUE;
 }
 
-static int cmp_double(const void *a, const void *b)
-{
-    const double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
 /* The floor: the median wall time of 10 solves of the trivial problem, and its iterations (the
  * same every solve), or -1 if IPOPT cannot set it up; max_iter 0 (only IPOPT's setup of a solve:
  * its options, vectors, the linear solver's analysis and the first multipliers' factorization)
@@ -124,26 +119,32 @@ static double ipopt_floor_s(int *iterations, int max_iter)
     static Number yl[FLOOR_N], yu[FLOOR_N], gl[FLOOR_M], gu[FLOOR_M], y[FLOOR_N];
     for (int i = 0; i < FLOOR_N; i++) yl[i] = -10.0, yu[i] = 10.0;
     for (int i = 0; i < FLOOR_M; i++) gl[i] = gu[i] = 0.0;
-    double t[10];
+    ocp_def od; /* IPOPT's tolerance as sim/optimal/ocp.c sets it */
+    ocp_def_default(&od);
+    series t = {0};
     for (int r = 0; r < 10; r++) {
         IpoptProblem p = CreateIpoptProblem(FLOOR_N, yl, yu, FLOOR_M, gl, gu, 3 * FLOOR_M, FLOOR_N,
                                             0, floor_f, floor_g, floor_grad, floor_jac, floor_hess);
-        if (!p) return -1.0;
+        if (!p) {
+            series_free(&t);
+            return -1.0;
+        }
         AddIpoptStrOption(p, "sb", "yes");
         AddIpoptIntOption(p, "print_level", 0);
         AddIpoptStrOption(p, "mu_strategy", "monotone"); /* as sim/optimal/ocp.c sets them */
-        AddIpoptNumOption(p, "tol", 1e-7);
+        AddIpoptNumOption(p, "tol", od.tolerance);
         if (max_iter == 0) AddIpoptIntOption(p, "max_iter", 0);
         SetIntermediateCallback(p, floor_count);
         for (int i = 0; i < FLOOR_N; i++) y[i] = 0.5;
         Number obj;
         const double t0 = clock_monotonic_s();
         IpoptSolve(p, y, NULL, &obj, NULL, NULL, NULL, iterations);
-        t[r] = clock_monotonic_s() - t0;
+        series_push(&t, clock_monotonic_s() - t0);
         FreeIpoptProblem(p);
     }
-    qsort(t, 10, sizeof t[0], cmp_double);
-    return 0.5 * (t[4] + t[5]);
+    const double median = series_quantile(&t, 0.5);
+    series_free(&t);
+    return median;
 }
 
 /* Cold, then re-plans (and continuation starts when asked) over the ten nearby states; keys
