@@ -347,35 +347,44 @@ static void draw_time_and_warnings(cairo_t *cr, double W, const render_frame *f,
     }
 }
 
+/* A lever bar's sizes (pixels): the full HUD's and the compact one's. */
+typedef struct bar_geom {
+    double w, line;                          /* the bar's width and its outline's */
+    double fill_inset;                       /* the fill's inset from each side */
+    double mark_inset, mark_half;            /* the position marker's inset and half height */
+    double ghost_gap, ghost_len, ghost_half; /* the ghost's triangle left of the bar */
+} bar_geom;
+
+static const bar_geom bar_full = {28.0, 1.5, 3.0, 2.0, 5.0, 3.0, 17.0, 9.0};
+static const bar_geom bar_compact = {8.0, 0.75, 1.0, 1.0, 1.5, 1.0, 5.0, 3.0};
+
 /* A vertical bar from y0 (top) to y1 (bottom) at x; fill from the bottom to frac (0..1) when
  * fill, else a marker at frac; ghost mark at gfrac when show_ghost. */
-static void draw_bar(cairo_t *cr, double x, double y0, double y1, double frac, bool fill,
-                     bool show_ghost, double gfrac)
+static void draw_bar(cairo_t *cr, const bar_geom *g, double x, double y0, double y1, double frac,
+                     bool fill, bool show_ghost, double gfrac)
 {
-    const double w = 28.0, h = y1 - y0;
+    const double w = g->w, h = y1 - y0;
     cairo_rectangle(cr, x - 0.5 * w, y0, w, h);
     cairo_set_source_rgba(cr, 0.15, 0.15, 0.15, 0.8);
     cairo_fill_preserve(cr);
     set_rgb(cr, c_grey, 1.0);
-    cairo_set_line_width(cr, 1.5);
+    cairo_set_line_width(cr, g->line);
     cairo_stroke(cr);
     if (isfinite(frac)) {
-        double fr = fmin(fmax(frac, 0.0), 1.0), yy = y1 - fr * h;
-        if (fill) {
-            cairo_rectangle(cr, x - 0.5 * w + 3, yy, w - 6, y1 - yy);
-            set_rgb(cr, c_white, 0.85);
-            cairo_fill(cr);
-        } else {
-            cairo_rectangle(cr, x - 0.5 * w + 2, yy - 5, w - 4, 10);
-            set_rgb(cr, c_white, 0.95);
-            cairo_fill(cr);
-        }
+        const double fr = fmin(fmax(frac, 0.0), 1.0), yy = y1 - fr * h;
+        if (fill)
+            cairo_rectangle(cr, x - 0.5 * w + g->fill_inset, yy, w - 2.0 * g->fill_inset, y1 - yy);
+        else
+            cairo_rectangle(cr, x - 0.5 * w + g->mark_inset, yy - g->mark_half,
+                            w - 2.0 * g->mark_inset, 2.0 * g->mark_half);
+        set_rgb(cr, c_white, fill ? 0.85 : 0.95);
+        cairo_fill(cr);
     }
     if (show_ghost && isfinite(gfrac)) {
-        double fr = fmin(fmax(gfrac, 0.0), 1.0), yy = y1 - fr * h;
-        cairo_move_to(cr, x - 0.5 * w - 3, yy);
-        cairo_line_to(cr, x - 0.5 * w - 17, yy - 9);
-        cairo_line_to(cr, x - 0.5 * w - 17, yy + 9);
+        const double fr = fmin(fmax(gfrac, 0.0), 1.0), yy = y1 - fr * h;
+        cairo_move_to(cr, x - 0.5 * w - g->ghost_gap, yy);
+        cairo_line_to(cr, x - 0.5 * w - g->ghost_len, yy - g->ghost_half);
+        cairo_line_to(cr, x - 0.5 * w - g->ghost_len, yy + g->ghost_half);
         cairo_close_path(cr);
         set_rgb(cr, c_cyan, 1.0);
         cairo_fill(cr);
@@ -389,10 +398,11 @@ static void draw_controls(cairo_t *cr, double W, const render_frame *f, const re
     panel(cr, x0, 20, 210, 300);
     text(cr, x0 + 65, 42, 13, false, AL_CENTER, c_grey, "COLL");
     text(cr, x0 + 160, 42, 13, false, AL_CENTER, c_grey, "CYC");
-    draw_bar(cr, x0 + 65, top, bottom, h->collective, true, h->ghost_controls, h->ghost_collective);
+    draw_bar(cr, &bar_full, x0 + 65, top, bottom, h->collective, true, h->ghost_controls,
+             h->ghost_collective);
     /* Cyclic: forward at the top, as the stick moves. */
-    draw_bar(cr, x0 + 160, top, bottom, 0.5 * (1.0 - h->cyclic), false, h->ghost_controls,
-             0.5 * (1.0 - h->ghost_cyclic));
+    draw_bar(cr, &bar_full, x0 + 160, top, bottom, 0.5 * (1.0 - h->cyclic), false,
+             h->ghost_controls, 0.5 * (1.0 - h->ghost_cyclic));
     cairo_move_to(cr, x0 + 160 - 18, 0.5 * (top + bottom));
     cairo_line_to(cr, x0 + 160 + 18, 0.5 * (top + bottom));
     set_rgb(cr, c_grey, 0.8);
@@ -800,37 +810,6 @@ static void compact_centre_draw(cairo_t *cr, double W, const render_frame *f,
     }
 }
 
-/* A lever's bar, as draw_bar, small. */
-static void compact_bar(cairo_t *cr, double x, double y0, double y1, double frac, bool fill,
-                        bool show_ghost, double gfrac)
-{
-    const double w = 8.0, h = y1 - y0;
-    cairo_rectangle(cr, x - 0.5 * w, y0, w, h);
-    cairo_set_source_rgba(cr, 0.15, 0.15, 0.15, 0.8);
-    cairo_fill_preserve(cr);
-    set_rgb(cr, c_grey, 1.0);
-    cairo_set_line_width(cr, 0.75);
-    cairo_stroke(cr);
-    if (isfinite(frac)) {
-        const double fr = fmin(fmax(frac, 0.0), 1.0), yy = y1 - fr * h;
-        if (fill)
-            cairo_rectangle(cr, x - 0.5 * w + 1, yy, w - 2, y1 - yy);
-        else
-            cairo_rectangle(cr, x - 0.5 * w + 1, yy - 1.5, w - 2, 3);
-        set_rgb(cr, c_white, fill ? 0.85 : 0.95);
-        cairo_fill(cr);
-    }
-    if (show_ghost && isfinite(gfrac)) {
-        const double fr = fmin(fmax(gfrac, 0.0), 1.0), yy = y1 - fr * h;
-        cairo_move_to(cr, x - 0.5 * w - 1, yy);
-        cairo_line_to(cr, x - 0.5 * w - 5, yy - 3);
-        cairo_line_to(cr, x - 0.5 * w - 5, yy + 3);
-        cairo_close_path(cr);
-        set_rgb(cr, c_cyan, 1.0);
-        cairo_fill(cr);
-    }
-}
-
 static void compact_controls(cairo_t *cr, double W, const render_frame *f, const render_hud_text *t)
 {
     const render_hud *h = &f->hud;
@@ -839,9 +818,10 @@ static void compact_controls(cairo_t *cr, double W, const render_frame *f, const
     panel_r(cr, x0, C_M, C_CW, C_CH, C_R);
     text(cr, cx, C_M + 8.0, 5.5, false, AL_CENTER, c_grey, "COLL");
     text(cr, sx, C_M + 8.0, 5.5, false, AL_CENTER, c_grey, "CYC");
-    compact_bar(cr, cx, top, bottom, h->collective, true, h->ghost_controls, h->ghost_collective);
-    compact_bar(cr, sx, top, bottom, 0.5 * (1.0 - h->cyclic), false, h->ghost_controls,
-                0.5 * (1.0 - h->ghost_cyclic));
+    draw_bar(cr, &bar_compact, cx, top, bottom, h->collective, true, h->ghost_controls,
+             h->ghost_collective);
+    draw_bar(cr, &bar_compact, sx, top, bottom, 0.5 * (1.0 - h->cyclic), false, h->ghost_controls,
+             0.5 * (1.0 - h->ghost_cyclic));
     /* "42 %" as "42%", and the cyclic's "12 % AFT" as "12%" over "AFT": the columns are
      * narrow. */
     char v[2][24];
