@@ -543,6 +543,7 @@ static Bool cb_iter(Index alg_mod, Index iter, Number obj, Number inf_pr, Number
     (void)alpha_du, (void)alpha_pr, (void)ls;
     ocp *o = ud;
     o->iterations = iter;
+    const double mu_before = o->mu;
     o->mu = mu;
     if (o->stop_restoration_now && alg_mod == 1) { /* 1: the restoration phase */
         o->stopped_at_restoration = true;
@@ -553,6 +554,19 @@ static Bool cb_iter(Index alg_mod, Index iter, Number obj, Number inf_pr, Number
     if (o->stop_below_e > 0.0 && alg_mod == 0 && iter >= o->stop_below_min_iterations &&
         inf_pr <= o->stop_below_viol && obj <= o->stop_below_e) {
         o->stopped_below = true;
+        return FALSE;
+    }
+    /* A barrier just lowered: the subproblem of mu_before is solved, its objective above the
+     * local optimum by about the gap (ocp_set_stop_above). */
+    if (o->stop_above_e > 0.0 && alg_mod == 0 && mu < 0.999 * mu_before &&
+        inf_pr <= o->stop_above_viol && obj - o->barrier_sides * mu_before > o->stop_above_e) {
+        o->gap_mu = mu_before;
+        o->stopped_above = true;
+        return FALSE;
+    }
+    if (o->soft_limit > 0 && iter >= o->soft_limit &&
+        !(inf_pr <= o->closing_viol && inf_du <= o->closing_dual)) {
+        o->stopped_soft = true;
         return FALSE;
     }
     return TRUE;
@@ -1109,6 +1123,31 @@ void ocp_set_stop_at_restoration(ocp *o, bool on)
     o->stop_at_restoration = on;
 }
 
+void ocp_set_stop_above(ocp *o, double e_min, double max_violation)
+{
+    o->stop_above_e = e_min;
+    o->stop_above_viol = max_violation;
+}
+
+void ocp_set_closing(ocp *o, int max_iterations, double max_violation, double max_dual)
+{
+    o->closing_iterations = max_iterations;
+    o->closing_viol = max_violation;
+    o->closing_dual = max_dual;
+}
+
+/* The bounds and inequality sides IPOPT keeps a barrier term for (a fixed variable or an
+ * equality row has none). */
+static int ocp_count_barrier_sides(const ocp *o)
+{
+    int k = 0;
+    for (int i = 0; i < o->n; i++)
+        if (o->yl[i] < o->yu[i]) k += (o->yl[i] > -0.5 * OCP_INF) + (o->yu[i] < 0.5 * OCP_INF);
+    for (int i = 0; i < o->m; i++)
+        if (o->gl[i] < o->gu[i]) k += (o->gl[i] > -0.5 * OCP_INF) + (o->gu[i] < 0.5 * OCP_INF);
+    return k;
+}
+
 void ocp_set_stop_below(ocp *o, double e_max, double max_violation, int min_iterations)
 {
     o->stop_below_e = e_max;
@@ -1298,7 +1337,9 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
         AddIpoptNumOption(o->prob, "mu_init", 0.1);
         o->mu = 0.1;
     }
-    AddIpoptIntOption(o->prob, "max_iter", o->max_iterations);
+    const bool closing = o->closing_iterations > o->max_iterations;
+    AddIpoptIntOption(o->prob, "max_iter", closing ? o->closing_iterations : o->max_iterations);
+    o->soft_limit = closing ? o->max_iterations : 0;
     /* IPOPT keeps an option from solve to solve: each solve sets its own. Off: IPOPT's own
      * 15 iterations and 1e-2 violation, at 1e-5. */
     const bool acc = start == OCP_REPLAN && o->acceptable_iterations > 0;
@@ -1311,13 +1352,17 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
     o->stop_restoration_now = start == OCP_REPLAN && o->stop_at_restoration;
     o->stopped_at_restoration = false;
     o->stopped_below = false;
+    o->stopped_soft = o->stopped_above = false;
+    o->barrier_sides = ocp_count_barrier_sides(o); /* the bounds change with the recovery */
     const double t0 = clock_monotonic_s();
     double obj = 0.0;
     const int st = IpoptSolve(o->prob, o->y, o->g, &obj, o->mult_g, o->mult_l, o->mult_u, o);
     res->solve_time_s = clock_monotonic_s() - t0;
     res->ipopt_status = st;
     res->iterations = o->iterations;
-    res->status = o->stopped_at_restoration ? OCP_RESTORATION_FAILED : ocp_map_status(st);
+    res->status = o->stopped_at_restoration ? OCP_RESTORATION_FAILED
+                  : o->stopped_soft           ? OCP_MAX_ITERATIONS
+                                              : ocp_map_status(st);
     /* E alone, without the smoothing term; the elastic form's E* adds the limits' costs. */
     res->ellipse = ocp_ellipse(o, o->y);
     res->objective = res->ellipse + ocp_limits_cost(o, o->y);
@@ -1326,6 +1371,10 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
     snprintf(res->message, sizeof res->message, "IPOPT: %s after %d iterations",
              o->stopped_at_restoration ? "stopped at the restoration phase" : ipopt_status_text(st),
              o->iterations);
+    if (o->stopped_soft)
+        snprintf(res->message, sizeof res->message,
+                 "IPOPT: the iteration limit (%d, not closing in after %d)", o->soft_limit,
+                 o->iterations);
     const int jn = o->M - 1;
     res->touchdown_time_s = o->t_start + OCP_SCALE_T * o->y[var_t()];
     res->touchdown_u_mps = o->sx[NODE_U] * o->y[var_x(o, jn, NODE_U)];
@@ -1336,7 +1385,20 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
         if (o->g[i] > o->gu[i]) viol = fmax(viol, o->g[i] - o->gu[i]);
     }
     res->max_constraint_violation = viol;
-    res->bounded = false;
+    res->bounded = res->above = false;
+    res->gap = 0.0;
+    if (o->stopped_above) {
+        /* Likewise checked at the point returned: feasible, and above e_min less the gap. */
+        const double gap = o->barrier_sides * o->gap_mu;
+        res->above = viol <= o->stop_above_viol && res->objective - gap > o->stop_above_e;
+        res->gap = res->above ? gap : 0.0;
+        res->status = res->above ? OCP_ACCEPTABLE : OCP_MAX_ITERATIONS;
+        snprintf(res->message, sizeof res->message,
+                 "IPOPT: %s at iteration %d (E %.4f, gap %.3f, violation %.1e)",
+                 res->above ? "stopped at a landing above the bound"
+                            : "stopped, the point not above the bound",
+                 o->iterations, res->objective, gap, viol);
+    }
     if (o->stopped_below) {
         /* The point IPOPT returned, checked on its own: feasible and within the bound, a witness;
          * else the stop found none (counted as the iteration limit: the caller's fallbacks). */

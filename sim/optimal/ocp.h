@@ -166,6 +166,9 @@ typedef struct ocp_result {
     double touchdown_u_mps, touchdown_w_mps;
     double max_constraint_violation; /* scaled, at the returned point */
     bool bounded; /* stopped at a point within ocp_set_stop_below's bound, not the optimum */
+    bool above;   /* stopped at a point ocp_set_stop_above found above its bound, not the
+                     optimum: objective is that point's, gap its estimated excess over it */
+    double gap;   /* above: the barrier's gap, barrier sides x the barrier (E's units) */
 } ocp_result;
 
 /* Returns NULL with a message if the definition is out of range, was not filled by
@@ -228,6 +231,32 @@ void ocp_set_stop_at_restoration(ocp *o, bool on);
  * witness, not the optimum, and its long re-plans (the dive's: 24 to 58 iterations) make it
  * unknown meanwhile. e_max <= 0: off (the default). */
 void ocp_set_stop_below(ocp *o, double e_max, double max_violation, int min_iterations);
+
+/* From the next solve on, until set again: a solve that lowers its barrier (IPOPT has solved
+ * the subproblem of the barrier before, mu, to its own test) at an iterate feasible within
+ * max_violation whose objective less the barrier's gap is above e_min stops there: E* is then
+ * above e_min, estimated. The gap is sides x mu, sides the bounds and inequality sides that
+ * carry a barrier term: on the central path of a convex problem the objective exceeds the
+ * optimum by exactly that, and an interior point's iterates approach this problem's local
+ * optimum along it (measured: the dive's cold solve at 3.5 s after the failure stopped at E
+ * 12.46 with a gap of 4.64, where it converged 14 iterations later to 12.31). The point IPOPT
+ * returns is checked again (feasible, objective less gap above e_min); the result is then
+ * OCP_ACCEPTABLE with `above` set, the point's E as its objective and the gap in `gap`. Why:
+ * the gauge's verdict "no safe landing" needs E* clearly above 1, not its value, and the cold
+ * solve at the moment a landing is lost takes 60 to 230 iterations to the optimum. A re-plan's
+ * barrier does not fall (OCP_REPLAN), so only cold and OCP_WARM solves can stop so. e_min <= 0:
+ * off (the default). */
+void ocp_set_stop_above(ocp *o, double e_min, double max_violation);
+
+/* From the next solve on, until set again: the iteration limit (ocp_set_max_iterations) is
+ * soft: past it a solve goes on while its iterate is closing in (the largest constraint
+ * violation at most max_violation and IPOPT's dual infeasibility at most max_dual), to
+ * max_iterations in all; one that is not stops as at its limit (OCP_MAX_ITERATIONS). Why: at
+ * the moment a landing is lost the gauge's warm re-plan reached its 60-iteration limit 2 or 3
+ * iterations short of converging (the R22's held flight: violation 3e-3, dual 0.1 at 60,
+ * converged at 78), and the cold solve it then fell back on took 228 more. max_iterations at
+ * most the limit: off (the default). */
+void ocp_set_closing(ocp *o, int max_iterations, double max_violation, double max_dual);
 
 /* A copy of the point now (the last solution, or whatever the last solve left), its
  * multipliers and start, which ocp_restore puts back (-1: no copy): a re-plan whose warm and

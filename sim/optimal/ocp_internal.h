@@ -182,6 +182,15 @@ struct ocp {
     double stop_below_e, stop_below_viol; /* ocp_set_stop_below (e <= 0: off) */
     int stop_below_min_iterations;
     bool stopped_below;                                /* this solve's */
+    int closing_iterations;               /* ocp_set_closing (0: off) */
+    double closing_viol, closing_dual;
+    int soft_limit;                       /* this solve's: max_iterations, when closing extends it */
+    bool stopped_soft;                    /* this solve's: at soft_limit, not closing in */
+    double stop_above_e, stop_above_viol; /* ocp_set_stop_above (e <= 0: off) */
+    int barrier_sides;  /* the bounds with a barrier term (IPOPT's complementarities; 0: not yet
+                           counted) */
+    double gap_mu;      /* this solve's: the barrier of the subproblem it stopped after */
+    bool stopped_above; /* this solve's */
     bool stop_restoration_now, stopped_at_restoration; /* this solve's */
 };
 

@@ -235,8 +235,13 @@ planner *planner_create(const planner_def *def, char *err, size_t err_size)
     if (def->mode != PLANNER_ASYNC) rd.ocp.max_cpu_s = 1e9;
     /* The deterministic plans (the debrief's, sim --live-ghost's) have no clock to beat: each
      * goes to its optimum, where the live ones may stop at a safe landing found on the way
-     * (replan_def.certify_safe_iterations). */
-    if (def->mode == PLANNER_DETERMINISTIC) rd.certify_safe_iterations = 0;
+     * (replan_def.certify_safe_iterations), go on past their limit while closing in
+     * (max_iterations_warm_closing) or stop at a clear loss (certify_lost_above). */
+    if (def->mode == PLANNER_DETERMINISTIC) {
+        rd.certify_safe_iterations = 0;
+        rd.max_iterations_warm_closing = 0;
+        rd.certify_lost_above = 0.0;
+    }
     p->r = replan_create(&rd, err, err_size);
     if (!p->r) {
         free(p);

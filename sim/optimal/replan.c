@@ -11,6 +11,10 @@
 #include "sim/optimal/node.h"
 #include "sim/optimal/scenario_optimal.h"
 
+/* certify_lost_above in the gauge's: E* above 2 by the barrier's gap estimate, the margin
+ * over 1 for an estimate that is not a bound (the dive's stop at 12.46 less 4.64). */
+#define REPLAN_LOST_CERTIFY 2.0
+
 struct replan {
     replan_def def;
     ocp *o;
@@ -59,6 +63,10 @@ void replan_def_gauge(replan_def *d)
     d->certify_lost = true;
     d->retry_held = true;
     d->certify_safe_iterations = 15;
+    /* At the moment a landing is lost (replan.h, the two fields; measured in bench_planner's
+     * emulated chain over 66 flights: docs/performance.md). */
+    d->max_iterations_warm_closing = 150;
+    d->certify_lost_above = REPLAN_LOST_CERTIFY;
 }
 
 void replan_def_from_scenario(replan_def *d, const scenario *sc)
@@ -136,6 +144,14 @@ replan *replan_create(const replan_def *def, char *err, size_t err_size)
                  "max_iterations_lost_total %d and certify_safe_iterations %d must be 0 or more",
                  def->max_iterations_lost, def->max_iterations_lost_cold,
                  def->max_iterations_lost_total, def->certify_safe_iterations);
+        return NULL;
+    }
+    if (def->max_iterations_warm_closing < 0 || !(def->certify_lost_above >= 0.0) ||
+        (def->certify_lost_above > 0.0 && !(def->certify_lost_above >= 1.0))) {
+        snprintf(err, err_size,
+                 "max_iterations_warm_closing %d must be 0 or more, certify_lost_above %g 0 "
+                 "(off) or at least 1",
+                 def->max_iterations_warm_closing, def->certify_lost_above);
         return NULL;
     }
     if (def->acceptable_iterations_warm < 0 || !(def->acceptable_tol_warm > 0.0) ||
@@ -264,6 +280,12 @@ static int replan_held_guess(replan *r, double t_b, const double *xb, const doub
  * above this, clearly no safe landing; near 1, where the loss is decided, the re-plans keep
  * their full iterations. */
 #define REPLAN_LOST_CLEAR 2.0
+
+/* Closing in (replan_def.max_iterations_warm_closing): a constraint violation and a dual
+ * infeasibility from which the R22's held flight's warm re-plan at the loss converged in 18
+ * more iterations (3e-3 and 0.1 at its limit, up to 1.6e-2 and 0.66 on the way). */
+#define REPLAN_CLOSING_VIOLATION 5e-2
+#define REPLAN_CLOSING_DUAL      5.0
 
 /* A rotor unloaded at the end of the delay (thrust under REPLAN_RELOAD_THRUST of the weight: a
  * pushover, a bunt) is first reloaded (landing_reload: the collective raised at its rate limit,
@@ -573,6 +595,13 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
         const bool witness = a == TRY_WARM && !lost && r->def.certify_safe_iterations > 0;
         ocp_set_stop_below(r->o, witness ? 1.0 : 0.0, r->def.acceptable_constr_viol_tol_warm,
                            r->def.certify_safe_iterations);
+        /* A warm re-plan that reaches its limit closing in on the optimum goes on (outside
+         * the lost regime: at the loss the cold solve it would give way to is the longest);
+         * a cold attempt stops once its barrier says clearly no safe landing. */
+        const int closing = a == TRY_WARM && !lost ? r->def.max_iterations_warm_closing : 0;
+        ocp_set_closing(r->o, closing, REPLAN_CLOSING_VIOLATION, REPLAN_CLOSING_DUAL);
+        ocp_set_stop_above(r->o, a == TRY_WARM ? 0.0 : r->def.certify_lost_above,
+                           r->def.acceptable_constr_viol_tol_warm);
         const ocp_start how = a == TRY_WARM ? OCP_REPLAN : a == TRY_PLAN ? OCP_WARM : OCP_COLD;
         os = ocp_solve(r->o, how, &res->ocp);
         tried = a;
@@ -607,12 +636,17 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
     trajectory_free(&pa);
     if (rc) return replan_fail(res, REPLAN_FAILED, "out of memory");
     res->e_star = res->ocp.objective;
-    res->bounded = res->ocp.bounded;
+    res->above = res->ocp.above;
+    res->bounded = res->ocp.bounded || res->above;
     r->last_e = res->e_star;
     res->status = REPLAN_OK;
+    char about[80] = "";
+    if (res->ocp.bounded) snprintf(about, sizeof about, " (a safe landing, not the best)");
+    if (res->above)
+        snprintf(about, sizeof about, " (no safe landing, not the best: the best about %.2f or more)",
+                 res->e_star - res->ocp.gap);
     snprintf(res->message, sizeof res->message, "E* %s%.3f%s, %s%s, %d iterations",
-             res->bounded ? "at most " : "", res->e_star,
-             res->bounded ? " (a safe landing, not the best)" : "", log, tries[tried],
+             res->ocp.bounded ? "at most " : "", res->e_star, about, log, tries[tried],
              res->iterations);
     return REPLAN_OK;
 }

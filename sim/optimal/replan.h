@@ -80,6 +80,13 @@ typedef struct replan_def {
                                       iterations stops at the first feasible point with E at
                                       most 1 (ocp_set_stop_below: a safe landing certified, E*
                                       an upper bound; 0: off) */
+    int max_iterations_warm_closing; /* outside the lost regime, a warm re-plan at its limit
+                                        goes on while it is closing in, to this many in all
+                                        (ocp_set_closing: violation at most 5e-2, dual
+                                        infeasibility 5; 0: off) */
+    double certify_lost_above;       /* a cold attempt stops once its barrier's gap leaves E*
+                                        above this (ocp_set_stop_above: no safe landing, E* an
+                                        estimate from above; 0: off) */
 } replan_def;
 
 /* ocp_def_default but tolerance 1e-4 and 300 iterations, 1 m, 1 s, retry cold, 1.5 s
@@ -155,8 +162,11 @@ typedef struct replan_result {
     int iterations;      /* over this call's solves (a warm one and its cold retry) */
     double solve_time_s; /* likewise, the solver's wall time */
     bool warm;           /* the kept solve started from the shifted previous plan */
-    bool bounded;        /* REPLAN_OK by a safe landing found, not the best: e_star is an upper
-                            bound (replan_def.certify_safe_iterations) */
+    bool bounded;        /* REPLAN_OK at a point short of the optimum, e_star an upper bound on
+                            E*: a safe landing found (replan_def.certify_safe_iterations), or a
+                            landing whose E stays above certify_lost_above by the barrier's gap
+                            (no safe landing: `above`) */
+    bool above;          /* the latter: E* is above certify_lost_above, estimated */
     double height_ref_m; /* the plan's heights are height_ref_m - z */
     double reload_s;     /* how long the plan reloads an unloaded rotor before it is optimal
                             (replan_solve; 0: the rotor was loaded) */

@@ -78,7 +78,7 @@ static bool flight_state(const scenario *sc, bool hold, double t, replan_state *
 }
 
 typedef struct fixture {
-    scenario *def, *dive, *hover30;
+    scenario *def, *dive, *hover30, *r22;
 } fixture;
 
 static fixture fx;
@@ -128,6 +128,83 @@ TEST(a_long_warm_re_plan_stops_at_a_safe_landing)
     replan_result_free(&f);
     replan_destroy(rw);
     replan_destroy(rf);
+}
+
+TEST(a_clear_loss_stops_at_the_barrier)
+{
+    /* The dive 3.5 s after the failure, cold (the state of a_dive_past_its_limits_is_planned,
+     * no safe landing): with certify_lost_above the solve stops where IPOPT lowers a barrier
+     * whose gap (barrier sides x the barrier) leaves E above 2, so the verdict "no safe
+     * landing" comes sooner, and its E* is an estimate from above: the optimum, solved on, is
+     * at most the point's E and at least E less the gap (on the central path of a convex
+     * problem exactly so; here measured). */
+    replan_state st;
+    if (!flight_state(fx.dive, false, 3.5, &st)) return;
+    replan_def ds, df;
+    gauge_def(fx.dive, false, &ds);
+    df = ds;
+    df.certify_lost_above = 0.0;
+    CHECK(ds.certify_lost_above >= 2.0);
+    replan_result s, f;
+    CHECK_MSG(plan_once(&ds, &st, &s) == REPLAN_OK, "%s", s.message);
+    CHECK_MSG(plan_once(&df, &st, &f) == REPLAN_OK, "%s", f.message);
+    printf("the dive at %.2f s, cold: stopped at E %.3f (gap %.3f) in %d iterations, the optimum "
+           "%.3f in %d\n  %s\n",
+           st.time_since_failure_s, s.e_star, s.ocp.gap, s.iterations, f.e_star, f.iterations,
+           s.message);
+    CHECK(s.above && s.bounded && !f.above && !f.bounded);
+    CHECK(s.e_star - s.ocp.gap > ds.certify_lost_above);
+    CHECK(s.ocp.max_constraint_violation <= ds.acceptable_constr_viol_tol_warm);
+    CHECK(f.e_star <= s.e_star + 1e-6 && f.e_star >= s.e_star - s.ocp.gap);
+    CHECK(s.iterations < f.iterations);
+    CHECK(strstr(s.message, "no safe landing") != NULL);
+    replan_result_free(&s);
+    replan_result_free(&f);
+}
+
+TEST(a_warm_re_plan_closing_in_goes_on)
+{
+    /* The R22's default failure with the lever held, 9.887 s after the failure (E* 0.32, the
+     * landing about to be lost) and 0.2 s later (E* about 1.6-1.8, no safe landing): the warm
+     * re-plan from the first to the second reaches its 60-iteration limit closing in on an
+     * optimum. Without max_iterations_warm_closing it gives way to the cold solve (measured:
+     * 172 iterations in all); with it, it goes on and converges warm a few iterations later
+     * (62), to a landing as far beyond the limits (E* > 1 both: no safe landing; a local
+     * optimum 14 % below the cold one's). */
+    replan_state s0, s1;
+    if (!flight_state(fx.r22, true, 9.887, &s0) || !flight_state(fx.r22, true, 10.087, &s1))
+        return;
+    replan_def dc, dn;
+    gauge_def(fx.r22, false, &dc);
+    dn = dc;
+    dn.max_iterations_warm_closing = 0;
+    CHECK(dc.max_iterations_warm_closing > dc.max_iterations_warm);
+    replan *rc = make(&dc), *rn = make(&dn);
+    if (!rc || !rn) {
+        CHECK(rc && rn);
+        replan_destroy(rc);
+        replan_destroy(rn);
+        return;
+    }
+    replan_result c0, n0, c, n;
+    CHECK(replan_solve(rc, &s0, &c0) == REPLAN_OK);
+    CHECK(replan_solve(rn, &s0, &n0) == REPLAN_OK);
+    CHECK_MSG(replan_solve(rc, &s1, &c) == REPLAN_OK, "%s", c.message);
+    CHECK_MSG(replan_solve(rn, &s1, &n) == REPLAN_OK, "%s", n.message);
+    printf("the R22 held, 10.087 s from the plan of 9.887 s (E* %.3f): closing %s E* %.3f in %d "
+           "iterations; without %s E* %.3f in %d\n  %s\n  %s\n",
+           c0.e_star, c.warm ? "warm" : "cold", c.e_star, c.iterations, n.warm ? "warm" : "cold",
+           n.e_star, n.iterations, c.message, n.message);
+    CHECK(c.warm && !n.warm);
+    CHECK(c.iterations > dc.max_iterations_warm && c.iterations <= dc.max_iterations_warm_closing);
+    CHECK(c.iterations < n.iterations);
+    CHECK(c.e_star > 1.0 && n.e_star > 1.0);
+    replan_result_free(&c0);
+    replan_result_free(&n0);
+    replan_result_free(&c);
+    replan_result_free(&n);
+    replan_destroy(rc);
+    replan_destroy(rn);
 }
 
 TEST(within_the_limits_it_is_the_strict_problem)
@@ -389,8 +466,11 @@ int main(int argc, char **argv)
     fx.def = tk_scenario("scenarios/default.json");
     fx.dive = tk_scenario("tests/scenarios/dive-400ft.json");
     fx.hover30 = tk_scenario("scenarios/hover-30ft.json");
-    if (!fx.def || !fx.dive || !fx.hover30) return 1;
+    fx.r22 = tk_scenario("scenarios/r22/default.json");
+    if (!fx.def || !fx.dive || !fx.hover30 || !fx.r22) return 1;
     RUN(a_long_warm_re_plan_stops_at_a_safe_landing);
+    RUN(a_clear_loss_stops_at_the_barrier);
+    RUN(a_warm_re_plan_closing_in_goes_on);
     RUN(within_the_limits_it_is_the_strict_problem);
     RUN(a_dive_past_its_limits_is_planned);
     RUN(no_safe_landing_is_answered_fast);
@@ -400,6 +480,7 @@ int main(int argc, char **argv)
     free(fx.def);
     free(fx.dive);
     free(fx.hover30);
+    free(fx.r22);
     world_system_close();
     return TESTKIT_DONE();
 }
