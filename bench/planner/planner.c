@@ -66,8 +66,8 @@ static void sleep_until(double t)
 
 typedef struct figures {
     series latency_s, cpu_s, age_s, iterations, det_its;
-    int plans, failed, too_short, lost, kept, stale_frames, unknown_frames, frames, det_plans,
-        det_iterations, det_failed;
+    int plans, failed, too_short, lost, kept, given_up, stale_frames, unknown_frames, frames,
+        det_plans, det_iterations, det_failed;
     double first_s;       /* the first (cold) solve's time, when a frame saw it (plan 1) */
     double long_cpu_s;    /* the processor time of the plans of LONG_PLAN iterations or more */
     long long_iterations; /* and their iterations */
@@ -243,6 +243,7 @@ static int flight(const scenario *sc, const bench_flight *fl, planner *p, run_mo
                 f->too_short += pp->status == REPLAN_TOO_SHORT;
                 f->lost += pp->status == REPLAN_LOST;
                 f->kept += pp->status == REPLAN_KEPT;
+                f->given_up += pp->given_up;
                 if (getenv("BENCH_PLANNER_TRACE") &&
                     (pp->iterations >= LONG_PLAN || getenv("BENCH_PLANNER_TRACE")[0] == '2'))
                     fprintf(stderr, "t %.3f plan of %.3f: %s %s\n", rs.time_since_failure_s,
@@ -324,8 +325,8 @@ static void report(const char *name, figures *f, double floor_s)
     const double l50 = series_quantile(&f->latency_s, 0.5),
                  l99 = series_quantile(&f->latency_s, 0.99);
     printf("%s_plans: %d (failed %d, no safe landing without a solve %d, the last verdict kept "
-           "%d), %d too short\n",
-           name, f->plans, f->failed, f->lost, f->kept, f->too_short);
+           "%d), %d too short, %d solves given up for a newer state with none\n",
+           name, f->plans, f->failed, f->lost, f->kept, f->too_short, f->given_up);
     printf("%s_unknown_s: %.3f (%d frames at 60 Hz)\n", name, f->unknown_frames / 60.0,
            f->unknown_frames);
     if (f->first_s > 0.0)
@@ -373,6 +374,7 @@ static void pool(figures *all, const figures *f)
     all->too_short += f->too_short;
     all->lost += f->lost;
     all->kept += f->kept;
+    all->given_up += f->given_up;
     all->stale_frames += f->stale_frames;
     all->unknown_frames += f->unknown_frames;
     all->frames += f->frames;

@@ -125,6 +125,8 @@ const char *ocp_status_name(ocp_status s)
         return "model_error";
     case OCP_BAD_DEFINITION:
         return "bad_definition";
+    case OCP_INTERRUPTED:
+        return "interrupted";
     }
     return "unknown";
 }
@@ -545,6 +547,10 @@ static Bool cb_iter(Index alg_mod, Index iter, Number obj, Number inf_pr, Number
     o->iterations = iter;
     const double mu_before = o->mu;
     o->mu = mu;
+    if (o->interrupt && o->interrupt(o->interrupt_ctx)) {
+        o->interrupted = true;
+        return FALSE;
+    }
     if (o->stop_restoration_now && alg_mod == 1) { /* 1: the restoration phase */
         o->stopped_at_restoration = true;
         return FALSE;
@@ -1129,6 +1135,12 @@ void ocp_set_stop_above(ocp *o, double e_min, double max_violation)
     o->stop_above_viol = max_violation;
 }
 
+void ocp_set_interrupt(ocp *o, bool (*fn)(void *ctx), void *ctx)
+{
+    o->interrupt = fn;
+    o->interrupt_ctx = ctx;
+}
+
 void ocp_set_closing(ocp *o, int max_iterations, double max_violation, double max_dual)
 {
     o->closing_iterations = max_iterations;
@@ -1352,7 +1364,7 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
     o->stop_restoration_now = start == OCP_REPLAN && o->stop_at_restoration;
     o->stopped_at_restoration = false;
     o->stopped_below = false;
-    o->stopped_soft = o->stopped_above = false;
+    o->stopped_soft = o->stopped_above = o->interrupted = false;
     o->barrier_sides = ocp_count_barrier_sides(o); /* the bounds change with the recovery */
     const double t0 = clock_monotonic_s();
     double obj = 0.0;
@@ -1360,7 +1372,8 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
     res->solve_time_s = clock_monotonic_s() - t0;
     res->ipopt_status = st;
     res->iterations = o->iterations;
-    res->status = o->stopped_at_restoration ? OCP_RESTORATION_FAILED
+    res->status = o->interrupted              ? OCP_INTERRUPTED
+                  : o->stopped_at_restoration ? OCP_RESTORATION_FAILED
                   : o->stopped_soft           ? OCP_MAX_ITERATIONS
                                               : ocp_map_status(st);
     /* E alone, without the smoothing term; the elastic form's E* adds the limits' costs. */
@@ -1371,6 +1384,9 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
     snprintf(res->message, sizeof res->message, "IPOPT: %s after %d iterations",
              o->stopped_at_restoration ? "stopped at the restoration phase" : ipopt_status_text(st),
              o->iterations);
+    if (o->interrupted)
+        snprintf(res->message, sizeof res->message, "interrupted by the caller after %d iterations",
+                 o->iterations);
     if (o->stopped_soft)
         snprintf(res->message, sizeof res->message,
                  "IPOPT: the iteration limit (%d, not closing in after %d)", o->soft_limit,

@@ -52,6 +52,7 @@ typedef enum ocp_status {
     OCP_SOLVER_ERROR,       /* any other IPOPT failure */
     OCP_MODEL_ERROR,        /* the model could not be evaluated at the start */
     OCP_BAD_DEFINITION,     /* a definition outside its range */
+    OCP_INTERRUPTED,        /* the caller's interrupt (ocp_set_interrupt) stopped it */
 } ocp_status;
 
 /* [C] The limits an elastic problem (ocp_def.elastic) may exceed, each at a cost of its excess
@@ -257,6 +258,12 @@ void ocp_set_stop_above(ocp *o, double e_min, double max_violation);
  * converged at 78), and the cold solve it then fell back on took 228 more. max_iterations at
  * most the limit: off (the default). */
 void ocp_set_closing(ocp *o, int max_iterations, double max_violation, double max_dual);
+
+/* From the next solve on, until set again: fn(ctx) is asked at each of IPOPT's iterations, and
+ * a true answer stops the solve there (OCP_INTERRUPTED; the iterate is no solution). fn runs on
+ * the solving thread, inside IPOPT. NULL: none (the default). Why: the planner's solver gives
+ * up a long solve once a newer state is certified to have no safe landing (planner.c). */
+void ocp_set_interrupt(ocp *o, bool (*fn)(void *ctx), void *ctx);
 
 /* A copy of the point now (the last solution, or whatever the last solve left), its
  * multipliers and start, which ocp_restore puts back (-1: no copy): a re-plan whose warm and

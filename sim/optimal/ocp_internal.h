@@ -191,6 +191,9 @@ struct ocp {
                            counted) */
     double gap_mu;      /* this solve's: the barrier of the subproblem it stopped after */
     bool stopped_above; /* this solve's */
+    bool (*interrupt)(void *ctx); /* ocp_set_interrupt */
+    void *interrupt_ctx;
+    bool interrupted; /* this solve's */
     bool stop_restoration_now, stopped_at_restoration; /* this solve's */
 };
 

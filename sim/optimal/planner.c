@@ -25,6 +25,14 @@ struct planner {
     bool good_bounded;
     trajectory good_traj;
     uint64_t seq;
+    int given_up; /* the solves given up since the last plan */
+    /* EMULATED: the good plan and counter as they were before the solve in hand, for giving it
+     * up (planner_emulate). */
+    bool stash_have_good, stash_bounded;
+    double stash_e, stash_t, stash_href;
+    trajectory stash_traj;
+    uint64_t stash_seq;
+    int stash_given_up;
     /* The owner's. */
     planner_plan *front;
     /* ASYNC: three buffers (front, ready, back), the mailbox, under lock. */
@@ -42,6 +50,11 @@ struct planner {
     double next_instant_s;
     bool refreshing;
     double busy_until_s; /* EMULATED: the solver's end of its solve (flight time) */
+    /* The solver's (ASYNC: its thread's): the solve in hand, and the newest mail whose bound
+     * it has looked at (planner_interrupt). */
+    double solving_t, checked_t;
+    uint64_t solving_gen;
+    double solve_start_s; /* EMULATED: the solve in hand's start (flight time) */
     /* DETERMINISTIC and EMULATED: the plans solved but not yet shown. */
     int n_pending;
     planner_plan pending[PLANNER_PENDING_MAX];
@@ -125,6 +138,8 @@ static void planner_fill(planner *p, replan_result *res, planner_plan *pl)
     pl->status = res->status;
     pl->solved_time_s = res->state_time_s;
     pl->iterations = res->iterations;
+    pl->given_up = p->given_up;
+    p->given_up = 0;
     pl->solve_time_s = res->solve_time_s;
     snprintf(pl->message, sizeof pl->message, "%s", res->message);
     pl->has_trajectory = p->have_good && trajectory_copy(&pl->traj, &p->good_traj) == 0;
@@ -141,15 +156,49 @@ static double thread_cpu_s(void)
     return clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) == 0 ? ts.tv_sec + 1e-9 * ts.tv_nsec : 0.0;
 }
 
-static void planner_solve(planner *p, const replan_state *st, planner_plan *pl)
+/* Solves st into pl. Returns false, pl untouched, when the solve was given up for a newer
+ * state (planner_interrupt). */
+static bool planner_solve(planner *p, const replan_state *st, planner_plan *pl)
 {
     replan_result res;
     const double c0 = thread_cpu_s();
-    replan_solve(p->r, st, &res);
+    p->solving_t = st->time_since_failure_s;
+    const replan_status rs = replan_solve(p->r, st, &res);
     const double cpu = thread_cpu_s() - c0;
-    planner_fill(p, &res, pl);
-    pl->solve_cpu_s = cpu;
+    if (rs != REPLAN_INTERRUPTED) {
+        planner_fill(p, &res, pl);
+        pl->solve_cpu_s = cpu;
+    } else {
+        p->given_up++;
+    }
     replan_result_free(&res);
+    return rs != REPLAN_INTERRUPTED;
+}
+
+/* The planner's check of the newest state while a solve is on (ASYNC: from the solver's
+ * iterations, replan_set_interrupt): a newer state of the same flight that the height-rate
+ * bound certifies has no safe landing ends the solve, which is then made for it at once
+ * (REPLAN_LOST, no solve). A solve in hand is of an older state, and its answer would come
+ * after that verdict was known: the dive's and the R22's held flight's loss, where the cold
+ * solve at the loss took 0.5 to 2 s, is certified by the bound 0.2 to 0.3 s after it. Each
+ * newer state is looked at once (a model evaluation). */
+static bool planner_newer_lost(planner *p, const replan_state *st)
+{
+    if (!(st->time_since_failure_s > p->solving_t + 1e-9) ||
+        st->time_since_failure_s == p->checked_t)
+        return false;
+    p->checked_t = st->time_since_failure_s;
+    return replan_state_lost_bound(p->r, st) > 1.0;
+}
+
+static bool planner_interrupt(void *ctx)
+{
+    planner *p = ctx;
+    pthread_mutex_lock(&p->lock);
+    const bool mail = p->has_mail && p->mail_gen == p->solving_gen;
+    const replan_state st = p->mail;
+    pthread_mutex_unlock(&p->lock);
+    return mail && planner_newer_lost(p, &st);
 }
 
 static void *planner_main(void *arg)
@@ -173,11 +222,13 @@ static void *planner_main(void *arg)
         if (mg != gen) { /* a new flight */
             replan_reset(p->r);
             planner_forget_good(p);
+            p->given_up = 0;
             gen = mg;
         }
-        planner_solve(p, &st, back);
+        p->solving_gen = mg;
+        const bool solved = planner_solve(p, &st, back);
         pthread_mutex_lock(&p->lock);
-        if (mg == p->gen) { /* else planner_reset came during the solve: drop it */
+        if (solved && mg == p->gen) { /* else interrupted, or planner_reset came: drop it */
             p->back = p->ready;
             p->ready = back;
             p->ready_fresh = true;
@@ -247,6 +298,7 @@ planner *planner_create(const planner_def *def, char *err, size_t err_size)
         free(p);
         return NULL;
     }
+    if (def->mode == PLANNER_ASYNC) replan_set_interrupt(p->r, planner_interrupt, p);
     for (int i = 0; i < 3; i++) plan_clear(&p->bufs[i]);
     for (int i = 0; i < PLANNER_PENDING_MAX; i++) plan_clear(&p->pending[i]);
     p->front = &p->bufs[0];
@@ -282,6 +334,7 @@ void planner_destroy(planner *p)
     for (int i = 0; i < 3; i++) trajectory_free(&p->bufs[i].traj);
     for (int i = 0; i < PLANNER_PENDING_MAX; i++) trajectory_free(&p->pending[i].traj);
     trajectory_free(&p->good_traj);
+    trajectory_free(&p->stash_traj);
     replan_destroy(p->r);
     free(p);
 }
@@ -299,11 +352,39 @@ static double instant_after(const planner *p, double t)
 static int planner_emulate(planner *p, const replan_state *st)
 {
     const double t = st->time_since_failure_s;
+    const double spi = p->def.emulated_s_per_iteration;
+    if (p->has_mail && t < p->busy_until_s - 1e-9 && p->n_pending > 0 &&
+        p->visible_at_s[p->n_pending - 1] > t && planner_newer_lost(p, &p->mail)) {
+        /* The solve in hand given up at its next iteration, as the ASYNC solver's check does
+         * (planner_interrupt): its plan unshown, the replan and the good plan as before it. */
+        plan_clear(&p->pending[--p->n_pending]);
+        replan_undo(p->r);
+        trajectory_free(&p->good_traj);
+        p->good_traj = p->stash_traj;
+        memset(&p->stash_traj, 0, sizeof p->stash_traj);
+        p->have_good = p->stash_have_good;
+        p->good_bounded = p->stash_bounded;
+        p->good_e = p->stash_e;
+        p->good_t = p->stash_t;
+        p->good_href = p->stash_href;
+        p->seq = p->stash_seq;
+        p->given_up = p->stash_given_up + 1;
+        p->busy_until_s = p->solve_start_s + ceil((t - p->solve_start_s) / spi - 1e-9) * spi;
+    }
     if (!p->has_mail || t < p->busy_until_s - 1e-9 || p->n_pending == PLANNER_PENDING_MAX) return 0;
     p->has_mail = false;
+    trajectory_free(&p->stash_traj);
+    p->stash_have_good = p->have_good && trajectory_copy(&p->stash_traj, &p->good_traj) == 0;
+    p->stash_bounded = p->good_bounded;
+    p->stash_e = p->good_e;
+    p->stash_t = p->good_t;
+    p->stash_href = p->good_href;
+    p->stash_seq = p->seq;
+    p->stash_given_up = p->given_up;
+    p->solve_start_s = t;
     planner_plan *pl = &p->pending[p->n_pending];
     planner_solve(p, &p->mail, pl);
-    const double cost = fmax(1e-3, pl->iterations * p->def.emulated_s_per_iteration);
+    const double cost = fmax(1e-3, pl->iterations * spi);
     p->busy_until_s = t + cost;
     p->visible_at_s[p->n_pending] = t + cost;
     p->n_pending++;
@@ -427,6 +508,9 @@ void planner_reset(planner *p)
         p->next_instant_s = 0.0;
         p->has_mail = p->refreshing = false;
         p->busy_until_s = 0.0;
+        p->solving_t = p->checked_t = -1.0;
+        p->given_up = 0;
+        trajectory_free(&p->stash_traj);
     }
     plan_clear(p->front);
 }

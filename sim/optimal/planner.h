@@ -109,6 +109,8 @@ typedef struct planner_plan {
     double age_s;         /* the now of planner_latest minus state_time_s */
     double solved_time_s; /* the latest solve's state's time (the good plan's, or later) */
     int iterations;       /* the latest solve's */
+    int given_up;         /* ASYNC and EMULATED: the solves given up since the plan before, each
+                             for a newer state the height-rate bound found lost (planner.c) */
     double solve_time_s;  /* the latest solve's wall-clock time (not deterministic) */
     double solve_cpu_s;   /* its processor time on the solving thread (likewise) */
     double height_ref_m;  /* the trajectory's heights are height_ref_m - z */

@@ -26,6 +26,10 @@ struct replan {
     bool have_plan;    /* the ocp holds a converged plan to shift */
     double last_e;     /* the last plan's E* (-1: none since create or reset) */
     double plan_end_s; /* its touchdown time since the failure */
+    /* replan_undo's: the fields above as the last replan_solve found them (ocp_checkpoint has
+     * the ocp's), and whether it checkpointed. */
+    bool undo_have_plan, undo_checkpointed;
+    double undo_last_e, undo_plan_end_s;
 };
 
 void replan_def_default(replan_def *d)
@@ -101,6 +105,8 @@ const char *replan_status_name(replan_status s)
         return "lost";
     case REPLAN_KEPT:
         return "kept";
+    case REPLAN_INTERRUPTED:
+        return "interrupted";
     }
     return "unknown";
 }
@@ -464,8 +470,73 @@ static replan_status replan_held_to_ground(replan *r, trajectory *pa, const doub
     return REPLAN_LOST;
 }
 
+/* The height-rate bound from xb (a trajectory's state, h_b above the ground) with controls c:
+ * its load factor now from the model. */
+static double replan_bound_at(const replan *r, const double *xb, const double c[2], double h_b)
+{
+    const model_state sb = state_of(xb);
+    model_guess g = {0};
+    model_state ds;
+    model_eval e;
+    const double n =
+        model_deriv(r->m, &sb, c, 0.0, &g, &ds, &e) == MODEL_OK ? 1.0 - e.dw / HELI_G_MPS2 : HUGE_VAL;
+    return replan_lost_bound(&r->def, h_b, xb[TRAJ_W], n);
+}
+
+double replan_state_lost_bound(replan *r, const replan_state *st)
+{
+    const double v[] = {st->time_since_failure_s, st->height_m, st->u_mps, st->w_mps,
+                        st->pitch_rad, st->q_rad_s, st->omega_rad_s, st->collective_rad,
+                        st->cyclic_rad};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        if (!isfinite(v[i])) return 0.0;
+    if (!r->def.certify_lost || !r->have_ref || st->delay_remaining_s > 0.0 ||
+        !(st->omega_rad_s > 0.0))
+        return 0.0; /* the delay is held first (replan_solve flies it) */
+    /* replan_solve's way to its bound: the state, reloaded if its rotor is unloaded. */
+    const model_state s0 = {.z_m = r->height_ref - st->height_m,
+                            .u_mps = st->u_mps,
+                            .w_mps = st->w_mps,
+                            .pitch_rad = st->pitch_rad,
+                            .q_rad_s = st->q_rad_s,
+                            .omega_rad_s = st->omega_rad_s};
+    double c[2] = {st->collective_rad, st->cyclic_rad};
+    trajectory pa;
+    replan_result res = {0};
+    char msg[256];
+    if (landing_hold(r->m, &s0, c, NULL, st->time_since_failure_s, 0.0, &pa, msg, sizeof msg))
+        return 0.0;
+    double bound = 0.0;
+    if (replan_reload(r, &pa, c, &res, msg, sizeof msg) == 0) {
+        const double *xb = pa.x + (pa.n - 1) * TRAJ_NX;
+        const double t_b = pa.t_s[pa.n - 1], h_b = r->height_ref - xb[TRAJ_Z];
+        if (h_b >= r->def.height_min_m &&
+            !(r->have_plan && r->plan_end_s - t_b < r->def.time_to_go_min_s))
+            bound = replan_bound_at(r, xb, c, h_b);
+    }
+    trajectory_free(&pa);
+    return bound;
+}
+
+void replan_set_interrupt(replan *r, bool (*fn)(void *ctx), void *ctx)
+{
+    ocp_set_interrupt(r->o, fn, ctx);
+}
+
+void replan_undo(replan *r)
+{
+    if (r->undo_checkpointed) ocp_restore(r->o);
+    r->have_plan = r->undo_have_plan; /* without a checkpoint its ocp was not solved */
+    r->last_e = r->undo_last_e;
+    r->plan_end_s = r->undo_plan_end_s;
+}
+
 replan_status replan_solve(replan *r, const replan_state *st, replan_result *res)
 {
+    r->undo_have_plan = r->have_plan;
+    r->undo_checkpointed = false;
+    r->undo_last_e = r->last_e;
+    r->undo_plan_end_s = r->plan_end_s;
     memset(res, 0, sizeof *res);
     res->e_star = -1.0;
     res->state_time_s = st->time_since_failure_s;
@@ -525,14 +596,7 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
         return replan_fail(res, REPLAN_TOO_SHORT, msg);
     }
     if (r->def.certify_lost) {
-        const model_state sb = state_of(xb);
-        model_guess g = {0};
-        model_state ds;
-        model_eval e;
-        const double n = model_deriv(r->m, &sb, c, 0.0, &g, &ds, &e) == MODEL_OK
-                             ? 1.0 - e.dw / HELI_G_MPS2
-                             : HUGE_VAL;
-        const double bound = replan_lost_bound(&r->def, h_b, xb[TRAJ_W], n);
+        const double bound = replan_bound_at(r, xb, c, h_b);
         if (bound > 1.0) return replan_lost(r, &pa, t_b, xb, bound, res);
     }
     double x0[NODE_NX_MAX];
@@ -541,7 +605,10 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
      * safe landing, the warm start has max_iterations_lost: from a state that keeps diverging
      * from the plan (a dive into the ground) warm re-plans rarely converge, and the cold solve
      * they fall back on is the answer. */
-    if (r->have_plan) ocp_checkpoint(r->o);
+    if (r->have_plan) {
+        ocp_checkpoint(r->o);
+        r->undo_checkpointed = true;
+    }
     bool warm = r->have_plan && ocp_shift(r->o, t_b) == 0;
     ocp_status os = OCP_MODEL_ERROR;
     /* The attempts, until one converges: warm (the shifted plan at the re-plan's barrier), the
@@ -604,6 +671,16 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
                            r->def.acceptable_constr_viol_tol_warm);
         const ocp_start how = a == TRY_WARM ? OCP_REPLAN : a == TRY_PLAN ? OCP_WARM : OCP_COLD;
         os = ocp_solve(r->o, how, &res->ocp);
+        if (os == OCP_INTERRUPTED) { /* given up for a newer state: as if never begun */
+            res->iterations += res->ocp.iterations;
+            res->solve_time_s += res->ocp.solve_time_s;
+            trajectory_free(&pa);
+            replan_undo(r);
+            res->status = REPLAN_INTERRUPTED;
+            snprintf(res->message, sizeof res->message, "interrupted after %d iterations",
+                     res->iterations);
+            return REPLAN_INTERRUPTED;
+        }
         tried = a;
         res->iterations += res->ocp.iterations;
         res->solve_time_s += res->ocp.solve_time_s;

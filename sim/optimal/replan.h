@@ -151,6 +151,8 @@ typedef enum replan_status {
                          did not converge within max_iterations_lost_total: the last verdict
                          stands (no safe landing does not come back by itself: planner.c),
                          the caller keeps its plan; no traj */
+    REPLAN_INTERRUPTED, /* replan_set_interrupt's function stopped the solve: nothing is
+                           planned, and the replan is as before the call (replan_undo) */
 } replan_status;
 
 typedef struct replan_result {
@@ -186,6 +188,23 @@ void replan_reset(replan *r);
 /* Solves from st into res (res->traj allocated when REPLAN_OK). Returns res->status. */
 replan_status replan_solve(replan *r, const replan_state *st, replan_result *res);
 void replan_result_free(replan_result *res);
+
+/* The height-rate bound (replan_lost_bound) of st as replan_solve would first find it, without
+ * a solve: > 1 certifies that st has no safe landing, and replan_solve answers it REPLAN_LOST.
+ * 0 where it cannot say, and where replan_solve would not plan st by the bound: a pilot's delay
+ * still to run (replan_solve flies it first), below height_min_m, or within time_to_go_min_s
+ * of the last plan's touchdown. An unloaded rotor is reloaded first, as replan_solve does (RK4
+ * at 1 ms for under 0.1 s in the dive); else one evaluation of the model. */
+double replan_state_lost_bound(replan *r, const replan_state *st);
+
+/* From the next solve on: fn(ctx) is asked at each of the solver's iterations, and true gives
+ * the solve up (REPLAN_INTERRUPTED). fn runs inside replan_solve, on its thread. NULL: none. */
+void replan_set_interrupt(replan *r, bool (*fn)(void *ctx), void *ctx);
+
+/* Puts the replan back as it was before the last replan_solve (its plan to shift, its regime),
+ * as if that solve had been interrupted at once: the emulated planner's way of giving up a
+ * solve it has already made (planner.c). */
+void replan_undo(replan *r);
 
 const char *replan_status_name(replan_status s);
 const replan_def *replan_get_def(const replan *r);

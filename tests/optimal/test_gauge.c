@@ -380,6 +380,71 @@ TEST(the_dives_gauge_keeps_up)
     planner_destroy(p);
 }
 
+TEST(the_r22s_held_flight_is_never_unknown_emulated)
+{
+    /* The R22's default failure with the lever held, through the window's chain of re-plans
+     * with the solver's time emulated at the quiet development machine's 8.5 ms an iteration
+     * (PLANNER_EMULATED, the live ghost's 60 intervals, states offered every step). At the
+     * loss (about 10 s after the failure) the cold solve takes some 230 iterations, 2 s, and
+     * the helicopter hits the ground 1.7 s later: before the planner gave a solve up for a
+     * newer state the height-rate bound found lost, the gauge was unknown 1.3 s before the
+     * impact. Now the solve in hand gives way (at least one given up), the loss is shown from a
+     * state within 0.1 s of the first the bound certifies (measured 10.18 s), and from the
+     * first plan to the touchdown the gauge is never unknown. */
+    planner_def pd;
+    planner_def_from_scenario(&pd, fx.r22);
+    pd.replan.ocp.intervals = 60;
+    replan_def_gauge(&pd.replan);
+    pd.mode = PLANNER_EMULATED;
+    char msg[256];
+    planner *p = planner_create(&pd, msg, sizeof msg);
+    CHECK_MSG(p != NULL, "%s", msg);
+    pilot pl;
+    const int rc = pilot_hold_create(&pl, msg, sizeof msg);
+    CHECK_MSG(rc == 0, "%s", msg);
+    session_def sd;
+    session_def_default(&sd);
+    sd.sc = fx.r22;
+    sd.pilot = &pl;
+    session *s = rc == 0 ? session_create(&sd, msg, sizeof msg) : NULL;
+    CHECK_MSG(s != NULL, "%s", msg);
+    if (!p || !s) {
+        if (s) session_destroy(s);
+        if (rc == 0) pilot_destroy(&pl);
+        planner_destroy(p);
+        return;
+    }
+    int unknown_steps = 0, given_up = 0, failed = 0;
+    uint64_t seen = 0;
+    double lost_t = NAN, end_t = NAN;
+    while (session_step(s) == SESSION_RUNNING) {
+        replan_state st;
+        if (session_get_summary(s)->touchdown.verdict != TOUCHDOWN_NONE ||
+            replan_state_from_snapshot(session_snapshot(s), fx.r22->pilot_delay_s, &st))
+            continue;
+        end_t = st.time_since_failure_s;
+        planner_offer(p, &st);
+        const planner_plan *pp = planner_latest(p, st.time_since_failure_s);
+        if (pp->seq != seen) {
+            seen = pp->seq;
+            given_up += pp->given_up;
+            failed += pp->status == REPLAN_FAILED || pp->status == REPLAN_BAD_STATE;
+            if (pp->status == REPLAN_LOST && isnan(lost_t)) lost_t = pp->solved_time_s;
+        }
+        unknown_steps += pp->seq && pp->status != REPLAN_TOO_SHORT && pp->stale;
+    }
+    const double unknown_s = unknown_steps * fx.r22->physics_step_s;
+    printf("the R22 held, emulated: the bound's loss from the state of %.3f s, %d solve(s) given "
+           "up, unknown %.3f s, the impact at %.2f s\n",
+           lost_t, given_up, unknown_s, end_t);
+    CHECK(failed == 0 && given_up >= 1);
+    CHECK(lost_t >= 10.1 && lost_t <= 10.28);
+    CHECK(unknown_steps == 0);
+    session_destroy(s);
+    pilot_destroy(&pl);
+    planner_destroy(p);
+}
+
 TEST(a_hopeless_re_plan_keeps_its_verdict_within_its_budget)
 {
     /* The 30 ft hover with the lever held: no safe landing from the failure on (E* above 2, the
@@ -475,6 +540,7 @@ int main(int argc, char **argv)
     RUN(a_dive_past_its_limits_is_planned);
     RUN(no_safe_landing_is_answered_fast);
     RUN(the_dives_gauge_keeps_up);
+    RUN(the_r22s_held_flight_is_never_unknown_emulated);
     RUN(a_hopeless_re_plan_keeps_its_verdict_within_its_budget);
     RUN(a_delay_that_ends_on_the_ground_is_the_landing);
     free(fx.def);

@@ -4,7 +4,8 @@
  * last good trajectory; offered states are planned at the re-plan instants, from the newest
  * state offered while the solver was busy; the deterministic mode gives the same plans bit for bit
  * on two runs, and the emulated one shows each plan its iterations later; the solver thread
- * alone runs at the planner's nice value; a lost verdict stays current longer. The landing problems
+ * alone runs at the planner's nice value; a lost verdict stays current longer; a long solve gives
+ * way to a newer state the height-rate bound finds lost. The landing problems
  * run at 40 intervals (TSan slows the solver about tenfold). */
 #define _POSIX_C_SOURCE 200809L /* nanosleep */
 #include "testkit.h"
@@ -315,6 +316,65 @@ TEST(a_lost_verdict_stays_current_longer)
     free(dive);
 }
 
+/* The state of sc's flight with the lever held, t after the failure. */
+static bool held_state(const scenario *sc, double t, replan_state *out)
+{
+    pilot pl;
+    char msg[256];
+    CHECK_MSG(pilot_hold_create(&pl, msg, sizeof msg) == 0, "%s", msg);
+    session_def sd;
+    session_def_default(&sd);
+    sd.sc = sc;
+    sd.pilot = &pl;
+    session *s = session_create(&sd, msg, sizeof msg);
+    CHECK_MSG(s != NULL, "%s", msg);
+    bool got = false;
+    while (s && !got && session_step(s) == SESSION_RUNNING)
+        got = replan_state_from_snapshot(session_snapshot(s), sc->pilot_delay_s, out) == 0 &&
+              out->time_since_failure_s >= t - 1e-9;
+    session_destroy(s);
+    pilot_destroy(&pl);
+    CHECK(got);
+    return got;
+}
+
+TEST(a_long_solve_gives_way_to_a_newer_state_with_no_safe_landing)
+{
+    /* The gauge's planner on the R22's default failure with the lever held: the state 10.16 s
+     * after the failure, the landing just lost, is a long cold solve (some 200 iterations); a
+     * state 0.14 s later, posted while it runs, is one the height-rate bound certifies has no
+     * safe landing. The solver gives up the solve in hand at its next iteration and answers the
+     * newer state at once (REPLAN_LOST, no solve): the first plan shown is that one, the solve
+     * it gave up counted, and the older state's plan is never shown. */
+    scenario *r22 = tk_scenario("scenarios/r22/default.json");
+    if (!r22) return;
+    replan_state a, b;
+    if (!held_state(r22, 10.16, &a) || !held_state(r22, 10.30, &b)) {
+        free(r22);
+        return;
+    }
+    planner_def d;
+    planner_setup(&d, r22, PLANNER_ASYNC);
+    replan_def_gauge(&d.replan);
+    planner *p = make(&d);
+    if (!p) {
+        free(r22);
+        return;
+    }
+    planner_post(p, &a);
+    sleep_ms(300.0); /* the solver has taken a and is on its long solve */
+    planner_post(p, &b);
+    const planner_plan *pl = wait_for(p, b.time_since_failure_s, b.time_since_failure_s);
+    printf("the R22 held: first plan of %.3f s: %s, E* %.2f, %d given up (%s)\n",
+           pl->solved_time_s, replan_status_name(pl->status), pl->e_star, pl->given_up,
+           pl->message);
+    CHECK(pl->seq == 1 && pl->solved_time_s == b.time_since_failure_s);
+    CHECK(pl->status == REPLAN_LOST && pl->iterations == 0 && pl->e_star > 1.0);
+    CHECK(pl->given_up == 1 && !pl->stale);
+    planner_destroy(p);
+    free(r22);
+}
+
 TEST(emulated_shows_plans_their_iterations_later)
 {
     /* The benches' emulated solver (PLANNER_EMULATED): the states of the default flight's first
@@ -464,6 +524,7 @@ int main(void)
     RUN(offered_states_are_planned_at_instants_from_the_newest);
     RUN(failed_bad_and_old_plans_are_stale);
     RUN(a_lost_verdict_stays_current_longer);
+    RUN(a_long_solve_gives_way_to_a_newer_state_with_no_safe_landing);
     RUN(emulated_shows_plans_their_iterations_later);
     RUN(deterministic_runs_give_the_same_plans);
     RUN(the_solver_thread_alone_runs_at_its_nice_value);
