@@ -20,7 +20,7 @@
  * tests/fly/dive-400ft.json (the default scenario on the keyboard) once each on the wall clock, and
  * prints what the in-flight gauge (the live ghost on its own thread) showed: its plans, failed
  * ones, unknown time and age p99, against the budget (unknown at most 0.3 s, age p99 at most 0.3
- * s).
+ * s), and where it was unknown and the landing lost.
  *
  *   bench_fly [--frames N] [--rounds N] [--size WxH] [--no-ghost] [--gauge]
  *
@@ -108,12 +108,28 @@ static void print_gauge(const char *what, const fly_result *r)
     const json_t *g = json_object_get(r->last_flight, "gauge");
     const double unknown = json_number_value(json_object_get(g, "live_ghost_unknown_s"));
     const double age99 = json_number_value(json_object_get(g, "live_ghost_age_p99_s"));
+
     printf("  %-34s %4lld plans (%3lld failed), gauge unknown %5.2f s in %lld spans, age p99 "
            "%.3f s   budget 0.3 s: %s\n",
            what, (long long)json_integer_value(json_object_get(g, "live_ghost_plans")),
            (long long)json_integer_value(json_object_get(g, "live_ghost_plans_failed")), unknown,
            (long long)json_integer_value(json_object_get(g, "live_ghost_unknown_spans")), age99,
            unknown <= 0.3 && age99 <= 0.3 ? "met" : "MISSED");
+    /* Where it was unknown (s after the failure), and where the landing was lost. */
+    const json_t *spans = json_object_get(g, "live_ghost_unknown_spans_s");
+    if (json_array_size(spans)) {
+        printf("    unknown from");
+        for (size_t i = 0; i < json_array_size(spans); i++) {
+            const json_t *sp = json_array_get(spans, i);
+            printf("%s %.2f to %.2f s", i ? "," : "", json_number_value(json_array_get(sp, 0)),
+                   json_number_value(json_array_get(sp, 1)));
+        }
+        const json_t *lost = json_object_get(g, "safe_landing_lost");
+        if (json_is_object(lost))
+            printf("; the landing lost at %.2f s",
+                   json_number_value(json_object_get(lost, "time_since_failure_s")));
+        printf("\n");
+    }
 }
 
 static int cmp_path(const void *a, const void *b)

@@ -557,7 +557,10 @@ static Bool cb_iter(Index alg_mod, Index iter, Number obj, Number inf_pr, Number
     }
     /* IPOPT's obj and inf_pr here are the unscaled objective (E, the limits' costs and the
      * smoothing term: at least E and the costs) and the largest constraint violation. */
-    if (o->stop_below_e > 0.0 && alg_mod == 0 && iter >= o->stop_below_min_iterations &&
+    const bool long_enough =
+        iter >= o->stop_below_min_iterations ||
+        (o->stop_below_after_s > 0.0 && clock_monotonic_s() - o->solve_t0 >= o->stop_below_after_s);
+    if (o->stop_below_e > 0.0 && alg_mod == 0 && long_enough &&
         inf_pr <= o->stop_below_viol && obj <= o->stop_below_e) {
         o->stopped_below = true;
         return FALSE;
@@ -1160,6 +1163,11 @@ static int ocp_count_barrier_sides(const ocp *o)
     return k;
 }
 
+void ocp_set_stop_below_after(ocp *o, double seconds)
+{
+    o->stop_below_after_s = seconds;
+}
+
 void ocp_set_stop_below(ocp *o, double e_max, double max_violation, int min_iterations)
 {
     o->stop_below_e = e_max;
@@ -1367,6 +1375,7 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
     o->stopped_soft = o->stopped_above = o->interrupted = false;
     o->barrier_sides = ocp_count_barrier_sides(o); /* the bounds change with the recovery */
     const double t0 = clock_monotonic_s();
+    o->solve_t0 = t0;
     double obj = 0.0;
     const int st = IpoptSolve(o->prob, o->y, o->g, &obj, o->mult_g, o->mult_l, o->mult_u, o);
     res->solve_time_s = clock_monotonic_s() - t0;

@@ -233,6 +233,11 @@ void ocp_set_stop_at_restoration(ocp *o, bool on);
  * unknown meanwhile. e_max <= 0: off (the default). */
 void ocp_set_stop_below(ocp *o, double e_max, double max_violation, int min_iterations);
 
+/* And from the next solve on, until set again: ocp_set_stop_below's stop also once the solve has
+ * run this long on the wall clock, whatever its iterations (0: off, the default). Not
+ * deterministic: for a solver racing the clock (the window's gauge). */
+void ocp_set_stop_below_after(ocp *o, double seconds);
+
 /* From the next solve on, until set again: a solve that lowers its barrier (IPOPT has solved
  * the subproblem of the barrier before, mu, to its own test) at an iterate feasible within
  * max_violation whose objective less the barrier's gap is above e_min stops there: E* is then

@@ -181,6 +181,8 @@ struct ocp {
     bool stop_at_restoration;             /* ocp_set_stop_at_restoration */
     double stop_below_e, stop_below_viol; /* ocp_set_stop_below (e <= 0: off) */
     int stop_below_min_iterations;
+    double stop_below_after_s; /* ocp_set_stop_below_after (0: off) */
+    double solve_t0;           /* this solve's start (clock_monotonic_s) */
     bool stopped_below;                                /* this solve's */
     int closing_iterations;               /* ocp_set_closing (0: off) */
     double closing_viol, closing_dual;

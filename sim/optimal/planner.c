@@ -288,6 +288,7 @@ planner *planner_create(const planner_def *def, char *err, size_t err_size)
      * goes to its optimum, where the live ones may stop at a safe landing found on the way
      * (replan_def.certify_safe_iterations), go on past their limit while closing in
      * (max_iterations_warm_closing) or stop at a clear loss (certify_lost_above). */
+    if (def->mode != PLANNER_ASYNC) rd.certify_safe_after_s = 0.0; /* no wall clock in them */
     if (def->mode == PLANNER_DETERMINISTIC) {
         rd.certify_safe_iterations = 0;
         rd.max_iterations_warm_closing = 0;

@@ -67,6 +67,7 @@ void replan_def_gauge(replan_def *d)
     d->certify_lost = true;
     d->retry_held = true;
     d->certify_safe_iterations = 15;
+    d->certify_safe_after_s = 0.2;
     /* At the moment a landing is lost (replan.h, the two fields; measured in bench_planner's
      * emulated chain over 66 flights: docs/performance.md). */
     d->max_iterations_warm_closing = 150;
@@ -150,6 +151,11 @@ replan *replan_create(const replan_def *def, char *err, size_t err_size)
                  "max_iterations_lost_total %d and certify_safe_iterations %d must be 0 or more",
                  def->max_iterations_lost, def->max_iterations_lost_cold,
                  def->max_iterations_lost_total, def->certify_safe_iterations);
+        return NULL;
+    }
+    if (!(def->certify_safe_after_s >= 0.0)) {
+        snprintf(err, err_size, "certify_safe_after_s %g must be 0 or more",
+                 def->certify_safe_after_s);
         return NULL;
     }
     if (def->max_iterations_warm_closing < 0 || !(def->certify_lost_above >= 0.0) ||
@@ -662,6 +668,7 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
         const bool witness = a == TRY_WARM && !lost && r->def.certify_safe_iterations > 0;
         ocp_set_stop_below(r->o, witness ? 1.0 : 0.0, r->def.acceptable_constr_viol_tol_warm,
                            r->def.certify_safe_iterations);
+        ocp_set_stop_below_after(r->o, r->def.certify_safe_after_s);
         /* A warm re-plan that reaches its limit closing in on the optimum goes on (outside
          * the lost regime: at the loss the cold solve it would give way to is the longest);
          * a cold attempt stops once its barrier says clearly no safe landing. */

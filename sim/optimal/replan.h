@@ -80,6 +80,9 @@ typedef struct replan_def {
                                       iterations stops at the first feasible point with E at
                                       most 1 (ocp_set_stop_below: a safe landing certified, E*
                                       an upper bound; 0: off) */
+    double certify_safe_after_s;   /* and past this long on the wall clock, whatever its
+                                      iterations (ocp_set_stop_below_after; 0: off; the
+                                      planner's ASYNC mode only) */
     int max_iterations_warm_closing; /* outside the lost regime, a warm re-plan at its limit
                                         goes on while it is closing in, to this many in all
                                         (ocp_set_closing: violation at most 5e-2, dual
