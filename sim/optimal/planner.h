@@ -19,14 +19,18 @@
  *   flight loop posts every state it likes (planner_post: a mailbox of one, the newest state
  *   wins) and takes the newest plan between frames (planner_latest). Neither call waits for a
  *   solve: each holds the planner's mutex only to copy a state or to swap two plan buffers
- *   (triple buffering: the consumer's, the latest published, the solver's own).
+ *   (triple buffering: the consumer's, the latest published, the solver's own). At each of its
+ *   iterations the solver looks at the mailbox: a newer state that the height-rate bound
+ *   certifies has no safe landing (replan_state_lost_bound) makes it give the solve in hand up
+ *   (never shown; planner_plan.given_up counts it) and answer that state at once.
  * - PLANNER_DETERMINISTIC (headless replay and sim): no thread. planner_post solves in the
  *   caller, blocking, when the state's time reaches the next multiple of replan_every_s, and the
  *   plan becomes visible to planner_latest latency_s of flight time after its state, as if the
  *   solve had taken exactly that long. Nothing depends on the wall clock (the iteration limits
  *   bound the solves, not a time limit), so the same flight gives the same plans on any machine,
  *   bit for bit; only solve_time_s and solve_cpu_s differ.
- * - PLANNER_EMULATED (benches): the ASYNC chain with the solver's time emulated (planner_mode).
+ * - PLANNER_EMULATED (benches): the ASYNC chain with the solver's time emulated (planner_mode),
+ *   a solve given up likewise at the emulated iteration after such a state is offered.
  *
  * Threading contract: a planner is used from one thread, its owner's (the flight loop), which
  * calls every function below; in PLANNER_ASYNC the planner's own solver thread is the only
