@@ -325,7 +325,7 @@ static void report(const char *name, figures *f, double floor_s)
     const double l50 = series_quantile(&f->latency_s, 0.5),
                  l99 = series_quantile(&f->latency_s, 0.99);
     printf("%s_plans: %d (failed %d, no safe landing without a solve %d, the last verdict kept "
-           "%d), %d too short, %d solves given up for a newer state with none\n",
+           "%d), %d too short, given up for a newer state with none %d\n",
            name, f->plans, f->failed, f->lost, f->kept, f->too_short, f->given_up);
     printf("%s_unknown_s: %.3f (%d frames at 60 Hz)\n", name, f->unknown_frames / 60.0,
            f->unknown_frames);
