@@ -560,8 +560,8 @@ static Bool cb_iter(Index alg_mod, Index iter, Number obj, Number inf_pr, Number
     const bool long_enough =
         iter >= o->stop_below_min_iterations ||
         (o->stop_below_after_s > 0.0 && clock_monotonic_s() - o->solve_t0 >= o->stop_below_after_s);
-    if (o->stop_below_e > 0.0 && alg_mod == 0 && long_enough &&
-        inf_pr <= o->stop_below_viol && obj <= o->stop_below_e) {
+    if (o->stop_below_e > 0.0 && alg_mod == 0 && long_enough && inf_pr <= o->stop_below_viol &&
+        obj <= o->stop_below_e) {
         o->stopped_below = true;
         return FALSE;
     }

@@ -183,11 +183,11 @@ struct ocp {
     int stop_below_min_iterations;
     double stop_below_after_s; /* ocp_set_stop_below_after (0: off) */
     double solve_t0;           /* this solve's start (clock_monotonic_s) */
-    bool stopped_below;                                /* this solve's */
-    int closing_iterations;               /* ocp_set_closing (0: off) */
+    bool stopped_below;        /* this solve's */
+    int closing_iterations;    /* ocp_set_closing (0: off) */
     double closing_viol, closing_dual;
-    int soft_limit;                       /* this solve's: max_iterations, when closing extends it */
-    bool stopped_soft;                    /* this solve's: at soft_limit, not closing in */
+    int soft_limit;    /* this solve's: max_iterations, when closing extends it */
+    bool stopped_soft; /* this solve's: at soft_limit, not closing in */
     double stop_above_e, stop_above_viol; /* ocp_set_stop_above (e <= 0: off) */
     int barrier_sides;  /* the bounds with a barrier term (IPOPT's complementarities; 0: not yet
                            counted) */
@@ -195,7 +195,7 @@ struct ocp {
     bool stopped_above; /* this solve's */
     bool (*interrupt)(void *ctx); /* ocp_set_interrupt */
     void *interrupt_ctx;
-    bool interrupted; /* this solve's */
+    bool interrupted;                                  /* this solve's */
     bool stop_restoration_now, stopped_at_restoration; /* this solve's */
 };
 

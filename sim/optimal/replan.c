@@ -484,15 +484,22 @@ static double replan_bound_at(const replan *r, const double *xb, const double c[
     model_guess g = {0};
     model_state ds;
     model_eval e;
-    const double n =
-        model_deriv(r->m, &sb, c, 0.0, &g, &ds, &e) == MODEL_OK ? 1.0 - e.dw / HELI_G_MPS2 : HUGE_VAL;
+    const double n = model_deriv(r->m, &sb, c, 0.0, &g, &ds, &e) == MODEL_OK
+                         ? 1.0 - e.dw / HELI_G_MPS2
+                         : HUGE_VAL;
     return replan_lost_bound(&r->def, h_b, xb[TRAJ_W], n);
 }
 
 double replan_state_lost_bound(replan *r, const replan_state *st)
 {
-    const double v[] = {st->time_since_failure_s, st->height_m, st->u_mps, st->w_mps,
-                        st->pitch_rad, st->q_rad_s, st->omega_rad_s, st->collective_rad,
+    const double v[] = {st->time_since_failure_s,
+                        st->height_m,
+                        st->u_mps,
+                        st->w_mps,
+                        st->pitch_rad,
+                        st->q_rad_s,
+                        st->omega_rad_s,
+                        st->collective_rad,
                         st->cyclic_rad};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
         if (!isfinite(v[i])) return 0.0;
@@ -727,7 +734,8 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
     char about[80] = "";
     if (res->ocp.bounded) snprintf(about, sizeof about, " (a safe landing, not the best)");
     if (res->above)
-        snprintf(about, sizeof about, " (no safe landing, not the best: the best about %.2f or more)",
+        snprintf(about, sizeof about,
+                 " (no safe landing, not the best: the best about %.2f or more)",
                  res->e_star - res->ocp.gap);
     snprintf(res->message, sizeof res->message, "E* %s%.3f%s, %s%s, %d iterations",
              res->ocp.bounded ? "at most " : "", res->e_star, about, log, tries[tried],

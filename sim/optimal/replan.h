@@ -62,27 +62,28 @@ typedef struct replan_def {
     /* The survivability gauge's (replan_def_gauge; each off by default): */
     bool blend_start; /* a warm re-plan's shifted plan made to start where the helicopter
                          is (ocp_set_blend_start) */
-    bool warm_stop_at_restoration; /* a warm re-plan that enters IPOPT's restoration phase
-                                      gives way to the cold start there
-                                      (ocp_set_stop_at_restoration) */
-    int max_iterations_lost;       /* once the last plan found clearly no safe landing (E* above
-                                      2), a warm re-plan's limit (0: max_iterations_warm) */
-    int max_iterations_lost_cold;  /* and its cold retry's (0: ocp.max_iterations) */
-    int max_iterations_lost_total; /* and all its attempts' together: past it with none
-                                      converged, REPLAN_KEPT (0: no limit) */
-    bool certify_lost;             /* the height-rate bound first (replan_lost_bound): a state it
-                                      certifies has no safe landing is answered REPLAN_LOST without
-                                      a solve; so is a pilot's delay that ends on the ground */
-    bool retry_held;               /* with no plan to shift and the cold start failed, one more
-                                      from the controls held to the ground (at most
-                                      max_iterations_lost_cold) */
-    int certify_safe_iterations;   /* outside the lost regime, a warm re-plan past this many
-                                      iterations stops at the first feasible point with E at
-                                      most 1 (ocp_set_stop_below: a safe landing certified, E*
-                                      an upper bound; 0: off) */
-    double certify_safe_after_s;   /* and past this long on the wall clock, whatever its
-                                      iterations (ocp_set_stop_below_after; 0: off; the
-                                      planner's ASYNC mode only) */
+    bool warm_stop_at_restoration;   /* a warm re-plan that enters IPOPT's restoration phase
+                                        gives way to the cold start there
+                                        (ocp_set_stop_at_restoration) */
+    int max_iterations_lost;         /* once the last plan found clearly no safe landing (E* above
+                                        2), a warm re-plan's limit (0: max_iterations_warm) */
+    int max_iterations_lost_cold;    /* and its cold retry's (0: ocp.max_iterations) */
+    int max_iterations_lost_total;   /* and all its attempts' together: past it with none
+                                        converged, REPLAN_KEPT (0: no limit) */
+    bool certify_lost;               /* the height-rate bound first (replan_lost_bound): a state
+                                        it certifies has no safe landing is answered REPLAN_LOST
+                                        without a solve; so is a pilot's delay that ends on the
+                                        ground */
+    bool retry_held;                 /* with no plan to shift and the cold start failed, one more
+                                        from the controls held to the ground (at most
+                                        max_iterations_lost_cold) */
+    int certify_safe_iterations;     /* outside the lost regime, a warm re-plan past this many
+                                        iterations stops at the first feasible point with E at
+                                        most 1 (ocp_set_stop_below: a safe landing certified, E*
+                                        an upper bound; 0: off) */
+    double certify_safe_after_s;     /* and past this long on the wall clock, whatever its
+                                        iterations (ocp_set_stop_below_after; 0: off; the
+                                        planner's ASYNC mode only) */
     int max_iterations_warm_closing; /* outside the lost regime, a warm re-plan at its limit
                                         goes on while it is closing in, to this many in all
                                         (ocp_set_closing: violation at most 5e-2, dual
@@ -142,18 +143,18 @@ typedef struct replan_state {
 int replan_state_from_snapshot(const world_snapshot *s, double pilot_delay_s, replan_state *out);
 
 typedef enum replan_status {
-    REPLAN_OK = 0,    /* solved: e_star and traj are the landing from the state */
-    REPLAN_TOO_SHORT, /* below the planning floor (message says which): keep the last plan */
-    REPLAN_FAILED,    /* the solver did not converge (ocp holds its status and message) */
-    REPLAN_BAD_STATE, /* a state that is not finite, or that the model cannot fly */
-    REPLAN_LOST,      /* no safe landing, certified without a solve (replan_def.certify_lost):
-                         e_star is a lower bound on E* (> 1); traj the cold guess's glide to
-                         the ground from the state (or the held delay's flight to it), not an
-                         optimum */
-    REPLAN_KEPT,      /* the last plan found clearly no safe landing, and this state's attempts
-                         did not converge within max_iterations_lost_total: the last verdict
-                         stands (no safe landing does not come back by itself: planner.c),
-                         the caller keeps its plan; no traj */
+    REPLAN_OK = 0,      /* solved: e_star and traj are the landing from the state */
+    REPLAN_TOO_SHORT,   /* below the planning floor (message says which): keep the last plan */
+    REPLAN_FAILED,      /* the solver did not converge (ocp holds its status and message) */
+    REPLAN_BAD_STATE,   /* a state that is not finite, or that the model cannot fly */
+    REPLAN_LOST,        /* no safe landing, certified without a solve (replan_def.certify_lost):
+                           e_star is a lower bound on E* (> 1); traj the cold guess's glide to
+                           the ground from the state (or the held delay's flight to it), not an
+                           optimum */
+    REPLAN_KEPT,        /* the last plan found clearly no safe landing, and this state's attempts
+                           did not converge within max_iterations_lost_total: the last verdict
+                           stands (no safe landing does not come back by itself: planner.c),
+                           the caller keeps its plan; no traj */
     REPLAN_INTERRUPTED, /* replan_set_interrupt's function stopped the solve: nothing is
                            planned, and the replan is as before the call (replan_undo) */
 } replan_status;

@@ -172,8 +172,7 @@ TEST(a_warm_re_plan_closing_in_goes_on)
      * (62), to a landing as far beyond the limits (E* > 1 both: no safe landing; a local
      * optimum 14 % below the cold one's). */
     replan_state s0, s1;
-    if (!flight_state(fx.r22, true, 9.887, &s0) || !flight_state(fx.r22, true, 10.087, &s1))
-        return;
+    if (!flight_state(fx.r22, true, 9.887, &s0) || !flight_state(fx.r22, true, 10.087, &s1)) return;
     replan_def dc, dn;
     gauge_def(fx.r22, false, &dc);
     dn = dc;

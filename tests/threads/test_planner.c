@@ -365,9 +365,8 @@ TEST(a_long_solve_gives_way_to_a_newer_state_with_no_safe_landing)
     sleep_ms(300.0); /* the solver has taken a and is on its long solve */
     planner_post(p, &b);
     const planner_plan *pl = wait_for(p, b.time_since_failure_s, b.time_since_failure_s);
-    printf("the R22 held: first plan of %.3f s: %s, E* %.2f, %d given up (%s)\n",
-           pl->solved_time_s, replan_status_name(pl->status), pl->e_star, pl->given_up,
-           pl->message);
+    printf("the R22 held: first plan of %.3f s: %s, E* %.2f, %d given up (%s)\n", pl->solved_time_s,
+           replan_status_name(pl->status), pl->e_star, pl->given_up, pl->message);
     CHECK(pl->seq == 1 && pl->solved_time_s == b.time_since_failure_s);
     CHECK(pl->status == REPLAN_LOST && pl->iterations == 0 && pl->e_star > 1.0);
     CHECK(pl->given_up == 1 && !pl->stale);
