@@ -1373,7 +1373,8 @@ ocp_status ocp_solve(ocp *o, ocp_start start, ocp_result *res)
     o->stopped_at_restoration = false;
     o->stopped_below = false;
     o->stopped_soft = o->stopped_above = o->interrupted = false;
-    o->barrier_sides = ocp_count_barrier_sides(o); /* the bounds change with the recovery */
+    /* The bounds change with the recovery: counted for each solve that may stop above. */
+    o->barrier_sides = o->stop_above_e > 0.0 ? ocp_count_barrier_sides(o) : 0;
     const double t0 = clock_monotonic_s();
     o->solve_t0 = t0;
     double obj = 0.0;

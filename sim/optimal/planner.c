@@ -15,22 +15,25 @@
 
 #define PLANNER_PENDING_MAX 16
 
+/* The last good plan (a solve that planned, REPLAN_OK or REPLAN_LOST), kept across failed
+ * solves. */
+typedef struct planner_good {
+    bool have, bounded;
+    double e, t, href;
+    trajectory traj;
+} planner_good;
+
 struct planner {
     planner_def def;
     replan *r;
     /* The solver's own (the solver thread's in ASYNC): the last good plan, kept across failed
      * solves, and the publication counter. */
-    bool have_good;
-    double good_e, good_t, good_href;
-    bool good_bounded;
-    trajectory good_traj;
+    planner_good good;
     uint64_t seq;
     int given_up; /* the solves given up since the last plan */
-    /* EMULATED: the good plan and counter as they were before the solve in hand, for giving it
-     * up (planner_emulate). */
-    bool stash_have_good, stash_bounded;
-    double stash_e, stash_t, stash_href;
-    trajectory stash_traj;
+    /* EMULATED: the good plan and counters as they were before the solve in hand, for giving
+     * it up (planner_emulate). */
+    planner_good stash;
     uint64_t stash_seq;
     int stash_given_up;
     /* The owner's. */
@@ -114,8 +117,8 @@ static void plan_clear(planner_plan *pl)
 
 static void planner_forget_good(planner *p)
 {
-    trajectory_free(&p->good_traj);
-    p->have_good = false;
+    trajectory_free(&p->good.traj);
+    p->good.have = false;
 }
 
 /* A solve's result into pl (the solver's side): the good plan taken over when it solved, kept
@@ -123,14 +126,14 @@ static void planner_forget_good(planner *p)
 static void planner_fill(planner *p, replan_result *res, planner_plan *pl)
 {
     if (res->status == REPLAN_OK || res->status == REPLAN_LOST) {
-        trajectory_free(&p->good_traj);
-        p->good_traj = res->traj; /* taken over */
+        trajectory_free(&p->good.traj);
+        p->good.traj = res->traj; /* taken over */
         memset(&res->traj, 0, sizeof res->traj);
-        p->have_good = true;
-        p->good_e = res->e_star;
-        p->good_bounded = res->status == REPLAN_OK && res->bounded;
-        p->good_t = res->state_time_s;
-        p->good_href = res->height_ref_m;
+        p->good.have = true;
+        p->good.e = res->e_star;
+        p->good.bounded = res->status == REPLAN_OK && res->bounded;
+        p->good.t = res->state_time_s;
+        p->good.href = res->height_ref_m;
     }
     trajectory_free(&pl->traj);
     memset(pl, 0, sizeof *pl);
@@ -142,11 +145,11 @@ static void planner_fill(planner *p, replan_result *res, planner_plan *pl)
     p->given_up = 0;
     pl->solve_time_s = res->solve_time_s;
     snprintf(pl->message, sizeof pl->message, "%s", res->message);
-    pl->has_trajectory = p->have_good && trajectory_copy(&pl->traj, &p->good_traj) == 0;
-    pl->e_star = pl->has_trajectory ? p->good_e : -1.0;
-    pl->e_star_bounded = pl->has_trajectory && p->good_bounded;
-    pl->state_time_s = pl->has_trajectory ? p->good_t : res->state_time_s;
-    pl->height_ref_m = pl->has_trajectory ? p->good_href : 0.0;
+    pl->has_trajectory = p->good.have && trajectory_copy(&pl->traj, &p->good.traj) == 0;
+    pl->e_star = pl->has_trajectory ? p->good.e : -1.0;
+    pl->e_star_bounded = pl->has_trajectory && p->good.bounded;
+    pl->state_time_s = pl->has_trajectory ? p->good.t : res->state_time_s;
+    pl->height_ref_m = pl->has_trajectory ? p->good.href : 0.0;
     pl->stale = true; /* until planner_latest ages it */
 }
 
@@ -334,8 +337,8 @@ void planner_destroy(planner *p)
     }
     for (int i = 0; i < 3; i++) trajectory_free(&p->bufs[i].traj);
     for (int i = 0; i < PLANNER_PENDING_MAX; i++) trajectory_free(&p->pending[i].traj);
-    trajectory_free(&p->good_traj);
-    trajectory_free(&p->stash_traj);
+    trajectory_free(&p->good.traj);
+    trajectory_free(&p->stash.traj);
     replan_destroy(p->r);
     free(p);
 }
@@ -360,26 +363,19 @@ static int planner_emulate(planner *p, const replan_state *st)
          * (planner_interrupt): its plan unshown, the replan and the good plan as before it. */
         plan_clear(&p->pending[--p->n_pending]);
         replan_undo(p->r);
-        trajectory_free(&p->good_traj);
-        p->good_traj = p->stash_traj;
-        memset(&p->stash_traj, 0, sizeof p->stash_traj);
-        p->have_good = p->stash_have_good;
-        p->good_bounded = p->stash_bounded;
-        p->good_e = p->stash_e;
-        p->good_t = p->stash_t;
-        p->good_href = p->stash_href;
+        trajectory_free(&p->good.traj);
+        p->good = p->stash; /* its trajectory taken over */
+        memset(&p->stash.traj, 0, sizeof p->stash.traj);
         p->seq = p->stash_seq;
         p->given_up = p->stash_given_up + 1;
         p->busy_until_s = p->solve_start_s + ceil((t - p->solve_start_s) / spi - 1e-9) * spi;
     }
     if (!p->has_mail || t < p->busy_until_s - 1e-9 || p->n_pending == PLANNER_PENDING_MAX) return 0;
     p->has_mail = false;
-    trajectory_free(&p->stash_traj);
-    p->stash_have_good = p->have_good && trajectory_copy(&p->stash_traj, &p->good_traj) == 0;
-    p->stash_bounded = p->good_bounded;
-    p->stash_e = p->good_e;
-    p->stash_t = p->good_t;
-    p->stash_href = p->good_href;
+    trajectory_free(&p->stash.traj);
+    p->stash = p->good;
+    memset(&p->stash.traj, 0, sizeof p->stash.traj);
+    p->stash.have = p->good.have && trajectory_copy(&p->stash.traj, &p->good.traj) == 0;
     p->stash_seq = p->seq;
     p->stash_given_up = p->given_up;
     p->solve_start_s = t;
@@ -511,7 +507,7 @@ void planner_reset(planner *p)
         p->busy_until_s = 0.0;
         p->solving_t = p->checked_t = -1.0;
         p->given_up = 0;
-        trajectory_free(&p->stash_traj);
+        trajectory_free(&p->stash.traj);
     }
     plan_clear(p->front);
 }

@@ -15,6 +15,8 @@
  * over 1 for an estimate that is not a bound (the dive's stop at 12.46 less 4.64). */
 #define REPLAN_LOST_CERTIFY 2.0
 
+static double replan_wheel_depth_min(const heli_params *p);
+
 struct replan {
     replan_def def;
     ocp *o;
@@ -29,6 +31,8 @@ struct replan {
     /* replan_undo's: the fields above as the last replan_solve found them (ocp_checkpoint has
      * the ocp's), and whether it checkpointed. */
     bool undo_have_plan, undo_checkpointed;
+    double wheel_depth_m; /* replan_lost_bound's wheels' depth, made once (the bound is asked at
+                             each solver iteration: planner.c) */
     double undo_last_e, undo_plan_end_s;
 };
 
@@ -189,6 +193,8 @@ replan *replan_create(const replan_def *def, char *err, size_t err_size)
         return NULL;
     }
     r->m = &ocp_get_def(r->o)->model;
+    r->wheel_depth_m =
+        r->def.ocp.wheel_clearance ? replan_wheel_depth_min(&r->def.ocp.model.p) : 0.0;
     r->last_e = -1.0;
     ocp_set_recovery(r->o, def->recovery_s);
     ocp_set_blend_start(r->o, def->blend_start);
@@ -356,7 +362,19 @@ static double replan_wheel_depth_min(const heli_params *p)
     return lo;
 }
 
+/* replan_lost_bound with the wheels' depth mw (replan_wheel_depth_min when the wheels'
+ * clearance is in the problem, else 0) given: a replan keeps its own, made once. */
+static double replan_lost_bound_mw(const replan_def *d, double mw, double h_m, double w_mps,
+                                   double load_factor);
+
 double replan_lost_bound(const replan_def *d, double h_m, double w_mps, double load_factor)
+{
+    const double mw = d->ocp.wheel_clearance ? replan_wheel_depth_min(&d->ocp.model.p) : 0.0;
+    return replan_lost_bound_mw(d, mw, h_m, w_mps, load_factor);
+}
+
+static double replan_lost_bound_mw(const replan_def *d, double mw, double h_m, double w_mps,
+                                   double load_factor)
 {
     const heli_params *p = &d->ocp.model.p;
     if (!d->ocp.elastic || !(w_mps > 0.0) || !(h_m > 0.0) || !(load_factor <= p->load_factor_max))
@@ -366,7 +384,6 @@ double replan_lost_bound(const replan_def *d, double h_m, double w_mps, double l
     const double tw = ocp_limit_tolerance(p, OCP_LIMIT_WHEEL);
     const double a0 = (p->load_factor_max - 1.0) * g;
     const bool wheels = d->ocp.wheel_clearance; /* else the ground is a hard bound */
-    const double mw = wheels ? replan_wheel_depth_min(p) : 0.0;
     /* Stopping the sink within the height it may fall, H = h + e_w - mw: the load factor's excess
      * e_n(e_w) = w^2 / (2 g H) - (n_max - 1), convex in e_w; its cost with the wheels' is least
      * at H = sqrt(w^2 tw / (2 g tn)) or at e_w = 0. */
@@ -476,6 +493,46 @@ static replan_status replan_held_to_ground(replan *r, trajectory *pa, const doub
     return REPLAN_LOST;
 }
 
+/* Whether every number of st is finite. */
+static bool replan_state_finite(const replan_state *st)
+{
+    const double v[] = {st->time_since_failure_s,
+                        st->height_m,
+                        st->u_mps,
+                        st->w_mps,
+                        st->pitch_rad,
+                        st->q_rad_s,
+                        st->omega_rad_s,
+                        st->collective_rad,
+                        st->cyclic_rad,
+                        st->delay_remaining_s};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        if (!isfinite(v[i])) return false;
+    return true;
+}
+
+/* Phase A from st (the replan's height reference set): the controls c (st's, in) held for the
+ * rest of the delay, then the rotor reloaded if it is unloaded (c then the reload's end's) into
+ * pa. Returns 0, or -1 with msg (pa then empty). */
+static int replan_phase_a(replan *r, const replan_state *st, double c[2], trajectory *pa,
+                          replan_result *res, char *msg, size_t msg_size)
+{
+    const model_state s0 = {.z_m = r->height_ref - st->height_m,
+                            .u_mps = st->u_mps,
+                            .w_mps = st->w_mps,
+                            .pitch_rad = st->pitch_rad,
+                            .q_rad_s = st->q_rad_s,
+                            .omega_rad_s = st->omega_rad_s};
+    if (landing_hold(r->m, &s0, c, NULL, st->time_since_failure_s, st->delay_remaining_s, pa, msg,
+                     msg_size))
+        return -1;
+    if (replan_reload(r, pa, c, res, msg, msg_size)) {
+        trajectory_free(pa);
+        return -1;
+    }
+    return 0;
+}
+
 /* The height-rate bound from xb (a trajectory's state, h_b above the ground) with controls c:
  * its load factor now from the model. */
 static double replan_bound_at(const replan *r, const double *xb, const double c[2], double h_b)
@@ -487,46 +544,27 @@ static double replan_bound_at(const replan *r, const double *xb, const double c[
     const double n = model_deriv(r->m, &sb, c, 0.0, &g, &ds, &e) == MODEL_OK
                          ? 1.0 - e.dw / HELI_G_MPS2
                          : HUGE_VAL;
-    return replan_lost_bound(&r->def, h_b, xb[TRAJ_W], n);
+    return replan_lost_bound_mw(&r->def, r->wheel_depth_m, h_b, xb[TRAJ_W], n);
 }
 
 double replan_state_lost_bound(replan *r, const replan_state *st)
 {
-    const double v[] = {st->time_since_failure_s,
-                        st->height_m,
-                        st->u_mps,
-                        st->w_mps,
-                        st->pitch_rad,
-                        st->q_rad_s,
-                        st->omega_rad_s,
-                        st->collective_rad,
-                        st->cyclic_rad};
-    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
-        if (!isfinite(v[i])) return 0.0;
-    if (!r->def.certify_lost || !r->have_ref || st->delay_remaining_s > 0.0 ||
-        !(st->omega_rad_s > 0.0))
-        return 0.0; /* the delay is held first (replan_solve flies it) */
-    /* replan_solve's way to its bound: the state, reloaded if its rotor is unloaded. */
-    const model_state s0 = {.z_m = r->height_ref - st->height_m,
-                            .u_mps = st->u_mps,
-                            .w_mps = st->w_mps,
-                            .pitch_rad = st->pitch_rad,
-                            .q_rad_s = st->q_rad_s,
-                            .omega_rad_s = st->omega_rad_s};
+    if (!replan_state_finite(st) || !r->def.certify_lost || !r->have_ref ||
+        st->delay_remaining_s != 0.0 || !(st->omega_rad_s > 0.0))
+        return 0.0; /* the delay is held first (replan_solve flies it); a bad state is not planned
+                     */
+    /* replan_solve's way to its bound. */
     double c[2] = {st->collective_rad, st->cyclic_rad};
     trajectory pa;
     replan_result res = {0};
     char msg[256];
-    if (landing_hold(r->m, &s0, c, NULL, st->time_since_failure_s, 0.0, &pa, msg, sizeof msg))
-        return 0.0;
+    if (replan_phase_a(r, st, c, &pa, &res, msg, sizeof msg)) return 0.0;
+    const double *xb = pa.x + (pa.n - 1) * TRAJ_NX;
+    const double t_b = pa.t_s[pa.n - 1], h_b = r->height_ref - xb[TRAJ_Z];
     double bound = 0.0;
-    if (replan_reload(r, &pa, c, &res, msg, sizeof msg) == 0) {
-        const double *xb = pa.x + (pa.n - 1) * TRAJ_NX;
-        const double t_b = pa.t_s[pa.n - 1], h_b = r->height_ref - xb[TRAJ_Z];
-        if (h_b >= r->def.height_min_m &&
-            !(r->have_plan && r->plan_end_s - t_b < r->def.time_to_go_min_s))
-            bound = replan_bound_at(r, xb, c, h_b);
-    }
+    if (h_b >= r->def.height_min_m &&
+        !(r->have_plan && r->plan_end_s - t_b < r->def.time_to_go_min_s))
+        bound = replan_bound_at(r, xb, c, h_b);
     trajectory_free(&pa);
     return bound;
 }
@@ -553,18 +591,8 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
     memset(res, 0, sizeof *res);
     res->e_star = -1.0;
     res->state_time_s = st->time_since_failure_s;
-    const double v[] = {st->time_since_failure_s,
-                        st->height_m,
-                        st->u_mps,
-                        st->w_mps,
-                        st->pitch_rad,
-                        st->q_rad_s,
-                        st->omega_rad_s,
-                        st->collective_rad,
-                        st->cyclic_rad,
-                        st->delay_remaining_s};
-    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
-        if (!isfinite(v[i])) return replan_fail(res, REPLAN_BAD_STATE, "a state is not finite");
+    if (!replan_state_finite(st))
+        return replan_fail(res, REPLAN_BAD_STATE, "a state is not finite");
     if (st->delay_remaining_s < 0.0 || st->omega_rad_s <= 0.0)
         return replan_fail(res, REPLAN_BAD_STATE, "negative delay or a stopped rotor");
     if (!r->have_ref) {
@@ -573,23 +601,11 @@ replan_status replan_solve(replan *r, const replan_state *st, replan_result *res
         ocp_set_height_loss(r->o, r->height_ref);
     }
     res->height_ref_m = r->height_ref;
-    /* Phase A: the controls held for the rest of the delay. */
-    const model_state s0 = {.z_m = r->height_ref - st->height_m,
-                            .u_mps = st->u_mps,
-                            .w_mps = st->w_mps,
-                            .pitch_rad = st->pitch_rad,
-                            .q_rad_s = st->q_rad_s,
-                            .omega_rad_s = st->omega_rad_s};
     double c[2] = {st->collective_rad, st->cyclic_rad};
     trajectory pa;
     char msg[256];
-    if (landing_hold(r->m, &s0, c, NULL, st->time_since_failure_s, st->delay_remaining_s, &pa, msg,
-                     sizeof msg))
+    if (replan_phase_a(r, st, c, &pa, res, msg, sizeof msg))
         return replan_fail(res, REPLAN_BAD_STATE, msg);
-    if (replan_reload(r, &pa, c, res, msg, sizeof msg)) {
-        trajectory_free(&pa);
-        return replan_fail(res, REPLAN_BAD_STATE, msg);
-    }
     const double *xb = pa.x + (pa.n - 1) * TRAJ_NX;
     const double t_b = pa.t_s[pa.n - 1];
     const double h_b = r->height_ref - xb[TRAJ_Z];
