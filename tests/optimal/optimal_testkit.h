@@ -1,7 +1,7 @@
 /* optimal_testkit.h: what the optimizer's tests share (tests/optimal, tests/threads, tests/input):
- * a scenario loaded, and a flight-test pilot's or the live optimal pilot's session made, with a
- * failed check (not an abort) when they cannot be. Include after testkit.h; link
- * autorot_pilots. */
+ * a scenario loaded, a flight-test pilot's or the live optimal pilot's session made, and a state
+ * of a flight to plan from, with a failed check (not an abort) when they cannot be. Include after
+ * testkit.h; link autorot_pilots. */
 #ifndef AUTOROT_OPTIMAL_TESTKIT_H
 #define AUTOROT_OPTIMAL_TESTKIT_H
 
@@ -9,6 +9,7 @@
 
 #include "input/pilots.h"
 #include "sim/files/scenario.h"
+#include "sim/optimal/replan.h"
 #include "sim/optimal/scenario_optimal.h"
 #include "sim/world/session.h"
 
@@ -24,6 +25,32 @@ static inline scenario *tk_scenario(const char *path)
     if (rc == 0) return sc;
     free(sc);
     return NULL;
+}
+
+/* The state to plan from (replan_state_from_snapshot) of sc flown by its own schedule or with
+ * the lever held (hold), t after the failure; false after a failed check. */
+static inline bool tk_state_at(const scenario *sc, bool hold, double t, replan_state *out)
+{
+    pilot pl;
+    char msg[256];
+    const int rc = hold ? pilot_hold_create(&pl, msg, sizeof msg)
+                        : pilot_schedule_create(&pl, &sc->schedule, msg, sizeof msg);
+    CHECK_MSG(rc == 0, "%s", msg);
+    if (rc) return false;
+    session_def sd;
+    session_def_default(&sd);
+    sd.sc = sc;
+    sd.pilot = &pl;
+    session *s = session_create(&sd, msg, sizeof msg);
+    CHECK_MSG(s != NULL, "%s", msg);
+    bool got = false;
+    while (s && !got && session_step(s) == SESSION_RUNNING)
+        got = replan_state_from_snapshot(session_snapshot(s), sc->pilot_delay_s, out) == 0 &&
+              out->time_since_failure_s >= t - 1e-9;
+    session_destroy(s);
+    pilot_destroy(&pl);
+    CHECK(got);
+    return got;
 }
 
 /* A session of sc flown by the flight-test pilot (made into *pl; pilot_destroy it after

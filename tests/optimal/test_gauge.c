@@ -51,30 +51,32 @@ static replan_status plan_once(const replan_def *d, const replan_state *st, repl
     return s;
 }
 
-/* The state of a flight of sc by its own pilot (pilot NULL: the schedule) or the lever held
- * (hold), t after the failure. */
-static bool flight_state(const scenario *sc, bool hold, double t, replan_state *out)
+/* Two chains of plans, each of s0 (cold) then s1 (re-planned from it), one under da and one
+ * under db: a[0], a[1] and b[0], b[1] (freed by the caller: results_free). False, after a
+ * failed check, when a replan cannot be made. */
+static bool two_chains(const replan_def *da, const replan_def *db, const replan_state *s0,
+                       const replan_state *s1, replan_result a[2], replan_result b[2])
 {
-    pilot pl;
-    char msg[256];
-    const int rc = hold ? pilot_hold_create(&pl, msg, sizeof msg)
-                        : pilot_schedule_create(&pl, &sc->schedule, msg, sizeof msg);
-    CHECK_MSG(rc == 0, "%s", msg);
-    if (rc) return false;
-    session_def sd;
-    session_def_default(&sd);
-    sd.sc = sc;
-    sd.pilot = &pl;
-    session *s = session_create(&sd, msg, sizeof msg);
-    CHECK_MSG(s != NULL, "%s", msg);
-    bool got = false;
-    while (s && !got && session_step(s) == SESSION_RUNNING)
-        got = replan_state_from_snapshot(session_snapshot(s), sc->pilot_delay_s, out) == 0 &&
-              out->time_since_failure_s >= t - 1e-9;
-    session_destroy(s);
-    pilot_destroy(&pl);
-    CHECK(got);
-    return got;
+    replan *ra = make(da), *rb = make(db);
+    const bool ok = ra && rb;
+    CHECK(ok);
+    if (ok) {
+        replan_solve(ra, s0, &a[0]);
+        replan_solve(rb, s0, &b[0]);
+        replan_solve(ra, s1, &a[1]);
+        replan_solve(rb, s1, &b[1]);
+    }
+    replan_destroy(ra);
+    replan_destroy(rb);
+    return ok;
+}
+
+static void results_free(replan_result a[2], replan_result b[2])
+{
+    for (int i = 0; i < 2; i++) {
+        replan_result_free(&a[i]);
+        replan_result_free(&b[i]);
+    }
 }
 
 typedef struct fixture {
@@ -94,40 +96,29 @@ TEST(a_long_warm_re_plan_stops_at_a_safe_landing)
      * fewer iterations (measured: 14 against 22, E* 0.2921 against 0.2909). A cold solve is
      * never stopped so (its first such point is far from the optimum). */
     replan_state s0, s1;
-    if (!flight_state(fx.dive, false, 2.4, &s0) || !flight_state(fx.dive, false, 3.0, &s1)) return;
+    if (!tk_state_at(fx.dive, false, 2.4, &s0) || !tk_state_at(fx.dive, false, 3.0, &s1)) return;
     replan_def dw, df;
     gauge_def(fx.dive, false, &dw);
     df = dw;
     df.certify_safe_iterations = 0;
     dw.certify_safe_iterations = 5;
-    replan *rw = make(&dw), *rf = make(&df);
-    if (!rw || !rf) {
-        CHECK(rw && rf);
-        replan_destroy(rw);
-        replan_destroy(rf);
-        return;
-    }
-    replan_result w0, f0, w, f;
-    CHECK(replan_solve(rw, &s0, &w0) == REPLAN_OK && !w0.bounded); /* cold: the optimum */
-    CHECK(replan_solve(rf, &s0, &f0) == REPLAN_OK && !f0.bounded);
-    CHECK_NEAR(w0.e_star, f0.e_star, 1e-9);
-    CHECK_MSG(replan_solve(rw, &s1, &w) == REPLAN_OK, "%s", w.message);
-    CHECK_MSG(replan_solve(rf, &s1, &f) == REPLAN_OK, "%s", f.message);
+    replan_result w[2], f[2];
+    if (!two_chains(&dw, &df, &s0, &s1, w, f)) return;
+    CHECK(w[0].status == REPLAN_OK && !w[0].bounded); /* cold: the optimum */
+    CHECK(f[0].status == REPLAN_OK && !f[0].bounded);
+    CHECK_NEAR(w[0].e_star, f[0].e_star, 1e-9);
+    CHECK_MSG(w[1].status == REPLAN_OK, "%s", w[1].message);
+    CHECK_MSG(f[1].status == REPLAN_OK, "%s", f[1].message);
     printf("the dive 3.0 s from the plan of 2.4 s: %s E* %.5f in %d iterations (violation "
            "%.1e), converged %.5f in %d\n",
-           w.bounded ? "stopped at a safe landing" : "at the optimum", w.e_star, w.iterations,
-           w.ocp.max_constraint_violation, f.e_star, f.iterations);
-    CHECK(w.bounded && !f.bounded && w.warm && f.warm);
-    CHECK(w.e_star <= 1.0 && fabs(w.e_star - f.e_star) <= 0.02 * f.e_star);
-    CHECK(w.ocp.max_constraint_violation <= dw.acceptable_constr_viol_tol_warm);
-    CHECK(w.iterations >= 5 && w.iterations < f.iterations);
-    CHECK(strstr(w.message, "at most") != NULL);
-    replan_result_free(&w0);
-    replan_result_free(&f0);
-    replan_result_free(&w);
-    replan_result_free(&f);
-    replan_destroy(rw);
-    replan_destroy(rf);
+           w[1].bounded ? "stopped at a safe landing" : "at the optimum", w[1].e_star,
+           w[1].iterations, w[1].ocp.max_constraint_violation, f[1].e_star, f[1].iterations);
+    CHECK(w[1].bounded && !f[1].bounded && w[1].warm && f[1].warm);
+    CHECK(w[1].e_star <= 1.0 && fabs(w[1].e_star - f[1].e_star) <= 0.02 * f[1].e_star);
+    CHECK(w[1].ocp.max_constraint_violation <= dw.acceptable_constr_viol_tol_warm);
+    CHECK(w[1].iterations >= 5 && w[1].iterations < f[1].iterations);
+    CHECK(strstr(w[1].message, "at most") != NULL);
+    results_free(w, f);
 }
 
 TEST(a_clear_loss_stops_at_the_barrier)
@@ -139,7 +130,7 @@ TEST(a_clear_loss_stops_at_the_barrier)
      * at most the point's E and at least E less the gap (on the central path of a convex
      * problem exactly so; here measured). */
     replan_state st;
-    if (!flight_state(fx.dive, false, 3.5, &st)) return;
+    if (!tk_state_at(fx.dive, false, 3.5, &st)) return;
     replan_def ds, df;
     gauge_def(fx.dive, false, &ds);
     df = ds;
@@ -172,38 +163,28 @@ TEST(a_warm_re_plan_closing_in_goes_on)
      * (62), to a landing as far beyond the limits (E* > 1 both: no safe landing; a local
      * optimum 14 % below the cold one's). */
     replan_state s0, s1;
-    if (!flight_state(fx.r22, true, 9.887, &s0) || !flight_state(fx.r22, true, 10.087, &s1)) return;
+    if (!tk_state_at(fx.r22, true, 9.887, &s0) || !tk_state_at(fx.r22, true, 10.087, &s1)) return;
     replan_def dc, dn;
     gauge_def(fx.r22, false, &dc);
     dn = dc;
     dn.max_iterations_warm_closing = 0;
     CHECK(dc.max_iterations_warm_closing > dc.max_iterations_warm);
-    replan *rc = make(&dc), *rn = make(&dn);
-    if (!rc || !rn) {
-        CHECK(rc && rn);
-        replan_destroy(rc);
-        replan_destroy(rn);
-        return;
-    }
-    replan_result c0, n0, c, n;
-    CHECK(replan_solve(rc, &s0, &c0) == REPLAN_OK);
-    CHECK(replan_solve(rn, &s0, &n0) == REPLAN_OK);
-    CHECK_MSG(replan_solve(rc, &s1, &c) == REPLAN_OK, "%s", c.message);
-    CHECK_MSG(replan_solve(rn, &s1, &n) == REPLAN_OK, "%s", n.message);
+    replan_result c[2], n[2];
+    if (!two_chains(&dc, &dn, &s0, &s1, c, n)) return;
+    CHECK(c[0].status == REPLAN_OK);
+    CHECK(n[0].status == REPLAN_OK);
+    CHECK_MSG(c[1].status == REPLAN_OK, "%s", c[1].message);
+    CHECK_MSG(n[1].status == REPLAN_OK, "%s", n[1].message);
     printf("the R22 held, 10.087 s from the plan of 9.887 s (E* %.3f): closing %s E* %.3f in %d "
            "iterations; without %s E* %.3f in %d\n  %s\n  %s\n",
-           c0.e_star, c.warm ? "warm" : "cold", c.e_star, c.iterations, n.warm ? "warm" : "cold",
-           n.e_star, n.iterations, c.message, n.message);
-    CHECK(c.warm && !n.warm);
-    CHECK(c.iterations > dc.max_iterations_warm && c.iterations <= dc.max_iterations_warm_closing);
-    CHECK(c.iterations < n.iterations);
-    CHECK(c.e_star > 1.0 && n.e_star > 1.0);
-    replan_result_free(&c0);
-    replan_result_free(&n0);
-    replan_result_free(&c);
-    replan_result_free(&n);
-    replan_destroy(rc);
-    replan_destroy(rn);
+           c[0].e_star, c[1].warm ? "warm" : "cold", c[1].e_star, c[1].iterations,
+           n[1].warm ? "warm" : "cold", n[1].e_star, n[1].iterations, c[1].message, n[1].message);
+    CHECK(c[1].warm && !n[1].warm);
+    CHECK(c[1].iterations > dc.max_iterations_warm &&
+          c[1].iterations <= dc.max_iterations_warm_closing);
+    CHECK(c[1].iterations < n[1].iterations);
+    CHECK(c[1].e_star > 1.0 && n[1].e_star > 1.0);
+    results_free(c, n);
 }
 
 TEST(within_the_limits_it_is_the_strict_problem)
@@ -216,7 +197,7 @@ TEST(within_the_limits_it_is_the_strict_problem)
     const double ts[] = {0.001, 8.0};
     for (int i = 0; i < 2; i++) {
         replan_state st;
-        if (!flight_state(fx.def, true, ts[i], &st)) return;
+        if (!tk_state_at(fx.def, true, ts[i], &st)) return;
         replan_def de, ds;
         gauge_def(fx.def, false, &de);
         gauge_def(fx.def, true, &ds);
@@ -253,7 +234,7 @@ TEST(a_dive_past_its_limits_is_planned)
     const double ts[] = {3.2, 3.5};
     for (int i = 0; i < 2; i++) {
         replan_state st;
-        if (!flight_state(fx.dive, false, ts[i], &st)) return;
+        if (!tk_state_at(fx.dive, false, ts[i], &st)) return;
         replan_result e, s;
         const replan_status se = plan_once(&de, &st, &e), ss = plan_once(&ds, &st, &s);
         printf("the dive at %.2f s (pitch %.1f deg, q %.1f deg/s, sink %.1f m/s): elastic %s E* "
@@ -285,7 +266,7 @@ TEST(no_safe_landing_is_answered_fast)
      * no solve. The bound is a lower bound: solved anyway, the landing problem's E* is above
      * it (the optimum lands at 30 m/s and more). */
     replan_state st;
-    if (!flight_state(fx.dive, false, 4.5, &st)) return;
+    if (!tk_state_at(fx.dive, false, 4.5, &st)) return;
     replan_def d;
     gauge_def(fx.dive, false, &d);
     replan_result lost;
@@ -304,7 +285,7 @@ TEST(no_safe_landing_is_answered_fast)
      * The elastic form answers with E* far above 1 in a cold solve no dearer than twice a
      * normal state's (the default failure's cold solve takes 45-55), where the strict one took
      * 300 iterations to fail. */
-    if (!flight_state(fx.hover30, true, 0.001, &st)) return;
+    if (!tk_state_at(fx.hover30, true, 0.001, &st)) return;
     gauge_def(fx.hover30, false, &d);
     replan_result h;
     CHECK_MSG(plan_once(&d, &st, &h) == REPLAN_OK, "%s", h.message);
@@ -453,7 +434,7 @@ TEST(a_hopeless_re_plan_keeps_its_verdict_within_its_budget)
      * last verdict stands, with no trajectory of its own and no more iterations than the
      * budget. */
     replan_state s0, s1;
-    if (!flight_state(fx.hover30, true, 0.001, &s0) || !flight_state(fx.hover30, true, 1.2, &s1))
+    if (!tk_state_at(fx.hover30, true, 0.001, &s0) || !tk_state_at(fx.hover30, true, 1.2, &s1))
         return;
     replan_def d;
     gauge_def(fx.hover30, false, &d);
@@ -493,7 +474,7 @@ TEST(a_delay_that_ends_on_the_ground_is_the_landing)
     replan_def d;
     gauge_def(sc, false, &d);
     replan_result res;
-    if (flight_state(sc, true, 0.001, &st)) {
+    if (tk_state_at(sc, true, 0.001, &st)) {
         CHECK(plan_once(&d, &st, &res) == REPLAN_LOST);
         printf("the 30 ft hover 3 s late: %s\n", res.message);
         CHECK(res.iterations == 0 && res.traj.n > 2);

@@ -268,23 +268,8 @@ TEST(a_lost_verdict_stays_current_longer)
      * max_age_lost_s when that is set. */
     scenario *dive = tk_scenario("tests/scenarios/dive-400ft.json");
     if (!dive) return;
-    pilot pl;
-    char msg[256];
-    CHECK_MSG(pilot_schedule_create(&pl, &dive->schedule, msg, sizeof msg) == 0, "%s", msg);
-    session_def sd;
-    session_def_default(&sd);
-    sd.sc = dive;
-    sd.pilot = &pl;
-    session *s = session_create(&sd, msg, sizeof msg);
-    CHECK_MSG(s != NULL, "%s", msg);
     replan_state st = {0};
-    bool got = false;
-    while (s && !got && session_step(s) == SESSION_RUNNING)
-        got = replan_state_from_snapshot(session_snapshot(s), dive->pilot_delay_s, &st) == 0 &&
-              st.time_since_failure_s >= 4.5;
-    session_destroy(s);
-    pilot_destroy(&pl);
-    CHECK(got);
+    const bool got = tk_state_at(dive, false, 4.5, &st);
     planner_def d;
     planner_setup(&d, dive, PLANNER_DETERMINISTIC);
     replan_def_gauge(&d.replan);
@@ -316,28 +301,6 @@ TEST(a_lost_verdict_stays_current_longer)
     free(dive);
 }
 
-/* The state of sc's flight with the lever held, t after the failure. */
-static bool held_state(const scenario *sc, double t, replan_state *out)
-{
-    pilot pl;
-    char msg[256];
-    CHECK_MSG(pilot_hold_create(&pl, msg, sizeof msg) == 0, "%s", msg);
-    session_def sd;
-    session_def_default(&sd);
-    sd.sc = sc;
-    sd.pilot = &pl;
-    session *s = session_create(&sd, msg, sizeof msg);
-    CHECK_MSG(s != NULL, "%s", msg);
-    bool got = false;
-    while (s && !got && session_step(s) == SESSION_RUNNING)
-        got = replan_state_from_snapshot(session_snapshot(s), sc->pilot_delay_s, out) == 0 &&
-              out->time_since_failure_s >= t - 1e-9;
-    session_destroy(s);
-    pilot_destroy(&pl);
-    CHECK(got);
-    return got;
-}
-
 TEST(a_long_solve_gives_way_to_a_newer_state_with_no_safe_landing)
 {
     /* The gauge's planner on the R22's default failure with the lever held: the state 10.16 s
@@ -349,7 +312,7 @@ TEST(a_long_solve_gives_way_to_a_newer_state_with_no_safe_landing)
     scenario *r22 = tk_scenario("scenarios/r22/default.json");
     if (!r22) return;
     replan_state a, b;
-    if (!held_state(r22, 10.16, &a) || !held_state(r22, 10.30, &b)) {
+    if (!tk_state_at(r22, true, 10.16, &a) || !tk_state_at(r22, true, 10.30, &b)) {
         free(r22);
         return;
     }
